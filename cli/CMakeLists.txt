@@ -1,0 +1,10 @@
+# cli/: the `clay` command (CLI11).
+add_executable(clay
+  field_command.cpp
+  info_command.cpp
+  main.cpp
+  points_file.cpp
+  scene_json.cpp
+)
+target_link_libraries(clay PRIVATE clay_viewer clay_vdb clay_core CLI11::CLI11
+  nlohmann_json::nlohmann_json clay_warnings)

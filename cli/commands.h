@@ -1,0 +1,16 @@
+// `clay` subcommands. Each add*Command registers its options on `app` and, when the
+// subcommand is chosen, sets `run` to the work to do once parsing has finished.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace clay::cli {
+
+using CommandRun = std::function<int()>;
+
+void addInfoCommand(CLI::App& app, CommandRun& run);
+void addFieldCommand(CLI::App& app, CommandRun& run);
+
+}  // namespace clay::cli

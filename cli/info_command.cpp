@@ -1,0 +1,115 @@
+// `clay info FILE`: what a modelling script defines, as text or JSON.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/scene_json.h"
+#include "core/scene_builder.h"
+
+namespace clay::cli {
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+};
+
+std::string vec(const Vec3& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
+
+std::string potentialSummary(const Scene& scene, const SceneComponent& c) {
+  std::map<std::string, int> counts;
+  for (std::uint32_t k = 0; k < c.primitiveCount; ++k) {
+    const Primitive& p = scene.primitives[c.firstPrimitive + k];
+    std::string key(potentialName(p.potential.kind()));
+    if (p.generator == GeneratorKind::Segment) key += " segment";
+    ++counts[key];
+  }
+  std::string out;
+  for (const auto& [k, n] : counts) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", n, k);
+  return out;
+}
+
+void printText(const Scene& scene, const std::string& file) {
+  size_t joints = 0;
+  for (const auto& c : scene.components) joints += c.joint ? 1 : 0;
+  std::cout << fmt::format(
+      "{}: iso {:g}; {} object{}, {} components ({} links, {} joint instances), {} "
+      "primitives\n",
+      file, scene.iso, scene.objects.size(), scene.objects.size() == 1 ? "" : "s",
+      scene.components.size(), scene.components.size() - joints, joints,
+      scene.primitives.size());
+  for (const auto& obj : scene.objects) {
+    const auto& anchor = scene.components[static_cast<size_t>(obj.anchor)];
+    std::cout << fmt::format("\nobject {}: {} components, anchor {} at {}\n", obj.name,
+                             obj.components.size(), anchor.name, vec(obj.anchorTranslation));
+    size_t width = 0;
+    for (int ci : obj.components) {
+      width = std::max(width, scene.components[static_cast<size_t>(ci)].name.size());
+    }
+    std::cout << "  components (world origin, primitives):\n";
+    for (int ci : obj.components) {
+      const SceneComponent& c = scene.components[static_cast<size_t>(ci)];
+      const Vec3 origin(c.world(3, 0), c.world(3, 1), c.world(3, 2));
+      std::cout << fmt::format("    {:<{}}  {:<5}  origin {:<22}  {}\n", c.name, width,
+                               c.joint ? "joint" : "link", vec(origin),
+                               potentialSummary(scene, c));
+    }
+    std::cout << "  appearance graph (joint -- link, joint origin in the link's coordinates):\n";
+    for (const auto& e : obj.edges) {
+      std::cout << fmt::format("    {} -- {}  at {}\n",
+                               scene.components[static_cast<size_t>(e.joint)].name,
+                               scene.components[static_cast<size_t>(e.link)].name,
+                               vec(e.displacement));
+    }
+  }
+  const auto pairs = scene.blending.pairs();
+  std::cout << fmt::format("\nblendable pairs ({}; every other pair is unblendable):\n",
+                           pairs.size());
+  for (auto [a, b] : pairs) {
+    std::cout << fmt::format("    {} ~ {}\n", scene.components[static_cast<size_t>(a)].name,
+                             scene.components[static_cast<size_t>(b)].name);
+  }
+  if (!scene.skins.empty()) {
+    std::cout << "\nskins (coats of flesh):\n";
+    for (const auto& s : scene.skins) {
+      std::string cover;
+      for (int c : s.components) cover += " " + scene.components[static_cast<size_t>(c)].name;
+      std::cout << fmt::format("    radius {:g} over{}\n", s.radius, cover);
+    }
+  }
+  const Aabb box = scene.influenceBounds();
+  std::cout << fmt::format("\nbounds of influence (the field is 0 outside): min {} max {}\n",
+                           vec(box.min), vec(box.max));
+}
+
+int runInfo(const InfoOptions& opt) {
+  const Scene scene = loadScene(opt.file);
+  if (opt.json) {
+    std::cout << sceneJson(scene).dump(2) << "\n";
+  } else {
+    printText(scene, opt.file);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<InfoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Summarise a modelling script: objects, components, joints and links, primitive "
+              "counts, blendable pairs, bounds.");
+  cmd->add_option("FILE", opt->file, "Modelling script (.model)")->required();
+  cmd->add_flag("--json", opt->json,
+                "Print JSON instead (world space): {\"iso\", \"objects\": [{\"name\", "
+                "\"components\": [{\"name\", \"joint\", \"colour\", \"primitives\": "
+                "[{\"center\", \"radius\", \"strength\", \"potential\", \"segment_end\"}]}]}], "
+                "\"blendable\": [[a, b], ...], \"bounds\"}");
+  cmd->callback([opt, &run] { run = [opt] { return runInfo(*opt); }; });
+}
+
+}  // namespace clay::cli

@@ -1,0 +1,65 @@
+// `clay`: the command line of the Clay pipeline. Data goes to stdout; diagnostics to
+// stderr; the exit status says what happened (cli/exit_codes.h).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+#include <new>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "core/error.h"
+#include "vdb/libraries.h"
+#include "viewer/libraries.h"
+
+namespace {
+
+std::string versionText() {
+  std::string out = fmt::format("clay {}", CLAY_VERSION);
+  auto add = [&](const auto& libs) {
+    for (const auto& [name, version] : libs) out += fmt::format("\n  {} {}", name, version);
+  };
+  add(clay::vdb::libraryVersions());
+  add(clay::viewer::libraryVersions());
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace clay::cli;
+  CLI::App app{
+      "clay: skeleton-based implicit surfaces with the ABC model of Opalach (1996): "
+      "appearance graph, blending properties, coherence.",
+      "clay"};
+  app.set_version_flag("--version", versionText, "Print clay's version and its libraries'");
+  app.require_subcommand(1);
+  app.footer(kExitStatusHelp);
+  CommandRun run;
+  addInfoCommand(app, run);
+  addFieldCommand(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    return run ? run() : kExitUsage;
+  } catch (const clay::ScriptError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInputError;
+  } catch (const clay::IoError& e) {
+    std::cerr << "clay: " << e.what() << "\n";
+    return kExitIoError;
+  } catch (const clay::Error& e) {
+    std::cerr << "clay: " << e.what() << "\n";
+    return kExitInputError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "clay: out of memory\n";
+    return kExitResourceLimit;
+  } catch (const std::exception& e) {
+    std::cerr << "clay: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

@@ -1,0 +1,22 @@
+# core/: the model of the thesis. No OpenVDB, Embree, VTK or OIIO here.
+add_library(clay_core
+  blending.cpp
+  colour.cpp
+  error.cpp
+  field.cpp
+  math.cpp
+  model_parser.cpp
+  positioning.cpp
+  potential.cpp
+  primitive.cpp
+  scene.cpp
+  scene_builder.cpp
+  script_lexer.cpp
+  source.cpp
+  spatial_index.cpp
+  suggest.cpp
+  token_stream.cpp
+)
+target_include_directories(clay_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(clay_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE clay_warnings)
+target_compile_definitions(clay_core PUBLIC CLAY_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,24 @@
+// Colours of objects and components: POV-Ray colour names (as the thesis's scripts use
+// them) or explicit RGB triples in [0, 1].
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clay {
+
+struct Colour {
+  double r = 0.752941, g = 0.752941, b = 0.752941;  // POV-Ray's Grey
+  bool operator==(const Colour& o) const { return r == o.r && g == o.g && b == o.b; }
+};
+
+/// The colour of a POV-Ray name from colors.inc, matched without regard to case
+/// ("Wheat", "wheat"). nullopt if unknown.
+std::optional<Colour> povColour(std::string_view name);
+
+/// Every POV-Ray colour name known, as colors.inc spells them.
+const std::vector<std::string>& povColourNames();
+
+}  // namespace clay

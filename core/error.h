@@ -1,0 +1,47 @@
+// Typed exceptions of the Clay library. Library code throws these; only cli/ and viewer/
+// catch them, print them and choose exit codes.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "core/source.h"
+
+namespace clay {
+
+/// Base of every error Clay throws on purpose.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A model that cannot be evaluated: a degenerate primitive, an inconsistent graph, an
+/// unknown name in a programmatic query. The message names the offending part.
+class ModelError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A file that cannot be read or written (missing, unreadable, disk full).
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// An error located in a script: `what()` is the complete diagnostic,
+/// `file:line:column: message`, then the offending line and a caret under the column.
+class ScriptError : public Error {
+ public:
+  /// `lineText` is the whole source line the location points into (without newline).
+  ScriptError(SourceLocation location, std::string message, const std::string& lineText);
+
+  const SourceLocation& location() const { return location_; }
+  /// The message alone, without location or source excerpt.
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLocation location_;
+  std::string message_;
+};
+
+}  // namespace clay

@@ -1,0 +1,93 @@
+// The scene field of the ABC model (thesis 3.3.2, READING-NOTES decision 4): each
+// component's field deformed by its blendable and unblendable components, and the scene as
+// the union of deformed components.
+//
+// At a point P, with F_C the undeformed field (sum of C's primitives) of every component C
+// influencing P:
+//   - the winner W is the component with the largest F_C; P is in M(W) when F_W > 0
+//     (otherwise the field is 0 and no component wins);
+//   - the blending term sums F_B over the influencing B in B(W) that beat every influencing
+//     component unblendable with B;
+//   - if F_W >= Iso and some influencing U in U(W) has F_U >= Iso, the collision term
+//     F_U(W) (the sum over all influencing unblendable components) is subtracted and Iso
+//     added;
+//   - the scene field is F_Wdef(P), and the component at P is W.
+// Ties (equal fields, a set of measure zero) go to the lower component index, both for the
+// winner and in the blending term's comparison, so exactly one of two tied components is
+// counted there; that keeps the field continuous across contact planes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "core/potential.h"
+#include "core/scene.h"
+#include "core/spatial_index.h"
+
+namespace clay {
+
+enum class BlendingRule : std::uint8_t {
+  /// Thesis 3.3.2: only blendable components that beat their unblendable ones count.
+  Conditional,
+  /// Fig 3.19's naive rule: every influencing blendable component counts. Kept to show
+  /// the C0 discontinuity the conditional rule removes.
+  Naive,
+};
+
+struct FieldOptions {
+  BlendingRule rule = BlendingRule::Conditional;
+};
+
+struct FieldSample {
+  double value = 0.0;            ///< F_Wdef(P); 0 outside every maximal influence area.
+  int component = -1;            ///< W, or -1 when no component has a positive field at P.
+  Vec3 gradient = Vec3::Zero();  ///< Analytic gradient of the winner's deformed field.
+};
+
+/// One component's undeformed field at a point.
+struct ComponentValue {
+  int component = 0;
+  double value = 0.0;
+};
+
+/// Evaluates a scene's ABC field. Keeps its own copy of what it needs, so the scene may
+/// change or go away afterwards. Thread-safe for concurrent queries.
+class SceneField {
+ public:
+  /// Precondition: scene.validate() passes.
+  explicit SceneField(const Scene& scene, FieldOptions options = {});
+
+  /// The scene field at p (world coordinates).
+  double value(const Vec3& p) const;
+  /// Value, winning component and gradient at p.
+  FieldSample sample(const Vec3& p) const;
+  /// F_C(p) of every component influencing p, in component order.
+  std::vector<ComponentValue> componentValues(const Vec3& p) const;
+
+  double iso() const { return iso_; }
+  size_t componentCount() const { return blending_.size(); }
+  const BlendingGraph& blending() const { return blending_; }
+  const UniformGrid& index() const { return index_; }
+
+ private:
+  struct Packed {
+    Vec3 a;             // point, or segment start
+    Vec3 d;             // segment direction b - a (zero for points)
+    double invLength2;  // 1 / |d|², 0 for points
+    double radius2;
+    Potential potential;
+    std::uint32_t component;
+  };
+
+  template <bool WithGradient>
+  FieldSample evaluate(const Vec3& p) const;
+
+  double iso_;
+  FieldOptions options_;
+  BlendingGraph blending_;
+  std::vector<Packed> prims_;
+  UniformGrid index_;
+};
+
+}  // namespace clay

@@ -1,0 +1,127 @@
+#include "core/potential.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace clay {
+
+std::string_view potentialName(PotentialKind kind) {
+  switch (kind) {
+    case PotentialKind::Pov: return "pov";
+    case PotentialKind::Wyvill: return "wyvill";
+    case PotentialKind::Nishimura: return "nishimura";
+    case PotentialKind::Blinn: return "blinn";
+  }
+  return "pov";
+}
+
+std::optional<PotentialKind> potentialFromName(std::string_view name) {
+  for (auto k : {PotentialKind::Pov, PotentialKind::Wyvill, PotentialKind::Nishimura,
+                 PotentialKind::Blinn}) {
+    if (potentialName(k) == name) return k;
+  }
+  return std::nullopt;
+}
+
+Potential::Potential(PotentialKind kind, double radius, double strength, double blobbiness)
+    : kind_(kind),
+      radius_(radius),
+      strength_(strength),
+      blobbiness_(blobbiness),
+      invR2_(1.0 / (radius * radius)) {}
+
+std::optional<std::string> Potential::problem() const {
+  if (!std::isfinite(radius_)) return std::string("radius of influence is not a finite number");
+  if (radius_ <= 0.0) {
+    return fmt::format("radius of influence must be positive, got {}", radius_);
+  }
+  if (!std::isfinite(strength_)) return std::string("strength is not a finite number");
+  if (strength_ == 0.0) return std::string("strength must be non-zero");
+  if (!std::isfinite(invR2_) || invR2_ == 0.0) {
+    return fmt::format("radius of influence {} is out of range", radius_);
+  }
+  if (kind_ == PotentialKind::Blinn && (!std::isfinite(blobbiness_) || blobbiness_ <= 0.0)) {
+    return fmt::format("Blinn blobbiness must be positive, got {}", blobbiness_);
+  }
+  return std::nullopt;
+}
+
+void Potential::evaluateSquared(double r2, double& f, double& slope) const {
+  const double x = r2 * invR2_;  // (r/R)²
+  if (x >= 1.0) {
+    f = 0.0;
+    slope = 0.0;
+    return;
+  }
+  const double s = strength_;
+  switch (kind_) {
+    case PotentialKind::Pov: {
+      const double t = 1.0 - x;
+      f = s * t * t;
+      slope = -4.0 * s * invR2_ * t;
+      return;
+    }
+    case PotentialKind::Wyvill: {
+      f = s * (1.0 + x * (-22.0 / 9.0 + x * (17.0 / 9.0 - x * (4.0 / 9.0))));
+      slope = s * invR2_ * (-44.0 / 9.0 + x * (68.0 / 9.0 - x * (24.0 / 9.0)));
+      return;
+    }
+    case PotentialKind::Nishimura: {
+      if (x <= 1.0 / 9.0) {
+        f = s * (1.0 - 3.0 * x);
+        slope = -6.0 * s * invR2_;
+      } else {
+        const double a = std::sqrt(x);
+        const double t = 1.0 - a;
+        f = 1.5 * s * t * t;
+        slope = -3.0 * s * invR2_ * t / a;
+      }
+      return;
+    }
+    case PotentialKind::Blinn: {
+      f = s * std::exp(-blobbiness_ * x);
+      slope = -2.0 * blobbiness_ * invR2_ * f;
+      return;
+    }
+  }
+  f = slope = 0.0;
+}
+
+double Potential::valueSquared(double r2) const {
+  double f, slope;
+  evaluateSquared(r2, f, slope);
+  return f;
+}
+
+double Potential::value(double r) const { return valueSquared(r * r); }
+
+double Potential::derivative(double r) const {
+  if (r >= radius_) return 0.0;
+  double f, slope;
+  evaluateSquared(r * r, f, slope);
+  return slope * r;
+}
+
+std::optional<double> Potential::isoRadius(double iso) const {
+  if (kind_ != PotentialKind::Pov) return isoRadiusNumeric(iso);
+  const double q = iso / strength_;
+  if (!(q > 0.0) || q > 1.0) return std::nullopt;
+  return radius_ * std::sqrt(1.0 - std::sqrt(q));
+}
+
+std::optional<double> Potential::isoRadiusNumeric(double iso) const {
+  if (!(iso > 0.0) || strength_ < iso) return std::nullopt;
+  // Blinn is truncated: below its value at R the level set is the truncation sphere.
+  if (value(radius_ * (1.0 - 1e-15)) >= iso) return radius_;
+  // f decreases strictly on [0, R] for every kind, so bisection converges to the root.
+  double lo = 0.0, hi = radius_;
+  for (int i = 0; i < 200 && hi - lo > 0.0; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (value(mid) >= iso ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace clay

@@ -1,0 +1,75 @@
+// Potential functions of thesis 2.3.1: the field of a primitive as a function of the
+// distance r from its generator. Every potential here has the form s * g(r / R) with
+// g(0) = 1 and is zero from the radius of influence R outwards.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace clay {
+
+enum class PotentialKind : std::uint8_t {
+  Pov,        ///< s (1 - r²/R²)², POV-Ray's blob and the thesis's default (A.2.1).
+  Wyvill,     ///< soft objects: s (1 - 4/9 a⁶ + 17/9 a⁴ - 22/9 a²), a = r/R.
+  Nishimura,  ///< metaballs: s (1 - 3a²) for a <= 1/3, 3s/2 (1 - a)² for a <= 1.
+  Blinn,      ///< s exp(-k a²), truncated at R (so it jumps there by s exp(-k)).
+};
+
+/// The blobbiness k of the Blinn potential when a script does not give one; with it the
+/// truncation jump at R is s * 6.1e-6.
+inline constexpr double kDefaultBlinnBlobbiness = 12.0;
+
+/// Lower-case name used in JSON and diagnostics: "pov", "wyvill", "nishimura", "blinn".
+std::string_view potentialName(PotentialKind kind);
+
+/// Parses a name as `potentialName` prints it. Returns nullopt if unknown.
+std::optional<PotentialKind> potentialFromName(std::string_view name);
+
+/// A potential function with its radius of influence R (world units) and strength s.
+class Potential {
+ public:
+  Potential() = default;
+  /// `blobbiness` is used by Blinn only (dimensionless, in units of (r/R)²).
+  Potential(PotentialKind kind, double radius, double strength,
+            double blobbiness = kDefaultBlinnBlobbiness);
+
+  PotentialKind kind() const { return kind_; }
+  double radius() const { return radius_; }
+  double strength() const { return strength_; }
+  double blobbiness() const { return blobbiness_; }
+
+  /// Why these parameters cannot form a primitive (R <= 0, s = 0, non-finite values), or
+  /// nullopt if they can.
+  std::optional<std::string> problem() const;
+
+  /// f(r) for a distance r >= 0 (world units); zero for r >= R.
+  double value(double r) const;
+  /// df/dr; zero for r >= R. At r = R it is the inner limit, which is 0 for POV, Wyvill
+  /// and Nishimura (the thesis's C1 argument of 3.3.3 relies on that).
+  double derivative(double r) const;
+
+  /// f and (df/dr)/r from the squared distance r², both zero for r² >= R². The gradient of
+  /// f(|P - G|) with respect to P is then `slope * (P - G)`; slope stays finite at r = 0.
+  void evaluateSquared(double r2, double& f, double& slope) const;
+  /// f from the squared distance; zero for r² >= R².
+  double valueSquared(double r2) const;
+
+  /// The radius in isolation r_iso = f⁻¹(iso) (thesis A.2.2): the distance at which a lone
+  /// primitive's field equals `iso`. Analytic for POV, numeric otherwise. nullopt when no
+  /// such distance exists (s < iso, or s < 0). Precondition: iso > 0.
+  std::optional<double> isoRadius(double iso) const;
+  /// f⁻¹(iso) by bisection on the monotone g, for every kind (tests compare it with the
+  /// analytic POV inverse). Same contract as `isoRadius`.
+  std::optional<double> isoRadiusNumeric(double iso) const;
+
+ private:
+  PotentialKind kind_ = PotentialKind::Pov;
+  double radius_ = 1.0;
+  double strength_ = 1.0;
+  double blobbiness_ = kDefaultBlinnBlobbiness;
+  double invR2_ = 1.0;  // 1 / R², cached: every evaluation needs it.
+};
+
+}  // namespace clay

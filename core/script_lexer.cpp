@@ -1,0 +1,183 @@
+#include "core/script_lexer.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+namespace clay {
+namespace {
+
+bool isWordStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+
+bool isWordChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '/' ||
+         c == '#' || c == '.';
+}
+
+bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+std::string printable(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x21 && u < 0x7f) return fmt::format("'{}'", c);
+  return fmt::format("byte 0x{:02x}", u);
+}
+
+class Lexer {
+ public:
+  explicit Lexer(const SourceText& source) : src_(source), text_(source.text()) {}
+
+  std::vector<Token> run() {
+    std::vector<Token> out;
+    while (true) {
+      skipSpaceAndComments();
+      if (pos_ >= text_.size()) break;
+      out.push_back(next());
+    }
+    Token eof;
+    eof.kind = TokenKind::EndOfFile;
+    eof.location = out.empty() ? location() : endOf(out.back());
+    out.push_back(eof);
+    return out;
+  }
+
+ private:
+  SourceLocation location() const { return {src_.name(), line_, column_}; }
+
+  SourceLocation endOf(const Token& t) const {
+    SourceLocation loc = t.location;
+    loc.column += static_cast<int>(t.text.size());
+    return loc;
+  }
+
+  void advance() {
+    if (text_[pos_] == '\n') {
+      ++line_;
+      column_ = 1;
+    } else {
+      ++column_;
+    }
+    ++pos_;
+  }
+
+  void skipSpaceAndComments() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '#') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') advance();
+      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
+        advance();
+      } else {
+        break;
+      }
+    }
+  }
+
+  Token next() {
+    Token t;
+    t.location = location();
+    const size_t start = pos_;
+    const char c = text_[pos_];
+    if (c == '(' || c == ')' || c == ',') {
+      t.kind = c == '(' ? TokenKind::LParen : c == ')' ? TokenKind::RParen : TokenKind::Comma;
+      t.text = std::string(1, c);
+      advance();
+      return t;
+    }
+    if (isWordStart(c)) {
+      while (pos_ < text_.size() && isWordChar(text_[pos_])) advance();
+      t.kind = TokenKind::Word;
+      t.text = text_.substr(start, pos_ - start);
+      return t;
+    }
+    if (isDigit(c) || c == '-' || c == '+' || c == '.') return number(t);
+    t.kind = TokenKind::Invalid;
+    t.text = fmt::format("unexpected character {}", printable(c));
+    advance();
+    return t;
+  }
+
+  // [+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?
+  Token number(Token& t) {
+    const size_t start = pos_;
+    auto digits = [&] {
+      size_t n = 0;
+      while (pos_ < text_.size() && isDigit(text_[pos_])) {
+        advance();
+        ++n;
+      }
+      return n;
+    };
+    if (text_[pos_] == '-' || text_[pos_] == '+') advance();
+    size_t mantissa = digits();
+    if (pos_ < text_.size() && text_[pos_] == '.') {
+      advance();
+      mantissa += digits();
+    }
+    bool ok = mantissa > 0;
+    if (ok && pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+      const size_t save = pos_;
+      const int saveCol = column_;
+      advance();
+      if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) advance();
+      if (digits() == 0) {
+        pos_ = save;
+        column_ = saveCol;
+      }
+    }
+    // A number running into letters ("5x", "1.2.3") is one malformed token, not two.
+    while (pos_ < text_.size() && isWordChar(text_[pos_])) {
+      ok = false;
+      advance();
+    }
+    t.text = text_.substr(start, pos_ - start);
+    if (!ok) {
+      t.kind = TokenKind::Invalid;
+      t.text = fmt::format("malformed number '{}'", t.text);
+      return t;
+    }
+    const char* first = t.text.data();
+    if (*first == '+') ++first;
+    double value = 0.0;
+    auto [ptr, ec] = std::from_chars(first, t.text.data() + t.text.size(), value);
+    if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
+      t.kind = TokenKind::Invalid;
+      t.text = fmt::format("number '{}' is out of range", t.text);
+      return t;
+    }
+    if (ec != std::errc() || ptr != t.text.data() + t.text.size()) {
+      t.kind = TokenKind::Invalid;
+      t.text = fmt::format("malformed number '{}'", t.text);
+      return t;
+    }
+    t.kind = TokenKind::Number;
+    t.number = value;
+    return t;
+  }
+
+  const SourceText& src_;
+  const std::string& text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int column_ = 1;
+};
+
+}  // namespace
+
+std::string describe(const Token& token) {
+  switch (token.kind) {
+    case TokenKind::Word: return fmt::format("'{}'", token.text);
+    case TokenKind::Number: return fmt::format("number {}", token.text);
+    case TokenKind::LParen: return "'('";
+    case TokenKind::RParen: return "')'";
+    case TokenKind::Comma: return "','";
+    case TokenKind::EndOfFile: return "end of file";
+    case TokenKind::Invalid: return token.text;
+  }
+  return token.text;
+}
+
+std::vector<Token> tokenize(const SourceText& source) { return Lexer(source).run(); }
+
+}  // namespace clay

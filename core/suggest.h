@@ -1,0 +1,26 @@
+// "Did you mean" suggestions for unknown names in scripts and on the command line.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clay {
+
+/// True if a and b are equal ignoring ASCII case.
+bool equalsIgnoreCase(std::string_view a, std::string_view b);
+
+/// Edit distance (insertions, deletions, substitutions, adjacent transpositions), ignoring
+/// case.
+size_t editDistance(std::string_view a, std::string_view b);
+
+/// The candidate closest to `name`, if it is close enough to be a plausible typo
+/// (distance at most max(2, |name| / 3)); ties go to the earliest candidate.
+std::optional<std::string> nearestName(std::string_view name,
+                                       const std::vector<std::string>& candidates);
+
+/// "; did you mean 'x'?" for the nearest candidate, or "" when none is close.
+std::string didYouMean(std::string_view name, const std::vector<std::string>& candidates);
+
+}  // namespace clay

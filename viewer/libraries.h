@@ -1,0 +1,13 @@
+// The version of VTK the viewer is built on, as VTK reports it at run time.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace clay::viewer {
+
+/// (name, version) of the viewer's libraries: VTK.
+std::vector<std::pair<std::string, std::string>> libraryVersions();
+
+}  // namespace clay::viewer
