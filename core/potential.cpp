@@ -112,6 +112,8 @@ std::optional<double> Potential::isoRadius(double iso) const {
 
 std::optional<double> Potential::isoRadiusNumeric(double iso) const {
   if (!(iso > 0.0) || strength_ < iso) return std::nullopt;
+  // f is flat at r = 0, so near f(0) = s the root is ill-conditioned: give the exact one.
+  if (strength_ == iso) return 0.0;
   // Blinn is truncated: below its value at R the level set is the truncation sphere.
   if (value(radius_ * (1.0 - 1e-15)) >= iso) return radius_;
   // f decreases strictly on [0, R] for every kind, so bisection converges to the root.

@@ -1,0 +1,24 @@
+# The test suite: GoogleTest for the libraries, Python (Debian's /usr/bin/python3) for the
+# command line. Run everything with scripts/test.sh, or `ctest --test-dir build`.
+file(GLOB_RECURSE CLAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(clay_tests ${CLAY_TEST_SOURCES})
+target_link_libraries(clay_tests PRIVATE clay_core GTest::gtest_main clay_warnings)
+target_compile_definitions(clay_tests PRIVATE
+  CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CLAY_BINARY="$<TARGET_FILE:clay>")
+target_include_directories(clay_tests PRIVATE ${PROJECT_SOURCE_DIR})
+include(GoogleTest)
+gtest_discover_tests(clay_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+find_program(CLAY_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+file(GLOB CLAY_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.py)
+foreach(test ${CLAY_PY_TESTS})
+  get_filename_component(name ${test} NAME_WE)
+  get_filename_component(dir ${test} DIRECTORY)
+  get_filename_component(area ${dir} NAME)
+  add_test(NAME py.${area}.${name}
+    COMMAND ${CLAY_PYTHON3} -m unittest -v ${name}
+    WORKING_DIRECTORY ${dir})
+  set_tests_properties(py.${area}.${name} PROPERTIES
+    ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
