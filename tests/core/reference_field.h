@@ -1,0 +1,75 @@
+// A deliberately plain evaluation of the ABC field straight from thesis 3.3.2's formal
+// definition: every primitive of the scene is visited (no spatial index) and the sets
+// M(C), B(C), U(C) are built explicitly. The library's SceneField must agree with it.
+#pragma once
+
+#include <set>
+#include <vector>
+
+#include "core/field.h"
+#include "core/scene.h"
+
+namespace clay::test {
+
+inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
+                                   BlendingRule rule = BlendingRule::Conditional) {
+  const size_t n = scene.components.size();
+  std::vector<double> F(n, 0.0);
+  std::vector<Vec3> G(n, Vec3::Zero());
+  std::set<int> influencing;
+  for (size_t c = 0; c < n; ++c) {
+    const SceneComponent& comp = scene.components[c];
+    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
+      const Primitive& prim = scene.primitives[comp.firstPrimitive + k];
+      if (prim.distanceSquared(p) >= prim.radius() * prim.radius()) continue;
+      influencing.insert(static_cast<int>(c));
+      Vec3 g;
+      F[c] += prim.valueAndGradient(p, g);
+      G[c] += g;
+    }
+  }
+  // "a beats b": larger field; ties to the lower index (the project's tie rule).
+  auto beats = [&](int a, int b) { return F[a] > F[b] || (F[a] == F[b] && a < b); };
+  FieldSample out;
+  int winner = -1;
+  for (int c : influencing) {
+    if (winner < 0 || beats(c, winner)) winner = c;
+  }
+  if (winner < 0 || !(F[winner] > 0.0)) return out;  // P outside every M(C)
+  std::set<int> B, U;
+  for (int c : influencing) {
+    if (c == winner) continue;
+    (scene.blending.blendable(winner, c) ? B : U).insert(c);
+  }
+  double blendTerm = 0.0, collisionTerm = 0.0;
+  Vec3 blendGrad = Vec3::Zero(), collisionGrad = Vec3::Zero();
+  for (int b : B) {
+    bool greaterThanAllItsUnblendables = true;
+    for (int u : influencing) {
+      if (u != b && !scene.blending.blendable(b, u) && !beats(b, u)) {
+        greaterThanAllItsUnblendables = false;
+      }
+    }
+    if (rule == BlendingRule::Naive || greaterThanAllItsUnblendables) {
+      blendTerm += F[b];
+      blendGrad += G[b];
+    }
+  }
+  bool someUnblendableAboveIso = false;
+  for (int u : U) {
+    collisionTerm += F[u];
+    collisionGrad += G[u];
+    someUnblendableAboveIso = someUnblendableAboveIso || F[u] >= scene.iso;
+  }
+  out.component = winner;
+  if (someUnblendableAboveIso && F[winner] >= scene.iso) {
+    out.value = F[winner] + blendTerm - collisionTerm + scene.iso;
+    out.gradient = G[winner] + blendGrad - collisionGrad;
+  } else {
+    out.value = F[winner] + blendTerm;
+    out.gradient = G[winner] + blendGrad;
+  }
+  return out;
+}
+
+}  // namespace clay::test
