@@ -215,11 +215,12 @@ class ModelParser {
     }
     const Potential pot(*kind, radius, strength, blob);
     if (auto problem = pot.problem()) {
-      const SourceLocation& at = !(radius > 0.0) || !std::isfinite(radius) ? radiusAt
-                                 : !(strength != 0.0)                      ? strengthAt
-                                                                           : blobAt;
+      using P = PotentialProblem::Parameter;
+      const SourceLocation& at = problem->parameter == P::Radius     ? radiusAt
+                                 : problem->parameter == P::Strength ? strengthAt
+                                                                     : blobAt;
       ts_.fail(at, fmt::format("primitive {} of component '{}/{}': {}", c.primitives.size() + 1,
-                               obj.name, c.name, *problem));
+                               obj.name, c.name, problem->message));
     }
     c.primitives.push_back(isSegment ? Primitive::segment(a, b, pot) : Primitive::point(a, pot));
     c.primitiveLocations.push_back(kw.location);

@@ -31,18 +31,22 @@ Potential::Potential(PotentialKind kind, double radius, double strength, double 
       blobbiness_(blobbiness),
       invR2_(1.0 / (radius * radius)) {}
 
-std::optional<std::string> Potential::problem() const {
-  if (!std::isfinite(radius_)) return std::string("radius of influence is not a finite number");
+std::optional<PotentialProblem> Potential::problem() const {
+  using P = PotentialProblem::Parameter;
+  if (!std::isfinite(radius_)) return PotentialProblem{P::Radius, "radius of influence is not a finite number"};
   if (radius_ <= 0.0) {
-    return fmt::format("radius of influence must be positive, got {}", radius_);
+    return PotentialProblem{P::Radius,
+                            fmt::format("radius of influence must be positive, got {}", radius_)};
   }
-  if (!std::isfinite(strength_)) return std::string("strength is not a finite number");
-  if (strength_ == 0.0) return std::string("strength must be non-zero");
-  if (!std::isfinite(invR2_) || invR2_ == 0.0) {
-    return fmt::format("radius of influence {} is out of range", radius_);
+  if (!std::isfinite(invR2_) || !std::isfinite(radius_ * radius_)) {
+    return PotentialProblem{P::Radius,
+                            fmt::format("radius of influence {} is out of range", radius_)};
   }
+  if (!std::isfinite(strength_)) return PotentialProblem{P::Strength, "strength is not a finite number"};
+  if (strength_ == 0.0) return PotentialProblem{P::Strength, "strength must be non-zero"};
   if (kind_ == PotentialKind::Blinn && (!std::isfinite(blobbiness_) || blobbiness_ <= 0.0)) {
-    return fmt::format("Blinn blobbiness must be positive, got {}", blobbiness_);
+    return PotentialProblem{P::Blobbiness,
+                            fmt::format("Blinn blobbiness must be positive, got {}", blobbiness_)};
   }
   return std::nullopt;
 }

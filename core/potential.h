@@ -27,6 +27,13 @@ std::string_view potentialName(PotentialKind kind);
 /// Parses a name as `potentialName` prints it. Returns nullopt if unknown.
 std::optional<PotentialKind> potentialFromName(std::string_view name);
 
+/// What is wrong with a potential's parameters, and which parameter it is.
+struct PotentialProblem {
+  enum class Parameter { Radius, Strength, Blobbiness };
+  Parameter parameter;
+  std::string message;
+};
+
 /// A potential function with its radius of influence R (world units) and strength s.
 class Potential {
  public:
@@ -40,9 +47,9 @@ class Potential {
   double strength() const { return strength_; }
   double blobbiness() const { return blobbiness_; }
 
-  /// Why these parameters cannot form a primitive (R <= 0, s = 0, non-finite values), or
-  /// nullopt if they can.
-  std::optional<std::string> problem() const;
+  /// Why these parameters cannot form a primitive (R <= 0 or so small that R² underflows,
+  /// s = 0, non-finite values), or nullopt if they can.
+  std::optional<PotentialProblem> problem() const;
 
   /// f(r) for a distance r >= 0 (world units); zero for r >= R.
   double value(double r) const;

@@ -24,7 +24,7 @@ Primitive Primitive::segment(const Vec3& a, const Vec3& b, const Potential& p) {
 }
 
 std::optional<std::string> Primitive::problem() const {
-  if (auto p = potential.problem()) return p;
+  if (auto p = potential.problem()) return p->message;
   if (!isFinite(center) || !isFinite(end)) return std::string("position is not finite");
   return std::nullopt;
 }

@@ -124,12 +124,16 @@ TEST(Potential, BlinnIsoRadiusBelowTruncationIsTheRadius) {
 
 TEST(Potential, ProblemsNameTheParameter) {
   EXPECT_FALSE(Potential(PotentialKind::Pov, 1.0, -2.0).problem().has_value());
-  EXPECT_NE(Potential(PotentialKind::Pov, 0.0, 1.0).problem()->find("radius"), std::string::npos);
-  EXPECT_NE(Potential(PotentialKind::Pov, -1.0, 1.0).problem()->find("radius"), std::string::npos);
-  EXPECT_NE(Potential(PotentialKind::Pov, 1.0, 0.0).problem()->find("strength"), std::string::npos);
+  using P = PotentialProblem::Parameter;
+  EXPECT_EQ(Potential(PotentialKind::Pov, 0.0, 1.0).problem()->parameter, P::Radius);
+  EXPECT_NE(Potential(PotentialKind::Pov, -1.0, 1.0).problem()->message.find("radius"),
+            std::string::npos);
+  EXPECT_EQ(Potential(PotentialKind::Pov, 1e-200, 1.0).problem()->parameter, P::Radius);
+  EXPECT_EQ(Potential(PotentialKind::Pov, 1e200, 1.0).problem()->parameter, P::Radius);
+  EXPECT_EQ(Potential(PotentialKind::Pov, 1.0, 0.0).problem()->parameter, P::Strength);
   EXPECT_TRUE(Potential(PotentialKind::Pov, NAN, 1.0).problem().has_value());
   EXPECT_TRUE(Potential(PotentialKind::Pov, 1.0, INFINITY).problem().has_value());
-  EXPECT_TRUE(Potential(PotentialKind::Blinn, 1.0, 1.0, -1.0).problem().has_value());
+  EXPECT_EQ(Potential(PotentialKind::Blinn, 1.0, 1.0, -1.0).problem()->parameter, P::Blobbiness);
 }
 
 TEST(Potential, NamesRoundTrip) {
