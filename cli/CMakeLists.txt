@@ -6,5 +6,7 @@ add_executable(clay
   points_file.cpp
   scene_json.cpp
 )
+# Only the libraries clay really calls are loaded at start-up (hundreds otherwise).
+target_link_options(clay PRIVATE -Wl,--as-needed)
 target_link_libraries(clay PRIVATE clay_viewer clay_vdb clay_core CLI11::CLI11
   nlohmann_json::nlohmann_json clay_warnings)

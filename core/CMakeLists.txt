@@ -1,5 +1,5 @@
 # core/: the model of the thesis. No OpenVDB, Embree, VTK or OIIO here.
-add_library(clay_core
+add_library(clay_core STATIC
   blending.cpp
   colour.cpp
   error.cpp

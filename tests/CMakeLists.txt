@@ -22,3 +22,10 @@ foreach(test ${CLAY_PY_TESTS})
   set_tests_properties(py.${area}.${name} PROPERTIES
     ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The design's five libraries, each doing one real job (tests/deps/libraries_check.cpp).
+add_executable(clay_dependency_check deps/libraries_check.cpp)
+target_link_libraries(clay_dependency_check PRIVATE OpenVDB::openvdb OpenImageIO::OpenImageIO
+  embree clay_tetgen ${VTK_LIBRARIES} GTest::gtest_main)
+vtk_module_autoinit(TARGETS clay_dependency_check MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(clay_dependency_check DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 # vdb/: fields into grids, meshes, tetrahedra and images (OpenVDB, Embree, OIIO, TetGen).
-add_library(clay_vdb
+add_library(clay_vdb STATIC
   libraries.cpp
 )
 target_link_libraries(clay_vdb
   PUBLIC clay_core OpenVDB::openvdb TBB::tbb
-  PRIVATE OpenImageIO::OpenImageIO embree clay_tetgen clay_warnings)
+  PRIVATE embree clay_tetgen clay_warnings)

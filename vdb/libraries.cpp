@@ -1,6 +1,5 @@
 #include "vdb/libraries.h"
 
-#include <OpenImageIO/imageio.h>
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <openvdb/version.h>
@@ -9,11 +8,6 @@
 
 namespace clay::vdb {
 namespace {
-
-std::string oiioVersion() {
-  const int v = OIIO::openimageio_version();  // MMmmpp as an integer, from the library
-  return fmt::format("{}.{}.{}", v / 10000, (v / 100) % 100, v % 100);
-}
 
 std::string embreeVersion() {
   RTCDevice device = rtcNewDevice(nullptr);
@@ -28,7 +22,6 @@ std::string embreeVersion() {
 std::vector<std::pair<std::string, std::string>> libraryVersions() {
   return {
       {"OpenVDB", openvdb::getLibraryAbiVersionString()},
-      {"OpenImageIO", oiioVersion()},
       {"Embree", embreeVersion()},
       // TetGen reports no version at run time; its header is 1.5's.
       {"TetGen", "1.5"},

@@ -1,5 +1,5 @@
 # viewer/: slices and cross-sections in VTK (renders through X: use xvfb-run off screen).
-add_library(clay_viewer
+add_library(clay_viewer STATIC
   libraries.cpp
 )
 target_link_libraries(clay_viewer PUBLIC clay_vdb PRIVATE ${VTK_LIBRARIES} clay_warnings)

@@ -1,4 +1,4 @@
-// The version of VTK the viewer is built on, as VTK reports it at run time.
+// The version of VTK the viewer is built against, for `clay --version`.
 #pragma once
 
 #include <string>
