@@ -101,9 +101,9 @@ Scene replicated(const Scene& scene, int k) {
       clay::SceneComponent cc = c;
       // "Dancer/head" -> "Dancer#3/head".
       const auto slash = cc.name.find('/');
-      cc.name = slash == std::string::npos ? cc.name + suffix
-                                           : cc.name.substr(0, slash) + suffix +
-                                                 cc.name.substr(slash);
+      cc.name = slash == std::string::npos
+                    ? cc.name + suffix
+                    : cc.name.substr(0, slash) + suffix + cc.name.substr(slash);
       cc.object = c.object + objOffset;
       cc.world = c.world * shift;  // row vectors: the component's placement, then the shift
       const auto first = scene.localPrimitives.begin() + c.firstPrimitive;
@@ -156,8 +156,7 @@ void setItems(benchmark::State& state, size_t perIteration) {
                           static_cast<std::int64_t>(perIteration));
 }
 
-void benchValue(benchmark::State& state, const SceneField& field,
-                const std::vector<Vec3>& points) {
+void benchValue(benchmark::State& state, const SceneField& field, const std::vector<Vec3>& points) {
   for (auto _ : state) {
     double sum = 0.0;
     for (const auto& p : points) sum += field.value(p);
@@ -179,8 +178,7 @@ void benchSample(benchmark::State& state, const SceneField& field,
   setItems(state, points.size());
 }
 
-void benchBruteForce(benchmark::State& state, const Scene& scene,
-                     const std::vector<Vec3>& points) {
+void benchBruteForce(benchmark::State& state, const Scene& scene, const std::vector<Vec3>& points) {
   for (auto _ : state) {
     double sum = 0.0;
     for (const auto& p : points) sum += bruteForceSum(scene.primitives, p);
@@ -248,9 +246,10 @@ void printSummary(const Fixture& fx, const std::string& modelPath) {
   }
 
   const auto& grid = abc.index();
-  fmt::print("Clay field benchmark summary (std::chrono wall clock; {} evaluations per "
-             "figure in {} interleaved passes of {}, fastest pass kept)\n",
-             pts.size() * static_cast<size_t>(kSummaryPasses), kSummaryPasses, pts.size());
+  fmt::print(
+      "Clay field benchmark summary (std::chrono wall clock; {} evaluations per "
+      "figure in {} interleaved passes of {}, fastest pass kept)\n",
+      pts.size() * static_cast<size_t>(kSummaryPasses), kSummaryPasses, pts.size());
   fmt::print("  model              {}\n", modelPath);
   fmt::print("  scene              {} components, {} primitives, {} blendable pairs, iso {}\n",
              fx.dancer.components.size(), fx.dancer.primitives.size(),
@@ -259,10 +258,11 @@ void printSummary(const Fixture& fx, const std::string& modelPath) {
              box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z());
   fmt::print("  points             {} uniform random (seed {}), {:.1f}% with a positive field\n",
              pts.size(), kSeed, 100.0 * insideFraction(abc, pts));
-  fmt::print("  spatial index      cell size {:.4g}, {} cells, {} entries, "
-             "{:.2f} candidates per point (of {})\n",
-             grid.cellSize(), grid.cellCount(), grid.entryCount(), meanCandidates(abc, pts),
-             fx.dancer.primitives.size());
+  fmt::print(
+      "  spatial index      cell size {:.4g}, {} cells, {} entries, "
+      "{:.2f} candidates per point (of {})\n",
+      grid.cellSize(), grid.cellCount(), grid.entryCount(), meanCandidates(abc, pts),
+      fx.dancer.primitives.size());
   fmt::print("  ABC value          {:>12.4g} evals/s\n", abcRate);
   fmt::print("  blob-sum value     {:>12.4g} evals/s\n", blobRate);
   fmt::print("  brute force        {:>12.4g} evals/s\n", bruteRate);
@@ -273,10 +273,11 @@ void printSummary(const Fixture& fx, const std::string& modelPath) {
   fmt::print("  index vs brute     max |difference| {:.3g} over the points\n", maxDiff);
   for (const auto& c : fx.scaling) {
     const auto& g = c.field->index();
-    fmt::print("  scaling k={:<3}      {} primitives, cell size {:.4g}, {} cells, {} entries, "
-               "{:.2f} candidates per point\n",
-               c.k, c.scene.primitives.size(), g.cellSize(), g.cellCount(), g.entryCount(),
-               meanCandidates(*c.field, c.points));
+    fmt::print(
+        "  scaling k={:<3}      {} primitives, cell size {:.4g}, {} cells, {} entries, "
+        "{:.2f} candidates per point\n",
+        c.k, c.scene.primitives.size(), g.cellSize(), g.cellCount(), g.entryCount(),
+        meanCandidates(*c.field, c.points));
   }
   fmt::print("\n");
   std::fflush(stdout);
@@ -335,21 +336,16 @@ int main(int argc, char** argv) {
   const SceneField& abc = *fx.dancerField;
   const SceneField& blob = *fx.blobField;
   const auto& pts = fx.points;
-  benchmark::RegisterBenchmark("Dancer/ABC/value", [&](benchmark::State& s) {
-    benchValue(s, abc, pts);
-  });
-  benchmark::RegisterBenchmark("Dancer/ABC/sample", [&](benchmark::State& s) {
-    benchSample(s, abc, pts);
-  });
-  benchmark::RegisterBenchmark("Dancer/BlobSum/value", [&](benchmark::State& s) {
-    benchValue(s, blob, pts);
-  });
-  benchmark::RegisterBenchmark("Dancer/BlobSum/sample", [&](benchmark::State& s) {
-    benchSample(s, blob, pts);
-  });
-  benchmark::RegisterBenchmark("Dancer/BruteForce/value", [&](benchmark::State& s) {
-    benchBruteForce(s, fx.blob, pts);
-  });
+  benchmark::RegisterBenchmark("Dancer/ABC/value",
+                               [&](benchmark::State& s) { benchValue(s, abc, pts); });
+  benchmark::RegisterBenchmark("Dancer/ABC/sample",
+                               [&](benchmark::State& s) { benchSample(s, abc, pts); });
+  benchmark::RegisterBenchmark("Dancer/BlobSum/value",
+                               [&](benchmark::State& s) { benchValue(s, blob, pts); });
+  benchmark::RegisterBenchmark("Dancer/BlobSum/sample",
+                               [&](benchmark::State& s) { benchSample(s, blob, pts); });
+  benchmark::RegisterBenchmark("Dancer/BruteForce/value",
+                               [&](benchmark::State& s) { benchBruteForce(s, fx.blob, pts); });
   for (const auto& c : fx.scaling) {
     const SceneField& f = *c.field;
     const auto& cp = c.points;

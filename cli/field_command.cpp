@@ -46,8 +46,8 @@ int runField(const FieldOptions& opt) {
     const FieldSample s = field.sample(p);
     const std::string comp =
         s.component >= 0 ? scene.components[static_cast<size_t>(s.component)].name : "-";
-    std::cout << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g}\n",
-                             p.x(), p.y(), p.z(), s.value, comp, s.gradient.x(), s.gradient.y(),
+    std::cout << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g}\n", p.x(),
+                             p.y(), p.z(), s.value, comp, s.gradient.x(), s.gradient.y(),
                              s.gradient.z());
   }
   return kExitOk;

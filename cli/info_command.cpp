@@ -18,7 +18,9 @@ struct InfoOptions {
   bool json = false;
 };
 
-std::string vec(const Vec3& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
+std::string vec(const Vec3& v) {
+  return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z());
+}
 
 std::string potentialSummary(const Scene& scene, const SceneComponent& c) {
   std::map<std::string, int> counts;
@@ -40,8 +42,7 @@ void printText(const Scene& scene, const std::string& file) {
       "{}: iso {:g}; {} object{}, {} components ({} links, {} joint instances), {} "
       "primitives\n",
       file, scene.iso, scene.objects.size(), scene.objects.size() == 1 ? "" : "s",
-      scene.components.size(), scene.components.size() - joints, joints,
-      scene.primitives.size());
+      scene.components.size(), scene.components.size() - joints, joints, scene.primitives.size());
   for (const auto& obj : scene.objects) {
     const auto& anchor = scene.components[static_cast<size_t>(obj.anchor)];
     std::cout << fmt::format("\nobject {}: {} components, anchor {} at {}\n", obj.name,
@@ -55,15 +56,13 @@ void printText(const Scene& scene, const std::string& file) {
       const SceneComponent& c = scene.components[static_cast<size_t>(ci)];
       const Vec3 origin(c.world(3, 0), c.world(3, 1), c.world(3, 2));
       std::cout << fmt::format("    {:<{}}  {:<5}  origin {:<22}  {}\n", c.name, width,
-                               c.joint ? "joint" : "link", vec(origin),
-                               potentialSummary(scene, c));
+                               c.joint ? "joint" : "link", vec(origin), potentialSummary(scene, c));
     }
     std::cout << "  appearance graph (joint -- link, joint origin in the link's coordinates):\n";
     for (const auto& e : obj.edges) {
-      std::cout << fmt::format("    {} -- {}  at {}\n",
-                               scene.components[static_cast<size_t>(e.joint)].name,
-                               scene.components[static_cast<size_t>(e.link)].name,
-                               vec(e.displacement));
+      std::cout << fmt::format(
+          "    {} -- {}  at {}\n", scene.components[static_cast<size_t>(e.joint)].name,
+          scene.components[static_cast<size_t>(e.link)].name, vec(e.displacement));
     }
   }
   const auto pairs = scene.blending.pairs();
@@ -101,8 +100,9 @@ int runInfo(const InfoOptions& opt) {
 void addInfoCommand(CLI::App& app, CommandRun& run) {
   auto opt = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "info", "Summarise a modelling script: objects, components, joints and links, primitive "
-              "counts, blendable pairs, bounds.");
+      "info",
+      "Summarise a modelling script: objects, components, joints and links, primitive "
+      "counts, blendable pairs, bounds.");
   cmd->add_option("FILE", opt->file, "Modelling script (.model)")->required();
   cmd->add_flag("--json", opt->json,
                 "Print JSON instead (world space): {\"iso\", \"objects\": [{\"name\", "

@@ -1,7 +1,7 @@
 // `clay`: the command line of the Clay pipeline. Data goes to stdout; diagnostics to
 // stderr; the exit status says what happened (cli/exit_codes.h).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <new>

@@ -17,8 +17,8 @@ bool parseNumbers(const std::string& line, std::vector<double>& out, int& badCol
                   std::string& badText) {
   size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == ',' ||
-                               line[i] == '\r')) {
+    while (i < line.size() &&
+           (line[i] == ' ' || line[i] == '\t' || line[i] == ',' || line[i] == '\r')) {
       ++i;
     }
     if (i >= line.size() || line[i] == '#') break;
@@ -73,8 +73,8 @@ std::vector<Vec3> readPointsFile(const std::string& path) {
     int col = 0;
     std::string bad;
     if (!parseNumbers(line, v, col, bad)) {
-      throw ScriptError({path, lineNo, col},
-                        fmt::format("expected a number, found '{}'", bad), src.lineText(lineNo));
+      throw ScriptError({path, lineNo, col}, fmt::format("expected a number, found '{}'", bad),
+                        src.lineText(lineNo));
     }
     if (v.empty()) continue;
     if (v.size() != 3) {

@@ -4,7 +4,9 @@ namespace clay::cli {
 
 using json = nlohmann::ordered_json;
 
-json vecJson(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vecJson(const Vec3& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 namespace {
 

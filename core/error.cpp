@@ -2,34 +2,59 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace clay {
 namespace {
 
-// Tabs are kept in the excerpt and copied into the caret line, so the caret stays under
-// the column on terminals whatever their tab width.
-std::string caretLine(const std::string& lineText, int column) {
+bool isContinuationByte(char c) {
+  return (static_cast<unsigned char>(c) >> 6) == 0x2;
+}
+
+// The caret goes under byte `column` (1-based) of `text`: tabs are copied so it lines up
+// whatever the terminal's tab width, and UTF-8 continuation bytes take no column.
+std::string caretLine(const std::string& text, size_t column) {
   std::string caret;
-  for (int i = 1; i < column; ++i) {
-    const auto idx = static_cast<size_t>(i - 1);
-    caret += (idx < lineText.size() && lineText[idx] == '\t') ? '\t' : ' ';
+  for (size_t i = 0; i + 1 < column && i < text.size(); ++i) {
+    if (text[i] == '\t') {
+      caret += '\t';
+    } else if (!isContinuationByte(text[i])) {
+      caret += ' ';
+    }
   }
   caret += '^';
   return caret;
+}
+
+// A window of at most ~120 bytes of `line` around `column`, so a megabyte line does not
+// fill the terminal; `column` is updated to the window.
+std::string excerpt(const std::string& line, size_t& column) {
+  constexpr size_t kMax = 120, kBefore = 60;
+  if (line.size() <= kMax) return line;
+  const size_t at = std::min(column > 0 ? column - 1 : 0, line.size());
+  size_t start = at > kBefore ? at - kBefore : 0;
+  while (start > 0 && isContinuationByte(line[start])) --start;
+  size_t end = std::min(line.size(), start + kMax);
+  while (end < line.size() && isContinuationByte(line[end])) ++end;
+  const std::string prefix = start > 0 ? "..." : "";
+  column = column - start + prefix.size();
+  return prefix + line.substr(start, end - start) + (end < line.size() ? "..." : "");
 }
 
 std::string formatDiagnostic(const SourceLocation& loc, const std::string& message,
                              const std::string& lineText) {
   std::string out = fmt::format("{}: {}", loc.str(), message);
   if (!lineText.empty()) {
-    out += fmt::format("\n    {}\n    {}", lineText, caretLine(lineText, loc.column));
+    size_t column = static_cast<size_t>(std::max(loc.column, 1));
+    const std::string shown = excerpt(lineText, column);
+    out += fmt::format("\n    {}\n    {}", shown, caretLine(shown, column));
   }
   return out;
 }
 
 }  // namespace
 
-ScriptError::ScriptError(SourceLocation location, std::string message,
-                         const std::string& lineText)
+ScriptError::ScriptError(SourceLocation location, std::string message, const std::string& lineText)
     : Error(formatDiagnostic(location, message, lineText)),
       location_(std::move(location)),
       message_(std::move(message)) {}

@@ -133,9 +133,13 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
   return out;
 }
 
-double SceneField::value(const Vec3& p) const { return evaluate<false>(p).value; }
+double SceneField::value(const Vec3& p) const {
+  return evaluate<false>(p).value;
+}
 
-FieldSample SceneField::sample(const Vec3& p) const { return evaluate<true>(p); }
+FieldSample SceneField::sample(const Vec3& p) const {
+  return evaluate<true>(p);
+}
 
 std::vector<ComponentValue> SceneField::componentValues(const Vec3& p) const {
   std::vector<ComponentValue> out;

@@ -4,7 +4,9 @@
 
 namespace clay {
 
-double radians(double degrees) { return degrees * (M_PI / 180.0); }
+double radians(double degrees) {
+  return degrees * (M_PI / 180.0);
+}
 
 Mat4 rotationX(double degrees) {
   const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees));

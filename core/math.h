@@ -34,7 +34,9 @@ inline Vec3 transformPoint(const Vec3& p, const Mat4& m) {
 }
 
 /// True if every coordinate is finite.
-inline bool isFinite(const Vec3& v) { return v.allFinite(); }
+inline bool isFinite(const Vec3& v) {
+  return v.allFinite();
+}
 
 /// An axis-aligned box; empty when min > max on some axis.
 struct Aabb {

@@ -23,8 +23,8 @@ struct NameRef {
 struct ComponentDef {
   std::string name;
   SourceLocation location;
-  Vec3 rotation = Vec3::Zero();  ///< (ax, ay, az) in degrees: M_R = Rx * Ry * Rz.
-  std::optional<Colour> colour;  ///< Overrides the object's colour.
+  Vec3 rotation = Vec3::Zero();       ///< (ax, ay, az) in degrees: M_R = Rx * Ry * Rz.
+  std::optional<Colour> colour;       ///< Overrides the object's colour.
   std::vector<Primitive> primitives;  ///< In the component's local coordinates.
   std::vector<SourceLocation> primitiveLocations;
 };

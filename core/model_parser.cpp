@@ -11,13 +11,12 @@ namespace clay {
 namespace {
 
 const std::vector<std::string> kTopKeywords = {"iso", "object"};
-const std::vector<std::string> kObjectKeywords = {"component", "joint", "anchor",
+const std::vector<std::string> kObjectKeywords = {"component", "joint",     "anchor",
                                                   "skin",      "blendable", "end"};
-const std::vector<std::string> kComponentKeywords = {"point", "segment", "blend", "component",
-                                                     "joint", "anchor",  "skin",  "blendable",
-                                                     "end"};
-const std::vector<std::string> kPotentialWords = {"POV",  "POVfunction", "Wyvill", "soft",
-                                                  "Nishimura", "metaball", "Blinn"};
+const std::vector<std::string> kComponentKeywords = {
+    "point", "segment", "blend", "component", "joint", "anchor", "skin", "blendable", "end"};
+const std::vector<std::string> kPotentialWords = {"POV",       "POVfunction", "Wyvill", "soft",
+                                                  "Nishimura", "metaball",    "Blinn"};
 
 std::optional<PotentialKind> potentialKeyword(std::string_view w) {
   auto eq = [&](std::string_view k) { return equalsIgnoreCase(w, k); };
@@ -37,9 +36,15 @@ std::string keywordList(const std::vector<std::string>& words) {
   return out;
 }
 
+// Words that start statements: never names, so a forgotten argument is reported at the
+// next statement instead of swallowing it.
+const std::vector<std::string> kReserved = {"iso",    "object",  "component", "joint",
+                                            "anchor", "skin",    "blendable", "end",
+                                            "point",  "segment", "blend"};
+
 class ModelParser {
  public:
-  explicit ModelParser(const SourceText& source) : ts_(source) {}
+  explicit ModelParser(const SourceText& source) : ts_(source) { ts_.setReservedWords(kReserved); }
 
   ModelDef run() {
     ModelDef model;
@@ -50,11 +55,8 @@ class ModelParser {
       if (ts_.atWord("iso")) {
         Token kw = ts_.take();
         if (haveIso) {
-          ts_.fail(kw, fmt::format("the isovalue is already set at line {}",
-                                   model.isoLocation.line));
-        }
-        if (!model.objects.empty()) {
-          ts_.fail(kw, "`iso` must come before the first object");
+          ts_.fail(kw,
+                   fmt::format("the isovalue is already set at line {}", model.isoLocation.line));
         }
         SourceLocation where;
         model.iso = ts_.expectNumber("the isovalue after `iso`", &where);
@@ -82,8 +84,8 @@ class ModelParser {
                                std::string_view where) {
     std::string hint;
     if (t.kind == TokenKind::Word) hint = didYouMean(t.text, expected);
-    ts_.fail(t, fmt::format("expected {} {}, found {}{}", keywordList(expected), where,
-                            describe(t), hint));
+    ts_.fail(t, fmt::format("expected {} {}, found {}{}", keywordList(expected), where, describe(t),
+                            hint));
   }
 
   std::optional<Colour> colour() {
@@ -91,7 +93,7 @@ class ModelParser {
     const Token& t = ts_.peek();
     if (t.kind == TokenKind::LParen) {
       SourceLocation where;
-      Vec3 rgb = ts_.expectVector("the colour (r,g,b)", &where);
+      Vec3 rgb = ts_.expectVector("the colour", &where, "rgb");
       if ((rgb.array() < 0.0).any() || (rgb.array() > 1.0).any()) {
         ts_.fail(where, "colour components must lie in [0, 1]");
       }
@@ -99,24 +101,49 @@ class ModelParser {
     }
     NameRef name = ts_.expectName("a colour name (POV-Ray's, e.g. Grey) or (r,g,b)");
     if (auto c = povColour(name.name)) return c;
-    ts_.fail(name.location, fmt::format("unknown colour '{}'{}", name.name,
+    ts_.fail(name.location, fmt::format("unknown colour '{}'{}", abbreviate(name.name),
                                         didYouMean(name.name, povColourNames())));
+  }
+
+  // Names that are defined may not contain '#' or '/': those mark instances and objects
+  // when names are referred to.
+  NameRef definitionName(std::string_view what) {
+    NameRef name = ts_.expectName(what);
+    const auto bad = name.name.find_first_of("#/");
+    if (bad != std::string::npos) {
+      SourceLocation at = name.location;
+      at.column += static_cast<int>(bad);
+      ts_.fail(at, fmt::format("'{}' may not contain '{}', which marks {} in references",
+                               abbreviate(name.name), name.name[bad],
+                               name.name[bad] == '#' ? "instances (joint#2)"
+                                                     : "objects (Object/component)"));
+    }
+    return name;
   }
 
   ObjectDef object() {
     Token kw = ts_.take();
     ObjectDef obj;
     obj.location = kw.location;
-    NameRef name = ts_.expectName("an object name after `object`");
+    lastBlendSum_.reset();
+    NameRef name = definitionName("an object name after `object`");
     obj.name = name.name;
     obj.colour = colour();
     while (true) {
       const Token& t = ts_.peek();
       if (t.kind == TokenKind::EndOfFile) {
-        ts_.fail(t, fmt::format("expected `end` to close object '{}' (opened at line {})",
-                                obj.name, obj.location.line));
+        ts_.fail(t, fmt::format("expected `end` to close object '{}' (opened at line {})", obj.name,
+                                obj.location.line));
       }
-      if (ts_.acceptWord("end")) break;
+      if (ts_.atWord("end")) {
+        Token end = ts_.take();
+        if (obj.components.empty()) {
+          ts_.fail(end, fmt::format("object '{}' has no components: add `component NAME` with "
+                                    "its primitives before `end`",
+                                    obj.name));
+        }
+        break;
+      }
       if (ts_.atWord("component")) {
         obj.components.push_back(component(obj));
       } else if (ts_.atWord("joint")) {
@@ -128,11 +155,19 @@ class ModelParser {
       } else if (ts_.atWord("blendable")) {
         blendable(obj);
       } else if (ts_.atWord("point") || ts_.atWord("segment") || ts_.atWord("blend")) {
+        if (lastBlendSum_ && !obj.components.empty()) {
+          ts_.fail(t, fmt::format("`{}` after the `blend SUM` (line {}) that closed component "
+                                  "'{}': move it before that line",
+                                  t.text, lastBlendSum_->line, obj.components.back().name));
+        }
         ts_.fail(t, fmt::format("`{}` outside a component: primitives and `blend SUM` follow a "
                                 "`component NAME` line",
                                 t.text));
       } else {
-        unexpected(t, kObjectKeywords, fmt::format("in object '{}'", obj.name));
+        // Right after the header, `colour` is also possible: offer it for typos.
+        std::vector<std::string> expected = kObjectKeywords;
+        if (obj.components.empty() && !obj.colour) expected.push_back("colour");
+        unexpected(t, expected, fmt::format("in object '{}'", obj.name));
       }
     }
     return obj;
@@ -141,7 +176,8 @@ class ModelParser {
   ComponentDef component(const ObjectDef& obj) {
     ts_.take();
     ComponentDef c;
-    NameRef name = ts_.expectName("a component name after `component`");
+    lastBlendSum_.reset();
+    NameRef name = definitionName("a component name after `component`");
     c.name = name.name;
     c.location = name.location;
     if (ts_.acceptWord("r") || ts_.acceptWord("rotation")) {
@@ -159,13 +195,17 @@ class ModelParser {
                                     "primitives by summation), found {}",
                                     describe(how)));
         }
-        ts_.take();
+        lastBlendSum_ = ts_.take().location;
         break;
-      } else if (ts_.peek().kind == TokenKind::Word &&
-                 !isObjectKeyword(ts_.peek().text)) {
-        unexpected(ts_.peek(), kComponentKeywords, fmt::format("in component '{}'", c.name));
-      } else if (ts_.peek().kind != TokenKind::Word && !ts_.atEnd()) {
-        unexpected(ts_.peek(), kComponentKeywords, fmt::format("in component '{}'", c.name));
+      } else if ((ts_.peek().kind == TokenKind::Word && !isObjectKeyword(ts_.peek().text)) ||
+                 (ts_.peek().kind != TokenKind::Word && !ts_.atEnd())) {
+        // Before the first primitive the header's optional parts are possible too.
+        std::vector<std::string> expected = kComponentKeywords;
+        if (c.primitives.empty()) {
+          if (!c.colour) expected.push_back("colour");
+          if (c.rotation == Vec3::Zero()) expected.push_back("rotation");
+        }
+        unexpected(ts_.peek(), expected, fmt::format("in component '{}'", c.name));
       } else {
         break;  // The next object-level line (or end of file) closes the component.
       }
@@ -301,10 +341,13 @@ class ModelParser {
   }
 
   TokenStream ts_;
+  std::optional<SourceLocation> lastBlendSum_;  // of the component just closed, if any
 };
 
 }  // namespace
 
-ModelDef parseModel(const SourceText& source) { return ModelParser(source).run(); }
+ModelDef parseModel(const SourceText& source) {
+  return ModelParser(source).run();
+}
 
 }  // namespace clay

@@ -8,10 +8,14 @@ namespace clay {
 
 std::string_view potentialName(PotentialKind kind) {
   switch (kind) {
-    case PotentialKind::Pov: return "pov";
-    case PotentialKind::Wyvill: return "wyvill";
-    case PotentialKind::Nishimura: return "nishimura";
-    case PotentialKind::Blinn: return "blinn";
+    case PotentialKind::Pov:
+      return "pov";
+    case PotentialKind::Wyvill:
+      return "wyvill";
+    case PotentialKind::Nishimura:
+      return "nishimura";
+    case PotentialKind::Blinn:
+      return "blinn";
   }
   return "pov";
 }
@@ -33,7 +37,8 @@ Potential::Potential(PotentialKind kind, double radius, double strength, double 
 
 std::optional<PotentialProblem> Potential::problem() const {
   using P = PotentialProblem::Parameter;
-  if (!std::isfinite(radius_)) return PotentialProblem{P::Radius, "radius of influence is not a finite number"};
+  if (!std::isfinite(radius_))
+    return PotentialProblem{P::Radius, "radius of influence is not a finite number"};
   if (radius_ <= 0.0) {
     return PotentialProblem{P::Radius,
                             fmt::format("radius of influence must be positive, got {}", radius_)};
@@ -42,7 +47,8 @@ std::optional<PotentialProblem> Potential::problem() const {
     return PotentialProblem{P::Radius,
                             fmt::format("radius of influence {} is out of range", radius_)};
   }
-  if (!std::isfinite(strength_)) return PotentialProblem{P::Strength, "strength is not a finite number"};
+  if (!std::isfinite(strength_))
+    return PotentialProblem{P::Strength, "strength is not a finite number"};
   if (strength_ == 0.0) return PotentialProblem{P::Strength, "strength must be non-zero"};
   if (kind_ == PotentialKind::Blinn && (!std::isfinite(blobbiness_) || blobbiness_ <= 0.0)) {
     return PotentialProblem{P::Blobbiness,
@@ -98,7 +104,9 @@ double Potential::valueSquared(double r2) const {
   return f;
 }
 
-double Potential::value(double r) const { return valueSquared(r * r); }
+double Potential::value(double r) const {
+  return valueSquared(r * r);
+}
 
 double Potential::derivative(double r) const {
   if (r >= radius_) return 0.0;

@@ -45,7 +45,9 @@ double Primitive::distance(const Vec3& p, Vec3* gradient) const {
   return d;
 }
 
-double Primitive::value(const Vec3& p) const { return potential.valueSquared(distanceSquared(p)); }
+double Primitive::value(const Vec3& p) const {
+  return potential.valueSquared(distanceSquared(p));
+}
 
 double Primitive::valueAndGradient(const Vec3& p, Vec3& gradient) const {
   const Vec3 delta = p - closestPoint(p);

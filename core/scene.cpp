@@ -42,8 +42,8 @@ void Scene::validate() const {
     throw ModelError(fmt::format("isovalue must be a positive number, got {}", iso));
   }
   if (blending.size() != components.size()) {
-    throw ModelError(fmt::format("blending graph has {} components, scene has {}",
-                                 blending.size(), components.size()));
+    throw ModelError(fmt::format("blending graph has {} components, scene has {}", blending.size(),
+                                 components.size()));
   }
   if (primitives.size() != localPrimitives.size()) {
     throw ModelError("world and local primitive lists differ in length");
@@ -51,8 +51,8 @@ void Scene::validate() const {
   std::uint32_t next = 0;
   for (const auto& c : components) {
     if (c.firstPrimitive != next) {
-      throw ModelError(fmt::format("component '{}': primitives are not grouped by component",
-                                   c.name));
+      throw ModelError(
+          fmt::format("component '{}': primitives are not grouped by component", c.name));
     }
     next += c.primitiveCount;
     for (std::uint32_t k = 0; k < c.primitiveCount; ++k) {

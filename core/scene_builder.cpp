@@ -14,8 +14,7 @@ namespace {
 
 class SceneBuilder {
  public:
-  SceneBuilder(const ModelDef& model, const SourceText* source)
-      : model_(model), source_(source) {}
+  SceneBuilder(const ModelDef& model, const SourceText* source) : model_(model), source_(source) {}
 
   Scene run() {
     scene_.iso = model_.iso;
@@ -26,12 +25,13 @@ class SceneBuilder {
       const ObjectDef& def = model_.objects[o];
       auto [it, fresh] = objectNames.emplace(def.name, def.location);
       if (!fresh) {
-        fail(def.location, fmt::format("object '{}' is already defined at line {}", def.name,
-                                       it->second.line));
+        fail(def.location,
+             fmt::format("object '{}' is already defined at line {}", def.name, it->second.line));
       }
       buildObject(static_cast<int>(o));
     }
     positionScene(scene_);
+    checkWorldPrimitives();
     for (size_t o = 0; o < model_.objects.size(); ++o) addBlending(static_cast<int>(o));
     scene_.validate();
     return std::move(scene_);
@@ -51,13 +51,31 @@ class SceneBuilder {
 
   const ObjectDef& def(int o) const { return model_.objects[static_cast<size_t>(o)]; }
 
+  // Placement can push finite local positions out of range (1e308 + 1e308): report that at
+  // the primitive, not as an unlocated model error later.
+  void checkWorldPrimitives() const {
+    for (size_t ci = 0; ci < scene_.components.size(); ++ci) {
+      const SceneComponent& c = scene_.components[ci];
+      const ComponentDef& cd = def(c.object).components[static_cast<size_t>(instanceDef_[ci])];
+      for (std::uint32_t k = 0; k < c.primitiveCount; ++k) {
+        const Primitive& p = scene_.primitives[c.firstPrimitive + k];
+        if (!isFinite(p.center) || !isFinite(p.end)) {
+          fail(cd.primitiveLocations[k],
+               fmt::format("primitive {} of component '{}' lands at a world position out of "
+                           "range; check the coordinates and displacements",
+                           k + 1, c.name));
+        }
+      }
+    }
+  }
+
   int lookupDef(int o, const NameRef& ref) const {
     const ObjectState& st = objects_[static_cast<size_t>(o)];
     auto it = st.defIndex.find(ref.name);
     if (it != st.defIndex.end()) return it->second;
     std::vector<std::string> names;
     for (const auto& c : def(o).components) names.push_back(c.name);
-    fail(ref.location, fmt::format("unknown component '{}' in object '{}'{}", ref.name,
+    fail(ref.location, fmt::format("unknown component '{}' in object '{}'{}", abbreviate(ref.name),
                                    def(o).name, didYouMean(ref.name, names)));
   }
 
@@ -65,9 +83,9 @@ class SceneBuilder {
     const int d = lookupDef(o, ref);
     const ObjectState& st = objects_[static_cast<size_t>(o)];
     if (st.isJoint[static_cast<size_t>(d)]) {
-      fail(ref.location, fmt::format("'{}' is a joint (declared at line {}); {} takes links",
-                                     ref.name, st.jointDeclared[static_cast<size_t>(d)].line,
-                                     role));
+      fail(ref.location,
+           fmt::format("'{}' is a joint (declared at line {}); {} takes links", ref.name,
+                       st.jointDeclared[static_cast<size_t>(d)].line, role));
     }
     return d;
   }
@@ -99,18 +117,18 @@ class SceneBuilder {
         if (model_.objects[k].name == objName) object = static_cast<int>(k);
       }
       if (object < 0) {
-        fail(ref.location,
-             fmt::format("unknown object '{}'{}", objName, didYouMean(objName, objNames)));
+        fail(ref.location, fmt::format("unknown object '{}'{}", abbreviate(objName),
+                                       didYouMean(objName, objNames)));
       }
       name = name.substr(slash + 1);
     }
-    int instance = 0;
+    int instance = 0;  // 0: every instance
     if (auto hash = name.find('#'); hash != std::string::npos) {
       const std::string digits = name.substr(hash + 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
-          digits.size() > 6) {
-        fail(ref.location, fmt::format("expected an instance number after '#' in '{}'",
-                                       ref.name));
+          digits.size() > 6 || digits[0] == '0') {
+        fail(ref.location, fmt::format("expected an instance number 1, 2, ... after '#' in '{}'",
+                                       abbreviate(ref.name)));
       }
       instance = std::stoi(digits);
       name = name.substr(0, hash);
@@ -118,7 +136,7 @@ class SceneBuilder {
     const int d = lookupDef(object, NameRef{name, ref.location});
     const auto& inst = objects_[static_cast<size_t>(object)].instances[static_cast<size_t>(d)];
     if (instance == 0) return inst;
-    if (instance < 1 || static_cast<size_t>(instance) > inst.size()) {
+    if (static_cast<size_t>(instance) > inst.size()) {
       fail(ref.location, fmt::format("'{}' has {} instance{}, so '#{}' does not exist", name,
                                      inst.size(), inst.size() == 1 ? "" : "s", instance));
     }
@@ -136,9 +154,9 @@ class SceneBuilder {
       const ComponentDef& c = obj.components[d];
       auto [it, fresh] = st.defIndex.emplace(c.name, static_cast<int>(d));
       if (!fresh) {
-        fail(c.location, fmt::format("component '{}' is already defined at line {}", c.name,
-                                     obj.components[static_cast<size_t>(it->second)]
-                                         .location.line));
+        fail(c.location,
+             fmt::format("component '{}' is already defined at line {}", c.name,
+                         obj.components[static_cast<size_t>(it->second)].location.line));
       }
     }
     for (const auto& j : obj.singleJoints) markJoint(o, j);
@@ -184,6 +202,7 @@ class SceneBuilder {
         sc.colour = c.colour ? *c.colour : obj.colour ? *obj.colour : Colour{};
         sc.rotation = c.rotation;
         const int index = scene_.addComponent(sc, c.primitives);
+        instanceDef_.push_back(static_cast<int>(d));
         st.instances[d].push_back(index);
         sceneObj.components.push_back(index);
       }
@@ -209,11 +228,11 @@ class SceneBuilder {
     if (obj.anchor) {
       const auto inst = resolveInstances(o, obj.anchor->component, false);
       if (inst.size() != 1) {
+        const std::string& anchorName = obj.anchor->component.name;
         fail(obj.anchor->component.location,
              fmt::format("'{}' has {} instances; anchor one of them ('{}#1' ... '{}#{}') or a "
                          "link",
-                         obj.anchor->component.name, inst.size(), obj.anchor->component.name,
-                         obj.anchor->component.name, inst.size()));
+                         anchorName, inst.size(), anchorName, anchorName, inst.size()));
       }
       sceneObj.anchor = inst[0];
       sceneObj.anchorTranslation = obj.anchor->t;
@@ -292,6 +311,7 @@ class SceneBuilder {
   const SourceText* source_;
   Scene scene_;
   std::vector<ObjectState> objects_;
+  std::vector<int> instanceDef_;  // per scene component: its ComponentDef's index
 };
 
 }  // namespace

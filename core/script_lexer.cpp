@@ -1,5 +1,7 @@
 #include "core/script_lexer.h"
 
+#include "core/suggest.h"
+
 #include <fmt/format.h>
 
 #include <cctype>
@@ -9,14 +11,18 @@
 namespace clay {
 namespace {
 
-bool isWordStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool isWordStart(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
 
 bool isWordChar(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '/' ||
          c == '#' || c == '.';
 }
 
-bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool isDigit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 std::string printable(char c) {
   const auto u = static_cast<unsigned char>(c);
@@ -93,8 +99,23 @@ class Lexer {
     }
     if (isDigit(c) || c == '-' || c == '+' || c == '.') return number(t);
     t.kind = TokenKind::Invalid;
-    t.text = fmt::format("unexpected character {}", printable(c));
-    advance();
+    // A non-ASCII letter is shown whole, so the message reads 'é', not two bytes.
+    const auto u = static_cast<unsigned char>(c);
+    size_t n = u >= 0xc2 && u <= 0xdf   ? 2
+               : u >= 0xe0 && u <= 0xef ? 3
+               : u >= 0xf0 && u <= 0xf4 ? 4
+                                        : 1;
+    for (size_t k = 1; k < n; ++k) {
+      if (pos_ + k >= text_.size() || (static_cast<unsigned char>(text_[pos_ + k]) >> 6) != 2)
+        n = 1;
+    }
+    if (n > 1) {
+      t.text = fmt::format("unexpected character '{}': names use ASCII letters, digits and _ - .",
+                           text_.substr(pos_, n));
+    } else {
+      t.text = fmt::format("unexpected character {}", printable(c));
+    }
+    for (size_t k = 0; k < n; ++k) advance();
     return t;
   }
 
@@ -134,7 +155,7 @@ class Lexer {
     t.text = text_.substr(start, pos_ - start);
     if (!ok) {
       t.kind = TokenKind::Invalid;
-      t.text = fmt::format("malformed number '{}'", t.text);
+      t.text = fmt::format("malformed number '{}'", abbreviate(t.text));
       return t;
     }
     const char* first = t.text.data();
@@ -143,12 +164,12 @@ class Lexer {
     auto [ptr, ec] = std::from_chars(first, t.text.data() + t.text.size(), value);
     if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
       t.kind = TokenKind::Invalid;
-      t.text = fmt::format("number '{}' is out of range", t.text);
+      t.text = fmt::format("number '{}' is out of range", abbreviate(t.text));
       return t;
     }
     if (ec != std::errc() || ptr != t.text.data() + t.text.size()) {
       t.kind = TokenKind::Invalid;
-      t.text = fmt::format("malformed number '{}'", t.text);
+      t.text = fmt::format("malformed number '{}'", abbreviate(t.text));
       return t;
     }
     t.kind = TokenKind::Number;
@@ -167,17 +188,26 @@ class Lexer {
 
 std::string describe(const Token& token) {
   switch (token.kind) {
-    case TokenKind::Word: return fmt::format("'{}'", token.text);
-    case TokenKind::Number: return fmt::format("number {}", token.text);
-    case TokenKind::LParen: return "'('";
-    case TokenKind::RParen: return "')'";
-    case TokenKind::Comma: return "','";
-    case TokenKind::EndOfFile: return "end of file";
-    case TokenKind::Invalid: return token.text;
+    case TokenKind::Word:
+      return fmt::format("'{}'", abbreviate(token.text));
+    case TokenKind::Number:
+      return fmt::format("number {}", abbreviate(token.text));
+    case TokenKind::LParen:
+      return "'('";
+    case TokenKind::RParen:
+      return "')'";
+    case TokenKind::Comma:
+      return "','";
+    case TokenKind::EndOfFile:
+      return "end of file";
+    case TokenKind::Invalid:
+      return token.text;
   }
   return token.text;
 }
 
-std::vector<Token> tokenize(const SourceText& source) { return Lexer(source).run(); }
+std::vector<Token> tokenize(const SourceText& source) {
+  return Lexer(source).run();
+}
 
 }  // namespace clay

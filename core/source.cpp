@@ -9,7 +9,9 @@
 
 namespace clay {
 
-std::string SourceLocation::str() const { return fmt::format("{}:{}:{}", file, line, column); }
+std::string SourceLocation::str() const {
+  return fmt::format("{}:{}:{}", file, line, column);
+}
 
 SourceText::SourceText(std::string name, std::string text)
     : name_(std::move(name)), text_(std::move(text)) {
@@ -28,16 +30,40 @@ SourceText SourceText::fromFile(const std::string& path) {
   return SourceText(path, buffer.str());
 }
 
+namespace {
+
+// Length of the valid UTF-8 sequence starting at s[i], or 0 if the bytes there are not one.
+size_t utf8Length(const std::string& s, size_t i) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
 std::string SourceText::lineText(int line) const {
   if (line < 1 || static_cast<size_t>(line) > lineStarts_.size()) return {};
   const size_t begin = lineStarts_[static_cast<size_t>(line - 1)];
   size_t end = text_.find('\n', begin);
   if (end == std::string::npos) end = text_.size();
-  std::string out = text_.substr(begin, end - begin);
-  if (!out.empty() && out.back() == '\r') out.pop_back();
-  for (char& c : out) {
-    const auto u = static_cast<unsigned char>(c);
-    if ((u < 0x20 && c != '\t') || u == 0x7f) c = '?';
+  std::string raw = text_.substr(begin, end - begin);
+  if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+  // Keep the byte count (columns count bytes) but never send control characters or
+  // broken UTF-8 to a terminal.
+  std::string out = raw;
+  for (size_t i = 0; i < raw.size();) {
+    const auto u = static_cast<unsigned char>(raw[i]);
+    const size_t n = utf8Length(raw, i);
+    if (n == 0 || (u < 0x20 && raw[i] != '\t') || u == 0x7f) {
+      out[i] = '?';
+      ++i;
+    } else {
+      i += n;
+    }
   }
   return out;
 }

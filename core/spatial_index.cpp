@@ -78,8 +78,7 @@ void UniformGrid::build(const std::vector<Aabb>& boxes, double cellSize, std::in
     const CellRange r = rangeOf(b, cellSize_);
     for (std::int64_t z = r.lo[2]; z <= std::min<std::int64_t>(r.hi[2], dims_[2] - 1); ++z) {
       for (std::int64_t y = r.lo[1]; y <= std::min<std::int64_t>(r.hi[1], dims_[1] - 1); ++y) {
-        for (std::int64_t x = r.lo[0]; x <= std::min<std::int64_t>(r.hi[0], dims_[0] - 1);
-             ++x) {
+        for (std::int64_t x = r.lo[0]; x <= std::min<std::int64_t>(r.hi[0], dims_[0] - 1); ++x) {
           f(static_cast<size_t>((z * dims_[1] + y) * dims_[0] + x));
         }
       }

@@ -35,7 +35,9 @@ class UniformGrid {
   std::vector<std::uint32_t> query(const Aabb& box) const;
 
   double cellSize() const { return cellSize_; }
-  std::int64_t cellCount() const { return static_cast<std::int64_t>(dims_[0]) * dims_[1] * dims_[2]; }
+  std::int64_t cellCount() const {
+    return static_cast<std::int64_t>(dims_[0]) * dims_[1] * dims_[2];
+  }
   size_t entryCount() const { return items_.size(); }
 
  private:

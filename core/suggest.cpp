@@ -38,10 +38,12 @@ size_t editDistance(std::string_view a, std::string_view b) {
 
 std::optional<std::string> nearestName(std::string_view name,
                                        const std::vector<std::string>& candidates) {
-  const size_t limit = std::max<size_t>(2, name.size() / 3);
+  const size_t limit = std::max<size_t>(2, std::min<size_t>(name.size(), 24) / 3);
   std::optional<std::string> best;
   size_t bestDistance = limit + 1;
   for (const auto& c : candidates) {
+    const size_t gap = c.size() > name.size() ? c.size() - name.size() : name.size() - c.size();
+    if (gap > limit) continue;
     const size_t d = editDistance(name, c);
     if (d < bestDistance) {
       bestDistance = d;
@@ -49,6 +51,11 @@ std::optional<std::string> nearestName(std::string_view name,
     }
   }
   return best;
+}
+
+std::string abbreviate(std::string_view text, size_t maxChars) {
+  if (text.size() <= maxChars) return std::string(text);
+  return std::string(text.substr(0, maxChars)) + "...";
 }
 
 std::string didYouMean(std::string_view name, const std::vector<std::string>& candidates) {

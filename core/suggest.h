@@ -16,9 +16,15 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b);
 size_t editDistance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `name`, if it is close enough to be a plausible typo
-/// (distance at most max(2, |name| / 3)); ties go to the earliest candidate.
+/// (distance at most max(2, min(|name|, 24) / 3)); ties go to the earliest candidate.
+/// Candidates whose length differs by more than that are not compared, so a huge unknown
+/// name costs nothing.
 std::optional<std::string> nearestName(std::string_view name,
                                        const std::vector<std::string>& candidates);
+
+/// `text` cut to at most `maxChars` characters with "..." appended, for quoting user
+/// input in messages.
+std::string abbreviate(std::string_view text, size_t maxChars = 64);
 
 /// "; did you mean 'x'?" for the nearest candidate, or "" when none is close.
 std::string didYouMean(std::string_view name, const std::vector<std::string>& candidates);

@@ -52,9 +52,20 @@ double TokenStream::expectNumber(std::string_view what, SourceLocation* where) {
   return take().number;
 }
 
+bool TokenStream::isReserved(const Token& t) const {
+  if (t.kind != TokenKind::Word) return false;
+  for (const auto& r : reserved_) {
+    if (r == t.text) return true;
+  }
+  return false;
+}
+
 NameRef TokenStream::expectName(std::string_view what) {
   if (peek().kind != TokenKind::Word) {
     fail(peek(), fmt::format("expected {}, found {}", what, describe(peek())));
+  }
+  if (isReserved(peek())) {
+    fail(peek(), fmt::format("expected {}, found the keyword `{}`", what, peek().text));
   }
   Token t = take();
   return {t.text, t.location};
@@ -67,21 +78,24 @@ void TokenStream::expectPunct(TokenKind kind, std::string_view what, std::string
   take();
 }
 
-Vec3 TokenStream::expectVector(std::string_view what, SourceLocation* where) {
+Vec3 TokenStream::expectVector(std::string_view what, SourceLocation* where,
+                               std::string_view axes) {
   if (where) *where = peek().location;
-  const std::string context = fmt::format("in {} (x,y,z)", what);
+  const std::string shape = fmt::format("({},{},{})", axes[0], axes[1], axes[2]);
+  const std::string context = fmt::format("in {} {}", what, shape);
   if (peek().kind != TokenKind::LParen) {
-    fail(peek(), fmt::format("expected {} as (x,y,z), found {}", what, describe(peek())));
+    fail(peek(), fmt::format("expected {} as {}, found {}", what, shape, describe(peek())));
   }
   take();
   Vec3 v;
-  const char* axis[] = {"x", "y", "z"};
-  for (int i = 0; i < 3; ++i) {
+  for (size_t i = 0; i < 3; ++i) {
     if (peek().kind != TokenKind::Number) {
-      fail(peek(), fmt::format("expected the {} coordinate {}, found {}", axis[i], context,
-                               describe(peek())));
+      fail(peek(), fmt::format("expected {} {}, found {}",
+                               axes == "xyz" ? fmt::format("the {} coordinate", axes[i])
+                                             : fmt::format("the {} value", axes[i]),
+                               context, describe(peek())));
     }
-    v[i] = take().number;
+    v[static_cast<Eigen::Index>(i)] = take().number;
     if (i < 2) expectPunct(TokenKind::Comma, "','", context);
   }
   expectPunct(TokenKind::RParen, "')'", context);

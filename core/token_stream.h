@@ -36,15 +36,22 @@ class TokenStream {
   Token expectWord(std::string_view word, std::string_view context);
   /// Consumes a number; `what` names it in the error ("the radius of influence").
   double expectNumber(std::string_view what, SourceLocation* where = nullptr);
-  /// Consumes a name (a word); `what` names it in the error ("a component name").
+  /// Words that start statements and so cannot be names (`end`, `component`, ...).
+  void setReservedWords(std::vector<std::string> words) { reserved_ = std::move(words); }
+  bool isReserved(const Token& t) const;
+  /// Consumes a name: a word that is not reserved. `what` names it in the error
+  /// ("a component name").
   NameRef expectName(std::string_view what);
-  /// Consumes `(x, y, z)`; `what` names it in the error ("the point's position").
-  Vec3 expectVector(std::string_view what, SourceLocation* where = nullptr);
+  /// Consumes `(x, y, z)`; `what` names it in the error ("the point's position") and
+  /// `axes` the three coordinates ("xyz", or "rgb" for colours).
+  Vec3 expectVector(std::string_view what, SourceLocation* where = nullptr,
+                    std::string_view axes = "xyz");
 
  private:
   void expectPunct(TokenKind kind, std::string_view what, std::string_view context);
 
   const SourceText& source_;
+  std::vector<std::string> reserved_;
   std::vector<Token> tokens_;
   size_t pos_ = 0;
 };

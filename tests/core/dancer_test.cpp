@@ -22,7 +22,8 @@ class Dancer : public ::testing::Test {
     return Vec3(m(3, 0), m(3, 1), m(3, 2));
   }
   static const Primitive& primitive(const std::string& name, std::uint32_t k) {
-    const auto& c = scene_->components[static_cast<size_t>(scene_->findComponent("Dancer/" + name))];
+    const auto& c =
+        scene_->components[static_cast<size_t>(scene_->findComponent("Dancer/" + name))];
     return scene_->primitives[c.firstPrimitive + k];
   }
 

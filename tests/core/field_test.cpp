@@ -11,12 +11,18 @@
 namespace clay {
 namespace {
 
-const char* kExamples[] = {"dancer.model",        "collision-two.model",
-                           "collision-three.model", "collision-four.model",
-                           "self-collision.model",  "hip-legs.model",
-                           "hip-legs-blend-all.model", "two-objects-self-collision.model",
-                           "two-objects-blend-all.model", "arm.model",
-                           "arm-blend-all.model",   "segments.model"};
+const char* kExamples[] = {"dancer.model",
+                           "collision-two.model",
+                           "collision-three.model",
+                           "collision-four.model",
+                           "self-collision.model",
+                           "hip-legs.model",
+                           "hip-legs-blend-all.model",
+                           "two-objects-self-collision.model",
+                           "two-objects-blend-all.model",
+                           "arm.model",
+                           "arm-blend-all.model",
+                           "segments.model"};
 
 std::vector<Vec3> randomPoints(const Aabb& box, int n, unsigned seed) {
   std::mt19937 rng(seed);
@@ -243,8 +249,7 @@ object O
 end)");
   const SceneField field(scene);
   const Vec3 p(0.3, 0, 0);
-  EXPECT_NEAR(field.value(p), scene.primitives[0].value(p) + scene.primitives[1].value(p),
-              1e-15);
+  EXPECT_NEAR(field.value(p), scene.primitives[0].value(p) + scene.primitives[1].value(p), 1e-15);
   // Where the component's sum is not positive, P is in no maximal influence area.
   const FieldSample hole = field.sample(Vec3(0.8, 0, 0));
   EXPECT_EQ(hole.value, 0.0);

@@ -8,7 +8,9 @@
 namespace clay {
 namespace {
 
-ModelDef parse(const std::string& text) { return parseModel(SourceText("t.model", text)); }
+ModelDef parse(const std::string& text) {
+  return parseModel(SourceText("t.model", text));
+}
 
 TEST(ModelParser, ParsesTheThesisDancerAsIs) {
   const SourceText src = SourceText::fromFile(test::sourcePath("examples/dancer.model"));
@@ -141,7 +143,8 @@ end)");
 }
 
 TEST(Scene, SingleComponentObjectsNeedNoAnchor) {
-  const Scene s = test::sceneFromText("iso 0.5\nobject O\n component c\n point (1,2,3) POV 1 1\nend");
+  const Scene s =
+      test::sceneFromText("iso 0.5\nobject O\n component c\n point (1,2,3) POV 1 1\nend");
   EXPECT_EQ(s.primitives[0].center, Vec3(1, 2, 3));
   EXPECT_EQ(s.components[0].name, "O/c");
   EXPECT_FALSE(s.components[0].joint);
@@ -151,7 +154,8 @@ TEST(Scene, ColoursComeFromTheComponentThenTheObject) {
   const Scene s = test::loadExample("hip-legs.model");
   EXPECT_EQ(s.components[0].colour, *povColour("Wheat"));
   EXPECT_EQ(s.components[1].colour, *povColour("Red"));
-  const Scene plain = test::sceneFromText("iso 0.5\nobject O\ncomponent c\npoint (0,0,0) POV 1 1\nend");
+  const Scene plain =
+      test::sceneFromText("iso 0.5\nobject O\ncomponent c\npoint (0,0,0) POV 1 1\nend");
   EXPECT_EQ(plain.components[0].colour, *povColour("Grey"));
 }
 

@@ -84,8 +84,8 @@ TEST(Positioning, TraversalIsBreadthFirstFromTheAnchor) {
   SceneObject obj;
   obj.components = {0, 1, 2, 3, 4};
   obj.anchor = 2;
-  obj.edges = {{1, 0, Vec3::Zero()}, {1, 2, Vec3::Zero()}, {3, 2, Vec3::Zero()},
-               {3, 4, Vec3::Zero()}};
+  obj.edges = {
+      {1, 0, Vec3::Zero()}, {1, 2, Vec3::Zero()}, {3, 2, Vec3::Zero()}, {3, 4, Vec3::Zero()}};
   const Traversal t = traverseFromAnchor(obj);
   EXPECT_EQ(t.order, (std::vector<int>{2, 1, 3, 0, 4}));
   EXPECT_EQ(t.parent, (std::vector<int>{-1, 2, 2, 1, 3}));

@@ -23,8 +23,8 @@ TEST(Potential, WyvillMatchesSoftObjects) {
   const Potential p(PotentialKind::Wyvill, 2.0, 0.7);
   for (double r : {0.0, 0.3, 1.0, 1.7}) {
     const double a = r / 2.0;
-    const double expected = 0.7 * (1.0 - 4.0 / 9.0 * std::pow(a, 6) + 17.0 / 9.0 * std::pow(a, 4) -
-                                   22.0 / 9.0 * a * a);
+    const double expected =
+        0.7 * (1.0 - 4.0 / 9.0 * std::pow(a, 6) + 17.0 / 9.0 * std::pow(a, 4) - 22.0 / 9.0 * a * a);
     EXPECT_NEAR(p.value(r), expected, 1e-15) << r;
   }
 }
