@@ -36,9 +36,16 @@ int runField(const FieldOptions& opt) {
   fo.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
   const SceneField field(scene, fo);
   if (opt.json) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const auto& p : points) out.push_back(sampleJson(scene, p, field.sample(p)));
-    std::cout << out.dump(2) << "\n";
+    // Streamed element by element: a million points need no million-node JSON tree.
+    std::cout << "[";
+    for (size_t i = 0; i < points.size(); ++i) {
+      std::string item = sampleJson(scene, points[i], field.sample(points[i])).dump(2);
+      for (size_t k = item.find('\n'); k != std::string::npos; k = item.find('\n', k + 3)) {
+        item.replace(k, 1, "\n  ");
+      }
+      std::cout << (i ? ",\n  " : "\n  ") << item;
+    }
+    std::cout << (points.empty() ? "]\n" : "\n]\n");
     return kExitOk;
   }
   std::cout << "# x y z value component gx gy gz\n";
