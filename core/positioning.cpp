@@ -11,8 +11,14 @@ Traversal traverseFromAnchor(const SceneObject& object) {
   int maxIndex = object.anchor;
   for (int c : object.components) maxIndex = std::max(maxIndex, c);
   for (const auto& e : object.edges) maxIndex = std::max({maxIndex, e.joint, e.link});
-  std::vector<bool> seen(static_cast<size_t>(maxIndex) + 1, false);
-  std::vector<bool> edgeUsed(object.edges.size(), false);
+  const auto n = static_cast<size_t>(maxIndex) + 1;
+  // Edges incident to each component, in script order, so the traversal is O(edges).
+  std::vector<std::vector<int>> incident(n);
+  for (size_t e = 0; e < object.edges.size(); ++e) {
+    incident[static_cast<size_t>(object.edges[e].joint)].push_back(static_cast<int>(e));
+    incident[static_cast<size_t>(object.edges[e].link)].push_back(static_cast<int>(e));
+  }
+  std::vector<bool> seen(n, false), edgeUsed(object.edges.size(), false);
   std::deque<int> queue{object.anchor};
   seen[static_cast<size_t>(object.anchor)] = true;
   tr.order.push_back(object.anchor);
@@ -21,26 +27,19 @@ Traversal traverseFromAnchor(const SceneObject& object) {
   while (!queue.empty()) {
     const int c = queue.front();
     queue.pop_front();
-    for (size_t e = 0; e < object.edges.size(); ++e) {
-      if (edgeUsed[e]) continue;
-      const AppearanceEdge& edge = object.edges[e];
-      int other;
-      if (edge.joint == c) {
-        other = edge.link;
-      } else if (edge.link == c) {
-        other = edge.joint;
-      } else {
-        continue;
-      }
-      edgeUsed[e] = true;
+    for (int e : incident[static_cast<size_t>(c)]) {
+      if (edgeUsed[static_cast<size_t>(e)]) continue;
+      edgeUsed[static_cast<size_t>(e)] = true;
+      const AppearanceEdge& edge = object.edges[static_cast<size_t>(e)];
+      const int other = edge.joint == c ? edge.link : edge.joint;
       if (seen[static_cast<size_t>(other)]) {
-        tr.cycleEdges.push_back(static_cast<int>(e));
+        tr.cycleEdges.push_back(e);
         continue;
       }
       seen[static_cast<size_t>(other)] = true;
       tr.order.push_back(other);
       tr.parent.push_back(c);
-      tr.parentEdge.push_back(static_cast<int>(e));
+      tr.parentEdge.push_back(e);
       queue.push_back(other);
     }
   }
