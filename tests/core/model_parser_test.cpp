@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/error.h"
 #include "tests/core/test_support.h"
 
@@ -30,9 +32,12 @@ TEST(ModelParser, ParsesTheThesisDancerAsIs) {
   EXPECT_EQ(d.articulations[3].joint.name, "low_neck");
   EXPECT_EQ(d.articulations[3].tB, Vec3(-6, 7, 0));
   EXPECT_EQ(d.anchor->component.name, "waist");
-  // The transcription is the shared copy, unchanged.
-  EXPECT_EQ(SourceText::fromFile(test::sourcePath("examples/dancer.model")).text(),
-            SourceText::fromFile("/work/shared/thesis/models/dancer.model").text());
+  // The bundled copy is the shared transcription, unchanged (where the shared folder is
+  // there to compare with: CI machines have only the repository).
+  const std::string shared = std::string(CLAY_SOURCE_DIR) + "/../shared/thesis/models/dancer.model";
+  if (std::ifstream(shared)) {
+    EXPECT_EQ(src.text(), SourceText::fromFile(shared).text());
+  }
 }
 
 TEST(ModelParser, AcceptsTheLanguagesSynonymsAndExtensions) {
