@@ -16,7 +16,7 @@
 namespace clay::cli {
 namespace {
 
-struct FieldOptions {
+struct FieldCommandOptions {
   std::string file;
   std::vector<std::string> at;
   std::vector<Vec3> points;  // parsed from `at`
@@ -25,7 +25,7 @@ struct FieldOptions {
   std::string blending = "conditional";
 };
 
-int runField(const FieldOptions& opt) {
+int runField(const FieldCommandOptions& opt) {
   std::vector<Vec3> points = opt.points;
   if (!opt.pointsFile.empty()) {
     auto more = readPointsFile(opt.pointsFile);
@@ -63,7 +63,7 @@ int runField(const FieldOptions& opt) {
 }  // namespace
 
 void addFieldCommand(CLI::App& app, CommandRun& run) {
-  auto opt = std::make_shared<FieldOptions>();
+  auto opt = std::make_shared<FieldCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "field", "Evaluate the ABC scene field at points: value, winning component, gradient.");
   cmd->add_option("FILE", opt->file, "Modelling script (.model)")->required();

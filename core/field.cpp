@@ -67,11 +67,8 @@ SceneField::SceneField(const Scene& scene, FieldOptions options)
   index_.build(boxes);
 }
 
-template <bool WithGradient>
-FieldSample SceneField::evaluate(const Vec3& p) const {
-  Entries e;
-  // Cell lists are in increasing primitive order and primitives are grouped by component,
-  // so each component's primitives arrive consecutively.
+template <class F>
+void SceneField::forEachInfluence(const Vec3& p, F&& f) const {
   index_.forEachCandidate(p, [&](std::uint32_t i) {
     const Packed& q = prims_[i];
     Vec3 delta = p - q.a;
@@ -80,7 +77,16 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
       delta -= t * q.d;
     }
     const double r2 = delta.squaredNorm();
-    if (r2 >= q.radius2) return;
+    if (r2 < q.radius2) f(q, r2, delta);
+  });
+}
+
+template <bool WithGradient>
+FieldSample SceneField::evaluate(const Vec3& p) const {
+  Entries e;
+  // Cell lists are in increasing primitive order and primitives are grouped by component,
+  // so each component's primitives arrive consecutively.
+  forEachInfluence(p, [&](const Packed& q, double r2, const Vec3& delta) {
     double f, slope;
     q.potential.evaluateSquared(r2, f, slope);
     if (e.empty() || e.back().component != q.component) e.push(q.component);
@@ -143,14 +149,7 @@ FieldSample SceneField::sample(const Vec3& p) const {
 
 std::vector<ComponentValue> SceneField::componentValues(const Vec3& p) const {
   std::vector<ComponentValue> out;
-  index_.forEachCandidate(p, [&](std::uint32_t i) {
-    const Packed& q = prims_[i];
-    Vec3 delta = p - q.a;
-    if (q.invLength2 > 0.0) {
-      delta -= std::clamp(delta.dot(q.d) * q.invLength2, 0.0, 1.0) * q.d;
-    }
-    const double r2 = delta.squaredNorm();
-    if (r2 >= q.radius2) return;
+  forEachInfluence(p, [&](const Packed& q, double r2, const Vec3&) {
     if (out.empty() || out.back().component != static_cast<int>(q.component)) {
       out.push_back({static_cast<int>(q.component), 0.0});
     }

@@ -82,6 +82,10 @@ class SceneField {
 
   template <bool WithGradient>
   FieldSample evaluate(const Vec3& p) const;
+  /// Calls f(primitive, r², p - closest point) for every primitive whose area of influence
+  /// holds p, in primitive order (hence grouped by component).
+  template <class F>
+  void forEachInfluence(const Vec3& p, F&& f) const;
 
   double iso_;
   FieldOptions options_;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/suggest.h"
@@ -219,10 +220,7 @@ class ModelParser {
   }
 
   static bool isObjectKeyword(const std::string& w) {
-    for (const auto& k : kObjectKeywords) {
-      if (k == w) return true;
-    }
-    return false;
+    return std::find(kObjectKeywords.begin(), kObjectKeywords.end(), w) != kObjectKeywords.end();
   }
 
   void primitive(const ObjectDef& obj, ComponentDef& c) {
