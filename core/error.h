@@ -28,6 +28,13 @@ class IoError : public Error {
   using Error::Error;
 };
 
+/// Work refused before it starts because it would exceed a limit (memory, voxel count).
+/// The message says what to change.
+class LimitError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// An error located in a script: `what()` is the complete diagnostic,
 /// `file:line:column: message`, then the offending line and a caret under the column.
 class ScriptError : public Error {

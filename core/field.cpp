@@ -5,11 +5,7 @@
 namespace clay {
 namespace {
 
-struct Entry {
-  std::uint32_t component;
-  double f;
-  Vec3 g;
-};
+using Entry = ComponentTerm;
 
 // Per-query accumulator: a point is influenced by few components, so they live on the
 // stack; the heap takes over only for pathological scenes.
@@ -17,6 +13,7 @@ class Entries {
  public:
   size_t size() const { return size_; }
   Entry& operator[](size_t i) { return data()[i]; }
+  const Entry* begin() { return data(); }
   Entry& back() { return data()[size_ - 1]; }
   bool empty() const { return size_ == 0; }
   void push(std::uint32_t component) {
@@ -43,6 +40,58 @@ inline bool beats(const Entry& a, const Entry& b) {
 }
 
 }  // namespace
+
+template <bool WithGradient>
+FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
+                         double iso, BlendingRule rule) {
+  FieldSample out;
+  if (n == 0) return out;
+  size_t w = 0;
+  for (size_t k = 1; k < n; ++k) {
+    if (beats(terms[k], terms[w])) w = k;
+  }
+  const Entry& win = terms[w];
+  if (!(win.f > 0.0)) return out;
+  const int wc = static_cast<int>(win.component);
+  out.component = wc;
+  out.value = win.f;
+  if constexpr (WithGradient) out.gradient = win.g;
+
+  double collisionTerm = 0.0;
+  Vec3 collisionGradient = Vec3::Zero();
+  bool collides = false;
+  for (size_t b = 0; b < n; ++b) {
+    if (b == w) continue;
+    const int bc = static_cast<int>(terms[b].component);
+    if (!blending.blendable(wc, bc)) {
+      collisionTerm += terms[b].f;
+      if constexpr (WithGradient) collisionGradient += terms[b].g;
+      if (terms[b].f >= iso) collides = true;
+      continue;
+    }
+    bool counts = true;
+    if (rule == BlendingRule::Conditional) {
+      for (size_t u = 0; u < n && counts; ++u) {
+        if (u == b || blending.blendable(bc, static_cast<int>(terms[u].component))) continue;
+        if (!beats(terms[b], terms[u])) counts = false;
+      }
+    }
+    if (counts) {
+      out.value += terms[b].f;
+      if constexpr (WithGradient) out.gradient += terms[b].g;
+    }
+  }
+  if (collides && win.f >= iso) {
+    out.value += iso - collisionTerm;
+    if constexpr (WithGradient) out.gradient -= collisionGradient;
+  }
+  return out;
+}
+
+template FieldSample combineTerms<false>(const ComponentTerm*, size_t, const BlendingGraph&, double,
+                                         BlendingRule);
+template FieldSample combineTerms<true>(const ComponentTerm*, size_t, const BlendingGraph&, double,
+                                        BlendingRule);
 
 SceneField::SceneField(const Scene& scene, FieldOptions options)
     : iso_(scene.iso), options_(options), blending_(scene.blending) {
@@ -95,48 +144,7 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
     if constexpr (WithGradient) cur.g += slope * delta;
   });
 
-  FieldSample out;
-  if (e.empty()) return out;
-  size_t w = 0;
-  for (size_t k = 1; k < e.size(); ++k) {
-    if (beats(e[k], e[w])) w = k;
-  }
-  const Entry& win = e[w];
-  if (!(win.f > 0.0)) return out;
-  const int wc = static_cast<int>(win.component);
-  out.component = wc;
-  out.value = win.f;
-  if constexpr (WithGradient) out.gradient = win.g;
-
-  double collisionTerm = 0.0;
-  Vec3 collisionGradient = Vec3::Zero();
-  bool collides = false;
-  for (size_t b = 0; b < e.size(); ++b) {
-    if (b == w) continue;
-    const int bc = static_cast<int>(e[b].component);
-    if (!blending_.blendable(wc, bc)) {
-      collisionTerm += e[b].f;
-      if constexpr (WithGradient) collisionGradient += e[b].g;
-      if (e[b].f >= iso_) collides = true;
-      continue;
-    }
-    bool counts = true;
-    if (options_.rule == BlendingRule::Conditional) {
-      for (size_t u = 0; u < e.size() && counts; ++u) {
-        if (u == b || blending_.blendable(bc, static_cast<int>(e[u].component))) continue;
-        if (!beats(e[b], e[u])) counts = false;
-      }
-    }
-    if (counts) {
-      out.value += e[b].f;
-      if constexpr (WithGradient) out.gradient += e[b].g;
-    }
-  }
-  if (collides && win.f >= iso_) {
-    out.value += iso_ - collisionTerm;
-    if constexpr (WithGradient) out.gradient -= collisionGradient;
-  }
-  return out;
+  return combineTerms<WithGradient>(e.begin(), e.size(), blending_, iso_, options_.rule);
 }
 
 double SceneField::value(const Vec3& p) const {

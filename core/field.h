@@ -51,6 +51,21 @@ struct ComponentValue {
   double value = 0.0;
 };
 
+/// F_C and its gradient at a point, for one component C influencing it.
+struct ComponentTerm {
+  std::uint32_t component = 0;
+  double f = 0.0;
+  Vec3 g = Vec3::Zero();  ///< Read only when the gradient is wanted.
+};
+
+/// The ABC combination above, from the undeformed fields of the n components that influence
+/// a point, in increasing component order (n may be 0). The one place the rule lives: the
+/// SceneField and the grid sampler (which sums F_C its own way) both call it. The gradient
+/// is filled only when WithGradient. Precondition: component indices < blending.size().
+template <bool WithGradient>
+FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
+                         double iso, BlendingRule rule);
+
 /// Evaluates a scene's ABC field. Keeps its own copy of what it needs, so the scene may
 /// change or go away afterwards. Thread-safe for concurrent queries.
 class SceneField {
@@ -64,6 +79,7 @@ class SceneField {
   FieldSample sample(const Vec3& p) const;
   /// F_C(p) of every component influencing p, in component order.
   std::vector<ComponentValue> componentValues(const Vec3& p) const;
+  FieldOptions options() const { return options_; }
 
   double iso() const { return iso_; }
   size_t componentCount() const { return blending_.size(); }

@@ -2,7 +2,7 @@
 # command line. Run everything with scripts/test.sh, or `ctest --test-dir build`.
 file(GLOB_RECURSE CLAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(clay_tests ${CLAY_TEST_SOURCES})
-target_link_libraries(clay_tests PRIVATE clay_core GTest::gtest_main clay_warnings)
+target_link_libraries(clay_tests PRIVATE clay_vdb clay_core GTest::gtest_main clay_warnings)
 target_compile_definitions(clay_tests PRIVATE
   CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CLAY_BINARY="$<TARGET_FILE:clay>")

@@ -1,0 +1,119 @@
+#include "vdb/frame_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "tests/core/test_support.h"
+#include "vdb/frame_sampler.h"
+#include "vdb/surface.h"
+#include "vdb/vdb_info.h"
+
+namespace clay {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Written {
+  vdb::FrameSampler sampler{{0.1}};
+  vdb::OutputGrids grids;
+  vdb::FrameMetadata meta;
+  Written() {
+    const Scene s = test::loadExample("collision-two.model");
+    sampler.sampleFull(s);
+    grids = {sampler.grids().density, vdb::surfaceFromDensity(*sampler.grids().density, s.iso),
+             sampler.grids().component, sampler.grids().colour};
+    meta.frame = 7;
+    meta.iso = s.iso;
+    meta.model = "examples/collision-two.model";
+    meta.components = s.componentNames();
+  }
+};
+
+std::string tempDir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("clay-writer-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+TEST(FrameWriter, WritesNamedGridsWithClassesAndMetadata) {
+  Written w;
+  const std::string path = tempDir("meta") + "/f.0007.vdb";
+  EXPECT_GT(vdb::writeFrame(path, w.grids, w.meta, {}), 0u);
+  openvdb::io::File file(path);
+  file.open();
+  auto grids = file.getGrids();
+  ASSERT_EQ(grids->size(), 4u);
+  const char* names[] = {"density", "surface", "component", "Cd"};
+  const openvdb::GridClass classes[] = {openvdb::GRID_FOG_VOLUME, openvdb::GRID_LEVEL_SET,
+                                        openvdb::GRID_UNKNOWN, openvdb::GRID_UNKNOWN};
+  for (size_t i = 0; i < 4; ++i) {
+    const auto g = file.readGrid(names[i]);
+    EXPECT_EQ(g->getGridClass(), classes[i]);
+    EXPECT_EQ(g->getCreator(), std::string("clay ") + CLAY_VERSION);
+    EXPECT_EQ(g->metaValue<int>(vdb::kMetaFrame), 7);
+    EXPECT_EQ(g->metaValue<double>(vdb::kMetaIso), w.meta.iso);
+    EXPECT_EQ(g->metaValue<std::string>(vdb::kMetaModel), w.meta.model);
+    EXPECT_DOUBLE_EQ(g->voxelSize()[0], 0.1);
+  }
+  EXPECT_EQ(file.readGrid("component")->metaValue<std::string>(vdb::kMetaComponents),
+            R"(["Left/ball", "Right/ball"])");
+  // Values survive the round trip (not saved as half by default).
+  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
+  EXPECT_EQ(density->activeVoxelCount(), w.grids.density->activeVoxelCount());
+  auto acc = w.grids.density->getConstAccessor();
+  for (auto it = density->cbeginValueOn(); it; ++it) ASSERT_EQ(*it, acc.getValue(it.getCoord()));
+  EXPECT_EQ(file.getMetadata()->metaValue<int>(vdb::kMetaFrame), 7);
+  // No temporary left beside the frame.
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(fs::path(path).parent_path()), fs::directory_iterator()),
+      1);
+}
+
+TEST(FrameWriter, HalfFloatsAreSmallerAndCloseToTheFloats) {
+  Written w;
+  const std::string dir = tempDir("half");
+  const auto full = vdb::writeFrame(dir + "/a.vdb", w.grids, w.meta, {});
+  vdb::WriteOptions half;
+  half.half = true;
+  const auto small = vdb::writeFrame(dir + "/b.vdb", w.grids, w.meta, half);
+  EXPECT_LT(small, full);
+  for (const auto& g : vdb::readVdbSummary(dir + "/b.vdb").grids) {
+    EXPECT_EQ(g.savedAsHalf, g.type != "int32") << g.name;
+  }
+  openvdb::io::File file(dir + "/b.vdb");
+  file.open();
+  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
+  auto acc = w.grids.density->getConstAccessor();
+  for (auto it = density->cbeginValueOn(); it; ++it) {
+    ASSERT_NEAR(*it, acc.getValue(it.getCoord()), 1e-3 * (1.0 + std::abs(double(*it))));
+  }
+}
+
+TEST(FrameWriter, ReplacesAnExistingFileWhole) {
+  Written w;
+  const std::string path = tempDir("replace") + "/f.vdb";
+  { std::ofstream(path) << "old contents"; }
+  vdb::writeFrame(path, w.grids, w.meta, {});
+  EXPECT_EQ(vdb::readVdbSummary(path).grids.size(), 4u);
+}
+
+TEST(FrameWriter, UnwritableDirectoryIsAnIoErrorAndLeavesNothing) {
+  Written w;
+  const std::string dir = tempDir("missing") + "/no/such/dir";
+  EXPECT_THROW(vdb::writeFrame(dir + "/f.vdb", w.grids, w.meta, {}), IoError);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(VdbSummary, NotAVdbFileIsAnIoError) {
+  const std::string path = tempDir("garbage") + "/f.vdb";
+  { std::ofstream(path) << "this is not a vdb file"; }
+  EXPECT_THROW(vdb::readVdbSummary(path), IoError);
+  EXPECT_THROW(vdb::readVdbSummary(path + ".missing"), IoError);
+}
+
+}  // namespace
+}  // namespace clay

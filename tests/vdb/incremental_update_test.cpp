@@ -1,0 +1,167 @@
+// The incremental update against a full resample of the same frame, on random animations
+// that move, resize, add and remove primitives, split regions and merge them.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/vdb/vdb_test_support.h"
+#include "vdb/frame_sampler.h"
+
+namespace clay {
+namespace {
+
+struct RandomAnimation {
+  std::mt19937 rng;
+  std::vector<std::vector<Primitive>> prims;
+  std::vector<std::pair<int, int>> blendable;
+
+  explicit RandomAnimation(unsigned seed) : rng(seed) {
+    const int components = 1 + int(rng() % 5);
+    for (int c = 0; c < components; ++c) {
+      prims.emplace_back();
+      const int n = 1 + int(rng() % 5);
+      for (int k = 0; k < n; ++k) prims[c].push_back(randomPrimitive());
+    }
+    for (int a = 0; a < components; ++a) {
+      for (int b = a + 1; b < components; ++b) {
+        if (rng() % 3 == 0) blendable.emplace_back(a, b);
+      }
+    }
+  }
+
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng); }
+  Vec3 randomPoint(double extent) {
+    return Vec3(uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent));
+  }
+  Potential randomPotential() {
+    const PotentialKind kinds[] = {PotentialKind::Pov, PotentialKind::Wyvill,
+                                   PotentialKind::Nishimura, PotentialKind::Blinn};
+    return Potential(kinds[rng() % 4], uniform(0.4, 1.2), uniform(0.6, 1.5));
+  }
+  Primitive randomPrimitive() {
+    if (rng() % 4 == 0) {
+      const Vec3 a = randomPoint(1.5);
+      return Primitive::segment(a, a + randomPoint(0.6), randomPotential());
+    }
+    return Primitive::point(randomPoint(1.5), randomPotential());
+  }
+  Primitive& pick() {
+    std::vector<std::pair<size_t, size_t>> all;
+    for (size_t c = 0; c < prims.size(); ++c)
+      for (size_t k = 0; k < prims[c].size(); ++k) all.emplace_back(c, k);
+    const auto [c, k] = all[rng() % all.size()];
+    return prims[c][k];
+  }
+  size_t primitiveCount() const {
+    size_t n = 0;
+    for (const auto& p : prims) n += p.size();
+    return n;
+  }
+
+  /// One frame's worth of changes.
+  void step() {
+    const int moves = 1 + int(rng() % 3);
+    for (int i = 0; i < moves; ++i) {
+      Primitive& p = pick();
+      const Vec3 d = rng() % 6 == 0 ? randomPoint(2.5) : randomPoint(0.15);  // jumps split
+      p.center += d;
+      p.end += d;
+    }
+    switch (rng() % 6) {
+      case 0: {  // resize or re-weight
+        Primitive& p = pick();
+        p.potential = Potential(p.potential.kind(), p.radius() * uniform(0.8, 1.25),
+                                p.strength() * uniform(0.8, 1.2));
+        break;
+      }
+      case 1:  // add
+        prims[rng() % prims.size()].push_back(randomPrimitive());
+        break;
+      case 2: {  // remove, from anywhere in a component (later ranks shift)
+        auto& comp = prims[rng() % prims.size()];
+        if (!comp.empty() && primitiveCount() > 1)
+          comp.erase(comp.begin() + long(rng() % comp.size()));
+        break;
+      }
+      case 3: {  // merge: bring one primitive onto another
+        const Vec3 target = pick().center;
+        Primitive& p = pick();
+        const Vec3 d = target + randomPoint(0.3) - p.center;
+        p.center += d;
+        p.end += d;
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  Scene scene() const { return test::assembleScene(prims, blendable); }
+};
+
+class IncrementalUpdate : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBit) {
+  RandomAnimation anim(GetParam());
+  const double h = 0.1;
+  vdb::FrameSampler incremental({h});
+  ASSERT_TRUE(incremental.update(anim.scene()).full);
+  int partial = 0;
+  for (int frame = 0; frame < 25; ++frame) {
+    anim.step();
+    const Scene scene = anim.scene();
+    const auto stats = incremental.update(scene);
+    partial += !stats.full;
+    vdb::FrameSampler full({h});
+    full.sampleFull(scene);
+    ASSERT_TRUE(test::sameFrame(incremental.grids(), full.grids()))
+        << "seed " << GetParam() << " frame " << frame;
+  }
+  EXPECT_GT(partial, 20) << "most frames should be incremental";
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, IncrementalUpdate, ::testing::Range(1u, 13u));
+
+TEST(IncrementalUpdate, TouchesOnlyTheChangedPrimitivesNeighbourhood) {
+  // Two far-apart blobs; moving one must not touch the other's leaves.
+  const Potential pot(PotentialKind::Pov, 1, 1);
+  std::vector<std::vector<Primitive>> prims = {{Primitive::point({-10, 0, 0}, pot)},
+                                               {Primitive::point({10, 0, 0}, pot)}};
+  vdb::FrameSampler sampler({0.1});
+  const auto first = sampler.update(test::assembleScene(prims));
+  prims[1][0].center.x() += 0.05;
+  const auto second = sampler.update(test::assembleScene(prims));
+  EXPECT_FALSE(second.full);
+  EXPECT_EQ(second.changedPrimitives, 1u);
+  EXPECT_LT(second.combinedVoxels, first.combinedVoxels / 2 + 512 * 8);
+  EXPECT_GT(second.evaluations, 0u);
+  EXPECT_LE(second.evaluations, first.evaluations);  // old and new sphere of one of two
+}
+
+TEST(IncrementalUpdate, AnEmptiedComponentLeavesNoVoxelsBehind) {
+  const Potential pot(PotentialKind::Pov, 1, 1);
+  std::vector<std::vector<Primitive>> prims = {{Primitive::point({0, 0, 0}, pot)},
+                                               {Primitive::point({3, 0, 0}, pot)}};
+  vdb::FrameSampler sampler({0.25});  // voxel centres exact in binary: the two balls match
+  sampler.update(test::assembleScene(prims));
+  const auto both = sampler.grids().density->activeVoxelCount();
+  prims[1].clear();
+  sampler.update(test::assembleScene(prims));
+  EXPECT_EQ(sampler.grids().density->activeVoxelCount() * 2, both);
+  vdb::FrameSampler full({0.25});
+  full.sampleFull(test::assembleScene(prims));
+  EXPECT_TRUE(test::sameFrame(sampler.grids(), full.grids()));
+}
+
+TEST(IncrementalUpdate, StrengthsThatChangeTheFixedPointScaleResample) {
+  std::vector<std::vector<Primitive>> prims = {
+      {Primitive::point({0, 0, 0}, {PotentialKind::Pov, 1, 1})}};
+  vdb::FrameSampler sampler({0.1});
+  sampler.update(test::assembleScene(prims));
+  prims[0][0].potential = Potential(PotentialKind::Pov, 1, 1e6);
+  EXPECT_EQ(sampler.update(test::assembleScene(prims)).fullReason,
+            "strengths changed the fixed-point scale");
+}
+
+}  // namespace
+}  // namespace clay

@@ -1,0 +1,213 @@
+#include "vdb/component_sums.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace clay::vdb {
+namespace {
+
+using openvdb::Coord;
+using openvdb::CoordBBox;
+
+constexpr std::int64_t kCountUnit = std::int64_t{1} << kCountBits;
+
+// The same distance arithmetic as SceneField, so the voxels counted as influenced are
+// exactly those where the field sees the primitive.
+struct Generator {
+  Vec3 a, d;
+  double invLength2, radius2;
+  explicit Generator(const Primitive& p)
+      : a(p.center),
+        d(p.generator == GeneratorKind::Segment ? Vec3(p.end - p.center) : Vec3::Zero()) {
+    const double len2 = d.squaredNorm();
+    invLength2 = len2 > 0.0 ? 1.0 / len2 : 0.0;
+    radius2 = p.radius() * p.radius();
+  }
+  double distance2(const Vec3& p) const {
+    Vec3 delta = p - a;
+    if (invLength2 > 0.0) {
+      const double t = std::clamp(delta.dot(d) * invLength2, 0.0, 1.0);
+      delta -= t * d;
+    }
+    return delta.squaredNorm();
+  }
+};
+
+// Adds sign * (contribution, 1) of p to every voxel of `leaf` that p influences; returns
+// the number of voxels evaluated.
+std::uint64_t accumulate(SumLeaf& leaf, const Primitive& p, std::int64_t sign, double voxelSize,
+                         double scale) {
+  CoordBBox box = voxelBounds(p, voxelSize);
+  box.intersect(leaf.getNodeBoundingBox());
+  if (box.empty()) return 0;
+  const Generator g(p);
+  std::int64_t* data = leaf.buffer().data();
+  std::uint64_t evaluated = 0;
+  for (int x = box.min().x(); x <= box.max().x(); ++x) {
+    for (int y = box.min().y(); y <= box.max().y(); ++y) {
+      for (int z = box.min().z(); z <= box.max().z(); ++z) {
+        const Vec3 centre(x * voxelSize, y * voxelSize, z * voxelSize);
+        const double r2 = g.distance2(centre);
+        if (!(r2 < g.radius2)) continue;
+        const auto q =
+            static_cast<std::int64_t>(std::llround(p.potential.valueSquared(r2) * scale));
+        data[SumLeaf::coordToOffset(Coord(x, y, z))] += sign * (q * kCountUnit + 1);
+        ++evaluated;
+      }
+    }
+  }
+  return evaluated;
+}
+
+void forEachLeafOrigin(const CoordBBox& box, const std::function<void(const Coord&)>& f) {
+  if (box.empty()) return;
+  const Coord lo = box.min() & ~(SumLeaf::DIM - 1), hi = box.max() & ~(SumLeaf::DIM - 1);
+  for (int x = lo.x(); x <= hi.x(); x += SumLeaf::DIM) {
+    for (int y = lo.y(); y <= hi.y(); y += SumLeaf::DIM) {
+      for (int z = lo.z(); z <= hi.z(); z += SumLeaf::DIM) f(Coord(x, y, z));
+    }
+  }
+}
+
+}  // namespace
+
+CoordBBox voxelBounds(const Primitive& p, double voxelSize) {
+  const Aabb b = p.bounds();
+  // Limits of OpenVDB's 32-bit index space, with room for the leaf rounding.
+  constexpr double kLimit = 1 << 30;
+  Coord lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::floor(b.min[a] / voxelSize), h = std::ceil(b.max[a] / voxelSize);
+    if (!(std::abs(l) < kLimit && std::abs(h) < kLimit)) {
+      throw ModelError(fmt::format(
+          "a primitive reaches {:g} world units, beyond the 2^30 voxels of index space at "
+          "voxel size {:g}; use a larger voxel size",
+          std::max(std::abs(b.min[a]), std::abs(b.max[a])), voxelSize));
+    }
+    lo[a] = static_cast<int>(l);
+    hi[a] = static_cast<int>(h);
+  }
+  return CoordBBox(lo, hi);
+}
+
+ComponentSums::ComponentSums(double voxelSize, int fractionBits, size_t componentCount)
+    : voxelSize_(voxelSize), fractionBits_(fractionBits), unit_(std::ldexp(1.0, -fractionBits)) {
+  trees_.reserve(componentCount);
+  for (size_t c = 0; c < componentCount; ++c) trees_.push_back(std::make_shared<SumTree>(0));
+}
+
+int ComponentSums::fractionBitsFor(const std::vector<double>& strengthSums,
+                                   const std::vector<std::uint32_t>& primitiveCounts) {
+  for (size_t c = 0; c < primitiveCounts.size(); ++c) {
+    if (primitiveCounts[c] > kMaxPrimitivesPerComponent) {
+      throw ModelError(fmt::format(
+          "component {} has {} primitives; the grid sampler takes at most {} per component", c,
+          primitiveCounts[c], kMaxPrimitivesPerComponent));
+    }
+  }
+  double largest = 1.0;
+  for (double s : strengthSums) largest = std::max(largest, s);
+  // Contributions round to at most |s| * 2^bits + 1/2 each; keep the sum below 2^46 so
+  // that sum * 2^16 + count fits in 63 bits.
+  const int bits = std::min(32, 45 - static_cast<int>(std::ceil(std::log2(largest))));
+  if (bits < 8) {
+    throw ModelError(
+        fmt::format("strengths add up to {:g} in one component, too much for the grid sampler's "
+                    "fixed-point sums; scale the strengths (and the isovalue) down",
+                    largest));
+  }
+  return bits;
+}
+
+size_t ComponentSums::leafCount() const {
+  size_t n = 0;
+  for (const auto& t : trees_) n += t->leafCount();
+  return n;
+}
+
+std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& changes) {
+  struct Entry {
+    std::uint32_t component;
+    Coord origin;
+    std::uint32_t change;
+    bool operator<(const Entry& o) const {
+      if (component != o.component) return component < o.component;
+      if (origin != o.origin) return origin < o.origin;
+      return change < o.change;
+    }
+    bool operator==(const Entry& o) const {
+      return component == o.component && origin == o.origin && change == o.change;
+    }
+  };
+  std::vector<Entry> entries;
+  for (size_t i = 0; i < changes.size(); ++i) {
+    const auto& ch = changes[i];
+    const auto push = [&](const Coord& o) {
+      entries.push_back({ch.component, o, static_cast<std::uint32_t>(i)});
+    };
+    if (ch.before) forEachLeafOrigin(voxelBounds(*ch.before, voxelSize_), push);
+    if (ch.after) forEachLeafOrigin(voxelBounds(*ch.after, voxelSize_), push);
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+
+  // One task per (component, leaf); tree topology changes only outside the parallel loop.
+  struct Task {
+    std::uint32_t component;
+    SumLeaf* leaf;
+    size_t begin, end;
+  };
+  std::vector<Task> tasks;
+  for (size_t k = 0; k < entries.size();) {
+    size_t e = k;
+    while (e < entries.size() && entries[e].component == entries[k].component &&
+           entries[e].origin == entries[k].origin) {
+      ++e;
+    }
+    SumLeaf* leaf = trees_[entries[k].component]->touchLeaf(entries[k].origin);
+    tasks.push_back({entries[k].component, leaf, k, e});
+    k = e;
+  }
+
+  const double scale = std::ldexp(1.0, fractionBits_);
+  std::atomic<std::uint64_t> evaluations{0};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size()), [&](const auto& r) {
+    std::uint64_t local = 0;
+    for (size_t t = r.begin(); t != r.end(); ++t) {
+      SumLeaf& leaf = *tasks[t].leaf;
+      for (size_t k = tasks[t].begin; k < tasks[t].end; ++k) {
+        const auto& ch = changes[entries[k].change];
+        if (ch.before) local += accumulate(leaf, *ch.before, -1, voxelSize_, scale);
+        if (ch.after) local += accumulate(leaf, *ch.after, +1, voxelSize_, scale);
+      }
+      const std::int64_t* data = leaf.buffer().data();
+      for (openvdb::Index n = 0; n < SumLeaf::SIZE; ++n) {
+        leaf.setActiveState(n, contributionCount(data[n]) != 0);
+      }
+    }
+    evaluations += local;
+  });
+  lastEvaluations_ = evaluations;
+
+  std::vector<Coord> origins;
+  origins.reserve(tasks.size());
+  for (const auto& t : tasks) {
+    const Coord origin = t.leaf->origin();
+    origins.push_back(origin);
+    if (t.leaf->isEmpty()) {
+      delete trees_[t.component]->stealNode<SumLeaf>(origin, 0, false);
+    }
+  }
+  std::sort(origins.begin(), origins.end());
+  origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
+  return origins;
+}
+
+}  // namespace clay::vdb

@@ -1,0 +1,91 @@
+// Per-component accumulators of the undeformed fields F_C on the voxel lattice: the
+// "influence lists" of the thesis's update method (Appendix B, 2.2) in sparse OpenVDB trees.
+//
+// Each voxel of component C's tree holds, in one 64-bit integer, the fixed-point sum of
+// the contributions of C's primitives at the voxel centre and how many primitives
+// contribute (accumulator = sum * 2^16 + count). Integer addition is associative, so
+// subtracting a primitive's old contribution and adding its new one gives exactly what a
+// sum from scratch gives, whatever the order: that is what makes the incremental update
+// bitwise equal to a full resample. A voxel is active iff its count is non-zero, i.e. iff
+// some primitive of C influences it.
+#pragma once
+
+#include <openvdb/openvdb.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/primitive.h"
+
+namespace clay::vdb {
+
+using SumTree = openvdb::Int64Tree;
+using SumLeaf = SumTree::LeafNodeType;
+
+/// Bits of the accumulator that count contributing primitives: a component may have at
+/// most kMaxPrimitivesPerComponent primitives.
+inline constexpr int kCountBits = 16;
+inline constexpr std::uint32_t kMaxPrimitivesPerComponent = (1u << kCountBits) - 1;
+
+/// Number of primitives contributing to an accumulator.
+inline std::uint32_t contributionCount(std::int64_t acc) {
+  return static_cast<std::uint32_t>(acc & ((std::int64_t{1} << kCountBits) - 1));
+}
+/// The fixed-point field sum of an accumulator (arithmetic shift: exact for negative sums).
+inline std::int64_t fixedSum(std::int64_t acc) {
+  return acc >> kCountBits;
+}
+
+/// One primitive entering, leaving or moving within a component. A null pointer means the
+/// primitive does not exist on that side (added: before == nullptr; removed: after ==
+/// nullptr). The pointers must stay valid during ComponentSums::apply.
+struct PrimitiveChange {
+  std::uint32_t component = 0;
+  const Primitive* before = nullptr;
+  const Primitive* after = nullptr;
+};
+
+class ComponentSums {
+ public:
+  /// `voxelSize` in world units (> 0); voxel (i,j,k) has its centre at (i,j,k) * voxelSize.
+  /// `fractionBits`: the fixed-point scale 2^fractionBits of a contribution (see
+  /// fractionBitsFor).
+  ComponentSums(double voxelSize, int fractionBits, size_t componentCount);
+
+  /// Applies the changes: every voxel within the old or new area of influence of a changed
+  /// primitive is updated, and no other. Returns the origins of the 8³ leaves touched
+  /// (sorted, unique), i.e. where some component's sum may have changed. Parallel.
+  std::vector<openvdb::Coord> apply(const std::vector<PrimitiveChange>& changes);
+
+  /// The accumulator tree of component c (never null).
+  const SumTree& tree(size_t c) const { return *trees_[c]; }
+  size_t componentCount() const { return trees_.size(); }
+  int fractionBits() const { return fractionBits_; }
+  double voxelSize() const { return voxelSize_; }
+  /// Converts a fixed-point sum to a field value.
+  double toField(std::int64_t sum) const { return static_cast<double>(sum) * unit_; }
+  /// Primitive-voxel evaluations made by the last apply (both signs counted).
+  std::uint64_t lastEvaluations() const { return lastEvaluations_; }
+  /// Leaves in all component trees.
+  size_t leafCount() const;
+
+  /// The largest fixed-point scale at which no accumulator of these components can
+  /// overflow: sum over a component of |strength| * 2^bits < 2^46. At most 32 bits (a
+  /// resolution of 2.3e-10 field units). Throws ModelError when strengths are so large that
+  /// fewer than 8 bits would remain, or when a component has more than
+  /// kMaxPrimitivesPerComponent primitives. `strengthSums[c]` = sum of |s| over c.
+  static int fractionBitsFor(const std::vector<double>& strengthSums,
+                             const std::vector<std::uint32_t>& primitiveCounts);
+
+ private:
+  double voxelSize_;
+  int fractionBits_;
+  double unit_;
+  std::vector<SumTree::Ptr> trees_;
+  std::uint64_t lastEvaluations_ = 0;
+};
+
+/// The index-space box of voxels whose centres may lie in p's area of influence.
+openvdb::CoordBBox voxelBounds(const Primitive& p, double voxelSize);
+
+}  // namespace clay::vdb

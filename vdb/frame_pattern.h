@@ -1,0 +1,28 @@
+// File names of a frame sequence: `out/dancer.####.vdb`, `dancer_#.vdb`, `dancer.%04d.vdb`,
+// with the frame number right before the extension as Blender and Houdini expect.
+#pragma once
+
+#include <string>
+
+namespace clay::vdb {
+
+class FramePattern {
+ public:
+  /// Parses `pattern`. `####` pads to as many digits as there are #, `#` does not pad, and
+  /// printf's `%d` / `%0Nd` pad to N. Exactly one frame token, directly before the
+  /// extension `.vdb`. A pattern without a token is accepted only if `singleFrame` (it is
+  /// then the file name). Throws clay::Error with an example of a valid pattern otherwise.
+  FramePattern(const std::string& pattern, bool singleFrame);
+
+  /// The file name of `frame` (negative frames get a leading '-', as Houdini writes them).
+  std::string path(int frame) const;
+  const std::string& pattern() const { return pattern_; }
+
+ private:
+  std::string pattern_;
+  std::string prefix_, suffix_;
+  int padding_ = 0;
+  bool hasToken_ = false;
+};
+
+}  // namespace clay::vdb

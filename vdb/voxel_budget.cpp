@@ -1,0 +1,117 @@
+#include "vdb/voxel_budget.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "vdb/component_sums.h"
+
+namespace clay::vdb {
+namespace {
+
+using LeafKey = std::array<int, 3>;
+
+// Beyond this many (primitive, leaf) pairs the leaves are bounded, not counted.
+constexpr std::uint64_t kCountLimit = std::uint64_t{1} << 22;
+
+struct LeafBox {
+  int lo[3], hi[3];
+  std::uint64_t count() const {
+    std::uint64_t n = 1;
+    for (int a = 0; a < 3; ++a) n *= static_cast<std::uint64_t>(hi[a] - lo[a] + 1);
+    return n;
+  }
+};
+
+LeafBox leafBox(const Primitive& p, double h) {
+  const openvdb::CoordBBox b = voxelBounds(p, h);
+  LeafBox out;
+  for (int a = 0; a < 3; ++a) {
+    out.lo[a] = b.min()[a] >> 3;
+    out.hi[a] = b.max()[a] >> 3;
+  }
+  return out;
+}
+
+std::uint64_t uniqueCount(std::vector<LeafKey>& keys) {
+  std::sort(keys.begin(), keys.end());
+  return static_cast<std::uint64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+
+std::uint64_t unionBoxCount(const std::vector<LeafBox>& boxes) {
+  if (boxes.empty()) return 0;
+  LeafBox u = boxes.front();
+  for (const auto& b : boxes) {
+    for (int a = 0; a < 3; ++a) {
+      u.lo[a] = std::min(u.lo[a], b.lo[a]);
+      u.hi[a] = std::max(u.hi[a], b.hi[a]);
+    }
+  }
+  return u.count();
+}
+
+}  // namespace
+
+VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize) {
+  constexpr std::uint64_t kLeafVoxels = 512;
+  std::vector<std::vector<LeafBox>> perComponent(scene.components.size());
+  std::vector<LeafBox> all;
+  std::uint64_t pairs = 0;
+  for (size_t c = 0; c < scene.components.size(); ++c) {
+    const auto& comp = scene.components[c];
+    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
+      perComponent[c].push_back(leafBox(scene.primitives[comp.firstPrimitive + k], voxelSize));
+      pairs += perComponent[c].back().count();
+      all.push_back(perComponent[c].back());
+    }
+  }
+  VoxelEstimate out;
+  if (pairs <= kCountLimit) {
+    std::vector<LeafKey> everything, mine;
+    for (const auto& boxes : perComponent) {
+      mine.clear();
+      for (const auto& b : boxes) {
+        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+            for (int z = b.lo[2]; z <= b.hi[2]; ++z) mine.push_back({x, y, z});
+          }
+        }
+      }
+      everything.insert(everything.end(), mine.begin(), mine.end());
+      out.componentVoxels += uniqueCount(mine) * kLeafVoxels;
+    }
+    out.densityVoxels = uniqueCount(everything) * kLeafVoxels;
+    return out;
+  }
+  out.exact = false;
+  std::uint64_t density = 0;
+  for (const auto& boxes : perComponent) {
+    std::uint64_t sum = 0;
+    for (const auto& b : boxes) sum += b.count();
+    out.componentVoxels += std::min(sum, unionBoxCount(boxes)) * kLeafVoxels;
+    density += sum;
+  }
+  out.densityVoxels = std::min(density, unionBoxCount(all)) * kLeafVoxels;
+  return out;
+}
+
+std::uint64_t defaultMaxVoxels() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  const double bytes = pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : 8e9;
+  return static_cast<std::uint64_t>(bytes * 0.5 / 48.0);
+}
+
+double voxelSizeToFit(const VoxelEstimate& estimate, double voxelSize, std::uint64_t maxVoxels) {
+  if (estimate.total() <= maxVoxels || maxVoxels == 0) return voxelSize;
+  // Leaves round the counts up, so aim a little below the limit.
+  double h = voxelSize *
+             std::cbrt(static_cast<double>(estimate.total()) / static_cast<double>(maxVoxels)) *
+             1.1;
+  const double scale = std::pow(10.0, std::floor(std::log10(h)) - 1.0);
+  return std::ceil(h / scale) * scale;
+}
+
+}  // namespace clay::vdb

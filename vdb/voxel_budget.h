@@ -1,0 +1,32 @@
+// How many voxels a frame's grids will hold, estimated before anything is allocated, so
+// that work which would exhaust memory is refused with a voxel size that would fit.
+#pragma once
+
+#include <cstdint>
+
+#include "core/scene.h"
+
+namespace clay::vdb {
+
+struct VoxelEstimate {
+  std::uint64_t densityVoxels = 0;    ///< Voxels in the density grid's leaves (upper bound).
+  std::uint64_t componentVoxels = 0;  ///< Voxels in the per-component accumulators' leaves.
+  bool exact = true;  ///< False when the scene was too large to count leaves one by one.
+  std::uint64_t total() const { return densityVoxels + componentVoxels; }
+};
+
+/// The voxels FrameSampler allocates for `scene` at `voxelSize` (world units): whole 8³
+/// leaves, counted from the primitives' boxes. An upper bound of what the grids hold; exact
+/// up to the boxes' corners for scenes of up to a few million leaves, otherwise bounded by
+/// the union box. Throws ModelError if the scene does not fit OpenVDB's index space.
+VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize);
+
+/// The default --max-voxels: what fits in half of this machine's memory at about 48 bytes
+/// a voxel (grids, accumulators and the level set together).
+std::uint64_t defaultMaxVoxels();
+
+/// A voxel size (world units, rounded up to two significant digits) at which `estimate`,
+/// made at `voxelSize`, would come down to `maxVoxels`: voxel counts go as 1/h³.
+double voxelSizeToFit(const VoxelEstimate& estimate, double voxelSize, std::uint64_t maxVoxels);
+
+}  // namespace clay::vdb
