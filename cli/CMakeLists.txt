@@ -1,9 +1,11 @@
 # cli/: the `clay` command (CLI11).
 add_executable(clay
+  bake_command.cpp
   field_command.cpp
   info_command.cpp
   main.cpp
   points_file.cpp
+  progress.cpp
   scene_json.cpp
 )
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).

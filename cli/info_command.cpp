@@ -9,6 +9,7 @@
 #include "cli/exit_codes.h"
 #include "cli/scene_json.h"
 #include "core/scene_builder.h"
+#include "vdb/vdb_info.h"
 
 namespace clay::cli {
 namespace {
@@ -85,7 +86,56 @@ void printText(const Scene& scene, const std::string& file) {
                            vec(box.min), vec(box.max));
 }
 
+bool isVdb(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".vdb") == 0;
+}
+
+int runVdbInfo(const InfoOptions& opt) {
+  const vdb::VdbFileSummary s = vdb::readVdbSummary(opt.file);
+  if (opt.json) {
+    nlohmann::ordered_json j;
+    j["file"] = s.path;
+    j["version"] = s.version;
+    j["metadata"] = nlohmann::ordered_json::object();
+    for (const auto& [k, v] : s.metadata) j["metadata"][k] = v;
+    j["grids"] = nlohmann::ordered_json::array();
+    for (const auto& g : s.grids) {
+      nlohmann::ordered_json e;
+      e["name"] = g.name;
+      e["type"] = g.type;
+      e["class"] = g.gridClass;
+      e["voxel_size"] = {g.voxelSize[0], g.voxelSize[1], g.voxelSize[2]};
+      e["active_voxels"] = g.activeVoxels;
+      e["index_bounds"] = {{g.indexMin[0], g.indexMin[1], g.indexMin[2]},
+                           {g.indexMax[0], g.indexMax[1], g.indexMax[2]}};
+      e["background"] = g.background;
+      e["half"] = g.savedAsHalf;
+      e["metadata"] = nlohmann::ordered_json::object();
+      for (const auto& [k, v] : g.metadata) e["metadata"][k] = v;
+      j["grids"].push_back(e);
+    }
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << fmt::format("{}: {} grid{} ({})\n", s.path, s.grids.size(),
+                           s.grids.size() == 1 ? "" : "s", s.version);
+  for (const auto& [k, v] : s.metadata) std::cout << fmt::format("  {}: {}\n", k, v);
+  for (const auto& g : s.grids) {
+    std::cout << fmt::format(
+        "\ngrid {}: {} {}, voxel size {:g}, {} active voxels, index bounds ({}, {}, {}) to "
+        "({}, {}, {}), background {}{}\n",
+        g.name, g.type, g.gridClass, g.voxelSize[0], g.activeVoxels, g.indexMin[0], g.indexMin[1],
+        g.indexMin[2], g.indexMax[0], g.indexMax[1], g.indexMax[2], g.background,
+        g.savedAsHalf ? ", saved as half floats" : "");
+    for (const auto& [k, v] : g.metadata) {
+      std::cout << fmt::format("  {}: {}\n", k, v);
+    }
+  }
+  return kExitOk;
+}
+
 int runInfo(const InfoOptions& opt) {
+  if (isVdb(opt.file)) return runVdbInfo(opt);
   const Scene scene = loadScene(opt.file);
   if (opt.json) {
     std::cout << sceneJson(scene).dump(2) << "\n";
@@ -101,14 +151,18 @@ void addInfoCommand(CLI::App& app, CommandRun& run) {
   auto opt = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand(
       "info",
-      "Summarise a modelling script: objects, components, joints and links, primitive "
-      "counts, blendable pairs, bounds.");
-  cmd->add_option("FILE", opt->file, "Modelling script (.model)")->required();
+      "Summarise a modelling script (objects, components, joints and links, primitive "
+      "counts, blendable pairs, bounds) or a baked .vdb frame (grids, classes, voxel size, "
+      "active voxels, metadata).");
+  cmd->add_option("FILE", opt->file, "Modelling script (.model) or frame (.vdb)")->required();
   cmd->add_flag("--json", opt->json,
                 "Print JSON instead (world space): {\"iso\", \"objects\": [{\"name\", "
                 "\"components\": [{\"name\", \"joint\", \"colour\", \"primitives\": "
                 "[{\"center\", \"radius\", \"strength\", \"potential\", \"segment_end\"}]}]}], "
-                "\"blendable\": [[a, b], ...], \"bounds\"}");
+                "\"blendable\": [[a, b], ...], \"bounds\"}; for a .vdb: {\"file\", \"version\", "
+                "\"metadata\", \"grids\": [{\"name\", \"type\", \"class\", \"voxel_size\", "
+                "\"active_voxels\", \"index_bounds\", \"background\", \"half\", "
+                "\"metadata\"}]}");
   cmd->callback([opt, &run] { run = [opt] { return runInfo(*opt); }; });
 }
 

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   CommandRun run;
   addInfoCommand(app, run);
   addFieldCommand(app, run);
+  addBakeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
   } catch (const clay::ScriptError& e) {
     std::cerr << e.what() << "\n";
     return kExitInputError;
+  } catch (const clay::LimitError& e) {
+    std::cerr << "clay: " << e.what() << "\n";
+    return kExitResourceLimit;
   } catch (const clay::IoError& e) {
     std::cerr << "clay: " << e.what() << "\n";
     return kExitIoError;

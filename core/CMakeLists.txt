@@ -4,8 +4,10 @@ add_library(clay_core STATIC
   colour.cpp
   error.cpp
   field.cpp
+  json_lines.cpp
   math.cpp
   model_parser.cpp
+  motion_cache.cpp
   positioning.cpp
   potential.cpp
   primitive.cpp
@@ -18,5 +20,7 @@ add_library(clay_core STATIC
   token_stream.cpp
 )
 target_include_directories(clay_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(clay_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE clay_warnings)
+# nlohmann_json is PUBLIC because core/json_lines.h declares its checks on nlohmann::json.
+target_link_libraries(clay_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE clay_warnings)
 target_compile_definitions(clay_core PUBLIC CLAY_VERSION="${PROJECT_VERSION}")

@@ -48,16 +48,27 @@ std::uint64_t accumulate(SumLeaf& leaf, const Primitive& p, std::int64_t sign, d
   box.intersect(leaf.getNodeBoundingBox());
   if (box.empty()) return 0;
   const Generator g(p);
+  const bool point = g.invLength2 == 0.0;
   std::int64_t* data = leaf.buffer().data();
   std::uint64_t evaluated = 0;
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
-      for (int z = box.min().z(); z <= box.max().z(); ++z) {
+      int zMin = box.min().z(), zMax = box.max().z();
+      if (point) {
+        // The row's chord of the ball, widened by a voxel: the exact test below decides.
+        const double dx = x * voxelSize - g.a.x(), dy = y * voxelSize - g.a.y();
+        const double rest = g.radius2 - dx * dx - dy * dy;
+        if (!(rest > 0.0)) continue;
+        const double half = std::sqrt(rest) / voxelSize, mid = g.a.z() / voxelSize;
+        zMin = std::max(zMin, static_cast<int>(std::floor(mid - half)) - 1);
+        zMax = std::min(zMax, static_cast<int>(std::ceil(mid + half)) + 1);
+      }
+      for (int z = zMin; z <= zMax; ++z) {
         const Vec3 centre(x * voxelSize, y * voxelSize, z * voxelSize);
         const double r2 = g.distance2(centre);
         if (!(r2 < g.radius2)) continue;
-        const auto q =
-            static_cast<std::int64_t>(std::llround(p.potential.valueSquared(r2) * scale));
+        // llrint: one instruction in the default rounding mode, the same on every run.
+        const auto q = static_cast<std::int64_t>(std::llrint(p.potential.valueSquared(r2) * scale));
         data[SumLeaf::coordToOffset(Coord(x, y, z))] += sign * (q * kCountUnit + 1);
         ++evaluated;
       }

@@ -179,6 +179,7 @@ std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
   const double h = options_.voxelSize;
   const double iso = iso_;
   const BlendingRule rule = options_.rule;
+  std::atomic<std::uint64_t> combined{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, origins.size()), [&](const auto& r) {
     std::vector<const SumLeaf*> leaves;
     std::vector<std::uint32_t> owners;
@@ -198,7 +199,20 @@ std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
         }
       }
       Target& target = targets[t];
-      for (openvdb::Index n = 0; n < FloatLeaf::SIZE; ++n) {
+      // Only voxels some component influences need a value; the rest are (or become)
+      // background.
+      FloatLeaf::NodeMaskType any;
+      for (const SumLeaf* leaf : leaves) any |= leaf->getValueMask();
+      combined += any.countOn();
+      FloatLeaf::NodeMaskType stale = target.density->getValueMask();
+      stale -= any;
+      for (auto it = stale.beginOn(); it; ++it) {
+        target.density->setValueOff(it.pos(), 0.0f);
+        target.component->setValueOff(it.pos(), -1);
+        target.colour->setValueOff(it.pos(), openvdb::Vec3s(0.0f));
+      }
+      for (auto it = any.beginOn(); it; ++it) {
+        const openvdb::Index n = it.pos();
         terms.clear();
         for (size_t k = 0; k < leaves.size(); ++k) {
           const std::int64_t acc = leaves[k]->getValue(n);
@@ -207,12 +221,6 @@ std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
           term.component = owners[k];
           term.f = sums_->toField(fixedSum(acc));
           terms.push_back(term);
-        }
-        if (terms.empty()) {
-          target.density->setValueOff(n, 0.0f);
-          target.component->setValueOff(n, -1);
-          target.colour->setValueOff(n, openvdb::Vec3s(0.0f));
-          continue;
         }
         const FieldSample s = combineTerms<false>(terms.data(), terms.size(), blending_, iso, rule);
         double weight = 0.0;
@@ -242,7 +250,7 @@ std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
   openvdb::tools::pruneInactive(densityTree);
   openvdb::tools::pruneInactive(componentTree);
   openvdb::tools::pruneInactive(colourTree);
-  return static_cast<std::uint64_t>(origins.size()) * FloatLeaf::SIZE;
+  return combined;
 }
 
 }  // namespace clay::vdb

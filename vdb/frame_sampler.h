@@ -67,7 +67,8 @@ class FrameSampler {
 
  private:
   SampleStats resample(const Scene& scene, std::string reason);
-  /// Recombines the ABC value of every voxel of the given leaves.
+  /// Recombines the ABC value of every influenced voxel of the given leaves; returns how
+  /// many voxels that was.
   std::uint64_t combine(const std::vector<openvdb::Coord>& origins);
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.
   std::optional<std::string> structuralChange(const Scene& scene) const;

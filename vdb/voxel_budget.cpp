@@ -104,14 +104,19 @@ std::uint64_t defaultMaxVoxels() {
   return static_cast<std::uint64_t>(bytes * 0.5 / 48.0);
 }
 
-double voxelSizeToFit(const VoxelEstimate& estimate, double voxelSize, std::uint64_t maxVoxels) {
-  if (estimate.total() <= maxVoxels || maxVoxels == 0) return voxelSize;
-  // Leaves round the counts up, so aim a little below the limit.
-  double h = voxelSize *
-             std::cbrt(static_cast<double>(estimate.total()) / static_cast<double>(maxVoxels)) *
-             1.1;
-  const double scale = std::pow(10.0, std::floor(std::log10(h)) - 1.0);
-  return std::ceil(h / scale) * scale;
+double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels) {
+  const auto twoDigits = [](double h) {
+    const double scale = std::pow(10.0, std::floor(std::log10(h)) - 1.0);
+    return std::ceil(h / scale) * scale;
+  };
+  const std::uint64_t first = estimateVoxels(scene, voxelSize).total();
+  if (first <= maxVoxels) return voxelSize;
+  double h = voxelSize * std::cbrt(static_cast<double>(first) / static_cast<double>(maxVoxels));
+  for (int i = 0; i < 200; ++i, h *= 1.05) {
+    const double rounded = twoDigits(h);
+    if (estimateVoxels(scene, rounded).total() <= maxVoxels) return rounded;
+  }
+  return twoDigits(h);
 }
 
 }  // namespace clay::vdb

@@ -25,8 +25,10 @@ VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize);
 /// a voxel (grids, accumulators and the level set together).
 std::uint64_t defaultMaxVoxels();
 
-/// A voxel size (world units, rounded up to two significant digits) at which `estimate`,
-/// made at `voxelSize`, would come down to `maxVoxels`: voxel counts go as 1/h³.
-double voxelSizeToFit(const VoxelEstimate& estimate, double voxelSize, std::uint64_t maxVoxels);
+/// The smallest voxel size >= `voxelSize` (world units, two significant digits, searched
+/// in 5% steps) at which estimateVoxels(scene, ·) fits in `maxVoxels`. Voxel counts go
+/// roughly as 1/h³, less steeply when the leaves' rounding dominates. Precondition:
+/// maxVoxels >= 512 (a single leaf).
+double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels);
 
 }  // namespace clay::vdb

@@ -1,0 +1,288 @@
+// `clay bake MODEL --frames A-B --voxel V -o PATTERN`: the ABC field of every frame as a
+// `.vdb` file (density, surface, component, Cd), updating each frame only where
+// primitives moved.
+#include <fmt/format.h>
+
+#include <unistd.h>
+#include <climits>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/progress.h"
+#include "core/error.h"
+#include "core/motion_cache.h"
+#include "core/scene_builder.h"
+#include "vdb/frame_pattern.h"
+#include "vdb/frame_sampler.h"
+#include "vdb/frame_writer.h"
+#include "vdb/surface.h"
+#include "vdb/voxel_budget.h"
+
+namespace clay::cli {
+namespace {
+
+struct BakeOptions {
+  std::string model;
+  std::string anim;
+  std::string motion;
+  std::string frames;
+  double voxel = 0.0;
+  std::string output;
+  std::vector<std::string> grids;
+  bool half = false;
+  bool full = false;
+  bool skipExisting = false;
+  std::uint64_t maxVoxels = vdb::defaultMaxVoxels();
+  double halfWidth = 3.0;
+  std::string blending = "conditional";
+  bool quiet = false;
+};
+
+// The temporary file being written, removed if the bake is interrupted (a signal handler
+// may only call async-signal-safe functions: unlink and _exit).
+char gTemporary[4096] = {0};
+
+extern "C" void onInterrupt(int sig) {
+  if (gTemporary[0]) ::unlink(gTemporary);
+  ::_exit(128 + sig);
+}
+
+FrameRange parseFrames(const std::string& text, const FrameRange& available) {
+  if (text.empty()) return available;
+  int a = 0, b = 0;
+  char dash = 0, extra = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
+  FrameRange r;
+  if (n == 1) {
+    r = {a, a};
+  } else if (n == 3 && dash == '-') {
+    r = {a, b};
+  } else {
+    throw Error(fmt::format("--frames '{}': expected A-B (e.g. 1-48) or one frame number", text));
+  }
+  if (r.last < r.first) throw Error(fmt::format("--frames {}: the range is backwards", text));
+  if (!available.contains(r.first) || !available.contains(r.last)) {
+    throw Error(fmt::format("--frames {}: the input has frames {} to {}", text, available.first,
+                            available.last));
+  }
+  return r;
+}
+
+struct GridChoice {
+  bool density = false, surface = false, component = false, colour = false;
+};
+
+GridChoice parseGrids(const std::vector<std::string>& names) {
+  GridChoice g;
+  if (names.empty()) return {true, true, true, true};
+  for (const auto& n : names) {
+    if (n == "density")
+      g.density = true;
+    else if (n == "surface")
+      g.surface = true;
+    else if (n == "component")
+      g.component = true;
+    else if (n == "Cd" || n == "cd" || n == "colour" || n == "color")
+      g.colour = true;
+    else if (n == "all")
+      g = {true, true, true, true};
+    else
+      throw Error(fmt::format("--grids: unknown grid '{}' (density, surface, component, Cd)", n));
+  }
+  return g;
+}
+
+std::string count(std::uint64_t n) {
+  if (n >= 10'000'000) return fmt::format("{:.1f}M", double(n) / 1e6);
+  if (n >= 10'000) return fmt::format("{:.1f}k", double(n) / 1e3);
+  return std::to_string(n);
+}
+
+int bake(const BakeOptions& opt);
+
+// A bad --frames, -o, --grids or --voxel value is a command-line error (exit 2), whatever
+// layer noticed it.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
+int runBake(const BakeOptions& opt) {
+  try {
+    return bake(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay bake: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+template <class F>
+auto asUsage(F&& f) {
+  try {
+    return f();
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
+int bake(const BakeOptions& opt) {
+  if (!opt.anim.empty()) {
+    throw UsageError(
+        "--anim: animation scripts are not read yet (they come with the animation engine); "
+        "bake a motion cache with --motion CACHE.jsonl");
+  }
+  if (!(opt.voxel > 0.0) || !std::isfinite(opt.voxel)) {
+    throw UsageError(
+        fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
+  }
+  const GridChoice grids = asUsage([&] { return parseGrids(opt.grids); });
+  // A model alone is one static frame, or the same scene at every frame asked for.
+  const FrameRange any{INT_MIN / 2, INT_MAX / 2};
+  const FrameRange staticRange =
+      opt.frames.empty() ? FrameRange{1, 1} : asUsage([&] { return parseFrames(opt.frames, any); });
+  if (opt.motion.empty()) {
+    asUsage([&] { return vdb::FramePattern(opt.output, staticRange.count() == 1); });
+  }
+  const Scene model = loadScene(opt.model);
+  std::unique_ptr<FrameSource> source;
+  if (!opt.motion.empty()) {
+    source = std::make_unique<MotionCache>(model, opt.motion);
+  } else {
+    source = std::make_unique<StaticFrameSource>(model, staticRange);
+  }
+  const FrameRange range = asUsage([&] { return parseFrames(opt.frames, source->frames()); });
+  const vdb::FramePattern pattern =
+      asUsage([&] { return vdb::FramePattern(opt.output, range.count() == 1); });
+
+  vdb::SamplerOptions so;
+  so.voxelSize = opt.voxel;
+  so.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  vdb::FrameSampler sampler(so);
+  vdb::WriteOptions wo;
+  wo.half = opt.half;
+
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  std::signal(SIGHUP, onInterrupt);
+
+  Progress progress("frames", range.count(), opt.quiet);
+  int written = 0, skipped = 0;
+  std::uintmax_t bytes = 0;
+  std::uint64_t evaluations = 0, fullEvaluations = 0;
+  for (int frame = range.first; frame <= range.last; ++frame) {
+    const std::string path = pattern.path(frame);
+    const int step = frame - range.first + 1;
+    if (opt.skipExisting && std::filesystem::exists(path)) {
+      ++skipped;
+      progress.step(step, fmt::format("frame {}: {} exists, skipped", frame, path));
+      continue;
+    }
+    const auto t0 = progress.elapsed();
+    const Scene scene = source->sceneAt(frame);
+    const vdb::VoxelEstimate estimate = vdb::estimateVoxels(scene, opt.voxel);
+    if (estimate.total() > opt.maxVoxels) {
+      throw LimitError(fmt::format(
+          "frame {} would need up to {} voxels at voxel size {:g}, over --max-voxels {}; "
+          "a voxel size of {:g} would fit (or raise --max-voxels)",
+          frame, estimate.total(), opt.voxel, opt.maxVoxels,
+          vdb::voxelSizeToFit(scene, opt.voxel, opt.maxVoxels)));
+    }
+    const vdb::SampleStats stats = opt.full ? sampler.sampleFull(scene) : sampler.update(scene);
+    evaluations += stats.evaluations;
+    if (stats.full) fullEvaluations += stats.evaluations;
+
+    vdb::OutputGrids out;
+    const auto& g = sampler.grids();
+    if (grids.density) out.density = g.density;
+    if (grids.component) out.component = g.component;
+    if (grids.colour) out.colour = g.colour;
+    if (grids.surface) out.surface = vdb::surfaceFromDensity(*g.density, scene.iso, opt.halfWidth);
+    vdb::FrameMetadata meta;
+    meta.frame = frame;
+    meta.iso = scene.iso;
+    meta.model = opt.model;
+    meta.components = scene.componentNames();
+
+    std::error_code ec;
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    const std::string temp = vdb::temporaryPathFor(path);
+    std::snprintf(gTemporary, sizeof gTemporary, "%s", temp.c_str());
+    bytes += vdb::writeFrame(path, out, meta, wo);
+    gTemporary[0] = 0;
+    ++written;
+    progress.step(
+        step, fmt::format(
+                  "frame {}: {} in {:.2f} s; {} active voxels, {} ({} primitives changed; {} "
+                  "voxels re-evaluated, {} contributions)",
+                  frame, path, progress.elapsed() - t0, count(stats.activeVoxels),
+                  stats.full ? "full sample, " + stats.fullReason : "incremental",
+                  stats.changedPrimitives, count(stats.combinedVoxels), count(stats.evaluations)));
+  }
+  progress.message(fmt::format(
+      "baked {} frame{} ({} skipped) in {:.2f} s, {:.2f} s a frame; {:.1f} MB written; {} "
+      "field contributions computed",
+      written, written == 1 ? "" : "s", skipped, progress.elapsed(),
+      written ? progress.elapsed() / written : 0.0, double(bytes) / 1e6, count(evaluations)));
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBakeCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<BakeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bake",
+      "Sample the ABC field of each frame into sparse OpenVDB grids and write a .vdb "
+      "sequence (Houdini, Blender and OpenVDB's tools read it). Each frame re-evaluates only "
+      "the voxels where primitives changed since the previous one; the result equals a full "
+      "resample bit for bit. Progress and per-frame statistics go to stderr.");
+  cmd->add_option("MODEL", opt->model, "Modelling script (.model)")->required();
+  auto* anim = cmd->add_option("--anim", opt->anim, "Animation script to run while baking");
+  cmd->add_option("--motion", opt->motion,
+                  "Motion cache (JSON Lines, docs/motion-cache.md) giving every frame's "
+                  "primitives; a frame range of it can be baked on its own")
+      ->excludes(anim);
+  cmd->add_option("--frames", opt->frames,
+                  "Frames to bake, A-B or N (default: every frame of the motion cache; "
+                  "frame 1 for a model alone)");
+  cmd->add_option("--voxel", opt->voxel, "Voxel size in world units")->required();
+  cmd->add_option("-o,--output", opt->output,
+                  "Output file pattern: #### pads the frame number to 4 digits, # does not "
+                  "pad, %04d as printf; it goes right before .vdb (dancer.####.vdb). A single "
+                  "frame may be a plain name. Missing directories are created")
+      ->required();
+  cmd->add_option("--grids", opt->grids,
+                  "Grids to write, comma-separated: density (fog volume of the field), "
+                  "surface (narrow-band level set of the isosurface), component (winning "
+                  "component index, names in metadata), Cd (colour); default all")
+      ->delimiter(',');
+  cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");
+  cmd->add_flag("--full", opt->full, "Resample every frame from scratch (for comparison)");
+  cmd->add_flag("--skip-existing", opt->skipExisting,
+                "Leave frames whose file exists alone (resumes an interrupted bake)");
+  cmd->add_option("--max-voxels", opt->maxVoxels,
+                  "Refuse a frame whose grids would hold more voxels than this, counting the "
+                  "per-component accumulators (estimated before allocating)")
+      ->capture_default_str();
+  cmd->add_option("--half-width", opt->halfWidth,
+                  "Half-width of the surface level set's narrow band, in voxels")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 64.0));
+  cmd->add_option("--blending", opt->blending,
+                  "conditional (thesis 3.3.2) or naive (Fig 3.19, for comparison)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"conditional", "naive"}));
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines (errors still)");
+  cmd->callback([opt, &run] { run = [opt] { return runBake(*opt); }; });
+}
+
+}  // namespace clay::cli

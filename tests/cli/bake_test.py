@@ -1,0 +1,291 @@
+"""`clay bake` and `clay info FILE.vdb`, checked with OpenVDB's own clients: vdb_print,
+vdb_tool and the Python module (Debian's python3-openvdb for /usr/bin/python3).
+
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+"""
+import glob
+import json
+import math
+import os
+import random
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import pyopenvdb as vdb
+
+CLAY = os.environ.get("CLAY", "clay")
+SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+EXAMPLES = os.path.join(SRC, "examples")
+DANCER = os.path.join(EXAMPLES, "dancer.model")
+COLLISION = os.path.join(EXAMPLES, "collision-two.model")
+SWAY = os.path.join(EXAMPLES, "dancer-sway.motion.jsonl")
+
+
+def run(*args, timeout=300):
+    return subprocess.run(list(args), capture_output=True, text=True, timeout=timeout)
+
+
+def clay(*args, timeout=300):
+    return run(CLAY, *args, timeout=timeout)
+
+
+class BakeTestCase(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="clay-bake-")
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def bake(self, *args):
+        r = clay("bake", *args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def leftovers(self):
+        return [f for f in os.listdir(self.dir) if ".tmp-" in f]
+
+
+class StaticFrame(BakeTestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmpc = tempfile.TemporaryDirectory(prefix="clay-bake-static-")
+        cls.file = os.path.join(cls.tmpc.name, "collision.vdb")
+        r = clay("bake", COLLISION, "--voxel", "0.1", "-o", cls.file)
+        assert r.returncode == 0, r.stderr
+        cls.stderr = r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmpc.cleanup()
+
+    def test_vdb_print_lists_the_four_grids(self):
+        r = run("vdb_print", "-l", self.file)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in ("density", "surface", "component", "Cd"):
+            self.assertIn(name, r.stdout)
+        self.assertIn("class: fog volume", r.stdout)
+        self.assertIn("class: level set", r.stdout)
+        self.assertIn("creator: clay", r.stdout)
+
+    def test_python_module_reads_classes_backgrounds_transforms_and_metadata(self):
+        density = vdb.read(self.file, "density")
+        surface = vdb.read(self.file, "surface")
+        colour = vdb.read(self.file, "Cd")
+        self.assertEqual(density.gridClass, "fog volume")
+        self.assertEqual(surface.gridClass, "level set")
+        self.assertEqual(density.background, 0.0)
+        self.assertAlmostEqual(surface.background, 3 * 0.1, places=6)
+        for g in (density, surface, colour):
+            self.assertEqual(g.transform.voxelSize(), (0.1, 0.1, 0.1))
+            self.assertEqual(g.metadata["frame"], 1)
+            self.assertEqual(g.metadata["isovalue"], 0.5)
+            self.assertTrue(g.metadata["creator"].startswith("clay "))
+            self.assertTrue(g.metadata["clay_model"].endswith("collision-two.model"))
+        self.assertEqual(density.activeVoxelCount(), colour.activeVoxelCount())
+        meta = vdb.readMetadata(self.file)
+        self.assertEqual(json.loads(meta["clay_components"]), ["Left/ball", "Right/ball"])
+
+    def test_voxel_values_are_the_field_at_voxel_centres(self):
+        density = vdb.read(self.file, "density")
+        voxels = [v for v in density.iterOnValues() if v["count"] == 1]
+        random.Random(3).shuffle(voxels)
+        voxels = voxels[:300]
+        pts = self.path("pts.txt")
+        with open(pts, "w") as f:
+            for v in voxels:
+                i, j, k = v["min"]
+                f.write(f"{i * 0.1!r} {j * 0.1!r} {k * 0.1!r}\n")
+        r = clay("field", COLLISION, "--points", pts, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        samples = json.loads(r.stdout)
+        self.assertEqual(len(samples), len(voxels))
+        for v, s in zip(voxels, samples):
+            self.assertAlmostEqual(v["value"], s["value"], delta=1e-6 * (1 + abs(s["value"])))
+
+    def test_vdb_tool_meshes_the_surface_level_set(self):
+        obj = self.path("surface.obj")
+        r = run("vdb_tool", "-read", self.file, "-ls2mesh", "-write", obj)
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        with open(obj) as f:
+            lines = f.read().splitlines()
+        verts = [tuple(map(float, l.split()[1:4])) for l in lines if l.startswith("v ")]
+        faces = [l for l in lines if l.startswith("f ")]
+        self.assertGreater(len(faces), 1000)
+        # Two balls of r_iso 2.165 centred at x = -1.5 and 1.5: the mesh spans about
+        # [-3.67, 3.67] in x and [-2.17, 2.17] in y and z.
+        xs = [v[0] for v in verts]
+        ys = [v[1] for v in verts]
+        self.assertAlmostEqual(max(xs), 1.5 + 2.165, delta=0.1)
+        self.assertAlmostEqual(min(xs), -1.5 - 2.165, delta=0.1)
+        self.assertAlmostEqual(max(ys), 2.165, delta=0.1)
+
+    def test_info_lists_grids_classes_voxel_size_and_metadata(self):
+        r = clay("info", self.file, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        info = json.loads(r.stdout)
+        grids = {g["name"]: g for g in info["grids"]}
+        self.assertEqual(set(grids), {"density", "surface", "component", "Cd"})
+        self.assertEqual(grids["density"]["class"], "fog volume")
+        self.assertEqual(grids["surface"]["class"], "level set")
+        self.assertEqual(grids["component"]["type"], "int32")
+        self.assertEqual(grids["component"]["background"], "-1")
+        self.assertEqual(grids["density"]["voxel_size"], [0.1, 0.1, 0.1])
+        self.assertEqual(grids["density"]["active_voxels"],
+                         vdb.read(self.file, "density").activeVoxelCount())
+        self.assertEqual(json.loads(grids["component"]["metadata"]["clay_components"]),
+                         ["Left/ball", "Right/ball"])
+        text = clay("info", self.file)
+        self.assertEqual(text.returncode, 0)
+        self.assertIn("grid density: float fog volume, voxel size 0.1", text.stdout)
+
+    def test_statistics_go_to_stderr(self):
+        self.assertIn("frame 1:", self.stderr)
+        self.assertIn("active voxels", self.stderr)
+        self.assertIn("baked 1 frame", self.stderr)
+
+
+class Sequence(BakeTestCase):
+    def test_motion_cache_frames_are_named_by_pattern_and_incremental(self):
+        r = self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5",
+                      "-o", self.path("sway.####.vdb"))
+        files = sorted(os.listdir(self.dir))
+        self.assertEqual(files, [f"sway.{i:04d}.vdb" for i in range(1, 6)])
+        self.assertIn("full sample, first frame", r.stderr)
+        self.assertEqual(r.stderr.count("incremental"), 4, r.stderr)
+        for i in range(1, 6):
+            g = vdb.read(self.path(f"sway.{i:04d}.vdb"), "density")
+            self.assertEqual(g.metadata["frame"], i)
+
+    def test_incremental_frames_equal_full_resamples(self):
+        self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density,Cd",
+                  "-o", self.path("inc.#.vdb"))
+        self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density,Cd",
+                  "--full", "-o", self.path("full.#.vdb"))
+        for i in range(1, 6):
+            for name in ("density", "Cd"):
+                a = vdb.read(self.path(f"inc.{i}.vdb"), name)
+                b = vdb.read(self.path(f"full.{i}.vdb"), name)
+                self.assertEqual(a.activeVoxelCount(), b.activeVoxelCount())
+                acc = b.getConstAccessor()
+                for v in a.iterOnValues():
+                    self.assertEqual(v["value"], acc.getValue(v["min"]))
+
+    def test_a_chunk_of_frames_equals_the_same_frames_of_a_whole_bake(self):
+        self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density",
+                  "-o", self.path("all.%04d.vdb"))
+        self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density",
+                  "--frames", "3-4", "-o", self.path("chunk.%04d.vdb"))
+        self.assertFalse(os.path.exists(self.path("chunk.0002.vdb")))
+        for i in (3, 4):
+            a = vdb.read(self.path(f"all.{i:04d}.vdb"), "density")
+            b = vdb.read(self.path(f"chunk.{i:04d}.vdb"), "density")
+            acc = b.getConstAccessor()
+            self.assertEqual(a.activeVoxelCount(), b.activeVoxelCount())
+            for v in a.iterOnValues():
+                self.assertEqual(v["value"], acc.getValue(v["min"]))
+
+    def test_skip_existing_resumes(self):
+        out = self.path("s.####.vdb")
+        self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--frames", "1-2",
+                  "--grids", "density", "-o", out)
+        before = os.path.getmtime(self.path("s.0001.vdb"))
+        r = self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5", "--skip-existing",
+                      "--grids", "density", "-o", out)
+        self.assertIn("skipped", r.stderr)
+        self.assertEqual(os.path.getmtime(self.path("s.0001.vdb")), before)
+        self.assertEqual(len(glob.glob(self.path("s.*.vdb"))), 5)
+
+    def test_grids_option_selects_and_half_shrinks(self):
+        self.bake(DANCER, "--voxel", "0.25", "--grids", "density", "-o", self.path("d.vdb"))
+        self.bake(DANCER, "--voxel", "0.25", "--grids", "density", "--half",
+                  "-o", self.path("h.vdb"))
+        info = json.loads(clay("info", self.path("h.vdb"), "--json").stdout)
+        self.assertEqual([g["name"] for g in info["grids"]], ["density"])
+        self.assertTrue(info["grids"][0]["half"])
+        self.assertLess(os.path.getsize(self.path("h.vdb")), os.path.getsize(self.path("d.vdb")))
+
+    def test_missing_directories_are_created(self):
+        self.bake(COLLISION, "--voxel", "0.2", "-o", self.path("a/b/c.vdb"))
+        self.assertTrue(os.path.exists(self.path("a/b/c.vdb")))
+
+
+class Refusals(BakeTestCase):
+    def test_over_max_voxels_refuses_before_writing_and_says_what_fits(self):
+        r = clay("bake", DANCER, "--voxel", "0.05", "--max-voxels", "1000000",
+                 "-o", self.path("big.vdb"))
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("--max-voxels 1000000", r.stderr)
+        self.assertIn("a voxel size of", r.stderr)
+        self.assertEqual(os.listdir(self.dir), [])
+        size = float(r.stderr.split("a voxel size of ")[1].split()[0])
+        r2 = clay("bake", DANCER, "--voxel", str(size), "--max-voxels", "1000000",
+                  "--grids", "density", "-o", self.path("fits.vdb"))
+        self.assertEqual(r2.returncode, 0, r2.stderr)
+
+    def test_bad_values_are_usage_errors(self):
+        cases = [
+            ("--voxel", "0", "-o", "x.vdb"),
+            ("--voxel", "0.5", "-o", "x.obj"),
+            ("--voxel", "0.5", "--frames", "1-3", "-o", "x.vdb"),        # no frame number
+            ("--voxel", "0.5", "--frames", "1-3", "-o", "x.##.y.vdb"),   # not before .vdb
+            ("--voxel", "0.5", "--frames", "3-1", "-o", "x.#.vdb"),
+            ("--voxel", "0.5", "--frames", "a-b", "-o", "x.#.vdb"),
+            ("--voxel", "0.5", "--grids", "densty", "-o", "x.vdb"),
+            ("--voxel", "0.5", "--motion", SWAY, "--frames", "1-9", "-o", "x.#.vdb"),
+        ]
+        for args in cases:
+            r = clay("bake", DANCER, *[a if not a.startswith("x.") else self.path(a)
+                                       for a in args])
+            self.assertEqual(r.returncode, 2, f"{args}: {r.stderr}")
+            self.assertTrue(r.stderr.strip(), args)
+            self.assertEqual(r.stdout, "", args)
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_unreadable_inputs_are_io_errors_and_script_errors_input_errors(self):
+        r = clay("bake", self.path("missing.model"), "--voxel", "1", "-o", self.path("x.vdb"))
+        self.assertEqual(r.returncode, 3, r.stderr)
+        bad = self.path("bad.jsonl")
+        with open(bad, "w") as f:
+            f.write('{"model": "dancer"}\n{"frame": 1, "primitives": [{"component": '
+                    '"Dancer/haed", "index": 0, "center": [0,0,0], "radius": 1, '
+                    '"strength": 1}]}\n')
+        r = clay("bake", DANCER, "--motion", bad, "--voxel", "1", "-o", self.path("x.#.vdb"))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("bad.jsonl:2:", r.stderr)
+        self.assertIn("Dancer/head", r.stderr)
+        self.assertFalse(glob.glob(self.path("x.*")))
+
+    def test_interrupted_bake_leaves_only_complete_frames(self):
+        out = self.path("int.####.vdb")
+        p = subprocess.Popen([CLAY, "bake", DANCER, "--motion", SWAY, "--voxel", "0.2", "--full",
+                              "-o", out], stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+        deadline = time.time() + 120
+        while not glob.glob(self.path("int.*.vdb")) and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.3)
+        p.send_signal(signal.SIGINT)
+        code = p.wait(timeout=60)
+        self.assertIn(code, (0, 130), code)
+        self.assertEqual(self.leftovers(), [])
+        for f in glob.glob(self.path("int.*.vdb")):
+            self.assertGreater(vdb.read(f, "density").activeVoxelCount(), 0)
+
+
+class Help(unittest.TestCase):
+    def test_bake_help_explains_every_option(self):
+        r = clay("bake", "--help")
+        self.assertEqual(r.returncode, 0)
+        for word in ("MODEL", "--anim", "--motion", "--frames", "--voxel", "--output", "--grids",
+                     "--half", "--full", "--skip-existing", "--max-voxels", "--half-width"):
+            self.assertIn(word, r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
