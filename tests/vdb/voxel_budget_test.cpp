@@ -28,7 +28,7 @@ TEST(VoxelBudget, SuggestedVoxelSizeFits) {
   const double h = 0.05;
   const auto estimate = vdb::estimateVoxels(s, h);
   const std::uint64_t limit = estimate.total() / 20;
-  const double bigger = vdb::voxelSizeToFit(estimate, h, limit);
+  const double bigger = vdb::voxelSizeToFit(s, h, limit);
   EXPECT_GT(bigger, h);
   EXPECT_LE(vdb::estimateVoxels(s, bigger).total(), limit);
 }
