@@ -177,6 +177,7 @@ int bake(const BakeOptions& opt) {
   int written = 0, skipped = 0;
   std::uintmax_t bytes = 0;
   std::uint64_t evaluations = 0, fullEvaluations = 0;
+  openvdb::FloatGrid::Ptr surface;
   for (int frame = range.first; frame <= range.last; ++frame) {
     const std::string path = pattern.path(frame);
     const int step = frame - range.first + 1;
@@ -204,7 +205,11 @@ int bake(const BakeOptions& opt) {
     if (grids.density) out.density = g.density;
     if (grids.component) out.component = g.component;
     if (grids.colour) out.colour = g.colour;
-    if (grids.surface) out.surface = vdb::surfaceFromDensity(*g.density, scene.iso, opt.halfWidth);
+    // The level set is rebuilt from the whole density: reuse it while nothing moves.
+    if (grids.surface && (!surface || stats.full || stats.changedPrimitives > 0)) {
+      surface = vdb::surfaceFromDensity(*g.density, scene.iso, opt.halfWidth);
+    }
+    out.surface = surface;
     vdb::FrameMetadata meta;
     meta.frame = frame;
     meta.iso = scene.iso;
@@ -229,9 +234,10 @@ int bake(const BakeOptions& opt) {
   }
   progress.message(fmt::format(
       "baked {} frame{} ({} skipped) in {:.2f} s, {:.2f} s a frame; {:.1f} MB written; {} "
-      "field contributions computed",
+      "field contributions computed ({} of them in full samples)",
       written, written == 1 ? "" : "s", skipped, progress.elapsed(),
-      written ? progress.elapsed() / written : 0.0, double(bytes) / 1e6, count(evaluations)));
+      written ? progress.elapsed() / written : 0.0, double(bytes) / 1e6, count(evaluations),
+      count(fullEvaluations)));
   return kExitOk;
 }
 
