@@ -40,10 +40,10 @@ struct Generator {
   }
 };
 
-// Adds sign * (contribution, 1) of p to every voxel of `leaf` that p influences; returns
-// the number of voxels evaluated.
-std::uint64_t accumulate(SumLeaf& leaf, const Primitive& p, std::int64_t sign, double voxelSize,
-                         double scale) {
+// Adds sign * (contribution, 1) of p to every voxel of `leaf` that p influences and marks
+// them in `dirty`; returns the number of voxels evaluated.
+std::uint64_t accumulate(SumLeaf& leaf, SumLeaf::NodeMaskType& dirty, const Primitive& p,
+                         std::int64_t sign, double voxelSize, double scale) {
   CoordBBox box = voxelBounds(p, voxelSize);
   box.intersect(leaf.getNodeBoundingBox());
   if (box.empty()) return 0;
@@ -69,7 +69,9 @@ std::uint64_t accumulate(SumLeaf& leaf, const Primitive& p, std::int64_t sign, d
         if (!(r2 < g.radius2)) continue;
         // llrint: one instruction in the default rounding mode, the same on every run.
         const auto q = static_cast<std::int64_t>(std::llrint(p.potential.valueSquared(r2) * scale));
-        data[SumLeaf::coordToOffset(Coord(x, y, z))] += sign * (q * kCountUnit + 1);
+        const openvdb::Index n = SumLeaf::coordToOffset(Coord(x, y, z));
+        data[n] += sign * (q * kCountUnit + 1);
+        dirty.setOn(n);
         ++evaluated;
       }
     }
@@ -143,7 +145,7 @@ size_t ComponentSums::leafCount() const {
   return n;
 }
 
-std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& changes) {
+std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& changes) {
   struct Entry {
     std::uint32_t component;
     Coord origin;
@@ -174,6 +176,7 @@ std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& chan
     std::uint32_t component;
     SumLeaf* leaf;
     size_t begin, end;
+    SumLeaf::NodeMaskType dirty;
   };
   std::vector<Task> tasks;
   for (size_t k = 0; k < entries.size();) {
@@ -183,7 +186,7 @@ std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& chan
       ++e;
     }
     SumLeaf* leaf = trees_[entries[k].component]->touchLeaf(entries[k].origin);
-    tasks.push_back({entries[k].component, leaf, k, e});
+    tasks.push_back({entries[k].component, leaf, k, e, {}});
     k = e;
   }
 
@@ -195,8 +198,9 @@ std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& chan
       SumLeaf& leaf = *tasks[t].leaf;
       for (size_t k = tasks[t].begin; k < tasks[t].end; ++k) {
         const auto& ch = changes[entries[k].change];
-        if (ch.before) local += accumulate(leaf, *ch.before, -1, voxelSize_, scale);
-        if (ch.after) local += accumulate(leaf, *ch.after, +1, voxelSize_, scale);
+        auto& dirty = tasks[t].dirty;
+        if (ch.before) local += accumulate(leaf, dirty, *ch.before, -1, voxelSize_, scale);
+        if (ch.after) local += accumulate(leaf, dirty, *ch.after, +1, voxelSize_, scale);
       }
       const std::int64_t* data = leaf.buffer().data();
       for (openvdb::Index n = 0; n < SumLeaf::SIZE; ++n) {
@@ -207,18 +211,26 @@ std::vector<Coord> ComponentSums::apply(const std::vector<PrimitiveChange>& chan
   });
   lastEvaluations_ = evaluations;
 
-  std::vector<Coord> origins;
-  origins.reserve(tasks.size());
+  std::vector<DirtyLeaf> dirty;
+  dirty.reserve(tasks.size());
+  for (const auto& t : tasks) dirty.push_back({t.leaf->origin(), t.dirty});
   for (const auto& t : tasks) {
-    const Coord origin = t.leaf->origin();
-    origins.push_back(origin);
-    if (t.leaf->isEmpty()) {
-      delete trees_[t.component]->stealNode<SumLeaf>(origin, 0, false);
+    if (t.leaf->isEmpty())
+      delete trees_[t.component]->stealNode<SumLeaf>(t.leaf->origin(), 0, false);
+  }
+  // Several components may share a leaf: one entry per origin, with the union of voxels.
+  std::sort(dirty.begin(), dirty.end(),
+            [](const DirtyLeaf& a, const DirtyLeaf& b) { return a.origin < b.origin; });
+  size_t out = 0;
+  for (size_t k = 0; k < dirty.size(); ++k) {
+    if (out > 0 && dirty[out - 1].origin == dirty[k].origin) {
+      dirty[out - 1].voxels |= dirty[k].voxels;
+    } else {
+      dirty[out++] = dirty[k];
     }
   }
-  std::sort(origins.begin(), origins.end());
-  origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
-  return origins;
+  dirty.resize(out);
+  return dirty;
 }
 
 }  // namespace clay::vdb

@@ -45,6 +45,13 @@ struct PrimitiveChange {
   const Primitive* after = nullptr;
 };
 
+/// Where sums may have changed: the voxels of one 8³ leaf that some changed primitive
+/// influences (before or after the change).
+struct DirtyLeaf {
+  openvdb::Coord origin;
+  SumLeaf::NodeMaskType voxels;
+};
+
 class ComponentSums {
  public:
   /// `voxelSize` in world units (> 0); voxel (i,j,k) has its centre at (i,j,k) * voxelSize.
@@ -53,9 +60,9 @@ class ComponentSums {
   ComponentSums(double voxelSize, int fractionBits, size_t componentCount);
 
   /// Applies the changes: every voxel within the old or new area of influence of a changed
-  /// primitive is updated, and no other. Returns the origins of the 8³ leaves touched
-  /// (sorted, unique), i.e. where some component's sum may have changed. Parallel.
-  std::vector<openvdb::Coord> apply(const std::vector<PrimitiveChange>& changes);
+  /// primitive is updated, and no other. Returns those voxels, by leaf (sorted by origin,
+  /// one entry per leaf): outside them no component's sum changed. Parallel.
+  std::vector<DirtyLeaf> apply(const std::vector<PrimitiveChange>& changes);
 
   /// The accumulator tree of component c (never null).
   const SumTree& tree(size_t c) const { return *trees_[c]; }

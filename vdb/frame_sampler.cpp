@@ -100,7 +100,7 @@ SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
   }
   sums_ = std::make_unique<ComponentSums>(
       options_.voxelSize, ComponentSums::fractionBitsFor(sums, counts), scene.components.size());
-  const auto origins = sums_->apply(changes);
+  const auto dirty = sums_->apply(changes);
   grids_.density = openvdb::FloatGrid::create(0.0f);
   grids_.component = openvdb::Int32Grid::create(-1);
   grids_.colour = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
@@ -114,7 +114,7 @@ SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
   stats.fullReason = std::move(reason);
   stats.changedPrimitives = changes.size();
   stats.evaluations = sums_->lastEvaluations();
-  stats.combinedVoxels = combine(origins);
+  stats.combinedVoxels = combine(dirty);
   stats.activeVoxels = grids_.density->activeVoxelCount();
   return stats;
 }
@@ -149,15 +149,15 @@ SampleStats FrameSampler::update(const Scene& scene) {
     stats.activeVoxels = grids_.density->activeVoxelCount();
     return stats;
   }
-  const auto origins = sums_->apply(changes);  // reads the old primitives: before remember
+  const auto dirty = sums_->apply(changes);  // reads the old primitives: before remember
   remember(scene);
   stats.evaluations = sums_->lastEvaluations();
-  stats.combinedVoxels = combine(origins);
+  stats.combinedVoxels = combine(dirty);
   stats.activeVoxels = grids_.density->activeVoxelCount();
   return stats;
 }
 
-std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
+std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
   using FloatLeaf = openvdb::FloatTree::LeafNodeType;
   using IntLeaf = openvdb::Int32Tree::LeafNodeType;
   using ColourLeaf = openvdb::Vec3STree::LeafNodeType;
@@ -170,80 +170,94 @@ std::uint64_t FrameSampler::combine(const std::vector<Coord>& origins) {
     ColourLeaf* colour;
   };
   std::vector<Target> targets;
-  targets.reserve(origins.size());
-  for (const Coord& o : origins) {
-    targets.push_back(
-        {densityTree.touchLeaf(o), componentTree.touchLeaf(o), colourTree.touchLeaf(o)});
+  targets.reserve(dirty.size());
+  for (const DirtyLeaf& d : dirty) {
+    targets.push_back({densityTree.touchLeaf(d.origin), componentTree.touchLeaf(d.origin),
+                       colourTree.touchLeaf(d.origin)});
   }
 
   const double h = options_.voxelSize;
   const double iso = iso_;
   const BlendingRule rule = options_.rule;
   std::atomic<std::uint64_t> combined{0};
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, origins.size()), [&](const auto& r) {
-    std::vector<const SumLeaf*> leaves;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
+    std::vector<const std::int64_t*> sums;
     std::vector<std::uint32_t> owners;
     std::vector<ComponentTerm> terms;
     for (size_t t = r.begin(); t != r.end(); ++t) {
-      const Coord& o = origins[t];
+      const Coord& o = dirty[t].origin;
       // A component with a voxel here has a primitive box holding that voxel's centre.
       Aabb box;
       box.extend(Vec3((o.x() - 1) * h, (o.y() - 1) * h, (o.z() - 1) * h));
       box.extend(Vec3((o.x() + 8) * h, (o.y() + 8) * h, (o.z() + 8) * h));
-      leaves.clear();
+      sums.clear();
       owners.clear();
+      FloatLeaf::NodeMaskType influenced;
       for (std::uint32_t c : componentIndex_.query(box)) {
         if (const SumLeaf* leaf = sums_->tree(c).probeConstLeaf(o)) {
-          leaves.push_back(leaf);
+          sums.push_back(leaf->buffer().data());
           owners.push_back(c);
+          influenced |= leaf->getValueMask();
         }
       }
+      // Outside the dirty voxels nothing changed, values nor activity.
+      FloatLeaf::NodeMaskType todo = influenced, gone = dirty[t].voxels;
+      todo &= dirty[t].voxels;
+      gone -= influenced;
+      combined += todo.countOn();
       Target& target = targets[t];
-      // Only voxels some component influences need a value; the rest are (or become)
-      // background.
-      FloatLeaf::NodeMaskType any;
-      for (const SumLeaf* leaf : leaves) any |= leaf->getValueMask();
-      combined += any.countOn();
-      FloatLeaf::NodeMaskType stale = target.density->getValueMask();
-      stale -= any;
-      for (auto it = stale.beginOn(); it; ++it) {
-        target.density->setValueOff(it.pos(), 0.0f);
-        target.component->setValueOff(it.pos(), -1);
-        target.colour->setValueOff(it.pos(), openvdb::Vec3s(0.0f));
+      float* density = target.density->buffer().data();
+      std::int32_t* component = target.component->buffer().data();
+      openvdb::Vec3s* colour = target.colour->buffer().data();
+      for (auto it = gone.beginOn(); it; ++it) {
+        density[it.pos()] = 0.0f;
+        component[it.pos()] = -1;
+        colour[it.pos()] = openvdb::Vec3s(0.0f);
       }
-      for (auto it = any.beginOn(); it; ++it) {
+      for (auto it = todo.beginOn(); it; ++it) {
         const openvdb::Index n = it.pos();
         terms.clear();
-        for (size_t k = 0; k < leaves.size(); ++k) {
-          const std::int64_t acc = leaves[k]->getValue(n);
+        for (size_t k = 0; k < sums.size(); ++k) {
+          const std::int64_t acc = sums[k][n];
           if (contributionCount(acc) == 0) continue;
           ComponentTerm term;
           term.component = owners[k];
           term.f = sums_->toField(fixedSum(acc));
           terms.push_back(term);
         }
+        if (terms.size() == 1) {
+          // A lone component: its own field, winner and colour (what combineTerms and the
+          // weighted mean give, without their rounding).
+          const bool positive = terms[0].f > 0.0;
+          density[n] = positive ? static_cast<float>(terms[0].f) : 0.0f;
+          component[n] = positive ? static_cast<std::int32_t>(terms[0].component) : -1;
+          colour[n] = positive ? colours_[terms[0].component] : openvdb::Vec3s(0.0f);
+          continue;
+        }
         const FieldSample s = combineTerms<false>(terms.data(), terms.size(), blending_, iso, rule);
         double weight = 0.0;
-        openvdb::Vec3d colour(0.0);
+        openvdb::Vec3d mix(0.0);
         for (const auto& term : terms) {
           if (term.f > 0.0) {
             weight += term.f;
-            colour += term.f * openvdb::Vec3d(colours_[term.component]);
+            mix += term.f * openvdb::Vec3d(colours_[term.component]);
           }
         }
-        target.density->setValueOn(n, static_cast<float>(s.value));
-        target.component->setValueOn(n, s.component);
-        target.colour->setValueOn(
-            n, weight > 0.0 ? openvdb::Vec3s(colour / weight) : openvdb::Vec3s(0.0f));
+        density[n] = static_cast<float>(s.value);
+        component[n] = s.component;
+        colour[n] = weight > 0.0 ? openvdb::Vec3s(mix / weight) : openvdb::Vec3s(0.0f);
       }
+      target.density->setValueMask(influenced);
+      target.component->setValueMask(influenced);
+      target.colour->setValueMask(influenced);
     }
   });
 
-  for (size_t t = 0; t < origins.size(); ++t) {
+  for (size_t t = 0; t < dirty.size(); ++t) {
     if (targets[t].density->isEmpty()) {
-      removeLeaf(densityTree, origins[t]);
-      removeLeaf(componentTree, origins[t]);
-      removeLeaf(colourTree, origins[t]);
+      removeLeaf(densityTree, dirty[t].origin);
+      removeLeaf(componentTree, dirty[t].origin);
+      removeLeaf(colourTree, dirty[t].origin);
     }
   }
   // Internal nodes left without leaves become background tiles, as in a fresh sample.

@@ -67,9 +67,9 @@ class FrameSampler {
 
  private:
   SampleStats resample(const Scene& scene, std::string reason);
-  /// Recombines the ABC value of every influenced voxel of the given leaves; returns how
-  /// many voxels that was.
-  std::uint64_t combine(const std::vector<openvdb::Coord>& origins);
+  /// Recombines the ABC value of the given voxels (those whose sums may have changed);
+  /// returns how many are influenced.
+  std::uint64_t combine(const std::vector<DirtyLeaf>& dirty);
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.
   std::optional<std::string> structuralChange(const Scene& scene) const;
   void remember(const Scene& scene);
