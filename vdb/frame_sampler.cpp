@@ -181,9 +181,10 @@ std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
   const BlendingRule rule = options_.rule;
   std::atomic<std::uint64_t> combined{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
-    std::vector<const std::int64_t*> sums;
+    std::vector<const SumLeaf*> sums;
     std::vector<std::uint32_t> owners;
     std::vector<ComponentTerm> terms;
+    std::vector<std::uint32_t> start(FloatLeaf::SIZE + 1);
     for (size_t t = r.begin(); t != r.end(); ++t) {
       const Coord& o = dirty[t].origin;
       // A component with a voxel here has a primitive box holding that voxel's centre.
@@ -195,7 +196,7 @@ std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
       FloatLeaf::NodeMaskType influenced;
       for (std::uint32_t c : componentIndex_.query(box)) {
         if (const SumLeaf* leaf = sums_->tree(c).probeConstLeaf(o)) {
-          sums.push_back(leaf->buffer().data());
+          sums.push_back(leaf);
           owners.push_back(c);
           influenced |= leaf->getValueMask();
         }
@@ -214,33 +215,47 @@ std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
         component[it.pos()] = -1;
         colour[it.pos()] = openvdb::Vec3s(0.0f);
       }
+      // Each voxel's terms, in component order, gathered leaf by leaf over the voxels each
+      // component influences (a voxel sees few of the components whose leaves are here).
+      std::fill(start.begin(), start.end(), 0u);
+      for (const SumLeaf* leaf : sums) {
+        FloatLeaf::NodeMaskType mine = leaf->getValueMask();
+        mine &= todo;
+        for (auto it = mine.beginOn(); it; ++it) ++start[it.pos() + 1];
+      }
+      for (size_t n = 0; n < FloatLeaf::SIZE; ++n) start[n + 1] += start[n];
+      terms.resize(start[FloatLeaf::SIZE]);
+      for (size_t k = 0; k < sums.size(); ++k) {
+        FloatLeaf::NodeMaskType mine = sums[k]->getValueMask();
+        mine &= todo;
+        const std::int64_t* acc = sums[k]->buffer().data();
+        for (auto it = mine.beginOn(); it; ++it) {
+          ComponentTerm& term = terms[start[it.pos()]++];
+          term.component = owners[k];
+          term.f = sums_->toField(fixedSum(acc[it.pos()]));
+        }
+      }
+      // start[n] now ends voxel n's terms; they begin where voxel n - 1's end.
       for (auto it = todo.beginOn(); it; ++it) {
         const openvdb::Index n = it.pos();
-        terms.clear();
-        for (size_t k = 0; k < sums.size(); ++k) {
-          const std::int64_t acc = sums[k][n];
-          if (contributionCount(acc) == 0) continue;
-          ComponentTerm term;
-          term.component = owners[k];
-          term.f = sums_->toField(fixedSum(acc));
-          terms.push_back(term);
-        }
-        if (terms.size() == 1) {
+        const ComponentTerm* first = terms.data() + (n == 0 ? 0 : start[n - 1]);
+        const size_t count = start[n] - (n == 0 ? 0 : start[n - 1]);
+        if (count == 1) {
           // A lone component: its own field, winner and colour (what combineTerms and the
           // weighted mean give, without their rounding).
-          const bool positive = terms[0].f > 0.0;
-          density[n] = positive ? static_cast<float>(terms[0].f) : 0.0f;
-          component[n] = positive ? static_cast<std::int32_t>(terms[0].component) : -1;
-          colour[n] = positive ? colours_[terms[0].component] : openvdb::Vec3s(0.0f);
+          const bool positive = first[0].f > 0.0;
+          density[n] = positive ? static_cast<float>(first[0].f) : 0.0f;
+          component[n] = positive ? static_cast<std::int32_t>(first[0].component) : -1;
+          colour[n] = positive ? colours_[first[0].component] : openvdb::Vec3s(0.0f);
           continue;
         }
-        const FieldSample s = combineTerms<false>(terms.data(), terms.size(), blending_, iso, rule);
+        const FieldSample s = combineTerms<false>(first, count, blending_, iso, rule);
         double weight = 0.0;
         openvdb::Vec3d mix(0.0);
-        for (const auto& term : terms) {
-          if (term.f > 0.0) {
-            weight += term.f;
-            mix += term.f * openvdb::Vec3d(colours_[term.component]);
+        for (const ComponentTerm* term = first; term != first + count; ++term) {
+          if (term->f > 0.0) {
+            weight += term->f;
+            mix += term->f * openvdb::Vec3d(colours_[term->component]);
           }
         }
         density[n] = static_cast<float>(s.value);
