@@ -225,12 +225,13 @@ int bake(const BakeOptions& opt) {
     gTemporary[0] = 0;
     ++written;
     progress.step(
-        step, fmt::format(
-                  "frame {}: {} in {:.2f} s; {} active voxels, {} ({} primitives changed; {} "
-                  "voxels re-evaluated, {} contributions)",
-                  frame, path, progress.elapsed() - t0, count(stats.activeVoxels),
-                  stats.full ? "full sample, " + stats.fullReason : "incremental",
-                  stats.changedPrimitives, count(stats.combinedVoxels), count(stats.evaluations)));
+        step,
+        fmt::format("frame {}: {} in {:.2f} s; {} active voxels, {} ({} primitive{} changed; {} "
+                    "voxels re-evaluated, {} contributions)",
+                    frame, path, progress.elapsed() - t0, count(stats.activeVoxels),
+                    stats.full ? "full sample, " + stats.fullReason : "incremental",
+                    stats.changedPrimitives, stats.changedPrimitives == 1 ? "" : "s",
+                    count(stats.combinedVoxels), count(stats.evaluations)));
   }
   progress.message(fmt::format(
       "baked {} frame{} ({} skipped) in {:.2f} s, {:.2f} s a frame; {:.1f} MB written; {} "
