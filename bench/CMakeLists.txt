@@ -8,3 +8,14 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.field.runs
     COMMAND clay_field_bench --benchmark_filter=Dancer/ABC/value --benchmark_min_time=0.01)
 endif()
+
+# Thesis Appendix B re-run on the sparse grids: naive dense vs full sparse resample vs
+# incremental update (docs/benchmarks/appendix-b.md). A plain program, std::chrono timing.
+add_executable(clay_appendix_b_bench appendix_b_bench.cpp)
+target_link_libraries(clay_appendix_b_bench PRIVATE clay_vdb clay_core TBB::tbb clay_warnings)
+
+# A smoke test, not a timing: tiny sizes, and the incremental grids are checked bit for bit.
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.appendix_b.runs COMMAND clay_appendix_b_bench --quick)
+  set_tests_properties(bench.appendix_b.runs PROPERTIES TIMEOUT 120)
+endif()
