@@ -67,7 +67,8 @@ std::uint64_t accumulate(SumLeaf& leaf, SumLeaf::NodeMaskType& dirty, const Prim
         const Vec3 centre(x * voxelSize, y * voxelSize, z * voxelSize);
         const double r2 = g.distance2(centre);
         if (!(r2 < g.radius2)) continue;
-        // llrint: one instruction in the default rounding mode, the same on every run.
+        // llrint rounds in the default mode, the same on every run (a libm call unless
+        // built with -fno-math-errno).
         const auto q = static_cast<std::int64_t>(std::llrint(p.potential.valueSquared(r2) * scale));
         const openvdb::Index n = SumLeaf::coordToOffset(Coord(x, y, z));
         data[n] += sign * (q * kCountUnit + 1);
