@@ -25,6 +25,20 @@ void removeLeaf(TreeT& tree, const Coord& origin) {
   delete tree.template stealNode<typename TreeT::LeafNodeType>(origin, tree.background(), false);
 }
 
+// The fixed-point scale of a scene's component sums (see ComponentSums::fractionBitsFor).
+int fractionBitsOf(const Scene& scene) {
+  std::vector<double> sums(scene.components.size(), 0.0);
+  std::vector<std::uint32_t> counts(scene.components.size(), 0);
+  for (size_t c = 0; c < scene.components.size(); ++c) {
+    const auto& comp = scene.components[c];
+    counts[c] = comp.primitiveCount;
+    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
+      sums[c] += std::abs(scene.primitives[comp.firstPrimitive + k].strength());
+    }
+  }
+  return ComponentSums::fractionBitsFor(sums, counts);
+}
+
 }  // namespace
 
 FrameSampler::FrameSampler(SamplerOptions options) : options_(options) {}
@@ -49,16 +63,7 @@ std::optional<std::string> FrameSampler::structuralChange(const Scene& scene) co
     }
   }
   if (!(scene.blending == blending_)) return "the blending graph changed";
-  std::vector<double> sums(scene.components.size(), 0.0);
-  std::vector<std::uint32_t> counts(scene.components.size(), 0);
-  for (size_t c = 0; c < scene.components.size(); ++c) {
-    const auto& comp = scene.components[c];
-    counts[c] = comp.primitiveCount;
-    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
-      sums[c] += std::abs(scene.primitives[comp.firstPrimitive + k].strength());
-    }
-  }
-  if (ComponentSums::fractionBitsFor(sums, counts) != sums_->fractionBits()) {
+  if (fractionBitsOf(scene) != sums_->fractionBits()) {
     return "strengths changed the fixed-point scale";
   }
   return std::nullopt;
@@ -85,21 +90,17 @@ void FrameSampler::remember(const Scene& scene) {
 }
 
 SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
-  std::vector<double> sums(scene.components.size(), 0.0);
-  std::vector<std::uint32_t> counts(scene.components.size(), 0);
   std::vector<PrimitiveChange> changes;
   changes.reserve(scene.primitives.size());
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
-    counts[c] = comp.primitiveCount;
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       const Primitive& p = scene.primitives[comp.firstPrimitive + k];
-      sums[c] += std::abs(p.strength());
       changes.push_back({static_cast<std::uint32_t>(c), nullptr, &p});
     }
   }
-  sums_ = std::make_unique<ComponentSums>(
-      options_.voxelSize, ComponentSums::fractionBitsFor(sums, counts), scene.components.size());
+  sums_ = std::make_unique<ComponentSums>(options_.voxelSize, fractionBitsOf(scene),
+                                          scene.components.size());
   const auto dirty = sums_->apply(changes);
   grids_.density = openvdb::FloatGrid::create(0.0f);
   grids_.component = openvdb::Int32Grid::create(-1);
