@@ -8,6 +8,7 @@
 #include <optional>
 #include <tuple>
 
+#include "core/derived_components.h"
 #include "core/error.h"
 #include "core/json_lines.h"
 #include "core/suggest.h"
@@ -54,21 +55,17 @@ struct MotionCache::ParsedFrame {
 
 MotionCache::MotionCache(const Scene& model, const std::string& path)
     : path_(path),
-      base_(model),
+      base_(frameBaseScene(model)),
       modelComponentCount_(static_cast<int>(model.components.size())),
       modelBlending_(model.blending),
       iso_(model.iso) {
   for (int c = 0; c < modelComponentCount_; ++c) {
-    SceneComponent& comp = base_.components[static_cast<size_t>(c)];
+    const SceneComponent& comp = model.components[static_cast<size_t>(c)];
     modelPrimitives_.emplace_back(
         model.primitives.begin() + comp.firstPrimitive,
         model.primitives.begin() + comp.firstPrimitive + comp.primitiveCount);
-    comp.world = Mat4::Identity();
-    comp.firstPrimitive = comp.primitiveCount = 0;
     componentIndex_.emplace(comp.name, c);
   }
-  base_.primitives.clear();
-  base_.localPrimitives.clear();
   scan();
   blendDerivedComponents();
   file_.open(path, std::ios::binary);
@@ -284,16 +281,7 @@ int MotionCache::resolveComponent(const std::string& name, bool mayDerive) {
       return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
     });
     if (suffix.empty() || !clean) return -1;
-    const SceneComponent& from = base_.components[static_cast<size_t>(parent->second)];
-    SceneComponent derived;
-    derived.name = name;
-    derived.definition = suffix;
-    derived.object = from.object;
-    derived.joint = false;
-    derived.colour = from.colour;
-    const auto object = static_cast<size_t>(from.object);  // `from` dies as components grow
-    const int index = base_.addComponent(std::move(derived), {});
-    base_.objects[object].components.push_back(index);
+    const int index = addDerivedComponent(base_, parent->second, suffix);
     derivedParent_.push_back(parent->second);
     componentIndex_.emplace(name, index);
     return index;
@@ -321,19 +309,7 @@ std::string MotionCache::unknownComponentMessage(const std::string& name) const 
 }
 
 void MotionCache::blendDerivedComponents() {
-  for (size_t d = 0; d < derivedParent_.size(); ++d) {
-    const int self = modelComponentCount_ + static_cast<int>(d);
-    const int parent = derivedParent_[d];
-    base_.blending.addPair(self, parent);
-    for (const auto other : modelBlending_.blendableWith(parent)) {
-      base_.blending.addPair(self, static_cast<int>(other));
-    }
-    for (size_t e = 0; e < d; ++e) {
-      if (derivedParent_[e] == parent) {
-        base_.blending.addPair(self, modelComponentCount_ + static_cast<int>(e));
-      }
-    }
-  }
+  clay::blendDerivedComponents(base_, modelBlending_, modelComponentCount_, derivedParent_);
 }
 
 MotionCache::ParsedFrame MotionCache::readFrame(int frame) {
