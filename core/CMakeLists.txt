@@ -1,13 +1,25 @@
 # core/: the model of the thesis. No OpenVDB, Embree, VTK or OIIO here.
 add_library(clay_core STATIC
+  anim_parser.cpp
+  anim_parser_names.cpp
+  anim_parser_parameters.cpp
+  animation.cpp
   blending.cpp
+  coherence.cpp
   colour.cpp
+  dance.cpp
+  derived_components.cpp
+  distance_constraint.cpp
   error.cpp
   field.cpp
+  flesh.cpp
+  flesh_motion.cpp
   json_lines.cpp
+  knobs.cpp
   math.cpp
   model_parser.cpp
   motion_cache.cpp
+  motion_cache_writer.cpp
   positioning.cpp
   potential.cpp
   primitive.cpp
