@@ -1,8 +1,12 @@
 # cli/: the `clay` command (CLI11).
 add_executable(clay
+  anim_inputs.cpp
+  animate_command.cpp
   bake_command.cpp
+  cli_support.cpp
   field_command.cpp
   info_command.cpp
+  interrupt.cpp
   main.cpp
   points_file.cpp
   progress.cpp

@@ -3,17 +3,18 @@
 // primitives moved.
 #include <fmt/format.h>
 
-#include <unistd.h>
 #include <climits>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "cli/anim_inputs.h"
+#include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "core/error.h"
 #include "core/motion_cache.h"
@@ -30,6 +31,7 @@ namespace {
 struct BakeOptions {
   std::string model;
   std::string anim;
+  AnimInputs inputs;
   std::string motion;
   std::string frames;
   double voxel = 0.0;
@@ -43,36 +45,6 @@ struct BakeOptions {
   std::string blending = "conditional";
   bool quiet = false;
 };
-
-// The temporary file being written, removed if the bake is interrupted (a signal handler
-// may only call async-signal-safe functions: unlink and _exit).
-char gTemporary[4096] = {0};
-
-extern "C" void onInterrupt(int sig) {
-  if (gTemporary[0]) ::unlink(gTemporary);
-  ::_exit(128 + sig);
-}
-
-FrameRange parseFrames(const std::string& text, const FrameRange& available) {
-  if (text.empty()) return available;
-  int a = 0, b = 0;
-  char dash = 0, extra = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
-  FrameRange r;
-  if (n == 1) {
-    r = {a, a};
-  } else if (n == 3 && dash == '-') {
-    r = {a, b};
-  } else {
-    throw Error(fmt::format("--frames '{}': expected A-B (e.g. 1-48) or one frame number", text));
-  }
-  if (r.last < r.first) throw Error(fmt::format("--frames {}: the range is backwards", text));
-  if (!available.contains(r.first) || !available.contains(r.last)) {
-    throw Error(fmt::format("--frames {}: the input has frames {} to {}", text, available.first,
-                            available.last));
-  }
-  return r;
-}
 
 struct GridChoice {
   bool density = false, surface = false, component = false, colour = false;
@@ -106,13 +78,6 @@ std::string count(std::uint64_t n) {
 
 int bake(const BakeOptions& opt);
 
-// A bad --frames, -o, --grids or --voxel value is a command-line error (exit 2), whatever
-// layer noticed it.
-class UsageError : public Error {
- public:
-  using Error::Error;
-};
-
 int runBake(const BakeOptions& opt) {
   try {
     return bake(opt);
@@ -122,23 +87,11 @@ int runBake(const BakeOptions& opt) {
   }
 }
 
-template <class F>
-auto asUsage(F&& f) {
-  try {
-    return f();
-  } catch (const UsageError&) {
-    throw;
-  } catch (const Error& e) {
-    throw UsageError(e.what());
-  }
-}
-
 int bake(const BakeOptions& opt) {
-  if (!opt.anim.empty()) {
-    throw UsageError(
-        "--anim: animation scripts are not read yet (they come with the animation engine); "
-        "bake a motion cache with --motion CACHE.jsonl");
+  if (opt.anim.empty() && (!opt.inputs.sets.empty() || !opt.inputs.knobs.empty())) {
+    throw UsageError("--set and --knob change an animation script's parameters: give --anim");
   }
+  if (!opt.anim.empty()) overrideTexts(opt.inputs);  // a malformed --knob: usage error now
   if (!(opt.voxel > 0.0) || !std::isfinite(opt.voxel)) {
     throw UsageError(
         fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
@@ -148,13 +101,23 @@ int bake(const BakeOptions& opt) {
   const FrameRange any{INT_MIN / 2, INT_MAX / 2};
   const FrameRange staticRange =
       opt.frames.empty() ? FrameRange{1, 1} : asUsage([&] { return parseFrames(opt.frames, any); });
-  if (opt.motion.empty()) {
+  if (opt.motion.empty() && opt.anim.empty()) {
     asUsage([&] { return vdb::FramePattern(opt.output, staticRange.count() == 1); });
   }
   const Scene model = loadScene(opt.model);
   std::unique_ptr<FrameSource> source;
   if (!opt.motion.empty()) {
     source = std::make_unique<MotionCache>(model, opt.motion);
+  } else if (!opt.anim.empty()) {
+    std::optional<FrameRange> animRange;
+    if (!opt.frames.empty()) {
+      animRange = asUsage([&] { return parseFrames(opt.frames, FrameRange{0, INT_MAX / 2}); });
+    }
+    auto animation = openAnimation(model, opt.anim, opt.inputs, animRange);
+    for (const std::string& w : animation->warnings()) {
+      std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
+    }
+    source = std::move(animation);
   } else {
     source = std::make_unique<StaticFrameSource>(model, staticRange);
   }
@@ -169,9 +132,7 @@ int bake(const BakeOptions& opt) {
   vdb::WriteOptions wo;
   wo.half = opt.half;
 
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
-  std::signal(SIGHUP, onInterrupt);
+  installInterruptHandlers();
 
   Progress progress("frames", range.count(), opt.quiet);
   int written = 0, skipped = 0;
@@ -220,9 +181,9 @@ int bake(const BakeOptions& opt) {
     const auto parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     const std::string temp = vdb::temporaryPathFor(path);
-    std::snprintf(gTemporary, sizeof gTemporary, "%s", temp.c_str());
+    guardTemporary(temp);
     bytes += vdb::writeFrame(path, out, meta, wo);
-    gTemporary[0] = 0;
+    guardTemporary("");
     ++written;
     progress.step(
         step,
@@ -253,14 +214,17 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
       "the voxels where primitives changed since the previous one; the result equals a full "
       "resample bit for bit. Progress and per-frame statistics go to stderr.");
   cmd->add_option("MODEL", opt->model, "Modelling script (.model)")->required();
-  auto* anim = cmd->add_option("--anim", opt->anim, "Animation script to run while baking");
+  auto* anim = cmd->add_option("--anim", opt->anim,
+                               "Animation script (.anim) to run while baking, frames from 0 "
+                               "up; the same frames as baking what `clay animate` writes");
+  addAnimInputOptions(cmd, opt->inputs);
   cmd->add_option("--motion", opt->motion,
                   "Motion cache (JSON Lines, docs/motion-cache.md) giving every frame's "
                   "primitives; a frame range of it can be baked on its own")
       ->excludes(anim);
   cmd->add_option("--frames", opt->frames,
-                  "Frames to bake, A-B or N (default: every frame of the motion cache; "
-                  "frame 1 for a model alone)");
+                  "Frames to bake, A-B or N (default: every frame of the motion cache, the "
+                  "animation script's frames, or frame 1 for a model alone)");
   cmd->add_option("--voxel", opt->voxel, "Voxel size in world units")->required();
   cmd->add_option("-o,--output", opt->output,
                   "Output file pattern: #### pads the frame number to 4 digits, # does not "

@@ -13,5 +13,6 @@ using CommandRun = std::function<int()>;
 void addInfoCommand(CLI::App& app, CommandRun& run);
 void addFieldCommand(CLI::App& app, CommandRun& run);
 void addBakeCommand(CLI::App& app, CommandRun& run);
+void addAnimateCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace clay::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   addInfoCommand(app, run);
   addFieldCommand(app, run);
   addBakeCommand(app, run);
+  addAnimateCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

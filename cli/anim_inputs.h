@@ -1,0 +1,37 @@
+// The options shared by the commands that run an animation script (`clay animate`,
+// `clay bake --anim`): --set and --knob override the script's parameters.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/animation.h"
+#include "core/scene.h"
+#include "core/source.h"
+
+namespace clay::cli {
+
+struct AnimInputs {
+  std::vector<std::string> sets;   ///< --set 'STATEMENT', e.g. 'damping 0.9'.
+  std::vector<std::string> knobs;  ///< --knob NAME=K.
+};
+
+/// Registers --set and --knob on `cmd`.
+void addAnimInputOptions(CLI::App* cmd, AnimInputs& inputs);
+
+/// The overrides as script texts, in command-line order: each --set as written (named
+/// "--set" in diagnostics), each --knob NAME=K as `knob NAME K` (named "--knob").
+/// Throws UsageError for a --knob without '='.
+std::vector<SourceText> overrideTexts(const AnimInputs& inputs);
+
+/// Loads `animPath` for `model` with the overrides and sets up the engine over `range`
+/// (the script's frames when absent). Throws IoError, ScriptError, ModelError.
+std::unique_ptr<AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
+                                               const AnimInputs& inputs,
+                                               std::optional<FrameRange> range);
+
+}  // namespace clay::cli

@@ -1,0 +1,30 @@
+#include "cli/cli_support.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace clay::cli {
+
+FrameRange parseFrames(const std::string& text, const FrameRange& available) {
+  if (text.empty()) return available;
+  int a = 0, b = 0;
+  char dash = 0, extra = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
+  FrameRange r;
+  if (n == 1) {
+    r = {a, a};
+  } else if (n == 3 && dash == '-') {
+    r = {a, b};
+  } else {
+    throw Error(fmt::format("--frames '{}': expected A-B (e.g. 1-48) or one frame number", text));
+  }
+  if (r.last < r.first) throw Error(fmt::format("--frames {}: the range is backwards", text));
+  if (!available.contains(r.first) || !available.contains(r.last)) {
+    throw Error(fmt::format("--frames {}: the input has frames {} to {}", text, available.first,
+                            available.last));
+  }
+  return r;
+}
+
+}  // namespace clay::cli
