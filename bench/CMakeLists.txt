@@ -19,3 +19,14 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.appendix_b.runs COMMAND clay_appendix_b_bench --quick)
   set_tests_properties(bench.appendix_b.runs PROPERTIES TIMEOUT 120)
 endif()
+
+# Frames per second of the animation engine on the flesh examples (docs/benchmarks/animate.md).
+add_executable(clay_animate_bench animate_bench.cpp)
+target_link_libraries(clay_animate_bench PRIVATE clay_core clay_warnings)
+target_compile_definitions(clay_animate_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A smoke test, not a timing: every case sets up and runs its first frames.
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.animate.runs COMMAND clay_animate_bench --quick)
+  set_tests_properties(bench.animate.runs PROPERTIES TIMEOUT 120)
+endif()
