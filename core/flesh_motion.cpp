@@ -1,12 +1,13 @@
 #include "core/flesh_motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "core/distance_constraint.h"
 #include "core/error.h"
-#include "core/spatial_index.h"
 
 namespace clay {
 namespace {
@@ -25,6 +26,60 @@ bool samePotential(const Potential& x, const Potential& y) {
   return x.kind() == y.kind() && x.radius() == y.radius() && x.strength() == y.strength() &&
          x.blobbiness() == y.blobbiness();
 }
+
+// x^k for a small integer k >= 0 (the Lennard-Jones exponents): std::pow was a third of
+// the physical flesh's time.
+double ipow(double x, int k) {
+  double r = 1.0;
+  for (; k > 0; --k) r *= x;
+  return r;
+}
+
+// A cell list over points with cells of `size`: the points sorted by cell, so the
+// neighbours of a cell are a binary search away. Built each time step (the points move).
+class CellList {
+ public:
+  CellList(const std::vector<FleshPrimitive>& prims, double size) : inv_(1.0 / size) {
+    entries_.reserve(prims.size());
+    for (size_t i = 0; i < prims.size(); ++i) {
+      entries_.push_back({key(cellOf(prims[i].primitive.center)), static_cast<std::uint32_t>(i)});
+    }
+    std::sort(entries_.begin(), entries_.end());
+  }
+  /// Calls f(j) for every point in the 27 cells around p: cells in a fixed order, points
+  /// in increasing index within a cell, so sums over them are deterministic.
+  template <class F>
+  void forEachNear(const Vec3& p, F&& f) const {
+    const std::array<std::int64_t, 3> c = cellOf(p);
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::uint64_t k = key({c[0] + dx, c[1] + dy, c[2] + dz});
+          auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{k, 0});
+          for (; it != entries_.end() && it->key == k; ++it) f(it->index);
+        }
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t key;
+    std::uint32_t index;
+    bool operator<(const Entry& o) const { return key != o.key ? key < o.key : index < o.index; }
+  };
+  std::array<std::int64_t, 3> cellOf(const Vec3& p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x() * inv_)),
+            static_cast<std::int64_t>(std::floor(p.y() * inv_)),
+            static_cast<std::int64_t>(std::floor(p.z() * inv_))};
+  }
+  // 21 bits a coordinate: cells wrap after 2^21, which only merges far-apart cells (their
+  // points are then tested and found out of reach, never missed).
+  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
+    const auto bits = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1fffff; };
+    return bits(c[0]) | (bits(c[1]) << 21) | (bits(c[2]) << 42);
+  }
+  double inv_;
+  std::vector<Entry> entries_;
+};
 
 // (1 - w) a + w b, exactly b at w = 1 and exactly a at w = 0.
 Vec3 lerp(const Vec3& a, const Vec3& b, double w) {
@@ -52,7 +107,7 @@ Vec3 lennardJonesForce(const Vec3& gi, const Vec3& gj, double rij, const Physics
   // b1 / D^m - b2 / D^n = b1 / D^m (1 - (rij / D)^(n - m)): exactly 0 at D = rij.
   const double soft = kSoftening * rij;
   const double de = dist < soft ? soft : dist;
-  const double lj = p.ljB1 / std::pow(de, p.ljM) * (1.0 - std::pow(rij / de, p.ljN - p.ljM));
+  const double lj = p.ljB1 / ipow(de, p.ljM) * (1.0 - ipow(rij / de, p.ljN - p.ljM));
   return (a * lj * de / dist) * d;
 }
 
@@ -108,27 +163,19 @@ std::vector<Vec3> FleshSimulator::forces() const {
   std::vector<Vec3> force(prims.size());
   for (size_t i = 0; i < prims.size(); ++i) force[i] = prims[i].mass * physics_.gravity;
   if (prims.size() < 2 || !(searchRadius_ > 0.0)) return force;
-  // Pairs within the largest cut-off, found through a grid of the generators; each pair
-  // is visited once (i < j, both ascending), so the sums are in a fixed order.
-  std::vector<Aabb> boxes(prims.size());
-  for (size_t i = 0; i < prims.size(); ++i) {
-    boxes[i].min = boxes[i].max = prims[i].primitive.center;
-  }
-  UniformGrid grid;
-  grid.build(boxes, searchRadius_);
-  const Vec3 reach = Vec3::Constant(searchRadius_);
+  // Pairs within the largest cut-off, found through a cell list of the generators; each
+  // pair is visited once (i < j), in a fixed order, so the sums are deterministic.
+  const CellList cells(prims, searchRadius_);
+  const double reach2 = searchRadius_ * searchRadius_;
   for (size_t i = 0; i < prims.size(); ++i) {
     const Vec3& gi = prims[i].primitive.center;
-    Aabb box;
-    box.min = gi - reach;
-    box.max = gi + reach;
-    for (std::uint32_t j : grid.query(box)) {
-      if (j <= i) continue;
+    cells.forEachNear(gi, [&](std::uint32_t j) {
+      if (j <= i || (prims[j].primitive.center - gi).squaredNorm() >= reach2) return;
       const Vec3 l =
           lennardJonesForce(gi, prims[j].primitive.center, equilibriumDistance(i, j), physics_);
       force[i] += l;
       force[j] -= l;
-    }
+    });
   }
   return force;
 }
