@@ -292,23 +292,30 @@ PropagationReport CoherenceNetwork::propagate(std::vector<Vec3>& positions, std:
 }
 
 // Clay's extension: the thesis leaves breaches on cycles (3.4.3). Each sweep visits every
-// connection in build order and puts the endpoint farther from the driven primitive (BFS
-// depth, unreached ones farthest; ties: the higher index) at the nearest distance in range
-// from the other, along the line between them. Gauss-Seidel style: later connections see
-// earlier corrections. Stops early once no connection is breached.
+// breached connection in build order and projects it back into its range (Gauss-Seidel,
+// as position-based dynamics does): both endpoints move half the correction along their
+// line, except the driven primitive, which stays where the animator put it (the other
+// endpoint takes the whole correction). The target is a hair (0.1% of the range) inside
+// the range, so that a sweep can leave every connection strictly satisfied instead of
+// converging to the boundary from outside forever. The rest pose translated with the
+// driven primitive satisfies everything, so the sweeps converge; `depth` (BFS order) is
+// not needed any more but kept for the report.
 int CoherenceNetwork::relax(std::vector<Vec3>& positions, std::uint32_t moved,
-                            const std::vector<int>& depth) const {
-  auto rank = [&](std::uint32_t i) { return depth[i] < 0 ? INT_MAX : depth[i]; };
+                            const std::vector<int>& /*depth*/) const {
   int sweeps = 0;
   while (sweeps < iterations_ && breachedCount(positions) > 0) {
     ++sweeps;
     for (const Connection& c : connections_) {
-      if (c.range.contains((positions[c.a] - positions[c.b]).norm())) continue;
-      const bool aFarther = rank(c.a) > rank(c.b) || (rank(c.a) == rank(c.b) && c.a > c.b);
-      std::uint32_t follower = aFarther ? c.a : c.b;
-      if (follower == moved) follower = aFarther ? c.b : c.a;
-      const std::uint32_t anchor = follower == c.a ? c.b : c.a;
-      positions[follower] = clampToShell(positions[anchor], positions[follower], c.range);
+      const Vec3 ab = positions[c.b] - positions[c.a];
+      const double d = ab.norm();
+      if (c.range.contains(d)) continue;
+      const double margin = 1e-3 * (c.range.rMax - c.range.rMin);
+      const double target = std::clamp(d, c.range.rMin + margin, c.range.rMax - margin);
+      const Vec3 dir = d > 0.0 ? Vec3(ab / d) : Vec3(Vec3::UnitY());
+      const double correction = target - d;  // > 0 pushes apart
+      const double wa = c.a == moved ? 0.0 : (c.b == moved ? 1.0 : 0.5);
+      positions[c.a] -= wa * correction * dir;
+      positions[c.b] += (1.0 - wa) * correction * dir;
     }
   }
   return sweeps;

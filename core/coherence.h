@@ -106,8 +106,8 @@ class CoherenceNetwork {
   int breachedCount(const std::vector<Vec3>& positions) const;
 
  private:
-  // Sweeps over all connections, moving the endpoint farther (in BFS depth) from the
-  // driven primitive onto the shell of the other. Returns sweeps run.
+  // Sweeps over the breached connections, projecting each back into its range (both
+  // endpoints move, the driven primitive does not; see the .cpp). Returns sweeps run.
   int relax(std::vector<Vec3>& positions, std::uint32_t moved, const std::vector<int>& depth) const;
 
   std::vector<Connection> connections_;

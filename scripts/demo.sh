@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
 # Sets Clay up, builds it and runs the main job on the bundled Dancer (thesis Fig 4.4):
-# its five-frame arm sway (a motion cache) baked into a .vdb sequence that Houdini,
-# Blender and OpenVDB's tools read, then the first frame's contents listed.
+# her jump of Fig 4.11 with hair strands of flesh (Fig 4.19a) animated into a motion cache
+# (dance notation, Lennard-Jones flesh), then baked into a .vdb sequence that Houdini,
+# Blender and OpenVDB's tools read, and one frame's contents listed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
-out="${CLAY_DEMO_OUT:-$root/out/dancer-sway}"
+out="${CLAY_DEMO_OUT:-$root/out/dancer-jump}"
 
 "$root/scripts/build.sh"
 clay="$build/cli/clay"
+mkdir -p "$out"
 "$clay" info "$root/examples/dancer.model" | head -n 1
-"$clay" bake "$root/examples/dancer.model" --motion "$root/examples/dancer-sway.motion.jsonl" \
-  --voxel 0.15 -o "$out/dancer.####.vdb"
+"$clay" animate "$root/examples/dancer.model" "$root/examples/dancer-jump-hair.anim" \
+  -o "$out/dancer-jump.motion.jsonl"
+"$clay" bake "$root/examples/dancer.model" --motion "$out/dancer-jump.motion.jsonl" \
+  --voxel 0.25 -o "$out/dancer.####.vdb"
 echo
-"$clay" info "$out/dancer.0001.vdb" | grep -v '^  clay_components'
+"$clay" info "$out/dancer.0009.vdb" | grep -v '^  clay_components'
 echo
-echo "Frames in $out/ — open them in Houdini (File SOP), Blender (Add > Volume > Import"
-echo "OpenVDB) or mesh one: vdb_tool -read $out/dancer.0001.vdb -ls2mesh -write dancer.obj"
+echo "Frames 0-30 in $out/ — open them in Houdini (File SOP), Blender (Add > Volume >"
+echo "Import OpenVDB) or mesh one: vdb_tool -read $out/dancer.0009.vdb -ls2mesh -write dancer.obj"

@@ -198,6 +198,57 @@ TEST(Animation, FleshSettlesAfterTheComponentsStop) {
   EXPECT_LT(late, 0.1 * peak);
 }
 
+// How many of the chunk's primitives have moved, and how far the others went in total.
+std::pair<int, double> chunkMotion(const std::string& anim, int frame,
+                                   const std::vector<std::string>& sets = {}) {
+  const Scene model = loadExample("clay-chunk.model");
+  AnimationSource source(model, script(model, anim, sets));
+  const Scene s = source.sceneAt(frame);
+  int moved = 0;
+  double others = 0.0;
+  for (size_t i = 0; i < s.primitives.size(); ++i) {
+    const double d = (s.primitives[i].center - model.primitives[i].center).norm();
+    moved += d > 0.0;
+    if (i > 0) others += d;
+  }
+  return {moved, others};
+}
+
+TEST(Animation, MoreConnectionsFromTheMovedPrimitiveMakeTheMotionMoreImmediate) {
+  // Figs 3.26-3.28: primitive 0 has 1, 3 and 5 connections.
+  const int chain = chunkMotion("chunk-pull-chain.anim", 3).first;
+  const int star = chunkMotion("chunk-pull-star.anim", 3).first;
+  const int neighbours = chunkMotion("chunk-pull-neighbours.anim", 3).first;
+  EXPECT_LT(chain, star);
+  EXPECT_LE(star, neighbours);
+  EXPECT_EQ(neighbours, 9);
+}
+
+TEST(Animation, AFirmChunkDragsMoreOfItselfAlongThanALooseOne) {
+  // Figs 3.29-3.30: the same pull; with f_max = 0.9 the others follow sooner and further.
+  for (int frame : {3, 6, 10}) {
+    EXPECT_GT(chunkMotion("chunk-pull-firm.anim", frame).second,
+              chunkMotion("chunk-pull-loose.anim", frame).second)
+        << "frame " << frame;
+  }
+}
+
+TEST(Animation, CyclesStayBreachedUnlessIterated) {
+  // Fig 3.31: the thesis's traversal leaves connections of a cyclic network breached;
+  // the relaxation sweeps repair them.
+  const Scene model = loadExample("clay-chunk.model");
+  AnimationSource thesis(model, script(model, "chunk-three-pulls.anim"));
+  AnimationSource iterated(model, script(model, "chunk-three-pulls.anim", {"iterate 200"}));
+  int thesisBreaches = 0;
+  for (int f = 1; f <= 24; ++f) {
+    thesis.sceneAt(f);
+    iterated.sceneAt(f);
+    thesisBreaches += thesis.lastReport().breached;
+    EXPECT_EQ(iterated.lastReport().breached, 0) << "frame " << f;
+  }
+  EXPECT_GT(thesisBreaches, 0);
+}
+
 TEST(Animation, RefusesFramesBeforeZero) {
   const Scene model = loadExample("dancer.model");
   EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim"), FrameRange{-2, 3}),
