@@ -6,6 +6,7 @@ import filecmp
 import json
 import math
 import os
+import signal
 import subprocess
 import tempfile
 import unittest
@@ -152,6 +153,23 @@ class BadInput(AnimateTestCase):
 
     def test_bad_frames_is_a_usage_error(self):
         self.assertFails(2, "animate", DANCER, JUMP, "--frames", "5-2")
+
+    def test_interrupted_run_leaves_no_file(self):
+        out = self.path("long.jsonl")
+        anim = os.path.join(EXAMPLES, "stickleg-samba.anim")
+        proc = subprocess.Popen([CLAY, "animate", STICKLEG, anim, "--frames", "0-100000",
+                                 "-o", out], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True)
+        # Wait until it is writing (a few frames reported), then interrupt it.
+        seen = 0
+        for line in proc.stderr:
+            seen += line.startswith("frame ")
+            if seen >= 5:
+                break
+        proc.send_signal(signal.SIGINT)
+        proc.communicate(timeout=60)
+        self.assertEqual(proc.returncode, 128 + signal.SIGINT)
+        self.assertEqual(os.listdir(self.dir), [])
 
     def test_help_explains_every_option(self):
         r = clay("animate", "--help")

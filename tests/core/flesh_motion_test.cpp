@@ -9,22 +9,14 @@
 
 #include "core/error.h"
 #include "core/flesh.h"
+#include "tests/core/flesh_test_support.h"
 #include "tests/core/test_support.h"
 
 namespace clay {
 namespace {
 
-Scene loneSphere(const std::string& at = "(0,0,0)") {
-  return test::sceneFromText(
-      "iso 0.5\n"
-      "object Ball\n"
-      "  component ball r (0,0,0)\n"
-      "    point (0,0,0) POV 4 1\n"
-      "    blend SUM\n"
-      "  joint ball\n"
-      "  anchor ball " +
-      at + "\nend\n");
-}
+using test::loneSphere;
+
 
 std::vector<Primitive> moved(const std::vector<Primitive>& prims, const Vec3& t) {
   std::vector<Primitive> out = prims;

@@ -7,10 +7,13 @@
 
 #include "core/error.h"
 #include "core/field.h"
+#include "tests/core/flesh_test_support.h"
 #include "tests/core/test_support.h"
 
 namespace clay {
 namespace {
+
+using test::loneSphere;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -19,18 +22,6 @@ double povIso(double r, double s, double iso) {
   return r * std::sqrt(1.0 - std::sqrt(iso / s));
 }
 
-// One sphere, POV 4 1 at iso 0.5, centred at `at`.
-Scene loneSphere(const std::string& at = "(0,0,0)") {
-  return test::sceneFromText(
-      "iso 0.5\n"
-      "object Ball\n"
-      "  component ball r (0,0,0)\n"
-      "    point (0,0,0) POV 4 1\n"
-      "    blend SUM\n"
-      "  joint ball\n"
-      "  anchor ball " +
-      at + "\nend\n");
-}
 
 // A big sphere with a small one at its centre: the small one's surface is hidden.
 Scene hiddenInside() {
