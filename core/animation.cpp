@@ -61,6 +61,29 @@ std::vector<CoatDef> coatsOf(const Scene& model, const AnimScript& script) {
   return coats;
 }
 
+// At most this many flesh primitives: each costs a migration through the field at setup
+// and its neighbours' forces at every time step; a million would take hours a frame.
+constexpr std::int64_t kMaxFleshPrimitives = 1'000'000;
+
+// Refuses, before any sampling, a flesh layer that could not be animated in useful time
+// (tiny coat steps on a large component).
+void checkFleshBudget(const Scene& rest, const std::vector<CoatDef>& coats,
+                      const std::vector<StrandDef>& strands) {
+  std::int64_t most = 0;
+  for (const CoatDef& c : coats) {
+    most += std::int64_t{coatSampleCount(c.dPhi, c.dPsi)} *
+            rest.components[static_cast<size_t>(c.component)].primitiveCount;
+  }
+  for (const StrandDef& s : strands) most += s.count;
+  if (most > kMaxFleshPrimitives) {
+    throw LimitError(fmt::format(
+        "the flesh would have up to {} primitives (coats sample {} points per primitive at "
+        "the steps given), over the limit of {}; use larger coat steps",
+        most, coats.empty() ? 0 : coatSampleCount(coats.front().dPhi, coats.front().dPsi),
+        kMaxFleshPrimitives));
+  }
+}
+
 }  // namespace
 
 AnimationSource::AnimationSource(const Scene& model, AnimScript script,
@@ -80,6 +103,7 @@ AnimationSource::AnimationSource(const Scene& model, AnimScript script,
     for (const std::string& w : s.network->warnings()) warnings_.push_back(w);
   }
   const std::vector<CoatDef> coats = coatsOf(rest_, script_);
+  checkFleshBudget(rest_, coats, script_.strands);
   if (!coats.empty() || !script_.strands.empty()) {
     s.restFlesh =
         generateFlesh(rest_, coats, script_.strands, p.fleshFirmness, p.physics.massScale);

@@ -249,6 +249,14 @@ TEST(Animation, CyclesStayBreachedUnlessIterated) {
   EXPECT_GT(thesisBreaches, 0);
 }
 
+TEST(Animation, RefusesAFleshLayerTooLargeToAnimateBeforeBuildingIt) {
+  const Scene model = loadExample("dancer.model");
+  // 1 degree steps on every primitive of the torso and pelvis: 64,981 samples each.
+  EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim",
+                                             {"coat torso steps 1 1", "coat pelvis steps 1 1"})),
+               LimitError);
+}
+
 TEST(Animation, RefusesFramesBeforeZero) {
   const Scene model = loadExample("dancer.model");
   EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim"), FrameRange{-2, 3}),
