@@ -8,13 +8,16 @@
 namespace clay::cli {
 
 void addAnimInputOptions(CLI::App* cmd, AnimInputs& inputs) {
+  // One value per occurrence, so `--set 'damping 0.9' MODEL ANIM` leaves the positionals.
   cmd->add_option("--set", inputs.sets,
                   "Override a parameter with a statement of the animation language, e.g. "
                   "--set 'damping 0.9' or --set 'firmness stick 0.8 0.6' (repeatable; wins "
-                  "over the script; docs/animation-language.md)");
+                  "over the script; docs/animation-language.md)")
+      ->allow_extra_args(false);
   cmd->add_option("--knob", inputs.knobs,
                   "Set a knob (thesis 4.10), NAME=K with K in [-1, 1]: squash_stretch, "
-                  "follow_through, exaggeration (repeatable)");
+                  "follow_through, exaggeration (repeatable)")
+      ->allow_extra_args(false);
 }
 
 std::vector<SourceText> overrideTexts(const AnimInputs& inputs) {

@@ -123,6 +123,13 @@ class Overrides(AnimateTestCase):
         self.assertGreater(sum(widths(looser)), sum(widths(base)))
 
 
+    def test_overrides_may_come_before_the_positionals(self):
+        anim = os.path.join(EXAMPLES, "stickleg-jump.anim")
+        after = self.animate(STICKLEG, anim, "-q", "--set", "damping 0.9").stdout
+        before = self.animate("--set", "damping 0.9", STICKLEG, anim, "-q").stdout
+        self.assertEqual(after, before)
+
+
 class BadInput(AnimateTestCase):
     def write(self, name, text):
         p = self.path(name)
