@@ -16,7 +16,9 @@ SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), 
 EXAMPLES = os.path.join(SRC, "examples")
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 JUMP = os.path.join(EXAMPLES, "dancer-jump.anim")
-THESIS_JUMP = os.path.join(SRC, "..", "shared", "thesis", "models", "dancer-jump.anim")
+# The project's transcription of Fig 4.11, copied from the thesis material into examples/
+# (tests/core/anim_parser_test.cpp checks the copy when the material is at hand).
+THESIS_JUMP = os.path.join(EXAMPLES, "dancer-jump.anim")
 TRIPOD = os.path.join(EXAMPLES, "tripod.model")
 TRIPOD_ANIM = os.path.join(EXAMPLES, "tripod.anim")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")

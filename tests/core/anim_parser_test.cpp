@@ -26,6 +26,8 @@ TEST(AnimParser, ParsesTheThesisJumpOnTheDancer) {
   if (std::ifstream(shared)) {
     EXPECT_EQ(SourceText::fromFile(shared).text(), kDancerJump);
   }
+  EXPECT_EQ(SourceText::fromFile(test::sourcePath("examples/dancer-jump.anim")).text(),
+            kDancerJump);
   const AnimScript s = parseAnimation(SourceText("dancer-jump.anim", kDancerJump), dancer());
   EXPECT_EQ(s.file, "dancer-jump.anim");
   ASSERT_EQ(s.elements.size(), 7u);

@@ -12,8 +12,9 @@
 
 namespace clay::anim_parser_test {
 
-// /work/shared/thesis/models/dancer-jump.anim (Fig 4.11 reconstructed), kept here because
-// the repository has no copy; compared with the shared file where that is present.
+// The project's transcription of Fig 4.11 (reconstructed), as bundled in
+// examples/dancer-jump.anim; the test compares the two, and the shared thesis material's
+// copy where it is present.
 inline const char* const kDancerJump =
     R"(# Fig 4.11: a jump in "first" landing in "second" (reconstructed from damaged OCR).
 object Dancer
