@@ -14,5 +14,9 @@ void addInfoCommand(CLI::App& app, CommandRun& run);
 void addFieldCommand(CLI::App& app, CommandRun& run);
 void addBakeCommand(CLI::App& app, CommandRun& run);
 void addAnimateCommand(CLI::App& app, CommandRun& run);
+void addMeshCommand(CLI::App& app, CommandRun& run);
+void addRenderCommand(CLI::App& app, CommandRun& run);
+void addTetCommand(CLI::App& app, CommandRun& run);
+void addVolumeCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace clay::cli

@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
   addFieldCommand(app, run);
   addBakeCommand(app, run);
   addAnimateCommand(app, run);
+  addMeshCommand(app, run);
+  addRenderCommand(app, run);
+  addTetCommand(app, run);
+  addVolumeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,7 +2,14 @@
 # command line. Run everything with scripts/test.sh, or `ctest --test-dir build`.
 file(GLOB_RECURSE CLAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(clay_tests ${CLAY_TEST_SOURCES})
-target_link_libraries(clay_tests PRIVATE clay_vdb clay_core GTest::gtest_main clay_warnings)
+# The image plugin's code is compiled in for its own tests, which also load the built
+# plugin from its directory (never the test binary's: one test checks a missing plugin).
+target_sources(clay_tests PRIVATE ${PROJECT_SOURCE_DIR}/vdb/image_output.cpp)
+target_link_libraries(clay_tests PRIVATE clay_viewer clay_vdb clay_core OpenImageIO::OpenImageIO
+  GTest::gtest_main clay_warnings)
+target_compile_definitions(clay_tests PRIVATE
+  CLAY_IMAGE_PLUGIN_TEST_DIR="$<TARGET_FILE_DIR:clay_image>")
+add_dependencies(clay_tests clay_image)
 target_compile_definitions(clay_tests PRIVATE
   CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CLAY_BINARY="$<TARGET_FILE:clay>")

@@ -1,0 +1,129 @@
+// `clay mesh INPUT -o OUT.####.ply`: triangle meshes of frames' isosurfaces (OpenVDB's
+// volumeToMesh), as OBJ or binary PLY with normals, colours and component indices.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
+#include "cli/interrupt.h"
+#include "cli/progress.h"
+#include "core/field.h"
+#include "vdb/frame_writer.h"
+#include "vdb/mesh.h"
+#include "vdb/mesh_io.h"
+
+namespace clay::cli {
+namespace {
+
+struct MeshOptions {
+  FrameInputOptions input;
+  std::string output;
+  double adaptivity = 0.0;
+  std::string from = "auto";
+  bool quiet = false;
+};
+
+int mesh(const MeshOptions& opt) {
+  FrameInputs inputs(opt.input);
+  const FrameRange range = inputs.frames();
+  const vdb::FramePattern pattern = asUsage([&] {
+    return vdb::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
+  });
+  Progress progress("frames", range.count(), opt.quiet);
+  for (const std::string& w : inputs.warnings()) progress.message("clay mesh: warning: " + w);
+  installInterruptHandlers();
+  for (int f = range.first; f <= range.last; ++f) {
+    const auto t0 = progress.elapsed();
+    const InputFrame frame = inputs.frame(f);
+    const bool useSurface =
+        opt.from == "surface" || (opt.from == "auto" && !(frame.density && frame.iso > 0.0));
+    TriangleMesh m;
+    if (useSurface) {
+      if (!frame.surface) {
+        throw IoError(fmt::format("{}: frame {} has no level set 'surface'", frame.source, f));
+      }
+      m = vdb::meshFromLevelSet(*frame.surface, opt.adaptivity);
+    } else {
+      if (!frame.density) {
+        throw IoError(fmt::format("{}: frame {} has no 'density' grid", frame.source, f));
+      }
+      m = vdb::meshFromDensity(*frame.density, frame.iso, opt.adaptivity);
+    }
+    if (frame.scene) {
+      const SceneField field(*frame.scene);
+      vdb::addFieldAttributes(m, field, *frame.scene);
+    } else {
+      vdb::AttributeGrids grids;
+      grids.density = frame.density.get();
+      grids.surface = useSurface ? frame.surface.get() : nullptr;
+      grids.colour = frame.colour.get();
+      grids.component = frame.component.get();
+      vdb::addGridAttributes(m, grids);
+    }
+    const std::string path = pattern.path(f);
+    const auto parent = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    guardTemporary(vdb::temporaryPathFor(path));
+    if (vdb::meshFormatFor(path) == "obj")
+      vdb::writeObj(path, m);
+    else
+      vdb::writePly(path, m);
+    guardTemporary("");
+    const vdb::MeshStats s = vdb::meshStats(m);
+    progress.step(
+        f - range.first + 1,
+        fmt::format(
+            "frame {}: {}: {} vertices, {} triangles, {} piece{}, {}, Euler "
+            "characteristic {}, area {:.6g}, volume {:.6g} ({:.2f} s)",
+            f, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
+            s.closed && s.consistentlyOriented ? "closed and oriented" : "NOT closed/oriented",
+            s.eulerCharacteristic, s.area, s.enclosedVolume, progress.elapsed() - t0));
+  }
+  progress.message(fmt::format("meshed {} frame{} in {:.2f} s", range.count(),
+                               range.count() == 1 ? "" : "s", progress.elapsed()));
+  return kExitOk;
+}
+
+int runMesh(const MeshOptions& opt) {
+  try {
+    return mesh(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay mesh: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
+void addMeshCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<MeshOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "mesh",
+      "Extract the isosurface of each frame as a closed triangle mesh (OpenVDB volumeToMesh) "
+      "and write it as OBJ or binary PLY. From a model the normals are the ABC field's "
+      "analytic gradient and the colours field-weighted component colours; from .vdb frames "
+      "they come from the grids. Statistics per frame go to stderr.");
+  addFrameInputOptions(cmd, opt->input);
+  cmd->add_option("-o,--output", opt->output,
+                  "Output file or pattern: out.####.ply or out.####.obj (#### as in bake)")
+      ->required();
+  cmd->add_option("--adaptivity", opt->adaptivity,
+                  "0 gives uniform triangles; up to 1 merges flat regions into fewer, larger "
+                  "ones")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--from", opt->from,
+                  "Grid to mesh: density (at the isovalue), surface (the level set at 0), or "
+                  "auto (density when present)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "density", "surface"}));
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
+  cmd->callback([opt, &run] { run = [opt] { return runMesh(*opt); }; });
+}
+
+}  // namespace clay::cli

@@ -1,0 +1,187 @@
+// `clay render INPUT -o OUT.####.png`: raytraced images of frames with Embree, written
+// through OpenImageIO (PNG, JPEG, EXR with depth, normal and component AOVs).
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
+#include "cli/interrupt.h"
+#include "cli/progress.h"
+#include "core/field.h"
+#include "vdb/camera.h"
+#include "vdb/frame_writer.h"
+#include "vdb/image_plugin.h"
+#include "vdb/mesh.h"
+#include "vdb/render.h"
+
+namespace clay::cli {
+namespace {
+
+struct RenderCommandOptions {
+  FrameInputOptions input;
+  std::string output;
+  std::string method = "mesh";
+  std::vector<double> eye, target, up, background;
+  double fov = 40.0;
+  int width = 640, height = 480, spp = 1;
+  bool noShadows = false;
+  double adaptivity = 0.0;
+  bool quiet = false;
+};
+
+Vec3 vec(const std::vector<double>& v, const char* option) {
+  if (v.size() != 3) throw UsageError(fmt::format("{}: expected X,Y,Z", option));
+  return Vec3(v[0], v[1], v[2]);
+}
+
+TriangleMesh meshOf(const InputFrame& frame, double adaptivity) {
+  TriangleMesh m;
+  if (frame.density && frame.iso > 0.0) {
+    m = vdb::meshFromDensity(*frame.density, frame.iso, adaptivity);
+  } else if (frame.surface) {
+    m = vdb::meshFromLevelSet(*frame.surface, adaptivity);
+  } else {
+    throw IoError(
+        fmt::format("{}: frame {} has no density or surface grid", frame.source, frame.frame));
+  }
+  if (frame.scene) {
+    vdb::addFieldAttributes(m, SceneField(*frame.scene), *frame.scene);
+  } else {
+    vdb::AttributeGrids grids;
+    grids.density = frame.density.get();
+    grids.surface = frame.density ? nullptr : frame.surface.get();
+    grids.colour = frame.colour.get();
+    grids.component = frame.component.get();
+    vdb::addGridAttributes(m, grids);
+  }
+  return m;
+}
+
+int render(const RenderCommandOptions& opt) {
+  FrameInputs inputs(opt.input);
+  const FrameRange range = inputs.frames();
+  const vdb::FramePattern pattern = asUsage([&] {
+    return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
+  });
+  if (!opt.eye.empty()) vec(opt.eye, "--eye");
+  if (!opt.target.empty()) vec(opt.target, "--target");
+  if (!opt.up.empty()) vec(opt.up, "--up");
+  if (!opt.background.empty()) vec(opt.background, "--background");
+  Progress progress("frames", range.count(), opt.quiet);
+  for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
+  installInterruptHandlers();
+  std::optional<vdb::Camera> camera;  // fixed over the sequence: from the first frame
+  vdb::RenderStats total;
+  for (int f = range.first; f <= range.last; ++f) {
+    const auto t0 = progress.elapsed();
+    const InputFrame frame = inputs.frame(f);
+    const TriangleMesh mesh = meshOf(frame, opt.adaptivity);
+    if (!camera) {
+      Aabb bounds;
+      for (const Vec3& p : mesh.points) bounds.extend(p);
+      if (bounds.empty()) bounds.extend(Vec3::Zero());
+      if (!opt.eye.empty() || !opt.target.empty()) {
+        vdb::Camera c;
+        c.target = opt.target.empty() ? Vec3(0.5 * (bounds.min + bounds.max))
+                                      : vec(opt.target, "--target");
+        c.eye = opt.eye.empty() ? Vec3(c.target + Vec3(0, 0, 10)) : vec(opt.eye, "--eye");
+        c.width = opt.width;
+        c.height = opt.height;
+        c.fovDeg = opt.fov;
+        if (!opt.up.empty()) c.up = vec(opt.up, "--up");
+        camera = c;
+      } else {
+        camera = vdb::framing(bounds, opt.width, opt.height, opt.fov);
+      }
+      asUsage([&] {
+        camera->validate();
+        return 0;
+      });
+    }
+    vdb::RenderOptions ro;
+    ro.camera = *camera;
+    ro.spp = opt.spp;
+    ro.shadows = !opt.noShadows;
+    if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
+    vdb::RenderStats stats;
+    const vdb::RenderedImage image = vdb::renderMesh(mesh, ro, &stats);
+    total.primaryRays += stats.primaryRays;
+    total.shadowRays += stats.shadowRays;
+    total.traceSeconds += stats.traceSeconds;
+    const std::string path = pattern.path(f);
+    const auto parent = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    vdb::writeImage(path, image);
+    progress.step(f - range.first + 1,
+                  fmt::format("frame {}: {}: {} triangles, {} rays, {:.2f} Mrays/s ({:.2f} s)", f,
+                              path, mesh.triangles.size(), stats.rays(),
+                              stats.raysPerSecond() / 1e6, progress.elapsed() - t0));
+  }
+  progress.message(fmt::format("rendered {} frame{} in {:.2f} s; {:.2f} Mrays/s while tracing",
+                               range.count(), range.count() == 1 ? "" : "s", progress.elapsed(),
+                               total.raysPerSecond() / 1e6));
+  return kExitOk;
+}
+
+int runRender(const RenderCommandOptions& opt) {
+  try {
+    return render(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay render: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<RenderCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Raytrace each frame with Embree and write images through OpenImageIO: PNG and JPEG "
+      "(8-bit sRGB) or EXR with the AOVs Z (depth), N (normal) and id (component). Lambert + "
+      "Blinn-Phong shading, shadows, field-weighted component colours.");
+  addFrameInputOptions(cmd, opt->input);
+  cmd->add_option("-o,--output", opt->output, "Output image or pattern: out.####.png, .jpg or .exr")
+      ->required();
+  cmd->add_option("--method", opt->method,
+                  "mesh: the frame's isosurface triangles in an Embree scene (the exact "
+                  "implicit-surface method of Appendix A is not in this build yet)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mesh"}));
+  cmd->add_option("--eye", opt->eye, "Camera position X,Y,Z (default: framing the first frame)")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--target", opt->target, "Point looked at X,Y,Z")->delimiter(',')->expected(3);
+  cmd->add_option("--up", opt->up, "Up direction X,Y,Z")->delimiter(',')->expected(3);
+  cmd->add_option("--fov", opt->fov, "Vertical field of view, degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 170.0));
+  cmd->add_option("--width", opt->width, "Image width, pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", opt->height, "Image height, pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16384));
+  cmd->add_option("--spp", opt->spp, "Samples per pixel (stratified, deterministic)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--no-shadows", opt->noShadows, "No shadow rays");
+  cmd->add_option("--background", opt->background, "Background colour R,G,B (linear, 0-1)")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--adaptivity", opt->adaptivity, "Mesh adaptivity, as in clay mesh")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
+  cmd->callback([opt, &run] { run = [opt] { return runRender(*opt); }; });
+}
+
+}  // namespace clay::cli

@@ -1,0 +1,142 @@
+// `clay volume INPUT -o volumes.csv [--plot volumes.png]`: each object's volume per frame,
+// from its voxels and from its tetrahedralised surface, to show how far squash and stretch
+// drift from constant volume (thesis 5.2.2).
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
+#include "cli/interrupt.h"
+#include "cli/progress.h"
+#include "vdb/frame_writer.h"
+#include "vdb/object_volumes.h"
+#include "vdb/volume_plot.h"
+
+namespace clay::cli {
+namespace {
+
+struct VolumeOptions {
+  FrameInputOptions input;
+  std::string output = "-";
+  std::string plot;
+  double quality = 2.0;
+  bool quiet = false;
+};
+
+int volume(const VolumeOptions& opt) {
+  FrameInputs inputs(opt.input);
+  const FrameRange range = inputs.frames();
+  if (!opt.plot.empty()) {
+    const std::string ext = std::filesystem::path(opt.plot).extension().string();
+    if (ext != ".png" && ext != ".jpg" && ext != ".exr") {
+      throw UsageError(fmt::format("--plot '{}': expected a .png, .jpg or .exr file", opt.plot));
+    }
+  }
+  vdb::TetOptions to;
+  to.minRadiusEdgeRatio = opt.quality;
+  Progress progress("frames", range.count(), opt.quiet);
+  for (const std::string& w : inputs.warnings()) progress.message("clay volume: warning: " + w);
+  std::string csv = "frame,object,voxels,voxel_volume,tet_volume,tets,voxel_change,tet_change\n";
+  std::map<std::string, std::pair<double, double>> first;  // object -> (voxel, tet) volume
+  std::vector<vdb::PlotSeries> series;
+  std::vector<int> frames;
+  for (int f = range.first; f <= range.last; ++f) {
+    const auto t0 = progress.elapsed();
+    const InputFrame frame = inputs.frame(f);
+    if (!frame.density || !frame.component || !(frame.iso > 0.0)) {
+      throw IoError(
+          fmt::format("{}: frame {} needs the density and component grids and an "
+                      "isovalue (bake with --grids density,component or all)",
+                      frame.source, f));
+    }
+    const auto volumes =
+        vdb::objectVolumes(*frame.density, *frame.component, frame.componentNames, frame.iso, to);
+    frames.push_back(f);
+    std::string line = fmt::format("frame {}:", f);
+    for (const vdb::ObjectVolume& v : volumes) {
+      auto [it, added] = first.emplace(v.object, std::make_pair(v.voxelVolume, v.tetVolume));
+      const double dv = it->second.first > 0 ? v.voxelVolume / it->second.first - 1.0 : 0.0;
+      const double dt = it->second.second > 0 ? v.tetVolume / it->second.second - 1.0 : 0.0;
+      csv += fmt::format("{},{},{},{:.9g},{:.9g},{},{:.6g},{:.6g}\n", f, v.object, v.voxels,
+                         v.voxelVolume, v.tetVolume, v.tets, dv, dt);
+      line += fmt::format(" {} {:.6g} (voxels) {:.6g} (tets), {:+.2f}%", v.object, v.voxelVolume,
+                          v.tetVolume, 100.0 * dt);
+      auto s = std::find_if(series.begin(), series.end(),
+                            [&](const vdb::PlotSeries& p) { return p.name == v.object; });
+      if (s == series.end()) {
+        series.push_back({v.object, {}});
+        s = series.end() - 1;
+      }
+      s->values.resize(frames.size() - 1, 0.0);
+      s->values.push_back(v.tetVolume);
+    }
+    progress.step(f - range.first + 1, line + fmt::format(" ({:.2f} s)", progress.elapsed() - t0));
+  }
+  installInterruptHandlers();
+  if (opt.output == "-") {
+    std::cout << csv;
+  } else {
+    const std::string temp = vdb::temporaryPathFor(opt.output);
+    guardTemporary(temp);
+    {
+      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+      out << csv;
+      if (!out.flush()) {
+        std::remove(temp.c_str());
+        throw IoError(fmt::format("{}: cannot write", opt.output));
+      }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, opt.output, ec);
+    guardTemporary("");
+    if (ec) throw IoError(fmt::format("{}: cannot write ({})", opt.output, ec.message()));
+  }
+  if (!opt.plot.empty()) {
+    vdb::writeVolumePlot(opt.plot, frames, series);
+    std::string legend;
+    for (size_t i = 0; i < series.size(); ++i) {
+      legend += fmt::format("{}{} {}", i ? ", " : "", vdb::plotColourName(i), series[i].name);
+    }
+    progress.message(fmt::format("plot {}: tet volume per frame; {}", opt.plot, legend));
+  }
+  return kExitOk;
+}
+
+int runVolume(const VolumeOptions& opt) {
+  try {
+    return volume(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay volume: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
+void addVolumeCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<VolumeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "volume",
+      "The volume of each object in each frame, from its voxels inside the isosurface and "
+      "from TetGen's tetrahedralisation of its surface, as CSV (and a PNG plot): how far "
+      "squash and stretch drift from constant volume (thesis 5.2.2).");
+  addFrameInputOptions(cmd, opt->input);
+  cmd->add_option("-o,--output", opt->output, "CSV file to write; - for stdout")
+      ->capture_default_str();
+  cmd->add_option("--plot", opt->plot, "Also plot the tet volumes per frame (.png, .jpg, .exr)");
+  cmd->add_option("--quality", opt->quality, "TetGen radius-edge bound, as in clay tet")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
+  cmd->callback([opt, &run] { run = [opt] { return runVolume(*opt); }; });
+}
+
+}  // namespace clay::cli

@@ -1,0 +1,104 @@
+// .vtu writing: exact round trip of points and tets through VTK's XML reader, cell data by
+// name, validation, and atomic failure in a missing directory.
+#include "viewer/vtu_writer.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+
+namespace clay::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two tets sharing a face, with coordinates that float32 would round.
+vdb::TetMesh twoTets() {
+  vdb::TetMesh m;
+  m.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.1, 0.2, 1.0 / 3.0),
+              Vec3(0.1, 0.2, -1.0 / 3.0)};
+  m.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}};
+  return m;
+}
+
+fs::path scratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(VtuWriter, RoundTripIsExactAndKeepsCellData) {
+  const fs::path dir = scratchDir("clay-vtu");
+  vdb::TetMesh mesh = twoTets();
+  mesh.tetRegion = {3, -1};
+  const TetCellData data = {{"quality", {0.5, 1.0 / 7.0}}, {"component", {2, 5}}};
+  const std::string path = (dir / "m.vtu").string();
+  writeVtu(path, mesh, data);
+  ASSERT_TRUE(fs::exists(path));
+
+  // Binary appended, compressed (the header says so; the data is not base64 text).
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
+  EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
+  EXPECT_NE(text.find("encoding=\"raw\""), std::string::npos);
+  EXPECT_NE(text.find("Float64"), std::string::npos);
+
+  TetCellData back;
+  const vdb::TetMesh read = readVtu(path, &back);
+  EXPECT_EQ(read.points, mesh.points);  // doubles, bit for bit
+  EXPECT_EQ(read.tets, mesh.tets);
+  EXPECT_EQ(read.tetRegion, mesh.tetRegion);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].first, "quality");
+  EXPECT_EQ(back[0].second, data[0].second);
+  EXPECT_EQ(back[1].first, "component");
+  EXPECT_EQ(back[1].second, data[1].second);
+  // Writing again replaces the file and leaves no temporary.
+  writeVtu(path, twoTets());
+  EXPECT_TRUE(readVtu(path).tetRegion.empty());
+  size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(dir);
+}
+
+TEST(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("clay-vtu-missing-" + std::to_string(::getpid()));
+  ASSERT_FALSE(fs::exists(dir));
+  try {
+    writeVtu((dir / "m.vtu").string(), twoTets());
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(VtuWriter, BadInputIsAModelError) {
+  const fs::path dir = scratchDir("clay-vtu-bad");
+  const std::string path = (dir / "m.vtu").string();
+  EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), ModelError);
+  vdb::TetMesh broken = twoTets();
+  broken.tets[1][3] = 99;
+  EXPECT_THROW(writeVtu(path, broken), ModelError);
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+TEST(VtuWriter, ReadingAMissingOrBrokenFileIsAnIoError) {
+  const fs::path dir = scratchDir("clay-vtu-read");
+  EXPECT_THROW(readVtu((dir / "none.vtu").string()), IoError);
+  const std::string junk = (dir / "junk.vtu").string();
+  std::ofstream(junk) << "not xml at all";
+  EXPECT_THROW(readVtu(junk), IoError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace clay::viewer

@@ -1,0 +1,71 @@
+#include "vdb/frame_reader.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "vdb/frame_writer.h"
+
+namespace clay::vdb {
+namespace {
+
+template <class GridT>
+typename GridT::Ptr gridOf(openvdb::io::File& file, const std::string& name,
+                           const std::string& path) {
+  if (!file.hasGrid(name)) return nullptr;
+  openvdb::GridBase::Ptr base = file.readGrid(name);
+  auto grid = openvdb::gridPtrCast<GridT>(base);
+  if (!grid) {
+    throw IoError(fmt::format("{}: grid '{}' is a {} grid, expected {}", path, name,
+                              base->valueType(),
+                              openvdb::typeNameAsString<typename GridT::ValueType>()));
+  }
+  return grid;
+}
+
+}  // namespace
+
+FrameFile readFrameFile(const std::string& path) {
+  openvdb::initialize();
+  FrameFile out;
+  out.path = path;
+  try {
+    openvdb::io::File file(path);
+    file.open();
+    out.density = gridOf<openvdb::FloatGrid>(file, "density", path);
+    out.surface = gridOf<openvdb::FloatGrid>(file, "surface", path);
+    out.component = gridOf<openvdb::Int32Grid>(file, "component", path);
+    out.colour = gridOf<openvdb::Vec3SGrid>(file, "Cd", path);
+    const openvdb::MetaMap::Ptr meta = file.getMetadata();
+    if (auto iso = meta->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) out.iso = iso->value();
+    if (auto frame = meta->getMetadata<openvdb::Int32Metadata>(kMetaFrame)) {
+      out.frame = frame->value();
+    }
+    if (auto names = meta->getMetadata<openvdb::StringMetadata>(kMetaComponents)) {
+      const auto json = nlohmann::json::parse(names->value(), nullptr, false);
+      if (json.is_array()) {
+        for (const auto& n : json) {
+          if (n.is_string()) out.components.push_back(n.get<std::string>());
+        }
+      }
+    }
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw IoError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
+  }
+  if (out.density && out.iso <= 0.0) {
+    if (auto iso = out.density->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) {
+      out.iso = iso->value();
+    }
+  }
+  if (!(out.density && out.iso > 0.0) && !out.surface) {
+    throw IoError(fmt::format(
+        "{}: no float grid 'density' with an 'isovalue' and no level set 'surface' (write "
+        "frames with clay bake)",
+        path));
+  }
+  return out;
+}
+
+}  // namespace clay::vdb

@@ -1,0 +1,315 @@
+#include "vdb/mesh.h"
+
+#include <fmt/format.h>
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/VolumeToMesh.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "core/error.h"
+
+namespace clay::vdb {
+namespace {
+
+using openvdb::Vec3d;
+
+// What a vertex gets when nothing tells its colour.
+const Vec3 kGrey(0.5, 0.5, 0.5);
+
+void checkAdaptivity(double adaptivity) {
+  if (!(adaptivity >= 0.0 && adaptivity <= 1.0)) {
+    throw ModelError(fmt::format("mesh adaptivity {} is outside [0, 1]", adaptivity));
+  }
+}
+
+// Meshes `grid` at `iso` as if its class were `gridClass`: OpenVDB's mesher orients the
+// surface from the class (values below the isovalue are inside a level set, above it in
+// any other grid), so the class is set explicitly on a shallow copy sharing the tree.
+TriangleMesh meshAs(const openvdb::FloatGrid& grid, openvdb::GridClass gridClass, double iso,
+                    double adaptivity) {
+  openvdb::MetaMap meta(grid);
+  meta.removeMeta(openvdb::GridBase::META_GRID_CLASS);
+  meta.insertMeta(openvdb::GridBase::META_GRID_CLASS,
+                  openvdb::StringMetadata(openvdb::GridBase::gridClassToString(gridClass)));
+  const openvdb::FloatGrid::ConstPtr view = grid.copyReplacingMetadata(meta);
+
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(*view, points, triangles, quads, iso, adaptivity);
+
+  // OpenVDB's polygons are clockwise seen from outside (checked by the enclosed-volume
+  // tests), so every polygon is reversed.
+  TriangleMesh mesh;
+  mesh.triangles.reserve(triangles.size() + 2 * quads.size());
+  auto add = [&](openvdb::Index32 a, openvdb::Index32 b, openvdb::Index32 c) {
+    if (a == b || b == c || c == a) return;  // collapsed by adaptive merging
+    mesh.triangles.push_back({a, c, b});
+  };
+  for (const auto& t : triangles) add(t[0], t[1], t[2]);
+  for (const auto& q : quads) {
+    add(q[0], q[1], q[2]);
+    add(q[0], q[2], q[3]);
+  }
+
+  // Keep only the points the triangles use, in their original order.
+  std::vector<std::uint32_t> remap(points.size(), 0);
+  for (const auto& t : mesh.triangles) {
+    for (std::uint32_t v : t) remap[v] = 1;
+  }
+  std::uint32_t next = 0;
+  mesh.points.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!remap[i]) continue;
+    remap[i] = next++;
+    const openvdb::Vec3s& p = points[i];
+    mesh.points.emplace_back(double(p[0]), double(p[1]), double(p[2]));
+  }
+  for (auto& t : mesh.triangles) {
+    for (std::uint32_t& v : t) v = remap[v];
+  }
+  return mesh;
+}
+
+// Area-weighted vertex normals from the triangles (|a×b| is twice the area).
+std::vector<Vec3> faceNormalsPerVertex(const TriangleMesh& mesh) {
+  std::vector<Vec3> sum(mesh.points.size(), Vec3::Zero());
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.points[t[0]];
+    const Vec3 n = (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);
+    for (std::uint32_t v : t) sum[v] += n;
+  }
+  for (Vec3& n : sum) {
+    const double len = n.norm();
+    n = len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+  }
+  return sum;
+}
+
+// Replaces the zero normals (marked by `missing`) with the triangles' normals.
+void fillMissingNormals(TriangleMesh& mesh, bool missing) {
+  if (!missing) return;
+  const std::vector<Vec3> fallback = faceNormalsPerVertex(mesh);
+  for (size_t i = 0; i < mesh.normals.size(); ++i) {
+    if (mesh.normals[i].isZero(0.0)) mesh.normals[i] = fallback[i];
+  }
+}
+
+Vec3 toVec3(const Vec3d& v) {
+  return Vec3(v[0], v[1], v[2]);
+}
+
+// World-space gradient of a trilinearly interpolated scalar grid at index point `ip`:
+// central differences one voxel apart along the index axes, mapped to world by the
+// transform's inverse Jacobian transpose.
+template <class AccessorT>
+Vec3 gradientAt(const AccessorT& acc, const openvdb::math::Transform& transform, const Vec3d& ip) {
+  Vec3d g;
+  for (int a = 0; a < 3; ++a) {
+    Vec3d step(0.0);
+    step[a] = 1.0;
+    g[a] = 0.5 * double(openvdb::tools::BoxSampler::sample(acc, ip + step) -
+                        openvdb::tools::BoxSampler::sample(acc, ip - step));
+  }
+  return toVec3(transform.baseMap()->applyIJT(g, ip));
+}
+
+// Trilinear colour from the active voxels of the cell around `ip`, renormalised over them.
+template <class AccessorT>
+Vec3 colourAt(const AccessorT& acc, const Vec3d& ip) {
+  const openvdb::Coord base = openvdb::Coord::floor(ip);
+  const Vec3d f = ip - base.asVec3d();
+  Vec3 sum = Vec3::Zero();
+  double weight = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const openvdb::Coord c = base.offsetBy(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    openvdb::Vec3s value;
+    if (!acc.probeValue(c, value)) continue;
+    const double w = (corner & 1 ? f[0] : 1.0 - f[0]) * (corner & 2 ? f[1] : 1.0 - f[1]) *
+                     (corner & 4 ? f[2] : 1.0 - f[2]);
+    sum += w * Vec3(double(value[0]), double(value[1]), double(value[2]));
+    weight += w;
+  }
+  return weight > 0.0 ? Vec3(sum / weight) : kGrey;
+}
+
+// Union-find root with path halving.
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+}  // namespace
+
+TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, double adaptivity) {
+  if (!(iso > 0.0) || !std::isfinite(iso)) {
+    throw ModelError(fmt::format("mesh isovalue {} must be a positive number", iso));
+  }
+  checkAdaptivity(adaptivity);
+  return meshAs(density, openvdb::GRID_FOG_VOLUME, iso, adaptivity);
+}
+
+TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivity) {
+  checkAdaptivity(adaptivity);
+  return meshAs(surface, openvdb::GRID_LEVEL_SET, 0.0, adaptivity);
+}
+
+void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene) {
+  const size_t n = mesh.points.size();
+  mesh.normals.assign(n, Vec3::Zero());
+  mesh.colours.assign(n, kGrey);
+  mesh.components.assign(n, -1);
+  std::atomic<bool> missing{false};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const auto& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const Vec3& p = mesh.points[i];
+      const FieldSample s = field.sample(p);
+      const double len = s.gradient.norm();
+      if (len > 0.0) {
+        mesh.normals[i] = -s.gradient / len;
+      } else {
+        missing = true;
+      }
+      mesh.components[i] = s.component;
+      // The Cd grid's weighting: undeformed component fields, positive ones only.
+      double weight = 0.0;
+      Vec3 mix = Vec3::Zero();
+      for (const ComponentValue& v : field.componentValues(p)) {
+        if (v.value <= 0.0 || v.component < 0 ||
+            static_cast<size_t>(v.component) >= scene.components.size()) {
+          continue;
+        }
+        const Colour& k = scene.components[static_cast<size_t>(v.component)].colour;
+        weight += v.value;
+        mix += v.value * Vec3(k.r, k.g, k.b);
+      }
+      if (weight > 0.0) mesh.colours[i] = mix / weight;
+    }
+  });
+  fillMissingNormals(mesh, missing);
+}
+
+void addGridAttributes(TriangleMesh& mesh, const AttributeGrids& grids) {
+  const size_t n = mesh.points.size();
+  const openvdb::FloatGrid* scalar = grids.surface ? grids.surface : grids.density;
+  // A level set grows outwards, a density inwards.
+  const double sign = grids.surface ? 1.0 : -1.0;
+  if (scalar) mesh.normals.assign(n, Vec3::Zero());
+  if (grids.colour) mesh.colours.assign(n, kGrey);
+  if (grids.component) mesh.components.assign(n, -1);
+  std::atomic<bool> missing{false};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const auto& r) {
+    // Accessors cache tree paths and are not thread-safe: one per task.
+    if (scalar) {
+      const auto acc = scalar->getConstAccessor();
+      const auto& transform = scalar->transform();
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        const Vec3& p = mesh.points[i];
+        const Vec3d ip = transform.worldToIndex(Vec3d(p[0], p[1], p[2]));
+        const Vec3 g = sign * gradientAt(acc, transform, ip);
+        const double len = g.norm();
+        if (len > 0.0) {
+          mesh.normals[i] = g / len;
+        } else {
+          missing = true;
+        }
+      }
+    }
+    if (grids.colour) {
+      const auto acc = grids.colour->getConstAccessor();
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        const Vec3& p = mesh.points[i];
+        mesh.colours[i] = colourAt(acc, grids.colour->worldToIndex(Vec3d(p[0], p[1], p[2])));
+      }
+    }
+    if (grids.component) {
+      const auto acc = grids.component->getConstAccessor();
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        const Vec3& p = mesh.points[i];
+        const Vec3d ip = grids.component->worldToIndex(Vec3d(p[0], p[1], p[2]));
+        mesh.components[i] = acc.getValue(openvdb::Coord::round(ip));
+      }
+    }
+  });
+  if (!scalar) {
+    addFaceNormals(mesh);
+  } else {
+    fillMissingNormals(mesh, missing);
+  }
+}
+
+void addFaceNormals(TriangleMesh& mesh) {
+  mesh.normals = faceNormalsPerVertex(mesh);
+}
+
+MeshStats meshStats(const TriangleMesh& mesh) {
+  MeshStats stats;
+  stats.vertices = mesh.points.size();
+  stats.triangles = mesh.triangles.size();
+
+  // Edges as 64-bit keys (from << 32 | to); sorting makes equal edges adjacent.
+  const size_t m = 3 * mesh.triangles.size();
+  std::vector<std::uint64_t> directed(m), undirected(m);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangles.size()), [&](const auto& r) {
+    for (size_t t = r.begin(); t != r.end(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      for (int e = 0; e < 3; ++e) {
+        const std::uint64_t a = tri[static_cast<size_t>(e)];
+        const std::uint64_t b = tri[static_cast<size_t>((e + 1) % 3)];
+        directed[3 * t + static_cast<size_t>(e)] = a << 32 | b;
+        undirected[3 * t + static_cast<size_t>(e)] = std::min(a, b) << 32 | std::max(a, b);
+      }
+    }
+  });
+  tbb::parallel_sort(directed.begin(), directed.end());
+  tbb::parallel_sort(undirected.begin(), undirected.end());
+  stats.consistentlyOriented =
+      std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+  stats.closed = true;
+  long edges = 0;
+  for (size_t i = 0; i < m;) {
+    size_t j = i;
+    while (j < m && undirected[j] == undirected[i]) ++j;
+    if (j - i != 2) stats.closed = false;
+    ++edges;
+    i = j;
+  }
+  stats.eulerCharacteristic =
+      static_cast<long>(stats.vertices) - edges + static_cast<long>(stats.triangles);
+
+  // Serial sums, so the result does not depend on the task split.
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.points[t[0]];
+    const Vec3& b = mesh.points[t[1]];
+    const Vec3& c = mesh.points[t[2]];
+    stats.area += 0.5 * (b - a).cross(c - a).norm();
+    stats.enclosedVolume += a.dot(b.cross(c)) / 6.0;
+  }
+
+  std::vector<std::uint32_t> parent(mesh.points.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::vector<char> used(mesh.points.size(), 0);
+  for (const auto& t : mesh.triangles) {
+    for (std::uint32_t v : t) used[v] = 1;
+    const std::uint32_t a = findRoot(parent, t[0]);
+    for (int k = 1; k < 3; ++k) {
+      const std::uint32_t b = findRoot(parent, t[static_cast<size_t>(k)]);
+      if (a != b) parent[b] = a;
+    }
+  }
+  for (size_t v = 0; v < parent.size(); ++v) {
+    if (used[v] && findRoot(parent, static_cast<std::uint32_t>(v)) == v) ++stats.components;
+  }
+  return stats;
+}
+
+}  // namespace clay::vdb

@@ -1,0 +1,83 @@
+// The isosurface of a frame as a closed, consistently oriented triangle mesh (OpenVDB's
+// volumeToMesh), its per-vertex attributes (normals, colours, winning components) taken
+// from the analytic ABC field or from a frame's grids, and the checks `clay mesh` reports.
+#pragma once
+
+#include <openvdb/openvdb.h>
+
+#include <cstddef>
+
+#include "core/field.h"
+#include "core/scene.h"
+#include "core/triangle_mesh.h"
+
+namespace clay::vdb {
+
+/// The surface F = iso of a fog density (inside where density >= iso; the background 0 is
+/// outside) as triangles, counter-clockwise seen from outside, in world coordinates (the
+/// grid's transform). Each quad of the mesher becomes two triangles split along its 0-2
+/// diagonal; triangles with a repeated vertex and points no triangle uses are dropped.
+/// `adaptivity` in [0, 1]: 0 meshes uniformly at voxel resolution (watertight on a closed
+/// isosurface); larger values merge flat regions into fewer, larger polygons (may leave
+/// cracks where resolutions meet). No attributes are filled. Throws ModelError when iso is
+/// not > 0 or adaptivity is outside [0, 1] (or either is not finite).
+TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, double adaptivity);
+
+/// The zero level of a narrow-band level set (negative inside, as vdb::surfaceFromDensity
+/// makes and `.vdb` frames carry as "surface"), same conventions as meshFromDensity. The
+/// grid is meshed as a level set whatever its class metadata says. Throws ModelError when
+/// adaptivity is outside [0, 1].
+TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivity);
+
+/// Fills normals, colours and components of every vertex from the analytic field:
+/// normal = -grad F / |grad F| (the field decreases outwards), colour = the mean of the
+/// colours of the components influencing the point weighted by their undeformed fields
+/// F_C > 0 (as the Cd grid of vdb::FrameSampler), grey (0.5, 0.5, 0.5) where none does,
+/// component = the winner (-1 for none). Where the gradient vanishes the normal is the
+/// area-weighted mean of the adjacent triangles' normals. Preconditions: `field` was made
+/// from `scene`; points in world coordinates. Parallel over vertices.
+void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene);
+
+/// The grids a mesh read from a `.vdb` frame can take attributes from; any may be null.
+struct AttributeGrids {
+  const openvdb::FloatGrid* density = nullptr;    ///< fog, inside above the isovalue
+  const openvdb::FloatGrid* surface = nullptr;    ///< level set, negative inside
+  const openvdb::Vec3SGrid* colour = nullptr;     ///< "Cd", linear RGB
+  const openvdb::Int32Grid* component = nullptr;  ///< winning component, -1 for none
+};
+
+/// Fills attributes from grids, sampling at the vertices (world coordinates, mapped by each
+/// grid's own transform):
+///  - normals from the level set's gradient if `surface` is given, else from minus the
+///    density's gradient, by central differences of trilinear samples one voxel apart;
+///    where that gradient vanishes, or with neither grid, from the adjacent triangles;
+///  - colours (if `colour`) trilinearly from the active voxels around the point (inactive
+///    ones carry no colour), grey where none is active;
+///  - components (if `component`) from the nearest voxel.
+/// Attributes whose grid is missing are left as they are. Parallel over vertices.
+void addGridAttributes(TriangleMesh& mesh, const AttributeGrids& grids);
+
+/// Sets every vertex normal to the normalised area-weighted sum of the normals of the
+/// triangles using it ((0, 0, 0) for a vertex of degenerate triangles only).
+void addFaceNormals(TriangleMesh& mesh);
+
+/// Topology and geometry of a mesh, as `clay mesh` reports them.
+struct MeshStats {
+  size_t vertices = 0;
+  size_t triangles = 0;
+  /// Every undirected edge is shared by exactly two triangles (no boundary, no fins).
+  bool closed = false;
+  /// No directed edge appears twice: neighbours agree on orientation.
+  bool consistentlyOriented = false;
+  /// V - E + F (2 per sphere-like closed piece, 0 per torus).
+  long eulerCharacteristic = 0;
+  double area = 0.0;            ///< World units squared.
+  double enclosedVolume = 0.0;  ///< Divergence theorem; > 0 when oriented outwards.
+  int components = 0;           ///< Connected pieces (through shared vertices).
+};
+
+/// Computes MeshStats. Vertices count every point, used or not; pieces count only points
+/// some triangle uses. Precondition: triangle indices < points.size().
+MeshStats meshStats(const TriangleMesh& mesh);
+
+}  // namespace clay::vdb

@@ -1,0 +1,219 @@
+#include "viewer/vtu_writer.h"
+
+#include <fmt/format.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include "core/error.h"
+#include "vdb/frame_writer.h"
+
+namespace clay::viewer {
+namespace {
+
+constexpr const char* kRegionArray = "region";
+
+// Collects VTK's error and warning events, which VTK would otherwise print (through its
+// logger, to stderr): library code reports through exceptions instead. Observe the
+// algorithm and its executive (which adds "returned failure for request" after every
+// error); the first error is the specific one and the only one kept.
+class VtkMessages {
+ public:
+  VtkMessages() {
+    callback_->SetClientData(this);
+    callback_->SetCallback(&VtkMessages::record);
+  }
+  void observe(vtkObject* object) {
+    object->AddObserver(vtkCommand::ErrorEvent, callback_);
+    object->AddObserver(vtkCommand::WarningEvent, callback_);
+  }
+  vtkCommand* command() { return callback_; }
+  bool hasError() const { return failed_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  static void record(vtkObject*, unsigned long event, void* self, void* message) {
+    auto* messages = static_cast<VtkMessages*>(self);
+    if (event != vtkCommand::ErrorEvent || messages->failed_) return;
+    messages->failed_ = true;
+    std::string text = message ? static_cast<const char*>(message) : "unknown VTK error";
+    // VTK prefixes "ERROR: In <file>, line <n>\n<class> (<address>): "; keep the message.
+    const auto colon = text.find("): ");
+    if (colon != std::string::npos) text = text.substr(colon + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    messages->error_ = text;
+  }
+
+  vtkNew<vtkCallbackCommand> callback_;
+  bool failed_ = false;
+  std::string error_;
+};
+
+vtkNew<vtkUnstructuredGrid> toGrid(const vdb::TetMesh& mesh, const TetCellData& cellData) {
+  const auto pointCount = static_cast<vtkIdType>(mesh.points.size());
+  const auto tetCount = static_cast<vtkIdType>(mesh.tets.size());
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(pointCount);
+  for (vtkIdType i = 0; i < pointCount; ++i) {
+    const Vec3& p = mesh.points[size_t(i)];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+  }
+  grid->SetPoints(points);
+
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(tetCount + 1);
+  connectivity->SetNumberOfValues(4 * tetCount);
+  for (vtkIdType t = 0; t < tetCount; ++t) {
+    offsets->SetValue(t, 4 * t);
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t v = mesh.tets[size_t(t)][size_t(k)];
+      if (v >= mesh.points.size()) {
+        throw ModelError(fmt::format("tet {} refers to point {} of {}", t, v, mesh.points.size()));
+      }
+      connectivity->SetValue(4 * t + k, vtkIdType(v));
+    }
+  }
+  offsets->SetValue(tetCount, 4 * tetCount);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  grid->SetCells(VTK_TETRA, cells);
+
+  for (const auto& [name, values] : cellData) {
+    if (values.size() != mesh.tets.size()) {
+      throw ModelError(fmt::format("cell array \"{}\" has {} values for {} tets", name,
+                                   values.size(), mesh.tets.size()));
+    }
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name.c_str());
+    array->SetNumberOfValues(tetCount);
+    for (vtkIdType t = 0; t < tetCount; ++t) array->SetValue(t, values[size_t(t)]);
+    grid->GetCellData()->AddArray(array);
+  }
+  if (!mesh.tetRegion.empty()) {
+    if (mesh.tetRegion.size() != mesh.tets.size()) {
+      throw ModelError(fmt::format("tet mesh has {} region entries for {} tets",
+                                   mesh.tetRegion.size(), mesh.tets.size()));
+    }
+    vtkNew<vtkIntArray> region;
+    region->SetName(kRegionArray);
+    region->SetNumberOfValues(tetCount);
+    for (vtkIdType t = 0; t < tetCount; ++t) region->SetValue(t, mesh.tetRegion[size_t(t)]);
+    grid->GetCellData()->AddArray(region);
+  }
+  return grid;
+}
+
+}  // namespace
+
+void writeVtu(const std::string& path, const vdb::TetMesh& tets, const TetCellData& cellData) {
+  namespace fs = std::filesystem;
+  vtkNew<vtkUnstructuredGrid> grid = toGrid(tets, cellData);
+  const std::string temp = vdb::temporaryPathFor(path);
+  const auto removeTemp = [&] {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+  };
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  VtkMessages messages;
+  messages.observe(writer);
+  messages.observe(writer->GetExecutive());
+  writer->SetFileName(temp.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw binary, not base64
+  writer->SetCompressorTypeToZLib();
+  writer->SetHeaderTypeToUInt64();  // arrays over 4 GiB
+  const int ok = writer->Write();
+  if (!ok || messages.hasError() || writer->GetErrorCode() != vtkErrorCode::NoError) {
+    removeTemp();
+    const unsigned long code = writer->GetErrorCode();
+    throw IoError(fmt::format("cannot write {}: {}", path,
+                              messages.hasError() ? messages.error()
+                              : code != 0         ? vtkErrorCode::GetStringFromErrorCode(code)
+                                                  : "VTK writer failed"));
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    removeTemp();
+    throw IoError(fmt::format("cannot write {}: {}", path, ec.message()));
+  }
+}
+
+vdb::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw IoError(fmt::format("cannot read {}: no such file", path));
+  }
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  VtkMessages messages;
+  messages.observe(reader);
+  messages.observe(reader->GetExecutive());
+  reader->SetReaderErrorObserver(messages.command());
+  reader->SetParserErrorObserver(messages.command());
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (messages.hasError() || reader->GetErrorCode() != vtkErrorCode::NoError || !grid) {
+    throw IoError(fmt::format("cannot read {}: {}", path,
+                              messages.hasError() ? messages.error() : "not a VTK XML grid"));
+  }
+  vdb::TetMesh mesh;
+  mesh.points.resize(size_t(grid->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) {
+    double p[3];
+    grid->GetPoint(i, p);
+    mesh.points[size_t(i)] = Vec3(p[0], p[1], p[2]);
+  }
+  const vtkIdType cellCount = grid->GetNumberOfCells();
+  mesh.tets.resize(size_t(cellCount));
+  vtkCellArray* cells = grid->GetCells();
+  for (vtkIdType c = 0; c < cellCount; ++c) {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCellAtId(c, size, ids);
+    if (grid->GetCellType(c) != VTK_TETRA || size != 4) {
+      throw IoError(fmt::format("cannot read {}: cell {} is not a tetrahedron", path, c));
+    }
+    for (int k = 0; k < 4; ++k) mesh.tets[size_t(c)][size_t(k)] = std::uint32_t(ids[k]);
+  }
+  vtkCellData* data = grid->GetCellData();
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = data->GetArray(a);
+    if (!array || array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != cellCount) {
+      continue;
+    }
+    const std::string name = array->GetName() ? array->GetName() : "";
+    if (name == kRegionArray) {
+      mesh.tetRegion.resize(size_t(cellCount));
+      for (vtkIdType t = 0; t < cellCount; ++t) {
+        mesh.tetRegion[size_t(t)] = static_cast<std::int32_t>(array->GetTuple1(t));
+      }
+    } else if (cellData) {
+      std::vector<double> values(static_cast<size_t>(cellCount));
+      for (vtkIdType t = 0; t < cellCount; ++t) values[size_t(t)] = array->GetTuple1(t);
+      cellData->emplace_back(name, std::move(values));
+    }
+  }
+  return mesh;
+}
+
+}  // namespace clay::viewer
