@@ -1,0 +1,146 @@
+"""`clay mesh`, `clay tet`, `clay volume` and `clay render` on models, animations and
+.vdb frames: outputs exist and say what they should, bad input fails cleanly.
+
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+"""
+import csv
+import os
+import struct
+import subprocess
+import tempfile
+import unittest
+
+CLAY = os.environ.get("CLAY", "clay")
+SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+EXAMPLES = os.path.join(SRC, "examples")
+TWO = os.path.join(EXAMPLES, "collision-two.model")
+STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
+SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
+
+
+def clay(*args, timeout=600):
+    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def ply_counts(path):
+    with open(path, "rb") as f:
+        header = b""
+        while not header.endswith(b"end_header\n"):
+            header += f.read(1)
+    counts = {}
+    for line in header.decode().splitlines():
+        parts = line.split()
+        if parts[:1] == ["element"]:
+            counts[parts[1]] = int(parts[2])
+        if parts[:1] == ["format"]:
+            counts["format"] = parts[1]
+    return counts
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", head[16:24])
+
+
+class Case(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="clay-mesh-")
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def ok(self, *args):
+        r = clay(*args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def fails(self, code, *args):
+        r = clay(*args)
+        self.assertEqual(r.returncode, code, r.stderr)
+        return r
+
+
+class Mesh(Case):
+    def test_model_to_binary_ply(self):
+        out = self.path("two.ply")
+        r = self.ok("mesh", TWO, "--voxel", "0.1", "-o", out)
+        self.assertIn("closed and oriented", r.stderr)
+        c = ply_counts(out)
+        self.assertEqual(c["format"], "binary_little_endian")
+        self.assertGreater(c["vertex"], 1000)
+        self.assertGreater(c["face"], 2000)
+
+    def test_vdb_frames_convert_frame_by_frame(self):
+        self.ok("bake", STICKLEG, "--anim", SAMBA, "--frames", "2-4", "--voxel", "0.2", "-o",
+                self.path("v/s.####.vdb"), "-q")
+        self.ok("mesh", self.path("v/s.####.vdb"), "-o", self.path("m/s.####.obj"), "-q")
+        self.assertEqual(sorted(os.listdir(self.path("m"))),
+                         ["s.0002.obj", "s.0003.obj", "s.0004.obj"])
+        with open(self.path("m/s.0003.obj")) as f:
+            kinds = [line.split()[0] for line in f if line.strip()]
+        self.assertGreater(kinds.count("f"), 100)
+        self.assertEqual(kinds.count("v"), kinds.count("vn"))
+
+    def test_bad_output_and_missing_voxel_are_usage_errors(self):
+        self.fails(2, "mesh", TWO, "--voxel", "0.1", "-o", self.path("two.stl"))
+        self.fails(2, "mesh", TWO, "-o", self.path("two.ply"))
+        self.fails(2, "mesh", self.path("none.####.vdb"), "-o", self.path("x.####.ply"))
+        self.assertEqual(os.listdir(self.dir), [])
+
+
+class Tet(Case):
+    def test_tets_and_their_volume(self):
+        r = self.ok("tet", TWO, "--voxel", "0.15", "-o", self.path("two.vtu"), "--tetgen-files")
+        for name in ("two.vtu", "two.node", "two.ele"):
+            self.assertTrue(os.path.exists(self.path(name)), name)
+        with open(self.path("two.vtu"), "rb") as f:
+            self.assertIn(b"UnstructuredGrid", f.read(400))
+        self.assertIn(" tets, ", r.stderr)
+
+    def test_a_closed_ply_is_accepted_as_input(self):
+        self.ok("mesh", TWO, "--voxel", "0.15", "-o", self.path("two.ply"), "-q")
+        self.ok("tet", self.path("two.ply"), "-o", self.path("fromply.vtu"), "-q")
+        self.assertTrue(os.path.exists(self.path("fromply.vtu")))
+
+
+class Volume(Case):
+    def test_voxel_and_tet_volumes_agree(self):
+        out = self.path("vol.csv")
+        self.ok("volume", STICKLEG, "--anim", SAMBA, "--frames", "0-2", "--voxel", "0.2", "-o",
+                out, "--plot", self.path("vol.png"), "-q")
+        with open(out) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([r["frame"] for r in rows], ["0", "1", "2"])
+        for r in rows:
+            self.assertEqual(r["object"], "Stickleg")
+            self.assertAlmostEqual(float(r["tet_volume"]) / float(r["voxel_volume"]), 1.0,
+                                   delta=0.03)
+        self.assertEqual(float(rows[0]["tet_change"]), 0.0)
+        self.assertEqual(png_size(self.path("vol.png")), (800, 450))
+
+
+class Render(Case):
+    def test_png_and_exr(self):
+        self.ok("render", TWO, "--voxel", "0.15", "-o", self.path("two.png"), "--width", "160",
+                "--height", "120", "-q")
+        self.assertEqual(png_size(self.path("two.png")), (160, 120))
+        self.ok("render", TWO, "--voxel", "0.15", "-o", self.path("two.exr"), "--width", "64",
+                "--height", "48", "--spp", "4", "-q")
+        with open(self.path("two.exr"), "rb") as f:
+            self.assertEqual(f.read(4), b"\x76\x2f\x31\x01")
+
+    def test_bad_camera_is_a_usage_error(self):
+        self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye",
+                   "0,0,0", "--target", "0,0,0")
+        self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye", "1,2")
+        self.assertFalse(os.path.exists(self.path("x.png")))
+
+
+if __name__ == "__main__":
+    unittest.main()
