@@ -30,3 +30,13 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.animate.runs COMMAND clay_animate_bench --quick)
   set_tests_properties(bench.animate.runs PROPERTIES TIMEOUT 120)
 endif()
+
+# Meshing throughput and rays per second of the mesh method, against vdb_tool and POV-Ray
+# (docs/benchmarks/render.md).
+add_executable(clay_render_bench render_bench.cpp)
+target_link_libraries(clay_render_bench PRIVATE clay_vdb clay_core TBB::tbb clay_warnings)
+target_compile_definitions(clay_render_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.render.runs COMMAND clay_render_bench --quick)
+  set_tests_properties(bench.render.runs PROPERTIES TIMEOUT 120)
+endif()

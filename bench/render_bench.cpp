@@ -1,0 +1,189 @@
+// Meshing and rendering benchmark (issue 5): OpenVDB meshing throughput against OpenVDB's
+// own `vdb_tool -ls2mesh` on the same grid, and rays per second of the mesh method on the
+// Dancer and a 200-primitive blob, with POV-Ray rendering the same blob (`blob { threshold
+// T sphere { ... } }`, the same potential) at the same resolution, one sample per pixel,
+// timed in the same run.
+//
+//   build/bench/clay_render_bench [--quick] [--width W --height H]
+//
+// A plain program timed with std::chrono; docs/benchmarks/render.md records the figures.
+#include <fmt/format.h>
+#include <tbb/info.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "core/scene_builder.h"
+#include "vdb/camera.h"
+#include "vdb/frame_sampler.h"
+#include "vdb/frame_writer.h"
+#include "vdb/mesh.h"
+#include "vdb/mesh_io.h"
+#include "vdb/render.h"
+#include "vdb/surface.h"
+
+namespace {
+
+using clay::Scene;
+using clay::Vec3;
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// 200 POV primitives in a cluster, every one blendable with every other (one component),
+// from a fixed seed: an undeformed blob POV-Ray can render too.
+Scene blob200() {
+  std::string text = "iso 0.5\nobject Blob\n  component blob\n";
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  for (int i = 0; i < 200; ++i) {
+    text += fmt::format("    point ({:.3f},{:.3f},{:.3f}) POV 1.6 1\n", u(rng), u(rng), u(rng));
+  }
+  text += "end\n";
+  const std::string path = (std::filesystem::temp_directory_path() / "clay-blob200.model").string();
+  std::ofstream(path) << text;
+  return clay::loadScene(path);
+}
+
+void writePov(const Scene& s, const clay::vdb::Camera& c, const std::string& path) {
+  std::ofstream f(path);
+  // POV-Ray is left-handed: mirror z so the picture is the same.
+  auto v = [](const Vec3& p) { return fmt::format("<{},{},{}>", p.x(), p.y(), -p.z()); };
+  f << fmt::format(
+      "camera {{ perspective location {} look_at {} up y right x*{}/{} angle {} }}\n", v(c.eye),
+      v(c.target), c.width, c.height,
+      2.0 * std::atan(std::tan(clay::radians(c.fovDeg) / 2) * c.width / c.height) * 180.0 / M_PI);
+  f << "light_source { <-30, 30, -30> color rgb 1 }\nbackground { color rgb 0 }\n";
+  f << fmt::format("blob {{ threshold {}\n", s.iso);
+  for (const auto& p : s.primitives) {
+    f << fmt::format("  sphere {{ {}, {}, {} }}\n", v(p.center), p.radius(), p.strength());
+  }
+  f << "  pigment { color rgb 0.8 } }\n";
+}
+
+struct Row {
+  std::string name;
+  size_t triangles = 0;
+  double meshSeconds = 0, activeVoxels = 0, raysPerSecond = 0, traceSeconds = 0;
+};
+
+Row measure(const std::string& name, const Scene& scene, double voxel, int w, int h) {
+  Row r;
+  r.name = name;
+  clay::vdb::SamplerOptions so;
+  so.voxelSize = voxel;
+  clay::vdb::FrameSampler sampler(so);
+  sampler.sampleFull(scene);
+  const auto& g = sampler.grids();
+  r.activeVoxels = static_cast<double>(g.density->activeVoxelCount());
+  const auto t0 = std::chrono::steady_clock::now();
+  const clay::TriangleMesh mesh = clay::vdb::meshFromDensity(*g.density, scene.iso, 0.0);
+  r.meshSeconds = since(t0);
+  r.triangles = mesh.triangles.size();
+  clay::Aabb bounds;
+  for (const Vec3& p : mesh.points) bounds.extend(p);
+  clay::vdb::RenderOptions ro;
+  ro.camera = clay::vdb::framing(bounds, w, h, 40.0);
+  ro.shadows = false;  // primary rays only, comparable with POV-Ray's and Embree's rates
+  clay::vdb::RenderStats st;
+  clay::vdb::renderMesh(mesh, ro, &st);
+  r.raysPerSecond = st.raysPerSecond();
+  r.traceSeconds = st.traceSeconds;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int w = 640, h = 480;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--width") && i + 1 < argc)
+      w = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--height") && i + 1 < argc)
+      h = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: clay_render_bench [--quick] [--width W --height H]\n");
+      return 2;
+    }
+  }
+  if (quick) w = 64, h = 48;
+  try {
+    const int cores = tbb::info::default_concurrency();
+    const Scene dancer = clay::loadScene(std::string(CLAY_SOURCE_DIR) + "/examples/dancer.model");
+    const Scene blob = blob200();
+    fmt::print("{} threads; images {}x{}, 1 sample per pixel, primary rays only\n", cores, w, h);
+    fmt::print("{:<24} {:>10} {:>12} {:>14} {:>12} {:>16}\n", "scene", "triangles", "mesh s",
+               "Mvoxels/s", "Mrays/s", "Mrays/s/core");
+    for (const Row& r : {measure("Dancer (voxel 0.1)", dancer, quick ? 0.4 : 0.1, w, h),
+                         measure("200-primitive blob", blob, quick ? 0.4 : 0.08, w, h)}) {
+      fmt::print("{:<24} {:>10} {:>12.3f} {:>14.2f} {:>12.2f} {:>16.2f}\n", r.name, r.triangles,
+                 r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6, r.raysPerSecond / 1e6,
+                 r.raysPerSecond / 1e6 / cores);
+    }
+    if (quick) return 0;
+    // OpenVDB's own mesher on the same level set, through its command-line tool.
+    const auto dir = std::filesystem::temp_directory_path();
+    {
+      clay::vdb::SamplerOptions so;
+      so.voxelSize = 0.1;
+      clay::vdb::FrameSampler sampler(so);
+      sampler.sampleFull(dancer);
+      auto surface = clay::vdb::surfaceFromDensity(*sampler.grids().density, dancer.iso, 3.0);
+      surface->setName("surface");
+      openvdb::io::File((dir / "clay-bench-surface.vdb").string()).write({surface});
+      auto t0 = std::chrono::steady_clock::now();
+      const clay::TriangleMesh m = clay::vdb::meshFromLevelSet(*surface, 0.0);
+      clay::vdb::writeObj((dir / "clay-bench-clay.obj").string(), m);
+      const double ours = since(t0);
+      const std::string cmd = fmt::format("vdb_tool -read {} -ls2mesh -write {} > /dev/null 2>&1",
+                                          (dir / "clay-bench-surface.vdb").string(),
+                                          (dir / "clay-bench-tool.obj").string());
+      t0 = std::chrono::steady_clock::now();
+      const int rc = std::system(cmd.c_str());
+      const double tool = since(t0);
+      fmt::print(
+          "Dancer level set ({:.2f} M active voxels): clay meshFromLevelSet + OBJ {:.3f} s, "
+          "vdb_tool -read -ls2mesh -write {:.3f} s{} (ratio {:.2f})\n",
+          static_cast<double>(surface->activeVoxelCount()) / 1e6, ours, tool,
+          rc ? " (vdb_tool failed)" : "", tool / ours);
+    }
+    // POV-Ray on the same blob, same camera and size, one sample per pixel.
+    {
+      clay::vdb::SamplerOptions so;
+      so.voxelSize = 0.08;
+      clay::vdb::FrameSampler sampler(so);
+      sampler.sampleFull(blob);
+      const auto mesh = clay::vdb::meshFromDensity(*sampler.grids().density, blob.iso, 0.0);
+      clay::Aabb bounds;
+      for (const Vec3& p : mesh.points) bounds.extend(p);
+      const auto cam = clay::vdb::framing(bounds, w, h, 40.0);
+      writePov(blob, cam, (dir / "clay-bench-blob.pov").string());
+      const std::string cmd =
+          fmt::format("povray +I{} +O{} +W{} +H{} -D -A +Q9 Work_Threads={} > /dev/null 2>&1",
+                      (dir / "clay-bench-blob.pov").string(),
+                      (dir / "clay-bench-blob.png").string(), w, h, cores);
+      const auto t0 = std::chrono::steady_clock::now();
+      const int rc = std::system(cmd.c_str());
+      const double pov = since(t0);
+      fmt::print(
+          "POV-Ray 3.7 blob, same camera, {}x{}, {} threads: {:.3f} s wall ({:.3f} "
+          "Mrays/s, parsing included){}\n",
+          w, h, cores, pov, w * h / pov / 1e6, rc ? " (povray failed)" : "");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "clay_render_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
