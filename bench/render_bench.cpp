@@ -22,6 +22,7 @@
 
 #include "core/scene_builder.h"
 #include "vdb/camera.h"
+#include "vdb/exact_render.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/frame_writer.h"
 #include "vdb/mesh.h"
@@ -73,6 +74,7 @@ struct Row {
   std::string name;
   size_t triangles = 0;
   double meshSeconds = 0, activeVoxels = 0, raysPerSecond = 0, traceSeconds = 0;
+  double exactRaysPerSecond = 0, exactSeconds = 0;
 };
 
 Row measure(const std::string& name, const Scene& scene, double voxel, int w, int h) {
@@ -97,6 +99,11 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   clay::vdb::renderMesh(mesh, ro, &st);
   r.raysPerSecond = st.raysPerSecond();
   r.traceSeconds = st.traceSeconds;
+  clay::vdb::RenderStats ex;
+  const auto t1 = std::chrono::steady_clock::now();
+  clay::vdb::renderExact(scene, ro, &ex);
+  r.exactSeconds = since(t1);
+  r.exactRaysPerSecond = ex.raysPerSecond();
   return r;
 }
 
@@ -123,13 +130,13 @@ int main(int argc, char** argv) {
     const Scene dancer = clay::loadScene(std::string(CLAY_SOURCE_DIR) + "/examples/dancer.model");
     const Scene blob = blob200();
     fmt::print("{} threads; images {}x{}, 1 sample per pixel, primary rays only\n", cores, w, h);
-    fmt::print("{:<24} {:>10} {:>12} {:>14} {:>12} {:>16}\n", "scene", "triangles", "mesh s",
-               "Mvoxels/s", "Mrays/s", "Mrays/s/core");
+    fmt::print("{:<24} {:>10} {:>8} {:>10} {:>13} {:>13} {:>9}\n", "scene", "triangles", "mesh s",
+               "Mvoxels/s", "mesh Mrays/s", "exact Mrays/s", "exact s");
     for (const Row& r : {measure("Dancer (voxel 0.1)", dancer, quick ? 0.4 : 0.1, w, h),
                          measure("200-primitive blob", blob, quick ? 0.4 : 0.08, w, h)}) {
-      fmt::print("{:<24} {:>10} {:>12.3f} {:>14.2f} {:>12.2f} {:>16.2f}\n", r.name, r.triangles,
-                 r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6, r.raysPerSecond / 1e6,
-                 r.raysPerSecond / 1e6 / cores);
+      fmt::print("{:<24} {:>10} {:>8.3f} {:>10.2f} {:>13.2f} {:>13.3f} {:>9.3f}\n", r.name,
+                 r.triangles, r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6,
+                 r.raysPerSecond / 1e6, r.exactRaysPerSecond / 1e6, r.exactSeconds);
     }
     if (quick) return 0;
     // OpenVDB's own mesher on the same level set, through its command-line tool.

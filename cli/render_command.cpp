@@ -15,6 +15,7 @@
 #include "cli/progress.h"
 #include "core/field.h"
 #include "vdb/camera.h"
+#include "vdb/exact_render.h"
 #include "vdb/frame_writer.h"
 #include "vdb/image_plugin.h"
 #include "vdb/mesh.h"
@@ -64,6 +65,11 @@ TriangleMesh meshOf(const InputFrame& frame, double adaptivity) {
 }
 
 int render(const RenderCommandOptions& opt) {
+  if (opt.method == "exact" && isVdbInput(opt.input.input)) {
+    throw UsageError(
+        "--method exact traces the implicit surface of a model: give a .model (with --anim or "
+        "--motion), or use --method mesh for .vdb frames");
+  }
   FrameInputs inputs(opt.input);
   const FrameRange range = inputs.frames();
   const vdb::FramePattern pattern = asUsage([&] {
@@ -81,10 +87,19 @@ int render(const RenderCommandOptions& opt) {
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    const TriangleMesh mesh = meshOf(frame, opt.adaptivity);
+    const bool exact = opt.method == "exact";
+    const TriangleMesh mesh = exact ? TriangleMesh{} : meshOf(frame, opt.adaptivity);
     if (!camera) {
       Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
+      // The exact method frames the isosurface's box: the density's active voxels.
+      if (exact && frame.density) {
+        const openvdb::CoordBBox box = frame.density->evalActiveVoxelBoundingBox();
+        const auto lo = frame.density->indexToWorld(box.min().asVec3d());
+        const auto hi = frame.density->indexToWorld(box.max().asVec3d());
+        bounds.extend(Vec3(lo.x(), lo.y(), lo.z()));
+        bounds.extend(Vec3(hi.x(), hi.y(), hi.z()));
+      }
       if (bounds.empty()) bounds.extend(Vec3::Zero());
       if (!opt.eye.empty() || !opt.target.empty()) {
         vdb::Camera c;
@@ -110,7 +125,8 @@ int render(const RenderCommandOptions& opt) {
     ro.shadows = !opt.noShadows;
     if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
     vdb::RenderStats stats;
-    const vdb::RenderedImage image = vdb::renderMesh(mesh, ro, &stats);
+    const vdb::RenderedImage image =
+        exact ? vdb::renderExact(*frame.scene, ro, &stats) : vdb::renderMesh(mesh, ro, &stats);
     total.primaryRays += stats.primaryRays;
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
@@ -119,10 +135,12 @@ int render(const RenderCommandOptions& opt) {
     std::error_code ec;
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     vdb::writeImage(path, image);
-    progress.step(f - range.first + 1,
-                  fmt::format("frame {}: {}: {} triangles, {} rays, {:.2f} Mrays/s ({:.2f} s)", f,
-                              path, mesh.triangles.size(), stats.rays(),
-                              stats.raysPerSecond() / 1e6, progress.elapsed() - t0));
+    progress.step(
+        f - range.first + 1,
+        fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", f, path,
+                    exact ? fmt::format("{} primitives, exact", frame.scene->primitives.size())
+                          : fmt::format("{} triangles", mesh.triangles.size()),
+                    stats.rays(), stats.raysPerSecond() / 1e6, progress.elapsed() - t0));
   }
   progress.message(fmt::format("rendered {} frame{} in {:.2f} s; {:.2f} Mrays/s while tracing",
                                range.count(), range.count() == 1 ? "" : "s", progress.elapsed(),
@@ -152,10 +170,12 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("-o,--output", opt->output, "Output image or pattern: out.####.png, .jpg or .exr")
       ->required();
   cmd->add_option("--method", opt->method,
-                  "mesh: the frame's isosurface triangles in an Embree scene (the exact "
-                  "implicit-surface method of Appendix A is not in this build yet)")
+                  "mesh: the frame's isosurface triangles in an Embree scene; exact: the "
+                  "implicit surface itself as in the thesis's Appendix A (model input): "
+                  "bounding spheres in Embree, intervals of constant influence, the ABC "
+                  "field's polynomial solved in each, normals from the analytic gradient")
       ->capture_default_str()
-      ->check(CLI::IsMember({"mesh"}));
+      ->check(CLI::IsMember({"mesh", "exact"}));
   cmd->add_option("--eye", opt->eye, "Camera position X,Y,Z (default: framing the first frame)")
       ->delimiter(',')
       ->expected(3);

@@ -3,6 +3,8 @@ add_library(clay_vdb STATIC
   camera.cpp
   component_sums.cpp
   embree_mesh.cpp
+  exact_render.cpp
+  exact_surface.cpp
   frame_sampler.cpp
   frame_pattern.cpp
   frame_reader.cpp
@@ -12,6 +14,7 @@ add_library(clay_vdb STATIC
   mesh.cpp
   mesh_io.cpp
   object_volumes.cpp
+  polynomial.cpp
   render.cpp
   surface.cpp
   tet_mesh.cpp

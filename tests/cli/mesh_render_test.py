@@ -135,6 +135,15 @@ class Render(Case):
         with open(self.path("two.exr"), "rb") as f:
             self.assertEqual(f.read(4), b"\x76\x2f\x31\x01")
 
+    def test_exact_method_on_a_model_and_not_on_vdb_frames(self):
+        self.ok("render", TWO, "--voxel", "0.3", "--method", "exact", "-o",
+                self.path("exact.png"), "--width", "80", "--height", "60", "-q")
+        self.assertEqual(png_size(self.path("exact.png")), (80, 60))
+        self.ok("bake", TWO, "--voxel", "0.3", "-o", self.path("two.vdb"), "-q")
+        r = self.fails(2, "render", self.path("two.vdb"), "--method", "exact", "-o",
+                       self.path("x.png"))
+        self.assertIn("--method mesh", r.stderr)
+
     def test_bad_camera_is_a_usage_error(self):
         self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye",
                    "0,0,0", "--target", "0,0,0")

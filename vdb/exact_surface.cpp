@@ -1,0 +1,466 @@
+#include "vdb/exact_surface.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "vdb/polynomial.h"
+
+namespace clay::vdb {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Non-polynomial potentials are sampled at this fraction of the smallest active R: their
+// fields vary on the scale of R, so a feature thinner than R / 64 is what can be missed.
+constexpr double kSamplesPerRadius = 64;
+
+[[noreturn]] void throwEmbree(RTCError code, const std::string& what) {
+  const std::string message =
+      std::string("Embree: ") + what + ": error code " + std::to_string(static_cast<int>(code));
+  if (code == RTC_ERROR_OUT_OF_MEMORY) throw LimitError(message);
+  throw ModelError(message);
+}
+
+void check(RTCDevice device, const char* what) {
+  const RTCError code = rtcGetDeviceError(device);
+  if (code != RTC_ERROR_NONE) throwEmbree(code, what);
+}
+
+struct Prim {
+  Vec3 a;       // point, or segment start
+  Vec3 s;       // segment b - a, zero for points
+  double len2;  // |s|², 0 for points
+  double r2;    // R²
+  Potential potential;
+  std::uint32_t component;
+  bool polynomial;  // POV or Wyvill: a polynomial in r²
+  Vec3 centre;      // bounding sphere of the area of influence
+  double boundRadius;
+};
+
+struct Influence {
+  std::uint32_t prim;
+  double t0, t1;
+};
+
+// The ray's context for the gathering callback: Embree passes it back to the callback,
+// which casts it from its first member (standard layout).
+struct GatherContext {
+  RTCIntersectContext base;
+  std::vector<std::uint32_t>* ids;
+};
+
+void boundsCallback(const RTCBoundsFunctionArguments* args) {
+  const Prim& p = static_cast<const Prim*>(args->geometryUserPtr)[args->primID];
+  // Float rounding must never shrink a box: pad far above float's relative 6e-8.
+  const double r = p.boundRadius + 1e-5 * (p.centre.cwiseAbs().maxCoeff() + p.boundRadius);
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = float(p.centre.x() - r);
+  b->lower_y = float(p.centre.y() - r);
+  b->lower_z = float(p.centre.z() - r);
+  b->upper_x = float(p.centre.x() + r);
+  b->upper_y = float(p.centre.y() + r);
+  b->upper_z = float(p.centre.z() + r);
+}
+
+// Records the candidate and reports no hit, so traversal goes on to every other box.
+void gatherCallback(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  reinterpret_cast<GatherContext*>(args->context)->ids->push_back(args->primID);
+}
+
+// {t : A t² + B t + C < 0} for A >= 0 as [t0, t1]; false when empty.
+bool quadraticBelow(double A, double B, double C, double& t0, double& t1) {
+  if (!(A > 0)) {
+    if (C < 0) {
+      t0 = -kInf;
+      t1 = kInf;
+      return true;
+    }
+    return false;
+  }
+  const double disc = B * B - 4 * A * C;
+  if (!(disc > 0)) return false;
+  const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+  double x0 = q / A, x1 = q != 0 ? C / q : -x0;
+  if (x0 > x1) std::swap(x0, x1);
+  t0 = x0;
+  t1 = x1;
+  return true;
+}
+
+// v without its component along the segment direction s.
+Vec3 perpendicular(const Vec3& v, const Prim& p) {
+  return v - (v.dot(p.s) / p.len2) * p.s;
+}
+
+// Where the area of influence of p (a ball or a capsule, both convex) holds the ray.
+bool influenceInterval(const Prim& p, const Ray& ray, double& t0, double& t1) {
+  const Vec3& d = ray.direction;
+  auto ball = [&](const Vec3& c, double& u0, double& u1) {
+    const Vec3 e = ray.origin - c;
+    return quadraticBelow(d.dot(d), 2 * e.dot(d), e.dot(e) - p.r2, u0, u1);
+  };
+  if (p.len2 == 0) return ball(p.a, t0, t1);
+  t0 = kInf;
+  t1 = -kInf;
+  double u0, u1;
+  for (const Vec3& c : {p.a, Vec3(p.a + p.s)}) {
+    if (ball(c, u0, u1)) {
+      t0 = std::min(t0, u0);
+      t1 = std::max(t1, u1);
+    }
+  }
+  const Vec3 e = ray.origin - p.a;
+  const Vec3 ep = perpendicular(e, p), dp = perpendicular(d, p);
+  if (quadraticBelow(dp.dot(dp), 2 * ep.dot(dp), ep.dot(ep) - p.r2, u0, u1)) {
+    // Cut by the slab 0 <= lambda(t) <= 1 of the segment's parameter.
+    const double ds = d.dot(p.s), es = e.dot(p.s);
+    double l0 = -kInf, l1 = kInf;
+    if (ds != 0) {
+      l0 = -es / ds;
+      l1 = (p.len2 - es) / ds;
+      if (l0 > l1) std::swap(l0, l1);
+    } else if (es < 0 || es > p.len2) {
+      l0 = kInf;
+    }
+    u0 = std::max(u0, l0);
+    u1 = std::min(u1, l1);
+    if (u0 < u1) {
+      t0 = std::min(t0, u0);
+      t1 = std::max(t1, u1);
+    }
+  }
+  return t0 < t1;
+}
+
+// The field of p along the ray as a polynomial in u = t - tm, valid while the closest
+// generator point stays in the regime (end a, interior, end b) it is in at tm.
+Polynomial primitivePolynomial(const Prim& p, const Ray& ray, double tm) {
+  const Vec3& d = ray.direction;
+  Vec3 e = ray.origin + tm * d - p.a, dir = d;
+  if (p.len2 > 0) {
+    const double lambda = e.dot(p.s) / p.len2;
+    if (lambda >= 1) {
+      e -= p.s;
+    } else if (lambda > 0) {
+      e = perpendicular(e, p);
+      dir = perpendicular(d, p);
+    }
+  }
+  Polynomial x;  // (r / R)²
+  x.degree = 2;
+  x.c = {e.dot(e) / p.r2, 2 * e.dot(dir) / p.r2, dir.dot(dir) / p.r2};
+  const double s = p.potential.strength();
+  Polynomial f;
+  if (p.potential.kind() == PotentialKind::Pov) {
+    Polynomial oneMinus = x;
+    for (double& c : oneMinus.c) c = -c;
+    oneMinus.c[0] += 1;
+    f = oneMinus.times(oneMinus);
+    for (double& c : f.c) c *= s;
+    return f;
+  }
+  // Wyvill: s (1 - 22/9 x + 17/9 x² - 4/9 x³), by Horner on polynomials.
+  Polynomial h;
+  h.c[0] = -4.0 / 9.0;
+  h = h.times(x);
+  h.c[0] += 17.0 / 9.0;
+  h = h.times(x);
+  h.c[0] += -22.0 / 9.0;
+  h = h.times(x);
+  h.c[0] += 1;
+  for (double& c : h.c) c *= s;
+  return h;
+}
+
+}  // namespace
+
+struct ExactSurface::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<Prim> prims;
+  std::vector<Vec3> colours;
+  SceneField field;
+  Aabb box;
+
+  Impl(const Scene& s, FieldOptions options) : field(s, options) {}
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  double crossing(const Ray& ray, double tMax) const;
+  double polynomialPiece(const Ray& ray, const std::vector<Influence>& active, double ta, double tb,
+                         bool inside) const;
+  double sampledPiece(const Ray& ray, const std::vector<Influence>& active, double ta, double tb,
+                      bool inside) const;
+  bool insideAt(const Ray& ray, double t) const {
+    return field.value(ray.origin + t * ray.direction) >= field.iso();
+  }
+};
+
+double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
+  if (prims.empty() || !(tMax > ray.tMin)) return kInf;
+  std::vector<std::uint32_t> ids;
+  GatherContext context;
+  rtcInitIntersectContext(&context.base);
+  context.ids = &ids;
+  RTCRayHit rh;
+  rh.ray.org_x = float(ray.origin.x());
+  rh.ray.org_y = float(ray.origin.y());
+  rh.ray.org_z = float(ray.origin.z());
+  rh.ray.dir_x = float(ray.direction.x());
+  rh.ray.dir_y = float(ray.direction.y());
+  rh.ray.dir_z = float(ray.direction.z());
+  // Widened: the exact intervals are clipped in double below.
+  rh.ray.tnear = float(std::max(0.0, ray.tMin - 1e-5 * (1 + std::abs(ray.tMin))));
+  rh.ray.tfar = std::isinf(tMax) ? std::numeric_limits<float>::infinity()
+                                 : float(tMax + 1e-5 * (1 + std::abs(tMax)));
+  rh.ray.time = 0;
+  rh.ray.mask = 0xffffffffu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &context.base, &rh);
+  if (ids.empty()) return kInf;
+  // Primitive order is component order, which combineTerms and determinism rely on.
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+
+  std::vector<Influence> influences;
+  std::vector<double> cuts;
+  for (const std::uint32_t id : ids) {
+    const Prim& p = prims[id];
+    double t0, t1;
+    if (!influenceInterval(p, ray, t0, t1)) continue;
+    t0 = std::max(t0, ray.tMin);
+    t1 = std::min(t1, tMax);
+    if (!(t0 < t1)) continue;
+    influences.push_back({id, t0, t1});
+    cuts.push_back(t0);
+    cuts.push_back(t1);
+    const double ds = ray.direction.dot(p.s);
+    if (p.len2 > 0 && ds != 0) {
+      const double es = (ray.origin - p.a).dot(p.s);
+      for (const double t : {-es / ds, (p.len2 - es) / ds}) {
+        if (t > t0 && t < t1) cuts.push_back(t);
+      }
+    }
+  }
+  if (influences.empty()) return kInf;
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+
+  bool inside = insideAt(ray, ray.tMin);
+  // Outside every influence the field is 0 < iso.
+  if (inside && cuts.front() > ray.tMin) return ray.tMin;
+  std::vector<Influence> active;
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double ta = cuts[k], tb = cuts[k + 1], tm = 0.5 * (ta + tb);
+    active.clear();
+    bool polynomial = true;
+    for (const Influence& in : influences) {
+      if (in.t0 < tm && tm < in.t1) {
+        active.push_back(in);
+        polynomial = polynomial && prims[in.prim].polynomial;
+      }
+    }
+    if (active.empty()) {
+      if (inside) return ta;
+      continue;
+    }
+    const double t = polynomial ? polynomialPiece(ray, active, ta, tb, inside)
+                                : sampledPiece(ray, active, ta, tb, inside);
+    if (t < kInf) return t;
+  }
+  return inside && cuts.back() < tMax ? cuts.back() : kInf;
+}
+
+double ExactSurface::Impl::polynomialPiece(const Ray& ray, const std::vector<Influence>& active,
+                                           double ta, double tb, bool inside) const {
+  const double tm = 0.5 * (ta + tb), ua = ta - tm, ub = tb - tm, iso = field.iso();
+  // Undeformed component fields F_C(u); `active` is in component order.
+  std::vector<ComponentTerm> terms;
+  std::vector<Polynomial> polys;
+  int degree = 0;
+  for (const Influence& in : active) {
+    const Prim& p = prims[in.prim];
+    if (terms.empty() || terms.back().component != p.component) {
+      terms.push_back({p.component, 0.0, Vec3::Zero()});
+      polys.emplace_back();
+    }
+    polys.back().addScaled(primitivePolynomial(p, ray, tm), 1.0);
+    degree = std::max(degree, polys.back().degree);
+  }
+  // Where the combination may change: F_C crossing iso or 0, F_A crossing F_B.
+  std::vector<double> cuts{ua, ub};
+  const size_t n = polys.size();
+  for (size_t a = 0; a < n; ++a) {
+    Polynomial q = polys[a];
+    signChanges(q, ua, ub, cuts);
+    q.c[0] -= iso;
+    signChanges(q, ua, ub, cuts);
+    for (size_t b = a + 1; b < n; ++b) {
+      Polynomial diff = polys[a];
+      diff.addScaled(polys[b], -1.0);
+      signChanges(diff, ua, ub, cuts);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+
+  auto coefficient = [](const Polynomial& q, int i) {
+    return i <= kMaxPolynomialDegree ? q.c[static_cast<size_t>(i)] : 0.0;
+  };
+  std::vector<double> roots;
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double u0 = cuts[k], u1 = cuts[k + 1], um = 0.5 * (u0 + u1);
+    for (size_t c = 0; c < n; ++c) terms[c].f = polys[c](um);
+    // combineTerms is linear in (f, g) once its comparisons (made on f) are fixed: carry
+    // three coefficients at a time in g to get the combined polynomial.
+    Polynomial g;
+    g.degree = degree;
+    double value = 0;
+    for (int chunk = 0; 3 * chunk <= degree; ++chunk) {
+      for (size_t c = 0; c < n; ++c) {
+        terms[c].g = Vec3(coefficient(polys[c], 3 * chunk), coefficient(polys[c], 3 * chunk + 1),
+                          coefficient(polys[c], 3 * chunk + 2));
+      }
+      const FieldSample s =
+          combineTerms<true>(terms.data(), n, field.blending(), iso, field.options().rule);
+      for (int j = 0; j < 3 && 3 * chunk + j <= kMaxPolynomialDegree; ++j) {
+        g.c[static_cast<size_t>(3 * chunk + j)] = s.gradient[j];
+      }
+      if (chunk == 0) value = s.value;
+    }
+    // The value also holds the collision term's constant iso, or not.
+    const double constant = value - g(um);
+    g.c[0] += (std::abs(constant - iso) < std::abs(constant) ? iso : 0.0) - iso;
+    if ((g(u0) >= 0) != inside) return tm + u0;
+    roots.clear();
+    signChanges(g, u0, u1, roots);
+    if (!roots.empty()) return tm + roots.front();
+  }
+  return kInf;
+}
+
+double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<Influence>& active,
+                                        double ta, double tb, bool inside) const {
+  double rMin = kInf;
+  for (const Influence& in : active) rMin = std::min(rMin, prims[in.prim].potential.radius());
+  const double step = rMin / kSamplesPerRadius / ray.direction.norm();
+  const auto n = static_cast<long>(std::ceil((tb - ta) / step));
+  double lo = ta;
+  for (long i = 1; i <= n; ++i) {
+    double hi = i == n ? tb : ta + (tb - ta) * double(i) / double(n);
+    if (insideAt(ray, hi) == inside) {
+      lo = hi;
+      continue;
+    }
+    for (;;) {
+      const double mid = lo + 0.5 * (hi - lo);
+      if (!(mid > lo && mid < hi)) return hi;
+      (insideAt(ray, mid) == inside ? lo : hi) = mid;
+    }
+  }
+  return kInf;
+}
+
+ExactSurface::ExactSurface(const Scene& scene, FieldOptions options)
+    : impl_(std::make_unique<Impl>(scene, options)) {
+  Impl& m = *impl_;
+  if (scene.primitives.size() >= 0xffffffffu) {
+    throw LimitError("exact surface: more than 2^32 - 1 primitives");
+  }
+  for (const SceneComponent& c : scene.components) {
+    m.colours.emplace_back(c.colour.r, c.colour.g, c.colour.b);
+    for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
+      const Primitive& q = scene.primitives[k];
+      Prim p;
+      p.a = q.center;
+      p.s = q.generator == GeneratorKind::Segment ? Vec3(q.end - q.center) : Vec3::Zero();
+      p.len2 = p.s.squaredNorm();
+      p.r2 = q.radius() * q.radius();
+      p.potential = q.potential;
+      p.component = static_cast<std::uint32_t>(&c - scene.components.data());
+      p.polynomial =
+          q.potential.kind() == PotentialKind::Pov || q.potential.kind() == PotentialKind::Wyvill;
+      p.centre = p.a + 0.5 * p.s;
+      p.boundRadius = 0.5 * std::sqrt(p.len2) + q.radius();
+      m.prims.push_back(p);
+      m.box.extend(q.bounds());
+    }
+  }
+  m.device = rtcNewDevice(nullptr);
+  if (!m.device) check(nullptr, "creating the device");
+  m.scene = rtcNewScene(m.device);
+  check(m.device, "creating the scene");
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
+  if (!m.prims.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
+    check(m.device, "creating the influence geometry");
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(m.prims.size()));
+    rtcSetGeometryUserData(geometry, m.prims.data());
+    rtcSetGeometryBoundsFunction(geometry, boundsCallback, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, gatherCallback);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(m.scene, geometry);
+    rtcReleaseGeometry(geometry);
+    check(m.device, "setting up the influence geometry");
+  }
+  rtcCommitScene(m.scene);
+  check(m.device, "building the influence BVH");
+}
+
+ExactSurface::~ExactSurface() = default;
+ExactSurface::ExactSurface(ExactSurface&&) noexcept = default;
+ExactSurface& ExactSurface::operator=(ExactSurface&&) noexcept = default;
+
+const SceneField& ExactSurface::field() const {
+  return impl_->field;
+}
+const Aabb& ExactSurface::bounds() const {
+  return impl_->box;
+}
+
+double ExactSurface::firstCrossing(const Ray& ray, double tMax) const {
+  return impl_->crossing(ray, tMax);
+}
+
+bool ExactSurface::occluded(const Ray& ray, double tMax) const {
+  return impl_->crossing(ray, tMax) < kInf;
+}
+
+SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax) const {
+  SurfaceHit hit;
+  const double t = impl_->crossing(ray, tMax);
+  if (!(t < kInf)) return hit;
+  hit.hit = true;
+  hit.t = t;
+  hit.point = ray.origin + t * ray.direction;
+  const FieldSample s = impl_->field.sample(hit.point);
+  const double len = s.gradient.norm();
+  if (len > 0) hit.normal = -s.gradient / len;
+  hit.component = s.component;
+  double weight = 0;
+  Vec3 mix = Vec3::Zero();
+  for (const ComponentValue& v : impl_->field.componentValues(hit.point)) {
+    if (v.value <= 0 || v.component < 0 ||
+        static_cast<size_t>(v.component) >= impl_->colours.size()) {
+      continue;
+    }
+    weight += v.value;
+    mix += v.value * impl_->colours[static_cast<size_t>(v.component)];
+  }
+  if (weight > 0) hit.colour = mix / weight;
+  return hit;
+}
+
+}  // namespace clay::vdb
