@@ -2,7 +2,9 @@
 // through OpenImageIO (PNG, JPEG, EXR with depth, normal and component AOVs).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -29,12 +31,39 @@ struct RenderCommandOptions {
   std::string output;
   std::string method = "mesh";
   std::vector<double> eye, target, up, background;
+  std::vector<std::string> lights;
   double fov = 40.0;
   int width = 640, height = 480, spp = 1;
   bool noShadows = false;
   double adaptivity = 0.0;
   bool quiet = false;
 };
+
+// --light X,Y,Z[,I]: a directional light towards (X,Y,Z), white of intensity I (default 1).
+vdb::Light parseLight(const std::string& text) {
+  std::vector<double> v;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double x = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(x)) {
+      throw UsageError(fmt::format("--light '{}': expected X,Y,Z or X,Y,Z,INTENSITY", text));
+    }
+    v.push_back(x);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if ((v.size() != 3 && v.size() != 4) || Vec3(v[0], v[1], v[2]).squaredNorm() == 0.0 ||
+      (v.size() == 4 && v[3] < 0.0)) {
+    throw UsageError(fmt::format(
+        "--light '{}': expected a non-zero direction X,Y,Z and an optional intensity >= 0", text));
+  }
+  const double intensity = v.size() == 4 ? v[3] : 1.0;
+  return {Vec3(v[0], v[1], v[2]), Vec3::Constant(intensity)};
+}
 
 Vec3 vec(const std::vector<double>& v, const char* option) {
   if (v.size() != 3) throw UsageError(fmt::format("{}: expected X,Y,Z", option));
@@ -79,6 +108,8 @@ int render(const RenderCommandOptions& opt) {
   if (!opt.target.empty()) vec(opt.target, "--target");
   if (!opt.up.empty()) vec(opt.up, "--up");
   if (!opt.background.empty()) vec(opt.background, "--background");
+  std::vector<vdb::Light> lights;
+  for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
   installInterruptHandlers();
@@ -123,6 +154,7 @@ int render(const RenderCommandOptions& opt) {
     ro.camera = *camera;
     ro.spp = opt.spp;
     ro.shadows = !opt.noShadows;
+    if (!lights.empty()) ro.lights = lights;
     if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
     vdb::RenderStats stats;
     const vdb::RenderedImage image =
@@ -194,6 +226,10 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--no-shadows", opt->noShadows, "No shadow rays");
+  cmd->add_option("--light", opt->lights,
+                  "A directional light towards X,Y,Z with intensity I (X,Y,Z[,I]; repeatable; "
+                  "default: a key light from the upper left front and a fill)")
+      ->allow_extra_args(false);
   cmd->add_option("--background", opt->background, "Background colour R,G,B (linear, 0-1)")
       ->delimiter(',')
       ->expected(3);

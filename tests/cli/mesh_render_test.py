@@ -144,6 +144,17 @@ class Render(Case):
                        self.path("x.png"))
         self.assertIn("--method mesh", r.stderr)
 
+    def test_lights_change_the_picture(self):
+        a, b = self.path("a.png"), self.path("b.png")
+        self.ok("render", TWO, "--voxel", "0.3", "-o", a, "--width", "48", "--height", "36",
+                "-q")
+        self.ok("render", TWO, "--voxel", "0.3", "-o", b, "--width", "48", "--height", "36",
+                "--light", "1,0,0,0.5", "--light", "0,1,1", "-q")
+        with open(a, "rb") as fa, open(b, "rb") as fb:
+            self.assertNotEqual(fa.read(), fb.read())
+        self.fails(2, "render", TWO, "--voxel", "0.3", "-o", self.path("c.png"), "--light",
+                   "0,0,0")
+
     def test_bad_camera_is_a_usage_error(self):
         self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye",
                    "0,0,0", "--target", "0,0,0")
