@@ -16,6 +16,7 @@ add_library(clay_vdb STATIC
   object_volumes.cpp
   polynomial.cpp
   render.cpp
+  sample_pattern.cpp
   surface.cpp
   tet_mesh.cpp
   tetgen_process.cpp
