@@ -1,5 +1,5 @@
 #include "vdb/exact_render.h"
-#include "vdb/sample_pattern.h"
+#include "vdb/pixel_loop.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -69,26 +69,6 @@ class Shader {
   double shadowOffset_ = 0;
 };
 
-void validate(const RenderOptions& options) {
-  options.camera.validate();
-  const long long pixels = static_cast<long long>(options.camera.width) * options.camera.height;
-  if (pixels > kMaxRenderPixels) {
-    throw LimitError("render: " + std::to_string(options.camera.width) + "x" +
-                     std::to_string(options.camera.height) + " exceeds the limit of " +
-                     std::to_string(kMaxRenderPixels) + " pixels; render a smaller image");
-  }
-  if (options.spp < 1) throw ModelError("render: samples per pixel must be at least 1");
-  if (!(options.specular >= 0) || !(options.shininess > 0)) {
-    throw ModelError("render: specular must be >= 0 and shininess > 0");
-  }
-  for (const Light& light : options.lights) {
-    if (!isFinite(light.direction) || light.direction.squaredNorm() == 0 ||
-        !isFinite(light.colour)) {
-      throw ModelError("render: a light has a zero or non-finite direction or colour");
-    }
-  }
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -96,7 +76,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 RenderedImage renderExact(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
-  validate(options);  // before building the surface
+  validateRenderOptions(options);  // before building the surface
   const auto start = std::chrono::steady_clock::now();
   const ExactSurface surface(scene);
   const double build = secondsSince(start);
@@ -107,67 +87,18 @@ RenderedImage renderExact(const Scene& scene, const RenderOptions& options, Rend
 
 RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& options,
                           RenderStats* stats) {
-  validate(options);
+  validateRenderOptions(options);
   const auto start = std::chrono::steady_clock::now();
-  const Camera& camera = options.camera;
-  const int width = camera.width, height = camera.height;
-  const auto pixels = std::size_t(width) * std::size_t(height);
-  RenderedImage image;
-  image.width = width;
-  image.height = height;
-  image.rgba.assign(4 * pixels, 0.0f);
-  image.depth.assign(pixels, std::numeric_limits<float>::infinity());
-  image.normal.assign(3 * pixels, 0.0f);
-  image.component.assign(pixels, -1);
-  for (int a = 0; a < 3; ++a) image.background[a] = float(options.background[a]);
-
   const Shader shader(surface, options);
-  const auto spp = std::uint32_t(options.spp);
-  std::atomic<std::uint64_t> shadowRays{0};
-  // Every pixel depends only on its own samples: any split of the rows gives the same bits.
-  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
-    std::uint64_t localShadowRays = 0;
-    for (int y = rows.begin(); y != rows.end(); ++y) {
-      for (int x = 0; x < width; ++x) {
-        const std::uint32_t pattern = pixelPattern(x, y);
-        Vec3 sum = Vec3::Zero();
-        std::uint32_t hits = 0;
-        double nearest = std::numeric_limits<double>::infinity();
-        Shaded nearestShade{Vec3::Zero(), Vec3::Zero(), -1};
-        for (std::uint32_t s = 0; s < spp; ++s) {
-          const Eigen::Vector2d o = subPixel(s, spp, pattern);
-          const Ray ray = camera.primaryRay(double(x) + o.x(), double(y) + o.y());
-          const SurfaceHit hit = surface.intersect(ray);
-          if (!hit.hit) continue;
-          const Shaded shaded = shader.shade(ray, hit, localShadowRays);
-          sum += shaded.colour;
-          ++hits;
-          if (hit.t < nearest) {
-            nearest = hit.t;
-            nearestShade = shaded;
-          }
-        }
-        if (hits == 0) continue;
-        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
-        for (int a = 0; a < 3; ++a) {
-          image.rgba[4 * i + a] = float(sum[a] / double(spp));
-          image.normal[3 * i + a] = float(nearestShade.normal[a]);
-        }
-        image.rgba[4 * i + 3] = float(double(hits) / double(spp));
-        image.depth[i] = float(nearest);
-        image.component[i] = nearestShade.component;
-      }
-    }
-    shadowRays += localShadowRays;
-  });
-
-  if (stats) {
-    *stats = RenderStats{};
-    stats->primaryRays = std::uint64_t(pixels) * spp;
-    stats->shadowRays = shadowRays.load();
-    stats->traceSeconds = secondsSince(start);
-  }
-  return image;
+  return renderPixels(
+      options,
+      [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
+        const SurfaceHit hit = surface.intersect(ray);
+        if (!hit.hit) return std::nullopt;
+        const Shaded shaded = shader.shade(ray, hit, shadowRays);
+        return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
+      },
+      stats, start);
 }
 
 }  // namespace clay::vdb

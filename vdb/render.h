@@ -72,6 +72,11 @@ struct RenderStats {
 /// pixel arrays at 36 bytes per pixel.
 inline constexpr long long kMaxRenderPixels = 1LL << 26;
 
+/// Checks what every renderer needs of `options`: a valid camera, an image of at most
+/// kMaxRenderPixels (LimitError), spp >= 1, specular >= 0, shininess > 0, finite non-zero
+/// lights (ModelError).
+void validateRenderOptions(const RenderOptions& options);
+
 /// Renders `mesh` as seen by options.camera. Attributes (normals, colours, components)
 /// are used when present (one per point); a mesh without colours is light grey (0.7),
 /// without normals flat shaded. Triangles are lit on both sides (the side facing the camera).

@@ -1,0 +1,91 @@
+// The pixel loop both renderers share (mesh and exact): every pixel's samples at the same
+// sub-pixel positions, averaged colour and coverage, the nearest sample's depth, normal and
+// component, rows in parallel. Every pixel depends only on its own samples, so any split of
+// the rows gives the same bits; integer counters sum the same in any order.
+#pragma once
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+#include "vdb/render.h"
+#include "vdb/sample_pattern.h"
+
+namespace clay::vdb {
+
+/// What one sample of a pixel saw: the hit's distance along the (unit) primary ray and its
+/// shading.
+struct PixelSample {
+  double t = 0.0;
+  Vec3 colour = Vec3::Zero();  ///< Linear RGB.
+  Vec3 normal = Vec3::Zero();  ///< World unit normal facing the camera.
+  std::int32_t component = -1;
+};
+
+/// Renders options.camera's image: `trace(ray, shadowRays)` returns the sample of one
+/// primary ray (nullopt for a miss) and adds the shadow rays it cast to `shadowRays`. Fills
+/// `stats` (primary and shadow rays, trace time since `start`) when given. Preconditions:
+/// the camera and options are valid (the caller checked them).
+template <class Trace>
+RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderStats* stats,
+                           std::chrono::steady_clock::time_point start) {
+  const Camera& camera = options.camera;
+  const int width = camera.width, height = camera.height;
+  const auto pixels = std::size_t(width) * std::size_t(height);
+  RenderedImage image;
+  image.width = width;
+  image.height = height;
+  image.rgba.assign(4 * pixels, 0.0f);
+  image.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  image.normal.assign(3 * pixels, 0.0f);
+  image.component.assign(pixels, -1);
+  for (int a = 0; a < 3; ++a) image.background[std::size_t(a)] = float(options.background[a]);
+  const auto spp = std::uint32_t(options.spp);
+  std::atomic<std::uint64_t> shadowRays{0};
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    std::uint64_t localShadowRays = 0;
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      for (int x = 0; x < width; ++x) {
+        const std::uint32_t pattern = pixelPattern(x, y);
+        Vec3 sum = Vec3::Zero();
+        std::uint32_t hits = 0;
+        PixelSample nearest;
+        nearest.t = std::numeric_limits<double>::infinity();
+        for (std::uint32_t s = 0; s < spp; ++s) {
+          const Eigen::Vector2d o = subPixel(s, spp, pattern);
+          const Ray ray = camera.primaryRay(double(x) + o.x(), double(y) + o.y());
+          const std::optional<PixelSample> sample = trace(ray, localShadowRays);
+          if (!sample) continue;
+          sum += sample->colour;
+          ++hits;
+          if (sample->t < nearest.t) nearest = *sample;
+        }
+        if (hits == 0) continue;
+        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+        for (int a = 0; a < 3; ++a) {
+          image.rgba[4 * i + std::size_t(a)] = float(sum[a] / double(spp));
+          image.normal[3 * i + std::size_t(a)] = float(nearest.normal[a]);
+        }
+        image.rgba[4 * i + 3] = float(double(hits) / double(spp));
+        image.depth[i] = float(nearest.t);
+        image.component[i] = nearest.component;
+      }
+    }
+    shadowRays += localShadowRays;
+  });
+  if (stats) {
+    *stats = RenderStats{};
+    stats->primaryRays = std::uint64_t(pixels) * spp;
+    stats->shadowRays = shadowRays.load();
+    stats->traceSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return image;
+}
+
+}  // namespace clay::vdb
