@@ -11,7 +11,8 @@ out="${CLAY_DEMO_OUT:-$root/out/dancer-jump}"
 "$root/scripts/build.sh"
 clay="$build/cli/clay"
 mkdir -p "$out"
-"$clay" info "$root/examples/dancer.model" | head -n 1
+# sed reads the whole listing (head would leave clay a SIGPIPE, fatal under pipefail).
+"$clay" info "$root/examples/dancer.model" | sed -n 1p
 "$clay" animate "$root/examples/dancer.model" "$root/examples/dancer-jump-hair.anim" \
   -o "$out/dancer-jump.motion.jsonl"
 "$clay" bake "$root/examples/dancer.model" --motion "$out/dancer-jump.motion.jsonl" \
@@ -20,4 +21,5 @@ echo
 "$clay" info "$out/dancer.0009.vdb" | grep -v '^  clay_components'
 echo
 echo "Frames 0-30 in $out/ — open them in Houdini (File SOP), Blender (Add > Volume >"
-echo "Import OpenVDB) or mesh one: vdb_tool -read $out/dancer.0009.vdb -ls2mesh -write dancer.obj"
+echo "Import OpenVDB), mesh one (clay mesh $out/dancer.0009.vdb -o dancer.ply) or render"
+echo "the sequence (clay render '$out/dancer.####.vdb' -o dancer.####.png)."
