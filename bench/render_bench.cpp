@@ -8,7 +8,9 @@
 //
 // A plain program timed with std::chrono; docs/benchmarks/render.md records the figures.
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
 #include <tbb/info.h>
+#include <tbb/parallel_reduce.h>
 
 #include <chrono>
 #include <cstdio>
@@ -22,6 +24,7 @@
 
 #include "core/scene_builder.h"
 #include "vdb/camera.h"
+#include "vdb/embree_mesh.h"
 #include "vdb/exact_render.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/frame_writer.h"
@@ -75,6 +78,7 @@ struct Row {
   size_t triangles = 0;
   double meshSeconds = 0, activeVoxels = 0, raysPerSecond = 0, traceSeconds = 0;
   double exactRaysPerSecond = 0, exactSeconds = 0;
+  double bareRaysPerSecond = 0;  // Embree alone: primary rays, no shading
 };
 
 Row measure(const std::string& name, const Scene& scene, double voxel, int w, int h) {
@@ -99,6 +103,23 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   clay::vdb::renderMesh(mesh, ro, &st);
   r.raysPerSecond = st.raysPerSecond();
   r.traceSeconds = st.traceSeconds;
+  {
+    // Embree's own rate on the same rays: intersect only, rows in parallel.
+    const clay::vdb::EmbreeMesh embree(mesh);
+    const auto& cam = ro.camera;
+    const auto t2 = std::chrono::steady_clock::now();
+    const long hits = tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, cam.height), 0L,
+        [&](const tbb::blocked_range<int>& rows, long n) {
+          for (int y = rows.begin(); y != rows.end(); ++y)
+            for (int x = 0; x < cam.width; ++x)
+              n += embree.intersect(cam.primaryRay(x + 0.5, y + 0.5)).hit() ? 1 : 0;
+          return n;
+        },
+        [](long a, long b) { return a + b; });
+    r.bareRaysPerSecond = double(cam.width) * cam.height / since(t2);
+    (void)hits;
+  }
   clay::vdb::RenderStats ex;
   const auto t1 = std::chrono::steady_clock::now();
   clay::vdb::renderExact(scene, ro, &ex);
@@ -130,13 +151,14 @@ int main(int argc, char** argv) {
     const Scene dancer = clay::loadScene(std::string(CLAY_SOURCE_DIR) + "/examples/dancer.model");
     const Scene blob = blob200();
     fmt::print("{} threads; images {}x{}, 1 sample per pixel, primary rays only\n", cores, w, h);
-    fmt::print("{:<24} {:>10} {:>8} {:>10} {:>13} {:>13} {:>9}\n", "scene", "triangles", "mesh s",
-               "Mvoxels/s", "mesh Mrays/s", "exact Mrays/s", "exact s");
+    fmt::print("{:<24} {:>10} {:>8} {:>10} {:>13} {:>14} {:>13} {:>9}\n", "scene", "triangles",
+               "mesh s", "Mvoxels/s", "mesh Mrays/s", "Embree Mrays/s", "exact Mrays/s", "exact s");
     for (const Row& r : {measure("Dancer (voxel 0.1)", dancer, quick ? 0.4 : 0.1, w, h),
                          measure("200-primitive blob", blob, quick ? 0.4 : 0.08, w, h)}) {
-      fmt::print("{:<24} {:>10} {:>8.3f} {:>10.2f} {:>13.2f} {:>13.3f} {:>9.3f}\n", r.name,
-                 r.triangles, r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6,
-                 r.raysPerSecond / 1e6, r.exactRaysPerSecond / 1e6, r.exactSeconds);
+      fmt::print("{:<24} {:>10} {:>8.3f} {:>10.2f} {:>13.2f} {:>14.2f} {:>13.3f} {:>9.3f}\n",
+                 r.name, r.triangles, r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6,
+                 r.raysPerSecond / 1e6, r.bareRaysPerSecond / 1e6, r.exactRaysPerSecond / 1e6,
+                 r.exactSeconds);
     }
     if (quick) return 0;
     // OpenVDB's own mesher on the same level set, through its command-line tool.
