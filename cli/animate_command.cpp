@@ -49,9 +49,7 @@ int animate(const AnimateOptions& opt) {
   std::string temp;
   std::ofstream file;
   if (!toStdout) {
-    const auto parent = std::filesystem::path(opt.output).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    createParentDirectories(opt.output);
     temp = vdb::temporaryPathFor(opt.output);
     installInterruptHandlers();
     guardTemporary(temp);

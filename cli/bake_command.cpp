@@ -8,16 +8,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 #include "cli/anim_inputs.h"
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "core/error.h"
-#include "core/motion_cache.h"
 #include "core/scene_builder.h"
 #include "vdb/frame_pattern.h"
 #include "vdb/frame_sampler.h"
@@ -105,22 +104,10 @@ int bake(const BakeOptions& opt) {
     asUsage([&] { return vdb::FramePattern(opt.output, staticRange.count() == 1); });
   }
   const Scene model = loadScene(opt.model);
-  std::unique_ptr<FrameSource> source;
-  if (!opt.motion.empty()) {
-    source = std::make_unique<MotionCache>(model, opt.motion);
-  } else if (!opt.anim.empty()) {
-    std::optional<FrameRange> animRange;
-    if (!opt.frames.empty()) {
-      animRange = asUsage([&] { return parseFrames(opt.frames, FrameRange{0, INT_MAX / 2}); });
-    }
-    auto animation = openAnimation(model, opt.anim, opt.inputs, animRange);
-    for (const std::string& w : animation->warnings()) {
-      std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
-    }
-    source = std::move(animation);
-  } else {
-    source = std::make_unique<StaticFrameSource>(model, staticRange);
-  }
+  std::vector<std::string> warnings;
+  const std::unique_ptr<FrameSource> source =
+      openFrameSource(model, opt.motion, opt.anim, opt.inputs, opt.frames, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
   const FrameRange range = asUsage([&] { return parseFrames(opt.frames, source->frames()); });
   const vdb::FramePattern pattern =
       asUsage([&] { return vdb::FramePattern(opt.output, range.count() == 1); });
@@ -177,9 +164,7 @@ int bake(const BakeOptions& opt) {
     meta.model = opt.model;
     meta.components = scene.componentNames();
 
-    std::error_code ec;
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    createParentDirectories(path);
     const std::string temp = vdb::temporaryPathFor(path);
     guardTemporary(temp);
     bytes += vdb::writeFrame(path, out, meta, wo);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 namespace clay::cli {
 
@@ -25,6 +26,12 @@ FrameRange parseFrames(const std::string& text, const FrameRange& available) {
                             available.last));
   }
   return r;
+}
+
+void createParentDirectories(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
 }
 
 }  // namespace clay::cli

@@ -19,6 +19,10 @@ class UsageError : public Error {
 /// gives `available`. Throws Error with a message naming the option.
 FrameRange parseFrames(const std::string& text, const FrameRange& available);
 
+/// Creates the directories an output file will go in (nothing for a bare name); a failure
+/// shows when the file itself is written.
+void createParentDirectories(const std::string& path);
+
 /// Runs f, turning any clay::Error it throws into a UsageError.
 template <class F>
 auto asUsage(F&& f) {

@@ -5,9 +5,11 @@
 #include <climits>
 
 #include "cli/cli_support.h"
+#include "core/field.h"
 #include "core/motion_cache.h"
 #include "core/scene_builder.h"
 #include "vdb/frame_reader.h"
+#include "vdb/mesh.h"
 #include "vdb/voxel_budget.h"
 
 namespace clay::cli {
@@ -63,23 +65,8 @@ FrameInputs::FrameInputs(const FrameInputOptions& options) : options_(options) {
     throw UsageError("--voxel: a model input is sampled at a voxel size; give one (world units)");
   }
   const Scene model = loadScene(options.input);
-  if (!options.motion.empty()) {
-    source_ = std::make_unique<MotionCache>(model, options.motion);
-  } else if (!options.anim.empty()) {
-    std::optional<FrameRange> animRange;
-    if (!options.frames.empty()) {
-      animRange = asUsage([&] { return parseFrames(options.frames, FrameRange{0, INT_MAX / 2}); });
-    }
-    auto animation = openAnimation(model, options.anim, options.animInputs, animRange);
-    warnings_ = animation->warnings();
-    source_ = std::move(animation);
-  } else {
-    const FrameRange one{1, 1};
-    const FrameRange range = options.frames.empty() ? one : asUsage([&] {
-      return parseFrames(options.frames, FrameRange{INT_MIN / 2, INT_MAX / 2});
-    });
-    source_ = std::make_unique<StaticFrameSource>(model, range);
-  }
+  source_ = openFrameSource(model, options.motion, options.anim, options.animInputs, options.frames,
+                            &warnings_);
   range_ = asUsage([&] { return parseFrames(options.frames, source_->frames()); });
   vdb::SamplerOptions so;
   so.voxelSize = options.voxel;
@@ -87,6 +74,58 @@ FrameInputs::FrameInputs(const FrameInputOptions& options) : options_(options) {
 }
 
 FrameInputs::~FrameInputs() = default;
+
+std::unique_ptr<FrameSource> openFrameSource(const Scene& model, const std::string& motion,
+                                             const std::string& anim, const AnimInputs& animInputs,
+                                             const std::string& frames,
+                                             std::vector<std::string>* warnings) {
+  if (!motion.empty()) return std::make_unique<MotionCache>(model, motion);
+  if (!anim.empty()) {
+    std::optional<FrameRange> range;
+    if (!frames.empty()) {
+      range = asUsage([&] { return parseFrames(frames, FrameRange{0, INT_MAX / 2}); });
+    }
+    auto animation = openAnimation(model, anim, animInputs, range);
+    if (warnings) *warnings = animation->warnings();
+    return animation;
+  }
+  // A model alone is one static frame, or the same scene at every frame asked for.
+  const FrameRange range = frames.empty() ? FrameRange{1, 1} : asUsage([&] {
+    return parseFrames(frames, FrameRange{INT_MIN / 2, INT_MAX / 2});
+  });
+  return std::make_unique<StaticFrameSource>(model, range);
+}
+
+TriangleMesh frameMesh(const InputFrame& frame, double adaptivity, MeshSource from,
+                       bool attributes) {
+  const bool useSurface = from == MeshSource::Surface ||
+                          (from == MeshSource::Auto && !(frame.density && frame.iso > 0.0));
+  TriangleMesh m;
+  if (useSurface) {
+    if (!frame.surface) {
+      throw IoError(
+          fmt::format("{}: frame {} has no level set 'surface'", frame.source, frame.frame));
+    }
+    m = vdb::meshFromLevelSet(*frame.surface, adaptivity);
+  } else {
+    if (!frame.density) {
+      throw IoError(fmt::format("{}: frame {} has no 'density' grid", frame.source, frame.frame));
+    }
+    m = vdb::meshFromDensity(*frame.density, frame.iso, adaptivity);
+  }
+  if (!attributes) return m;
+  if (frame.scene) {
+    vdb::addFieldAttributes(m, SceneField(*frame.scene), *frame.scene);
+  } else {
+    vdb::AttributeGrids grids;
+    grids.density = frame.density.get();
+    grids.surface = useSurface ? frame.surface.get() : nullptr;
+    grids.colour = frame.colour.get();
+    grids.component = frame.component.get();
+    vdb::addGridAttributes(m, grids);
+  }
+  return m;
+}
 
 InputFrame FrameInputs::frame(int f) {
   InputFrame out;

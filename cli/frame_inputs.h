@@ -13,6 +13,7 @@
 #include "cli/anim_inputs.h"
 #include "core/frame_source.h"
 #include "core/scene.h"
+#include "core/triangle_mesh.h"
 #include "vdb/frame_pattern.h"
 #include "vdb/frame_sampler.h"
 
@@ -68,6 +69,25 @@ class FrameInputs {
   std::unique_ptr<vdb::FramePattern> pattern_;  // .vdb inputs
   std::vector<std::string> warnings_;
 };
+
+/// The frames of `model`: those of the motion cache if `motion` is given, of the animation
+/// script `anim` (with its overrides; `frames` then sets its range, from 0 up), else the
+/// model alone at every frame of `frames` (frame 1 by default). Setting-up warnings go to
+/// `warnings`. Throws UsageError for a bad --frames, and what the readers throw.
+std::unique_ptr<FrameSource> openFrameSource(const Scene& model, const std::string& motion,
+                                             const std::string& anim, const AnimInputs& animInputs,
+                                             const std::string& frames,
+                                             std::vector<std::string>* warnings);
+
+/// Which grid a frame's mesh comes from: the density at the isovalue, the level set, or
+/// the density when the frame has one with an isovalue (else the level set).
+enum class MeshSource { Auto, Density, Surface };
+
+/// The frame's isosurface mesh (vdb::meshFromDensity / meshFromLevelSet), with normals,
+/// colours and components when `attributes`: from the ABC field for model inputs, from the
+/// grids for .vdb frames. Throws IoError when the grid it needs is missing.
+TriangleMesh frameMesh(const InputFrame& frame, double adaptivity, MeshSource from,
+                       bool attributes);
 
 /// True if `path` names .vdb frames rather than a modelling script.
 bool isVdbInput(const std::string& path);

@@ -11,7 +11,6 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "core/field.h"
 #include "vdb/frame_writer.h"
 #include "vdb/mesh.h"
 #include "vdb/mesh_io.h"
@@ -39,35 +38,12 @@ int mesh(const MeshOptions& opt) {
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    const bool useSurface =
-        opt.from == "surface" || (opt.from == "auto" && !(frame.density && frame.iso > 0.0));
-    TriangleMesh m;
-    if (useSurface) {
-      if (!frame.surface) {
-        throw IoError(fmt::format("{}: frame {} has no level set 'surface'", frame.source, f));
-      }
-      m = vdb::meshFromLevelSet(*frame.surface, opt.adaptivity);
-    } else {
-      if (!frame.density) {
-        throw IoError(fmt::format("{}: frame {} has no 'density' grid", frame.source, f));
-      }
-      m = vdb::meshFromDensity(*frame.density, frame.iso, opt.adaptivity);
-    }
-    if (frame.scene) {
-      const SceneField field(*frame.scene);
-      vdb::addFieldAttributes(m, field, *frame.scene);
-    } else {
-      vdb::AttributeGrids grids;
-      grids.density = frame.density.get();
-      grids.surface = useSurface ? frame.surface.get() : nullptr;
-      grids.colour = frame.colour.get();
-      grids.component = frame.component.get();
-      vdb::addGridAttributes(m, grids);
-    }
+    const MeshSource from = opt.from == "surface"   ? MeshSource::Surface
+                            : opt.from == "density" ? MeshSource::Density
+                                                    : MeshSource::Auto;
+    const TriangleMesh m = frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
     const std::string path = pattern.path(f);
-    const auto parent = std::filesystem::path(path).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    createParentDirectories(path);
     guardTemporary(vdb::temporaryPathFor(path));
     if (vdb::meshFormatFor(path) == "obj")
       vdb::writeObj(path, m);

@@ -15,12 +15,10 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "core/field.h"
 #include "vdb/camera.h"
 #include "vdb/exact_render.h"
 #include "vdb/frame_writer.h"
 #include "vdb/image_plugin.h"
-#include "vdb/mesh.h"
 #include "vdb/render.h"
 
 namespace clay::cli {
@@ -70,29 +68,6 @@ Vec3 vec(const std::vector<double>& v, const char* option) {
   return Vec3(v[0], v[1], v[2]);
 }
 
-TriangleMesh meshOf(const InputFrame& frame, double adaptivity) {
-  TriangleMesh m;
-  if (frame.density && frame.iso > 0.0) {
-    m = vdb::meshFromDensity(*frame.density, frame.iso, adaptivity);
-  } else if (frame.surface) {
-    m = vdb::meshFromLevelSet(*frame.surface, adaptivity);
-  } else {
-    throw IoError(
-        fmt::format("{}: frame {} has no density or surface grid", frame.source, frame.frame));
-  }
-  if (frame.scene) {
-    vdb::addFieldAttributes(m, SceneField(*frame.scene), *frame.scene);
-  } else {
-    vdb::AttributeGrids grids;
-    grids.density = frame.density.get();
-    grids.surface = frame.density ? nullptr : frame.surface.get();
-    grids.colour = frame.colour.get();
-    grids.component = frame.component.get();
-    vdb::addGridAttributes(m, grids);
-  }
-  return m;
-}
-
 int render(const RenderCommandOptions& opt) {
   if (opt.method == "exact" && isVdbInput(opt.input.input)) {
     throw UsageError(
@@ -119,7 +94,8 @@ int render(const RenderCommandOptions& opt) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
     const bool exact = opt.method == "exact";
-    const TriangleMesh mesh = exact ? TriangleMesh{} : meshOf(frame, opt.adaptivity);
+    const TriangleMesh mesh =
+        exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, MeshSource::Auto, true);
     if (!camera) {
       Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
@@ -163,9 +139,7 @@ int render(const RenderCommandOptions& opt) {
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
     const std::string path = pattern.path(f);
-    const auto parent = std::filesystem::path(path).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    createParentDirectories(path);
     vdb::writeImage(path, image);
     progress.step(
         f - range.first + 1,

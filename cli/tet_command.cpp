@@ -34,9 +34,7 @@ struct TetCommandOptions {
 TriangleMesh surfaceOf(FrameInputs* inputs, const std::string& plyPath, int frame,
                        double adaptivity) {
   if (!plyPath.empty()) return vdb::readPly(plyPath);
-  const InputFrame f = inputs->frame(frame);
-  if (f.density && f.iso > 0.0) return vdb::meshFromDensity(*f.density, f.iso, adaptivity);
-  return vdb::meshFromLevelSet(*f.surface, adaptivity);
+  return frameMesh(inputs->frame(frame), adaptivity, MeshSource::Auto, /*attributes=*/false);
 }
 
 int tet(const TetCommandOptions& opt) {
@@ -65,9 +63,7 @@ int tet(const TetCommandOptions& opt) {
     const vdb::TetMesh tets = vdb::tetrahedralize(surface, to);
     const vdb::TetStats s = vdb::tetStats(tets);
     const std::string path = pattern.path(f);
-    const auto parent = std::filesystem::path(path).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    createParentDirectories(path);
     guardTemporary(vdb::temporaryPathFor(path));
     viewer::writeVtu(path, tets);
     guardTemporary("");

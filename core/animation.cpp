@@ -156,9 +156,7 @@ void AnimationSource::simulateFrame(int frame) {
     if (frame < e.first || frame > e.last) continue;
     for (const PrimitiveMove& m : e.moves) {
       if (!moved) {
-        positions.resize(scene.primitives.size());
-        for (size_t i = 0; i < positions.size(); ++i)
-          positions[i] = referencePoint(scene.primitives[i]);
+        positions = referencePoints(scene.primitives);
         moved = true;
       }
       const auto g = scene.components[static_cast<size_t>(m.component)].firstPrimitive +
@@ -169,10 +167,8 @@ void AnimationSource::simulateFrame(int frame) {
   }
   if (moved) {
     if (script_.parameters.floor) {
-      std::vector<double> isoRadius(scene.primitives.size());
-      for (size_t i = 0; i < isoRadius.size(); ++i)
-        isoRadius[i] = scene.primitives[i].potential.isoRadius(scene.iso).value_or(0.0);
-      report_.floorLifted = applyFloor(positions, isoRadius, *script_.parameters.floor);
+      report_.floorLifted =
+          applyFloor(positions, isoRadii(scene.primitives, scene.iso), *script_.parameters.floor);
     }
     report_.breached = s.network->breachedCount(positions);
     // Keep the deformation in each component's local coordinates, so later poses carry it.

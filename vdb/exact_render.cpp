@@ -27,16 +27,11 @@ class Shader {
  public:
   Shader(const ExactSurface& surface, const RenderOptions& options)
       : surface_(surface), options_(options) {
-    for (const Light& light : options.lights) lightDirs_.push_back(light.direction.normalized());
-    const Aabb& box = surface.bounds();
-    const double extent =
-        box.empty() ? 1.0
-                    : std::max((box.max - box.min).norm(), std::max(box.max.cwiseAbs().maxCoeff(),
-                                                                    box.min.cwiseAbs().maxCoeff()));
+    lightDirs_ = lightDirections(options);
     // Hits are exact to double rounding, so shadow rays may start much closer to the
     // surface than the mesh renderer's 1e-4 (float hits), which darkens less at grazing
     // light.
-    shadowOffset_ = 1e-7 * extent;
+    shadowOffset_ = 1e-7 * sceneExtent(surface.bounds());
   }
 
   Shaded shade(const Ray& ray, const SurfaceHit& hit, std::uint64_t& shadowRays) const {

@@ -7,16 +7,34 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "vdb/render.h"
 #include "vdb/sample_pattern.h"
 
 namespace clay::vdb {
+
+/// The scale shadow-ray offsets are relative to: the box's diagonal or its largest
+/// coordinate, whichever is larger (float rounding of hits grows with the coordinates); 1
+/// for an empty box.
+inline double sceneExtent(const Aabb& box) {
+  if (box.empty()) return 1.0;
+  return std::max((box.max - box.min).norm(),
+                  std::max(box.max.cwiseAbs().maxCoeff(), box.min.cwiseAbs().maxCoeff()));
+}
+
+/// The unit directions towards options.lights, in order.
+inline std::vector<Vec3> lightDirections(const RenderOptions& options) {
+  std::vector<Vec3> dirs;
+  for (const Light& light : options.lights) dirs.push_back(light.direction.normalized());
+  return dirs;
+}
 
 /// What one sample of a pixel saw: the hit's distance along the (unit) primary ray and its
 /// shading.

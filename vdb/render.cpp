@@ -29,18 +29,12 @@ class Shader {
  public:
   Shader(const EmbreeMesh& scene, const TriangleMesh& mesh, const RenderOptions& options)
       : scene_(scene), mesh_(mesh), options_(options) {
-    for (const Light& light : options.lights) {
-      lightDirs_.push_back(light.direction.normalized());
-    }
+    lightDirs_ = lightDirections(options);
     Aabb box;
     for (const Vec3& p : mesh.points) box.extend(p);
     // Shadow rays start this far off the surface: above the float rounding of hit points
     // (relative 1e-7 of the coordinates), far below any feature of the model.
-    const double extent =
-        box.empty() ? 1.0
-                    : std::max((box.max - box.min).norm(), std::max(box.max.cwiseAbs().maxCoeff(),
-                                                                    box.min.cwiseAbs().maxCoeff()));
-    shadowOffset_ = 1e-4 * extent;
+    shadowOffset_ = 1e-4 * sceneExtent(box);
   }
 
   // Shading of a hit of `ray`; counts the shadow rays it casts.
