@@ -12,6 +12,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_reduce.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -65,12 +66,27 @@ void writePov(const Scene& s, const clay::vdb::Camera& c, const std::string& pat
       "camera {{ perspective location {} look_at {} up y right x*{}/{} angle {} }}\n", v(c.eye),
       v(c.target), c.width, c.height,
       2.0 * std::atan(std::tan(clay::radians(c.fovDeg) / 2) * c.width / c.height) * 180.0 / M_PI);
-  f << "light_source { <-30, 30, -30> color rgb 1 }\nbackground { color rgb 0 }\n";
+  // Shadowless: the Clay figures are primary rays only.
+  f << "light_source { <-30, 30, -30> color rgb 1 shadowless }\nbackground { color rgb 0 }\n";
   f << fmt::format("blob {{ threshold {}\n", s.iso);
   for (const auto& p : s.primitives) {
     f << fmt::format("  sphere {{ {}, {}, {} }}\n", v(p.center), p.radius(), p.strength());
   }
   f << "  pigment { color rgb 0.8 } }\n";
+}
+
+// POV-Ray's own "Trace Time: ... (S seconds)" from its statistics, or -1.
+double povTraceSeconds(const std::string& log) {
+  std::ifstream f(log);
+  std::string line;
+  while (std::getline(f, line)) {
+    const auto at = line.find("Trace Time:");
+    const auto open = line.rfind('(');
+    if (at != std::string::npos && open != std::string::npos) {
+      return std::atof(line.c_str() + open + 1);
+    }
+  }
+  return -1;
 }
 
 struct Row {
@@ -120,11 +136,18 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
     r.bareRaysPerSecond = double(cam.width) * cam.height / since(t2);
     (void)hits;
   }
-  clay::vdb::RenderStats ex;
-  const auto t1 = std::chrono::steady_clock::now();
-  clay::vdb::renderExact(scene, ro, &ex);
-  r.exactSeconds = since(t1);
-  r.exactRaysPerSecond = ex.raysPerSecond();
+  // The exact method: best of three (the machine is a shared VM), surface build included.
+  r.exactSeconds = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    clay::vdb::RenderStats ex;
+    const auto t1 = std::chrono::steady_clock::now();
+    clay::vdb::renderExact(scene, ro, &ex);
+    const double seconds = since(t1);
+    if (seconds < r.exactSeconds) {
+      r.exactSeconds = seconds;
+      r.exactRaysPerSecond = ex.raysPerSecond();
+    }
+  }
   return r;
 }
 
@@ -153,8 +176,10 @@ int main(int argc, char** argv) {
     fmt::print("{} threads; images {}x{}, 1 sample per pixel, primary rays only\n", cores, w, h);
     fmt::print("{:<24} {:>10} {:>8} {:>10} {:>13} {:>14} {:>13} {:>9}\n", "scene", "triangles",
                "mesh s", "Mvoxels/s", "mesh Mrays/s", "Embree Mrays/s", "exact Mrays/s", "exact s");
-    for (const Row& r : {measure("Dancer (voxel 0.1)", dancer, quick ? 0.4 : 0.1, w, h),
-                         measure("200-primitive blob", blob, quick ? 0.4 : 0.08, w, h)}) {
+    const Row rows[] = {measure("Dancer (voxel 0.1)", dancer, quick ? 0.4 : 0.1, w, h),
+                        measure("200-primitive blob", blob, quick ? 0.4 : 0.08, w, h)};
+    const double blobExactSeconds = rows[1].exactSeconds;
+    for (const Row& r : rows) {
       fmt::print("{:<24} {:>10} {:>8.3f} {:>10.2f} {:>13.2f} {:>14.2f} {:>13.3f} {:>9.3f}\n",
                  r.name, r.triangles, r.meshSeconds, r.activeVoxels / r.meshSeconds / 1e6,
                  r.raysPerSecond / 1e6, r.bareRaysPerSecond / 1e6, r.exactRaysPerSecond / 1e6,
@@ -198,17 +223,29 @@ int main(int argc, char** argv) {
       for (const Vec3& p : mesh.points) bounds.extend(p);
       const auto cam = clay::vdb::framing(bounds, w, h, 40.0);
       writePov(blob, cam, (dir / "clay-bench-blob.pov").string());
+      const std::string log = (dir / "clay-bench-povray.log").string();
       const std::string cmd =
-          fmt::format("povray +I{} +O{} +W{} +H{} -D -A +Q9 Work_Threads={} > /dev/null 2>&1",
+          fmt::format("povray +I{} +O{} +W{} +H{} -D -A +Q9 Work_Threads={} > {} 2>&1",
                       (dir / "clay-bench-blob.pov").string(),
-                      (dir / "clay-bench-blob.png").string(), w, h, cores);
-      const auto t0 = std::chrono::steady_clock::now();
-      const int rc = std::system(cmd.c_str());
-      const double pov = since(t0);
+                      (dir / "clay-bench-blob.png").string(), w, h, cores, log);
+      double wall = 1e30, trace = 1e30;
+      int rc = 0;
+      for (int run = 0; run < 3; ++run) {
+        const auto t0 = std::chrono::steady_clock::now();
+        rc |= std::system(cmd.c_str());
+        wall = std::min(wall, since(t0));
+        trace = std::min(trace, povTraceSeconds(log));
+      }
       fmt::print(
-          "POV-Ray 3.7 blob, same camera, {}x{}, {} threads: {:.3f} s wall ({:.3f} "
-          "Mrays/s, parsing included){}\n",
-          w, h, cores, pov, w * h / pov / 1e6, rc ? " (povray failed)" : "");
+          "POV-Ray 3.7 blob, same camera, {}x{}, {} threads, best of 3: {:.3f} s wall ({:.3f} "
+          "Mrays/s, start-up and parsing included), {:.3f} s tracing by its own statistics "
+          "({:.3f} Mrays/s){}\n",
+          w, h, cores, wall, w * h / wall / 1e6, trace, w * h / trace / 1e6,
+          rc ? " (povray failed)" : "");
+      fmt::print(
+          "exact method against POV-Ray on the blob: {:.1f}x its wall time, {:.1f}x its "
+          "trace time\n",
+          wall / blobExactSeconds, trace / blobExactSeconds);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clay_render_bench: %s\n", e.what());

@@ -61,13 +61,14 @@ FrameInputs::FrameInputs(const FrameInputOptions& options) : options_(options) {
     }
     return;
   }
-  if (!(options.voxel > 0.0)) {
+  if (!(options.voxel > 0.0) && options.sampleGrids) {
     throw UsageError("--voxel: a model input is sampled at a voxel size; give one (world units)");
   }
   const Scene model = loadScene(options.input);
   source_ = openFrameSource(model, options.motion, options.anim, options.animInputs, options.frames,
                             &warnings_);
   range_ = asUsage([&] { return parseFrames(options.frames, source_->frames()); });
+  if (!options.sampleGrids) return;
   vdb::SamplerOptions so;
   so.voxelSize = options.voxel;
   sampler_ = std::make_unique<vdb::FrameSampler>(so);
@@ -143,6 +144,13 @@ InputFrame FrameInputs::frame(int f) {
     return out;
   }
   auto scene = std::make_shared<Scene>(source_->sceneAt(f));
+  out.iso = scene->iso;
+  out.componentNames = scene->componentNames();
+  out.source = options_.input;
+  if (!sampler_) {
+    out.scene = std::move(scene);
+    return out;
+  }
   const std::uint64_t limit = options_.maxVoxels ? options_.maxVoxels : vdb::defaultMaxVoxels();
   const vdb::VoxelEstimate estimate = vdb::estimateVoxels(*scene, options_.voxel);
   if (estimate.total() > limit) {
@@ -154,12 +162,9 @@ InputFrame FrameInputs::frame(int f) {
   }
   sampler_->update(*scene);
   const vdb::FrameGrids& g = sampler_->grids();
-  out.iso = scene->iso;
   out.density = g.density;
   out.component = g.component;
   out.colour = g.colour;
-  out.componentNames = scene->componentNames();
-  out.source = options_.input;
   out.scene = std::move(scene);
   return out;
 }

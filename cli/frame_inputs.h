@@ -27,6 +27,9 @@ struct FrameInputOptions {
   std::string frames;
   double voxel = 0.0;
   std::uint64_t maxVoxels = 0;  ///< 0: vdb::defaultMaxVoxels().
+  /// False when the command only needs a model frame's scene (the exact renderer): --voxel
+  /// is then not required, and frames carry no grids.
+  bool sampleGrids = true;
 };
 
 /// Registers INPUT, --anim, --motion, --set, --knob, --frames, --voxel, --max-voxels.
@@ -57,8 +60,9 @@ class FrameInputs {
   bool fromModel() const { return static_cast<bool>(source_); }
   /// Warnings of setting up (an animation's), for the caller to print.
   const std::vector<std::string>& warnings() const { return warnings_; }
-  /// The frame's grids. Frames asked in increasing order are sampled incrementally.
-  /// Throws LimitError when a model frame would exceed --max-voxels.
+  /// The frame's grids (none for a model when sampleGrids is false). Frames asked in
+  /// increasing order are sampled incrementally. Throws LimitError when a model frame would
+  /// exceed --max-voxels.
   InputFrame frame(int frame);
 
  private:

@@ -74,7 +74,19 @@ int render(const RenderCommandOptions& opt) {
         "--method exact traces the implicit surface of a model: give a .model (with --anim or "
         "--motion), or use --method mesh for .vdb frames");
   }
-  FrameInputs inputs(opt.input);
+  FrameInputOptions inputOptions = opt.input;
+  // The exact method traces the model's own field: no grid to sample.
+  const bool exactMethod = opt.method == "exact";
+  std::vector<std::string> notes;
+  if (exactMethod) {
+    inputOptions.sampleGrids = false;
+    if (opt.input.voxel > 0.0) {
+      notes.push_back(
+          "clay render: note: --voxel is not used by --method exact, which traces "
+          "the implicit surface itself");
+    }
+  }
+  FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   const vdb::FramePattern pattern = asUsage([&] {
     return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
@@ -87,26 +99,22 @@ int render(const RenderCommandOptions& opt) {
   for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
+  for (const std::string& n : notes) progress.message(n);
   installInterruptHandlers();
   std::optional<vdb::Camera> camera;  // fixed over the sequence: from the first frame
   vdb::RenderStats total;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    const bool exact = opt.method == "exact";
+    const bool exact = exactMethod;
     const TriangleMesh mesh =
         exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, MeshSource::Auto, true);
     if (!camera) {
       Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
-      // The exact method frames the isosurface's box: the density's active voxels.
-      if (exact && frame.density) {
-        const openvdb::CoordBBox box = frame.density->evalActiveVoxelBoundingBox();
-        const auto lo = frame.density->indexToWorld(box.min().asVec3d());
-        const auto hi = frame.density->indexToWorld(box.max().asVec3d());
-        bounds.extend(Vec3(lo.x(), lo.y(), lo.z()));
-        bounds.extend(Vec3(hi.x(), hi.y(), hi.z()));
-      }
+      // The exact method frames the box of the areas of influence, where the field is
+      // positive (what a sampled density's active voxels would cover).
+      if (exact && frame.scene) bounds.extend(frame.scene->influenceBounds());
       if (bounds.empty()) bounds.extend(Vec3::Zero());
       if (!opt.eye.empty() || !opt.target.empty()) {
         vdb::Camera c;
@@ -173,6 +181,9 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       "(8-bit sRGB) or EXR with the AOVs Z (depth), N (normal) and id (component). Lambert + "
       "Blinn-Phong shading, shadows, field-weighted component colours.");
   addFrameInputOptions(cmd, opt->input);
+  cmd->get_option("--voxel")->description(
+      "Voxel size in world units, for a model with --method mesh (which meshes the sampled "
+      "field); --method exact needs none");
   cmd->add_option("-o,--output", opt->output, "Output image or pattern: out.####.png, .jpg or .exr")
       ->required();
   cmd->add_option("--method", opt->method,

@@ -5,6 +5,7 @@ add_library(clay_vdb STATIC
   embree_mesh.cpp
   exact_render.cpp
   exact_surface.cpp
+  ray_influence.cpp
   frame_sampler.cpp
   frame_pattern.cpp
   frame_reader.cpp

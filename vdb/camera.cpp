@@ -52,12 +52,16 @@ CameraBasis Camera::basis() const {
   b.forward = (target - eye).normalized();
   b.right = b.forward.cross(usableUp(b.forward, up)).normalized();
   b.up = b.right.cross(b.forward);
+  b.tanHalfFov = tanHalfFov(fovDeg);
   return b;
 }
 
 Ray Camera::primaryRay(double px, double py) const {
-  const CameraBasis b = basis();
-  const double th = tanHalfFov(fovDeg);
+  return primaryRay(basis(), px, py);
+}
+
+Ray Camera::primaryRay(const CameraBasis& b, double px, double py) const {
+  const double th = b.tanHalfFov;
   const double aspect = double(width) / double(height);
   // Image plane at distance 1: the vertical extent is [-th, th], top row first.
   const double sx = (2 * px / double(width) - 1) * th * aspect;

@@ -23,6 +23,7 @@ struct Ray {
 /// the image plane (image x grows along right, image y along -up).
 struct CameraBasis {
   Vec3 forward, right, up;
+  double tanHalfFov = 0;  ///< tan(fovDeg / 2): the image plane's half height at distance 1.
 };
 
 struct Camera {
@@ -44,6 +45,9 @@ struct Camera {
   /// The ray from the eye through the image point (px, py) in continuous pixel coordinates
   /// (pass x + sx, y + sy with sub-pixel offsets sx, sy in [0, 1)); unit direction, tMin 0.
   Ray primaryRay(double px, double py) const;
+  /// The same ray with the frame computed once by the caller (`b` must be basis()), for
+  /// loops over many pixels.
+  Ray primaryRay(const CameraBasis& b, double px, double py) const;
 
   /// Where the world point `p` lands in continuous pixel coordinates (possibly outside the
   /// image); nullopt when p is not in front of the eye.

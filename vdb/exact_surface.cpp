@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "vdb/polynomial.h"
+#include "vdb/ray_influence.h"
 
 namespace clay::vdb {
 
@@ -31,22 +32,20 @@ void check(RTCDevice device, const char* what) {
   if (code != RTC_ERROR_NONE) throwEmbree(code, what);
 }
 
-struct Prim {
-  Vec3 a;       // point, or segment start
-  Vec3 s;       // segment b - a, zero for points
-  double len2;  // |s|², 0 for points
-  double r2;    // R²
-  Potential potential;
-  std::uint32_t component;
-  bool polynomial;  // POV or Wyvill: a polynomial in r²
-  Vec3 centre;      // bounding sphere of the area of influence
-  double boundRadius;
+// A thread's buffers for one ray, kept between rays so that tracing allocates nothing once
+// they have grown.
+struct Scratch {
+  std::vector<std::uint32_t> ids, open;
+  std::vector<RayInfluence> influences, active;
+  std::vector<double> cuts, pieceCuts;
+  std::vector<ComponentTerm> terms;
+  std::vector<Polynomial> polys;
 };
 
-struct Influence {
-  std::uint32_t prim;
-  double t0, t1;
-};
+Scratch& threadScratch() {
+  thread_local Scratch scratch;
+  return scratch;
+}
 
 // The ray's context for the gathering callback: Embree passes it back to the callback,
 // which casts it from its first member (standard layout).
@@ -56,7 +55,7 @@ struct GatherContext {
 };
 
 void boundsCallback(const RTCBoundsFunctionArguments* args) {
-  const Prim& p = static_cast<const Prim*>(args->geometryUserPtr)[args->primID];
+  const RayPrimitive& p = static_cast<const RayPrimitive*>(args->geometryUserPtr)[args->primID];
   // Float rounding must never shrink a box: pad far above float's relative 6e-8.
   const double r = p.boundRadius + 1e-5 * (p.centre.cwiseAbs().maxCoeff() + p.boundRadius);
   RTCBounds* b = args->bounds_o;
@@ -74,117 +73,12 @@ void gatherCallback(const RTCIntersectFunctionNArguments* args) {
   reinterpret_cast<GatherContext*>(args->context)->ids->push_back(args->primID);
 }
 
-// {t : A t² + B t + C < 0} for A >= 0 as [t0, t1]; false when empty.
-bool quadraticBelow(double A, double B, double C, double& t0, double& t1) {
-  if (!(A > 0)) {
-    if (C < 0) {
-      t0 = -kInf;
-      t1 = kInf;
-      return true;
-    }
-    return false;
-  }
-  const double disc = B * B - 4 * A * C;
-  if (!(disc > 0)) return false;
-  const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
-  double x0 = q / A, x1 = q != 0 ? C / q : -x0;
-  if (x0 > x1) std::swap(x0, x1);
-  t0 = x0;
-  t1 = x1;
-  return true;
-}
-
-// v without its component along the segment direction s.
-Vec3 perpendicular(const Vec3& v, const Prim& p) {
-  return v - (v.dot(p.s) / p.len2) * p.s;
-}
-
-// Where the area of influence of p (a ball or a capsule, both convex) holds the ray.
-bool influenceInterval(const Prim& p, const Ray& ray, double& t0, double& t1) {
-  const Vec3& d = ray.direction;
-  auto ball = [&](const Vec3& c, double& u0, double& u1) {
-    const Vec3 e = ray.origin - c;
-    return quadraticBelow(d.dot(d), 2 * e.dot(d), e.dot(e) - p.r2, u0, u1);
-  };
-  if (p.len2 == 0) return ball(p.a, t0, t1);
-  t0 = kInf;
-  t1 = -kInf;
-  double u0, u1;
-  for (const Vec3& c : {p.a, Vec3(p.a + p.s)}) {
-    if (ball(c, u0, u1)) {
-      t0 = std::min(t0, u0);
-      t1 = std::max(t1, u1);
-    }
-  }
-  const Vec3 e = ray.origin - p.a;
-  const Vec3 ep = perpendicular(e, p), dp = perpendicular(d, p);
-  if (quadraticBelow(dp.dot(dp), 2 * ep.dot(dp), ep.dot(ep) - p.r2, u0, u1)) {
-    // Cut by the slab 0 <= lambda(t) <= 1 of the segment's parameter.
-    const double ds = d.dot(p.s), es = e.dot(p.s);
-    double l0 = -kInf, l1 = kInf;
-    if (ds != 0) {
-      l0 = -es / ds;
-      l1 = (p.len2 - es) / ds;
-      if (l0 > l1) std::swap(l0, l1);
-    } else if (es < 0 || es > p.len2) {
-      l0 = kInf;
-    }
-    u0 = std::max(u0, l0);
-    u1 = std::min(u1, l1);
-    if (u0 < u1) {
-      t0 = std::min(t0, u0);
-      t1 = std::max(t1, u1);
-    }
-  }
-  return t0 < t1;
-}
-
-// The field of p along the ray as a polynomial in u = t - tm, valid while the closest
-// generator point stays in the regime (end a, interior, end b) it is in at tm.
-Polynomial primitivePolynomial(const Prim& p, const Ray& ray, double tm) {
-  const Vec3& d = ray.direction;
-  Vec3 e = ray.origin + tm * d - p.a, dir = d;
-  if (p.len2 > 0) {
-    const double lambda = e.dot(p.s) / p.len2;
-    if (lambda >= 1) {
-      e -= p.s;
-    } else if (lambda > 0) {
-      e = perpendicular(e, p);
-      dir = perpendicular(d, p);
-    }
-  }
-  Polynomial x;  // (r / R)²
-  x.degree = 2;
-  x.c = {e.dot(e) / p.r2, 2 * e.dot(dir) / p.r2, dir.dot(dir) / p.r2};
-  const double s = p.potential.strength();
-  Polynomial f;
-  if (p.potential.kind() == PotentialKind::Pov) {
-    Polynomial oneMinus = x;
-    for (double& c : oneMinus.c) c = -c;
-    oneMinus.c[0] += 1;
-    f = oneMinus.times(oneMinus);
-    for (double& c : f.c) c *= s;
-    return f;
-  }
-  // Wyvill: s (1 - 22/9 x + 17/9 x² - 4/9 x³), by Horner on polynomials.
-  Polynomial h;
-  h.c[0] = -4.0 / 9.0;
-  h = h.times(x);
-  h.c[0] += 17.0 / 9.0;
-  h = h.times(x);
-  h.c[0] += -22.0 / 9.0;
-  h = h.times(x);
-  h.c[0] += 1;
-  for (double& c : h.c) c *= s;
-  return h;
-}
-
 }  // namespace
 
 struct ExactSurface::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<Prim> prims;
+  std::vector<RayPrimitive> prims;
   std::vector<Vec3> colours;
   SceneField field;
   Aabb box;
@@ -196,9 +90,8 @@ struct ExactSurface::Impl {
   }
 
   double crossing(const Ray& ray, double tMax) const;
-  double polynomialPiece(const Ray& ray, const std::vector<Influence>& active, double ta, double tb,
-                         bool inside) const;
-  double sampledPiece(const Ray& ray, const std::vector<Influence>& active, double ta, double tb,
+  double polynomialPiece(const Ray& ray, Scratch& scratch, double ta, double tb, bool inside) const;
+  double sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active, double ta, double tb,
                       bool inside) const;
   bool insideAt(const Ray& ray, double t) const {
     return field.value(ray.origin + t * ray.direction) >= field.iso();
@@ -207,7 +100,9 @@ struct ExactSurface::Impl {
 
 double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
   if (prims.empty() || !(tMax > ray.tMin)) return kInf;
-  std::vector<std::uint32_t> ids;
+  Scratch& scratch = threadScratch();
+  std::vector<std::uint32_t>& ids = scratch.ids;
+  ids.clear();
   GatherContext context;
   rtcInitIntersectContext(&context.base);
   context.ids = &ids;
@@ -234,16 +129,18 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
 
-  std::vector<Influence> influences;
-  std::vector<double> cuts;
+  std::vector<RayInfluence>& influences = scratch.influences;
+  std::vector<double>& cuts = scratch.cuts;
+  influences.clear();
+  cuts.clear();
   for (const std::uint32_t id : ids) {
-    const Prim& p = prims[id];
+    const RayPrimitive& p = prims[id];
     double t0, t1;
     if (!influenceInterval(p, ray, t0, t1)) continue;
     t0 = std::max(t0, ray.tMin);
     t1 = std::min(t1, tMax);
     if (!(t0 < t1)) continue;
-    influences.push_back({id, t0, t1});
+    influences.push_back(boundedInfluence(p, ray, id, t0, t1));
     cuts.push_back(t0);
     cuts.push_back(t1);
     const double ds = ray.direction.dot(p.s);
@@ -258,40 +155,67 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
 
-  bool inside = insideAt(ray, ray.tMin);
-  // Outside every influence the field is 0 < iso.
-  if (inside && cuts.front() > ray.tMin) return ray.tMin;
-  std::vector<Influence> active;
+  // Outside every influence the field is 0, below a positive iso: a ray starting there (as
+  // primary rays do) needs no evaluation to know it starts outside.
+  const bool outsideAll = cuts.front() > ray.tMin;
+  bool inside = outsideAll && field.iso() > 0 ? false : insideAt(ray, ray.tMin);
+  if (inside && outsideAll) return ray.tMin;
+  // Sweep the pieces with the open influences (entered, not yet left) in primitive order,
+  // which is component order.
+  std::sort(influences.begin(), influences.end(),
+            [](const RayInfluence& x, const RayInfluence& y) { return x.t0 < y.t0; });
+  std::vector<std::uint32_t>& open = scratch.open;
+  open.clear();
+  std::vector<RayInfluence>& active = scratch.active;
+  const double iso = field.iso();
+  size_t next = 0;
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double ta = cuts[k], tb = cuts[k + 1], tm = 0.5 * (ta + tb);
-    active.clear();
-    bool polynomial = true;
-    for (const Influence& in : influences) {
-      if (in.t0 < tm && tm < in.t1) {
-        active.push_back(in);
-        polynomial = polynomial && prims[in.prim].polynomial;
-      }
+    for (; next < influences.size() && influences[next].t0 < tm; ++next) {
+      const auto at = std::upper_bound(
+          open.begin(), open.end(), influences[next].prim,
+          [&](std::uint32_t prim, std::uint32_t i) { return prim < influences[i].prim; });
+      open.insert(at, std::uint32_t(next));
     }
-    if (active.empty()) {
+    open.erase(std::remove_if(open.begin(), open.end(),
+                              [&](std::uint32_t i) { return !(tm < influences[i].t1); }),
+               open.end());
+    double bound = 0;
+    for (const std::uint32_t i : open) {
+      bound += fieldBound(influences[i], prims[influences[i].prim], ta, tb);
+    }
+    // The ABC field is at most the sum of its positive terms (combineTerms: the collision
+    // term only lowers it), so a piece bounded below iso holds no surface: most of a ray's
+    // pieces are settled here, before any polynomial is built. The margin covers rounding.
+    if (open.empty() || bound < iso * (1 - 1e-12)) {
       if (inside) return ta;
       continue;
     }
-    const double t = polynomial ? polynomialPiece(ray, active, ta, tb, inside)
+    active.clear();
+    bool polynomial = true;
+    for (const std::uint32_t i : open) {
+      active.push_back(influences[i]);
+      polynomial = polynomial && prims[influences[i].prim].polynomial;
+    }
+    const double t = polynomial ? polynomialPiece(ray, scratch, ta, tb, inside)
                                 : sampledPiece(ray, active, ta, tb, inside);
     if (t < kInf) return t;
   }
   return inside && cuts.back() < tMax ? cuts.back() : kInf;
 }
 
-double ExactSurface::Impl::polynomialPiece(const Ray& ray, const std::vector<Influence>& active,
-                                           double ta, double tb, bool inside) const {
+double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, double ta, double tb,
+                                           bool inside) const {
   const double tm = 0.5 * (ta + tb), ua = ta - tm, ub = tb - tm, iso = field.iso();
   // Undeformed component fields F_C(u); `active` is in component order.
-  std::vector<ComponentTerm> terms;
-  std::vector<Polynomial> polys;
+  const std::vector<RayInfluence>& active = scratch.active;
+  std::vector<ComponentTerm>& terms = scratch.terms;
+  std::vector<Polynomial>& polys = scratch.polys;
+  terms.clear();
+  polys.clear();
   int degree = 0;
-  for (const Influence& in : active) {
-    const Prim& p = prims[in.prim];
+  for (const RayInfluence& in : active) {
+    const RayPrimitive& p = prims[in.prim];
     if (terms.empty() || terms.back().component != p.component) {
       terms.push_back({p.component, 0.0, Vec3::Zero()});
       polys.emplace_back();
@@ -299,9 +223,27 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, const std::vector<Inf
     polys.back().addScaled(primitivePolynomial(p, ray, tm), 1.0);
     degree = std::max(degree, polys.back().degree);
   }
-  // Where the combination may change: F_C crossing iso or 0, F_A crossing F_B.
-  std::vector<double> cuts{ua, ub};
   const size_t n = polys.size();
+  // Components that all blend with each other add up (combineTerms: no collision term, and
+  // the winner is positive wherever the sum reaches a positive iso), so F - iso is one
+  // polynomial over the whole piece: the usual case, and every undeformed scene.
+  bool blendable = iso > 0;
+  for (size_t a = 0; a < n && blendable; ++a) {
+    for (size_t b = a + 1; b < n && blendable; ++b) {
+      blendable = field.blending().blendable(int(terms[a].component), int(terms[b].component));
+    }
+  }
+  if (blendable) {
+    Polynomial sum = polys[0];
+    for (size_t c = 1; c < n; ++c) sum.addScaled(polys[c], 1.0);
+    sum.c[0] -= iso;
+    if ((sum(ua) >= 0) != inside) return ta;
+    const double u = firstSignChange(sum, ua, ub);
+    return u < kInf ? tm + u : kInf;
+  }
+  // Where the combination may change: F_C crossing iso or 0, F_A crossing F_B.
+  std::vector<double>& cuts = scratch.pieceCuts;
+  cuts.assign({ua, ub});
   for (size_t a = 0; a < n; ++a) {
     Polynomial q = polys[a];
     signChanges(q, ua, ub, cuts);
@@ -319,7 +261,6 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, const std::vector<Inf
   auto coefficient = [](const Polynomial& q, int i) {
     return i <= kMaxPolynomialDegree ? q.c[static_cast<size_t>(i)] : 0.0;
   };
-  std::vector<double> roots;
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double u0 = cuts[k], u1 = cuts[k + 1], um = 0.5 * (u0 + u1);
     for (size_t c = 0; c < n; ++c) terms[c].f = polys[c](um);
@@ -344,17 +285,16 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, const std::vector<Inf
     const double constant = value - g(um);
     g.c[0] += (std::abs(constant - iso) < std::abs(constant) ? iso : 0.0) - iso;
     if ((g(u0) >= 0) != inside) return tm + u0;
-    roots.clear();
-    signChanges(g, u0, u1, roots);
-    if (!roots.empty()) return tm + roots.front();
+    const double u = firstSignChange(g, u0, u1);
+    if (u < kInf) return tm + u;
   }
   return kInf;
 }
 
-double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<Influence>& active,
+double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active,
                                         double ta, double tb, bool inside) const {
   double rMin = kInf;
-  for (const Influence& in : active) rMin = std::min(rMin, prims[in.prim].potential.radius());
+  for (const RayInfluence& in : active) rMin = std::min(rMin, prims[in.prim].potential.radius());
   const double step = rMin / kSamplesPerRadius / ray.direction.norm();
   const auto n = static_cast<long>(std::ceil((tb - ta) / step));
   double lo = ta;
@@ -383,7 +323,7 @@ ExactSurface::ExactSurface(const Scene& scene, FieldOptions options)
     m.colours.emplace_back(c.colour.r, c.colour.g, c.colour.b);
     for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
       const Primitive& q = scene.primitives[k];
-      Prim p;
+      RayPrimitive p;
       p.a = q.center;
       p.s = q.generator == GeneratorKind::Segment ? Vec3(q.end - q.center) : Vec3::Zero();
       p.len2 = p.s.squaredNorm();

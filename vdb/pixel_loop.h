@@ -65,6 +65,7 @@ RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderSt
   for (int a = 0; a < 3; ++a) image.background[std::size_t(a)] = float(options.background[a]);
   const auto spp = std::uint32_t(options.spp);
   std::atomic<std::uint64_t> shadowRays{0};
+  const CameraBasis frame = camera.basis();
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     std::uint64_t localShadowRays = 0;
     for (int y = rows.begin(); y != rows.end(); ++y) {
@@ -76,7 +77,7 @@ RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderSt
         nearest.t = std::numeric_limits<double>::infinity();
         for (std::uint32_t s = 0; s < spp; ++s) {
           const Eigen::Vector2d o = subPixel(s, spp, pattern);
-          const Ray ray = camera.primaryRay(double(x) + o.x(), double(y) + o.y());
+          const Ray ray = camera.primaryRay(frame, double(x) + o.x(), double(y) + o.y());
           const std::optional<PixelSample> sample = trace(ray, localShadowRays);
           if (!sample) continue;
           sum += sample->colour;

@@ -4,7 +4,9 @@
 // (between consecutive critical points a polynomial is monotone) and refined by bisection
 // on the sign alone, so the result is exact to the last bit of the argument whatever the
 // conditioning of the coefficients, and a root is never missed unless the polynomial only
-// touches zero (an even-multiplicity root: a grazing ray).
+// touches zero (an even-multiplicity root: a grazing ray). Before isolating, a polynomial
+// (and each derivative) is tested for a constant sign on the interval by its Bernstein
+// coefficients, which settles most of a ray's pieces at the cost of one Taylor shift.
 #pragma once
 
 #include <array>
@@ -34,5 +36,10 @@ struct Polynomial {
 /// last bit) whose state differs from the state at a. Monotone pieces between critical
 /// points hold at most one change each. Precondition: a <= b, both finite.
 void signChanges(const Polynomial& p, double a, double b, std::vector<double>& out);
+
+/// The first of signChanges's points, +inf when there is none; allocates nothing. Pieces
+/// whose Bernstein coefficients on [a, b] all share a sign with a margin above rounding
+/// are answered without root isolation.
+double firstSignChange(const Polynomial& p, double a, double b);
 
 }  // namespace clay::vdb

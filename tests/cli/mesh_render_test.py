@@ -136,9 +136,19 @@ class Render(Case):
             self.assertEqual(f.read(4), b"\x76\x2f\x31\x01")
 
     def test_exact_method_on_a_model_and_not_on_vdb_frames(self):
-        self.ok("render", TWO, "--voxel", "0.3", "--method", "exact", "-o",
-                self.path("exact.png"), "--width", "80", "--height", "60", "-q")
+        # No --voxel: the exact method samples no grid.
+        self.ok("render", TWO, "--method", "exact", "-o", self.path("exact.png"), "--width",
+                "80", "--height", "60", "-q")
         self.assertEqual(png_size(self.path("exact.png")), (80, 60))
+        # Given anyway, it is named as unused rather than silently ignored.
+        r = self.ok("render", TWO, "--voxel", "0.3", "--method", "exact", "-o",
+                    self.path("exact2.png"), "--width", "80", "--height", "60", "-q")
+        self.assertIn("--voxel is not used", r.stderr)
+        with open(self.path("exact.png"), "rb") as a, open(self.path("exact2.png"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        # The mesh method still needs one.
+        r = self.fails(2, "render", TWO, "-o", self.path("m.png"))
+        self.assertIn("--voxel", r.stderr)
         self.ok("bake", TWO, "--voxel", "0.3", "-o", self.path("two.vdb"), "-q")
         r = self.fails(2, "render", self.path("two.vdb"), "--method", "exact", "-o",
                        self.path("x.png"))

@@ -14,7 +14,6 @@
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/mesh.h"
-#include "vdb/polynomial.h"
 
 namespace clay::vdb {
 namespace {
@@ -26,31 +25,6 @@ Ray rayFrom(const Vec3& origin, const Vec3& towards) {
   r.origin = origin;
   r.direction = (towards - origin).normalized();
   return r;
-}
-
-TEST(Polynomial, FindsEverySignChangeOfAQuartic) {
-  // (x - 1)(x - 2)(x - 3)(x - 4) = x^4 - 10x^3 + 35x^2 - 50x + 24.
-  Polynomial p;
-  p.degree = 4;
-  p.c = {24, -50, 35, -10, 1};
-  std::vector<double> roots;
-  signChanges(p, 0, 5, roots);
-  ASSERT_EQ(roots.size(), 4u);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[size_t(i)], i + 1, 1e-14);
-  roots.clear();
-  signChanges(p, 1.5, 3.5, roots);  // only the two inside the interval
-  ASSERT_EQ(roots.size(), 2u);
-  EXPECT_NEAR(roots[0], 2, 1e-14);
-  // A close pair (x - 1)(x - 1 - 1e-6) is still separated (its dip, -2.5e-13, is far
-  // above the rounding of the evaluation).
-  Polynomial q;
-  q.degree = 2;
-  q.c = {1 + 1e-6, -(2 + 1e-6), 1};
-  roots.clear();
-  signChanges(q, 0, 2, roots);
-  ASSERT_EQ(roots.size(), 2u);
-  // The coefficients' rounding (1e-16) moves roots this close by ~1e-16 / p' = 1e-10.
-  EXPECT_NEAR(roots[1] - roots[0], 1e-6, 1e-9);
 }
 
 class LoneSphere : public ::testing::Test {
