@@ -33,7 +33,7 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore
   RenderingOpenGL2 InteractionStyle RenderingFreeType RenderingAnnotation
-  InteractionWidgets IOImage IOXML)
+  InteractionWidgets IOImage IOXML FiltersCore FiltersSources ImagingCore)
 find_library(TET_LIB tet REQUIRED)
 find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)

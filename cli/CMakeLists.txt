@@ -14,6 +14,7 @@ add_executable(clay
   progress.cpp
   render_command.cpp
   scene_json.cpp
+  slice_command.cpp
   tet_command.cpp
   volume_command.cpp
 )

@@ -18,5 +18,6 @@ void addMeshCommand(CLI::App& app, CommandRun& run);
 void addRenderCommand(CLI::App& app, CommandRun& run);
 void addTetCommand(CLI::App& app, CommandRun& run);
 void addVolumeCommand(CLI::App& app, CommandRun& run);
+void addSliceCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace clay::cli

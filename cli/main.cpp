@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   addAnimateCommand(app, run);
   addMeshCommand(app, run);
   addRenderCommand(app, run);
+  addSliceCommand(app, run);
   addTetCommand(app, run);
   addVolumeCommand(app, run);
   try {

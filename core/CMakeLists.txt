@@ -21,6 +21,7 @@ add_library(clay_core STATIC
   motion_cache.cpp
   motion_cache_writer.cpp
   positioning.cpp
+  plane_section.cpp
   potential.cpp
   primitive.cpp
   scene.cpp

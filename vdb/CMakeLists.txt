@@ -17,6 +17,7 @@ add_library(clay_vdb STATIC
   object_volumes.cpp
   polynomial.cpp
   render.cpp
+  slice_raster.cpp
   sample_pattern.cpp
   surface.cpp
   tet_mesh.cpp

@@ -1,6 +1,7 @@
 # viewer/: slices and cross-sections in VTK (renders through X: use xvfb-run off screen).
 add_library(clay_viewer STATIC
   libraries.cpp
+  slice_view.cpp
   vtu_writer.cpp
 )
 target_link_libraries(clay_viewer PUBLIC clay_vdb PRIVATE ${VTK_LIBRARIES} clay_warnings)

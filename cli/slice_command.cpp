@@ -1,0 +1,214 @@
+// `clay slice`: 2D cross-sections like the thesis's figures (VTK, off screen): component
+// regions, the isocontour, contact lines, areas of influence, axes, scale bar and legend.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
+#include "cli/interrupt.h"
+#include "cli/progress.h"
+#include "core/plane_section.h"
+#include "vdb/image_plugin.h"
+#include "vdb/slice_raster.h"
+#include "viewer/slice_view.h"
+
+namespace clay::cli {
+namespace {
+
+struct SliceCommandOptions {
+  FrameInputOptions input;
+  std::string frame;
+  std::string output;
+  std::string axis;
+  double at = 0.0;
+  std::vector<double> plane;
+  std::vector<double> region;
+  std::string size = "900x700";
+  bool field = false;
+  std::vector<double> contours;
+  bool noPrimitives = false, noLegend = false;
+  std::string blending = "conditional";
+  bool quiet = false;
+};
+
+std::array<int, 2> parseSize(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 64 || h < 64 || w > 8192 || h > 8192) {
+    throw UsageError(fmt::format("--size '{}': expected WxH with each from 64 to 8192", s));
+  }
+  return {w, h};
+}
+
+int slice(const SliceCommandOptions& opt) {
+  if (opt.axis.empty() == opt.plane.empty()) {
+    throw UsageError(
+        "give the plane either as --axis x|y|z with --at W, or as --plane "
+        "PX,PY,PZ,NX,NY,NZ");
+  }
+  std::optional<int> axis;
+  if (!opt.axis.empty()) {
+    axis = axisFromName(opt.axis);
+    if (!axis) throw UsageError(fmt::format("--axis '{}': expected x, y or z", opt.axis));
+  }
+  if (!opt.region.empty() && (opt.region.size() != 4 || !(opt.region[1] > opt.region[0]) ||
+                              !(opt.region[3] > opt.region[2]))) {
+    throw UsageError("--region: expected A0,A1,B0,B1 with A0 < A1 and B0 < B1 (plane units)");
+  }
+  viewer::SliceStyle style;
+  const auto size = parseSize(opt.size);
+  style.width = size[0];
+  style.height = size[1];
+  style.fieldMap = opt.field;
+  style.contours = opt.contours;
+  style.primitives = !opt.noPrimitives;
+  style.legend = !opt.noLegend;
+  const SlicePlane plane = axis ? axisPlane(*axis, opt.at) : asUsage([&] {
+    return planeThrough(Vec3(opt.plane[0], opt.plane[1], opt.plane[2]),
+                        Vec3(opt.plane[3], opt.plane[4], opt.plane[5]));
+  });
+  static const char* kNames[3] = {"x", "y", "z"};
+  static const int kU[3] = {2, 0, 0}, kV[3] = {1, 2, 1};
+  if (axis) {
+    style.horizontalLabel = kNames[kU[*axis]];
+    style.verticalLabel = kNames[kV[*axis]];
+  } else {
+    style.horizontalLabel =
+        fmt::format("u ({:.3g}, {:.3g}, {:.3g})", plane.u.x(), plane.u.y(), plane.u.z());
+    style.verticalLabel =
+        fmt::format("v ({:.3g}, {:.3g}, {:.3g})", plane.v.x(), plane.v.y(), plane.v.z());
+  }
+  FrameInputOptions inputOptions = opt.input;
+  inputOptions.sampleGrids = false;  // a model's field is sampled on the plane itself
+  if (!opt.frame.empty()) {
+    if (!inputOptions.frames.empty()) throw UsageError("give --frame or --frames, not both");
+    inputOptions.frames = opt.frame;
+  }
+  FrameInputs inputs(inputOptions);
+  const FrameRange range = inputs.frames();
+  const vdb::FramePattern pattern = asUsage([&] {
+    return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
+  });
+  viewer::requireDisplay("clay slice");
+  FieldOptions fieldOptions;
+  fieldOptions.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  Progress progress("frames", range.count(), opt.quiet);
+  for (const std::string& w : inputs.warnings()) progress.message("clay slice: warning: " + w);
+  installInterruptHandlers();
+  std::optional<vdb::SliceWindow> window;  // fixed over a sequence, so frames line up
+  const auto plot = viewer::plotSize(style);
+  for (int f = range.first; f <= range.last; ++f) {
+    const auto t0 = progress.elapsed();
+    const InputFrame frame = inputs.frame(f);
+    if (!frame.scene && !frame.density) {
+      throw IoError(
+          fmt::format("{}: no density grid to slice (a `surface`-only file)", frame.source));
+    }
+    if (!window) {
+      if (!opt.region.empty()) {
+        vdb::SliceWindow w;
+        w.width = plot[0];
+        w.height = plot[1];
+        w.pixel = std::max((opt.region[1] - opt.region[0]) / plot[0],
+                           (opt.region[3] - opt.region[2]) / plot[1]);
+        w.aMin = 0.5 * (opt.region[0] + opt.region[1]) - 0.5 * w.pixel * plot[0];
+        w.bMax = 0.5 * (opt.region[2] + opt.region[3]) + 0.5 * w.pixel * plot[1];
+        window = w;
+      } else {
+        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(*frame.density);
+        if (box.empty()) box.extend(Vec3::Zero());
+        window = vdb::fitWindow(box, plane, plot[0], plot[1]);
+      }
+    }
+    const vdb::SliceRaster raster =
+        frame.scene ? vdb::sliceScene(*frame.scene, fieldOptions, plane, *window)
+                    : vdb::sliceGrids(*frame.density, frame.component.get(), frame.colour.get(),
+                                      frame.iso, frame.componentNames, plane, *window);
+    style.title = axis ? fmt::format("{} = {:g}", kNames[*axis], opt.at)
+                       : fmt::format("plane through ({:g}, {:g}, {:g}), normal ({:g}, {:g}, {:g})",
+                                     opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],
+                                     opt.plane[4], opt.plane[5]);
+    if (range.count() > 1 || inputs.fromModel() == false)
+      style.title += fmt::format("   frame {}", f);
+    const vdb::RenderedImage image = viewer::renderSlice(raster, style);
+    const std::string path = pattern.path(f);
+    createParentDirectories(path);
+    vdb::ImageWriteOptions wo;
+    wo.opaque = true;
+    vdb::writeImage(path, image, wo);
+    std::size_t contacts = 0;
+    for (std::size_t q = 0; q < raster.contactPairs.size(); ++q) {
+      contacts += viewer::contactSegments(raster, q).empty() ? 0 : 1;
+    }
+    progress.step(f - range.first + 1,
+                  fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
+                              f, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
+                              raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
+  }
+  return kExitOk;
+}
+
+int runSlice(const SliceCommandOptions& opt) {
+  try {
+    return slice(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay slice: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
+void addSliceCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<SliceCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "slice",
+      "A 2D cross-section through a frame, as the thesis draws them: each component's inside "
+      "region in its colour, the isocontour (black), contact lines between unblendable "
+      "components (dashed black and white), the areas of influence the plane cuts (grey: positive strength, "
+      "black: negative), axes in world units, a scale bar and a legend. Rendered off screen "
+      "with VTK (needs an X display: run under xvfb-run -a without one).");
+  addFrameInputOptions(cmd, opt->input);
+  cmd->remove_option(cmd->get_option("--voxel"));
+  cmd->remove_option(cmd->get_option("--max-voxels"));
+  cmd->add_option("--frame", opt->frame, "One frame N (same as --frames N)");
+  cmd->add_option("-o,--output", opt->output, "Output image or pattern: out.####.png, .jpg or .exr")
+      ->required();
+  cmd->add_option("--axis", opt->axis,
+                  "Slice across this world axis (x, y or z); the picture shows the other two "
+                  "with world coordinates: x-slices (z, y), y-slices (x, z), z-slices (x, y)");
+  cmd->add_option("--at", opt->at, "Where on --axis, world units")->capture_default_str();
+  cmd->add_option("--plane", opt->plane,
+                  "Any plane: a point and a normal PX,PY,PZ,NX,NY,NZ (axes then in plane units "
+                  "from the point)")
+      ->delimiter(',')
+      ->expected(6);
+  cmd->add_option("--region", opt->region,
+                  "Part of the plane to show A0,A1,B0,B1 in the picture's axis units (default: "
+                  "the areas of influence, or the grid's active voxels)")
+      ->delimiter(',')
+      ->expected(4);
+  cmd->add_option("--size", opt->size, "Image size WxH in pixels")->capture_default_str();
+  cmd->add_flag("--field", opt->field,
+                "Show the field as a colour map (blue low, red high) instead of region fills");
+  cmd->add_option("--contours", opt->contours,
+                  "Extra contour lines at these field values V1,V2,...")
+      ->delimiter(',');
+  cmd->add_flag("--no-primitives", opt->noPrimitives, "Do not outline the areas of influence");
+  cmd->add_flag("--no-legend", opt->noLegend, "No legend of component names");
+  cmd->add_option("--blending", opt->blending,
+                  "Blending term for a model: conditional (the thesis's proposal, 3.4.2) or "
+                  "naive (its C0-discontinuous first form)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"conditional", "naive"}));
+  cmd->add_flag("-q,--quiet", opt->quiet, "No per-frame progress lines");
+  cmd->callback([opt, &run] { run = [opt] { return runSlice(*opt); }; });
+}
+
+}  // namespace clay::cli

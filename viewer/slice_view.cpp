@@ -1,0 +1,402 @@
+#include "viewer/slice_view.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkAxisActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkContourFilter.h>
+#include <vtkCoordinate.h>
+#include <vtkFloatArray.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/error.h"
+
+namespace clay::viewer {
+
+namespace {
+
+constexpr int kLeft = 80, kBottom = 60, kTop = 40, kRightPlain = 30, kLegend = 230;
+
+int rightMargin(const SliceStyle& s) {
+  return s.legend ? kLegend : kRightPlain;
+}
+
+// The raster's image geometry in VTK: point data at pixel centres, row 0 at the bottom.
+vtkSmartPointer<vtkImageData> imageGeometry(const vdb::SliceRaster& r) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  const auto& w = r.window;
+  image->SetDimensions(w.width, w.height, 1);
+  image->SetSpacing(w.pixel, w.pixel, 1);
+  image->SetOrigin(w.aMin + 0.5 * w.pixel, w.bMax - (w.height - 0.5) * w.pixel, 0);
+  return image;
+}
+
+// A float field of the raster (row 0 at the top) as VTK point scalars.
+vtkSmartPointer<vtkImageData> scalarImage(const vdb::SliceRaster& r, const std::vector<float>& f) {
+  auto image = imageGeometry(r);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(vtkIdType(f.size()));
+  const auto& w = r.window;
+  for (int j = 0; j < w.height; ++j) {
+    for (int i = 0; i < w.width; ++i) {
+      values->SetValue(vtkIdType(w.height - 1 - j) * w.width + i, f[r.index(i, j)]);
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+vtkSmartPointer<vtkActor> lineActor(vtkPolyData* lines, const Vec3& colour, double width,
+                                    double z) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour.x(), colour.y(), colour.z());
+  actor->GetProperty()->SetLineWidth(float(width));
+  actor->GetProperty()->LightingOff();
+  actor->SetPosition(0, 0, z);
+  return actor;
+}
+
+vtkSmartPointer<vtkPolyData> contour(vtkImageData* image, const std::vector<double>& values) {
+  vtkNew<vtkContourFilter> filter;
+  filter->SetInputData(image);
+  for (std::size_t k = 0; k < values.size(); ++k) filter->SetValue(int(k), values[k]);
+  filter->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(filter->GetOutput());
+  return out;
+}
+
+unsigned char byte(double v) {
+  return static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255 + 0.5);
+}
+
+// Linear RGB in [0, 1] to display values (VTK draws colours as given).
+double display(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+// A "nice" length (1, 2 or 5 times a power of ten) near a fifth of `span`.
+double niceLength(double span) {
+  const double target = span / 5, p = std::pow(10.0, std::floor(std::log10(target)));
+  for (const double m : {5.0, 2.0, 1.0}) {
+    if (m * p <= target) return m * p;
+  }
+  return p;
+}
+
+vtkSmartPointer<vtkTextActor> text(const std::string& s, int size, double x, double y, bool world,
+                                   int justification = 0) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(s.c_str());
+  t->GetTextProperty()->SetFontSize(size);
+  t->GetTextProperty()->SetColor(0, 0, 0);
+  t->GetTextProperty()->SetJustification(justification);
+  if (world) t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  t->GetPositionCoordinate()->SetValue(x, y, 0);
+  return t;
+}
+
+}  // namespace
+
+std::array<int, 2> plotSize(const SliceStyle& style) {
+  return {std::max(16, style.width - kLeft - rightMargin(style)),
+          std::max(16, style.height - kBottom - kTop)};
+}
+
+std::vector<std::array<Eigen::Vector2d, 2>> contactSegments(const vdb::SliceRaster& r,
+                                                            std::size_t pair) {
+  const auto [a, b] = r.contactPairs[pair];
+  auto image = scalarImage(r, r.contactFields[pair]);
+  vtkSmartPointer<vtkPolyData> lines = contour(image, {0.0});
+  std::vector<std::array<Eigen::Vector2d, 2>> out;
+  const auto& w = r.window;
+  auto winnerNear = [&](const Eigen::Vector2d& m, int c) {
+    const int i0 = int(std::floor((m.x() - w.aMin) / w.pixel));
+    const int j0 = int(std::floor((w.bMax - m.y()) / w.pixel));
+    for (int j = j0 - 1; j <= j0 + 1; ++j) {
+      for (int i = i0 - 1; i <= i0 + 1; ++i) {
+        if (i >= 0 && j >= 0 && i < w.width && j < w.height && r.winner[r.index(i, j)] == c) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  vtkCellArray* cells = lines->GetLines();
+  vtkNew<vtkIdList> ids;
+  cells->InitTraversal();
+  while (cells->GetNextCell(ids)) {
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k) {
+      double p[3], q[3];
+      lines->GetPoint(ids->GetId(k), p);
+      lines->GetPoint(ids->GetId(k + 1), q);
+      const Eigen::Vector2d P(p[0], p[1]), Q(q[0], q[1]), m = 0.5 * (P + Q);
+      if (winnerNear(m, a) && winnerNear(m, b)) out.push_back({P, Q});
+    }
+  }
+  return out;
+}
+
+void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyle& style) {
+  const auto& w = r.window;
+  const std::size_t n = r.value.size();
+  // Fills (or the field's colour map), as an unsmoothed image so regions stay pixel-exact.
+  auto fill = imageGeometry(r);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(vtkIdType(n));
+  vtkNew<vtkLookupTable> lut;
+  float top = 0;
+  for (const float v : r.value) top = std::max(top, v);
+  lut->SetRange(0, std::max(double(top), r.iso * 1.01));
+  lut->SetHueRange(0.667, 0.0);
+  lut->Build();
+  for (int j = 0; j < w.height; ++j) {
+    for (int i = 0; i < w.width; ++i) {
+      const std::size_t k = r.index(i, j);
+      Vec3 c(1, 1, 1);
+      if (style.fieldMap) {
+        double m[3];
+        lut->GetColor(double(r.value[k]), m);
+        c = r.value[k] > 0 ? Vec3(m[0], m[1], m[2]) : Vec3(1, 1, 1);
+      } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < r.colours.size()) {
+        const Vec3& lin = r.colours[std::size_t(r.winner[k])];
+        c = Vec3(display(lin.x()), display(lin.y()), display(lin.z()));
+      }
+      const vtkIdType t = vtkIdType(w.height - 1 - j) * w.width + i;
+      rgb->SetTuple3(t, byte(c.x()) * 1.0, byte(c.y()) * 1.0, byte(c.z()) * 1.0);
+    }
+  }
+  fill->GetPointData()->SetScalars(rgb);
+  vtkNew<vtkImageActor> image;
+  image->GetMapper()->SetInputData(fill);
+  image->InterpolateOff();
+  renderer->AddActor(image);
+
+  auto field = scalarImage(r, r.value);
+  if (!style.contours.empty()) {
+    renderer->AddActor(lineActor(contour(field, style.contours), Vec3(0.35, 0.35, 0.35), 1, 0.01));
+  }
+  renderer->AddActor(lineActor(contour(field, {r.iso}), Vec3(0, 0, 0), 2, 0.02));
+  // Contact lines dashed black and white, distinct on any fill: the dash is chosen by the
+  // segment's position along a diagonal, so it needs no ordering of the segments.
+  for (const int dash : {0, 1}) {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    for (std::size_t q = 0; q < r.contactPairs.size(); ++q) {
+      for (const auto& s : contactSegments(r, q)) {
+        const Eigen::Vector2d m = 0.5 * (s[0] + s[1]);
+        if (int(std::floor((m.x() + m.y()) / (5 * w.pixel))) % 2 != dash) continue;
+        const vtkIdType ids[2] = {points->InsertNextPoint(s[0].x(), s[0].y(), 0),
+                                  points->InsertNextPoint(s[1].x(), s[1].y(), 0)};
+        cells->InsertNextCell(2, ids);
+      }
+    }
+    vtkNew<vtkPolyData> lines;
+    lines->SetPoints(points);
+    lines->SetLines(cells);
+    renderer->AddActor(lineActor(lines, dash ? Vec3(1, 1, 1) : Vec3(0, 0, 0), 3, 0.03));
+  }
+  if (style.primitives) {
+    for (const bool positive : {true, false}) {
+      vtkNew<vtkPoints> points;
+      vtkNew<vtkCellArray> cells;
+      for (const vdb::PrimitiveSection& s : r.sections) {
+        if (s.positive != positive) continue;
+        std::vector<vtkIdType> ids;
+        for (const auto& p : s.outline) ids.push_back(points->InsertNextPoint(p.x(), p.y(), 0));
+        ids.push_back(ids.front());
+        cells->InsertNextCell(vtkIdType(ids.size()), ids.data());
+      }
+      vtkNew<vtkPolyData> lines;
+      lines->SetPoints(points);
+      lines->SetLines(cells);
+      renderer->AddActor(
+          lineActor(lines, positive ? Vec3(0.62, 0.62, 0.62) : Vec3(0.12, 0.12, 0.12), 1, 0.015));
+    }
+  }
+}
+
+void requireDisplay(const char* what) {
+  const char* d = std::getenv("DISPLAY");
+  if (!d || !*d) {
+    throw IoError(std::string(what) +
+                  ": VTK renders through X here and there is no DISPLAY; run under "
+                  "`xvfb-run -a` (package xvfb) for off-screen pictures");
+  }
+}
+
+vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& style) {
+  requireDisplay("slice");
+  const auto plot = plotSize(style);
+  if (r.window.width != plot[0] || r.window.height != plot[1]) {
+    throw ModelError("slice: the raster does not have the style's plot size");
+  }
+  const auto& w = r.window;
+  const double px = w.pixel, aMax = w.aMin + w.width * px, bMin = w.bMax - w.height * px;
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  addSliceActors(renderer, r, style);
+  // The camera maps plane coordinates onto the image so that the raster covers the plot
+  // rectangle pixel for pixel.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  const double cx = w.aMin - kLeft * px + 0.5 * style.width * px;
+  const double cy = bMin - kBottom * px + 0.5 * style.height * px;
+  camera->SetFocalPoint(cx, cy, 0);
+  camera->SetPosition(cx, cy, 10);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(0.5 * style.height * px);
+  camera->SetClippingRange(1, 100);
+  if (style.axes) {
+    auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi,
+                    const std::string& title) {
+      vtkNew<vtkAxisActor2D> a;
+      a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+      a->GetPositionCoordinate()->SetValue(x0, y0, 0);
+      a->GetPosition2Coordinate()->SetCoordinateSystemToWorld();
+      a->GetPosition2Coordinate()->SetValue(x1, y1, 0);
+      a->SetRange(lo, hi);
+      a->SetTitle(title.c_str());
+      a->SetNumberOfLabels(6);
+      a->AdjustLabelsOn();
+      a->SetLabelFormat("%-#6.3g");
+      a->SetFontFactor(0.9);
+      a->GetProperty()->SetColor(0, 0, 0);
+      a->GetLabelTextProperty()->SetColor(0, 0, 0);
+      a->GetTitleTextProperty()->SetColor(0, 0, 0);
+      a->GetLabelTextProperty()->ShadowOff();
+      a->GetTitleTextProperty()->ShadowOff();
+      renderer->AddViewProp(a);
+    };
+    // Bottom axis left to right; the left axis runs downwards so its ticks face outwards.
+    axis(w.aMin, bMin, aMax, bMin, w.aMin, aMax, style.horizontalLabel);
+    axis(w.aMin, w.bMax, w.aMin, bMin, w.bMax, bMin, style.verticalLabel);
+    // Scale bar in the plot's lower right corner.
+    const double len = niceLength(aMax - w.aMin);
+    const double x1 = aMax - 12 * px, x0 = x1 - len, y = bMin + 14 * px;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType bar[2] = {points->InsertNextPoint(x0, y, 0), points->InsertNextPoint(x1, y, 0)};
+    cells->InsertNextCell(2, bar);
+    for (const double x : {x0, x1}) {
+      const vtkIdType tick[2] = {points->InsertNextPoint(x, y - 4 * px, 0),
+                                 points->InsertNextPoint(x, y + 4 * px, 0)};
+      cells->InsertNextCell(2, tick);
+    }
+    vtkNew<vtkPolyData> lines;
+    lines->SetPoints(points);
+    lines->SetLines(cells);
+    renderer->AddActor(lineActor(lines, Vec3(0, 0, 0), 2, 0.05));
+    renderer->AddViewProp(text(fmt::format("{:g}", len), 14, 0.5 * (x0 + x1), y + 6 * px, true, 1));
+  }
+  if (!style.title.empty()) {
+    renderer->AddViewProp(text(style.title, 18, kLeft, style.height - kTop + 10, false));
+  }
+  if (style.legend) {
+    // Components present in the slice, in component order.
+    std::vector<int> present;
+    for (std::size_t c = 0; c < r.names.size(); ++c) {
+      if (std::find(r.winner.begin(), r.winner.end(), int(c)) != r.winner.end()) {
+        present.push_back(int(c));
+      }
+    }
+    const int shown = std::min<int>(int(present.size()), 24);
+    // Swatches and names in display coordinates down the right margin (vtkLegendBoxActor
+    // writes each name in its swatch's colour, unreadable for light components).
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> quads;
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    const int x0 = style.width - kLegend + 12;
+    for (int e = 0; e < shown; ++e) {
+      const int y = style.height - kTop - 20 * (e + 1);
+      const Vec3& lin = r.colours[std::size_t(present[std::size_t(e)])];
+      vtkIdType ids[4];
+      const int corners[4][2] = {{0, 0}, {14, 0}, {14, 14}, {0, 14}};
+      for (int c = 0; c < 4; ++c) {
+        ids[c] = points->InsertNextPoint(x0 + corners[c][0], y + corners[c][1], 0);
+      }
+      quads->InsertNextCell(4, ids);
+      colours->InsertNextTuple3(byte(display(lin.x())), byte(display(lin.y())),
+                                byte(display(lin.z())));
+      const std::string name = e == 23 && present.size() > 24
+                                   ? fmt::format("... {} more", present.size() - 23)
+                                   : r.names[std::size_t(present[std::size_t(e)])];
+      renderer->AddViewProp(text(name, 14, x0 + 22, y, false));
+    }
+    vtkNew<vtkPolyData> swatches;
+    swatches->SetPoints(points);
+    swatches->SetPolys(quads);
+    swatches->GetCellData()->SetScalars(colours);
+    vtkNew<vtkPolyDataMapper2D> mapper;
+    mapper->SetInputData(swatches);
+    mapper->SetScalarModeToUseCellData();
+    vtkNew<vtkActor2D> legend;
+    legend->SetMapper(mapper);
+    renderer->AddViewProp(legend);
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+  window->SetSize(style.width, style.height);
+  window->SetMultiSamples(0);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* shot = grab->GetOutput();
+  int dims[3];
+  shot->GetDimensions(dims);
+  vdb::RenderedImage out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgba.assign(4 * std::size_t(out.width) * std::size_t(out.height), 1.0f);
+  auto* data = static_cast<unsigned char*>(shot->GetScalarPointer());
+  auto linear = [](unsigned char v) {
+    const double s = v / 255.0;
+    return float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
+  };
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      const unsigned char* p =
+          data + 3 * (std::size_t(out.height - 1 - y) * std::size_t(out.width) + std::size_t(x));
+      float* q = out.rgba.data() + 4 * (std::size_t(y) * std::size_t(out.width) + std::size_t(x));
+      for (int c = 0; c < 3; ++c) q[c] = linear(p[c]);
+    }
+  }
+  out.background = {1.0f, 1.0f, 1.0f};
+  return out;
+}
+
+}  // namespace clay::viewer
