@@ -16,6 +16,7 @@ add_executable(clay
   scene_json.cpp
   slice_command.cpp
   tet_command.cpp
+  view_command.cpp
   volume_command.cpp
 )
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).

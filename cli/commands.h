@@ -19,5 +19,6 @@ void addRenderCommand(CLI::App& app, CommandRun& run);
 void addTetCommand(CLI::App& app, CommandRun& run);
 void addVolumeCommand(CLI::App& app, CommandRun& run);
 void addSliceCommand(CLI::App& app, CommandRun& run);
+void addViewCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace clay::cli

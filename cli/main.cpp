@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   addMeshCommand(app, run);
   addRenderCommand(app, run);
   addSliceCommand(app, run);
+  addViewCommand(app, run);
   addTetCommand(app, run);
   addVolumeCommand(app, run);
   try {

@@ -1,6 +1,7 @@
 # viewer/: slices and cross-sections in VTK (renders through X: use xvfb-run off screen).
 add_library(clay_viewer STATIC
   libraries.cpp
+  interactive_view.cpp
   slice_view.cpp
   vtu_writer.cpp
 )

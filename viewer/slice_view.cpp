@@ -1,4 +1,5 @@
 #include "viewer/slice_view.h"
+#include "viewer/slice_props.h"
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -19,6 +20,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
+#include <vtkProp3D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
@@ -41,8 +43,9 @@ namespace {
 
 constexpr int kLeft = 80, kBottom = 60, kTop = 40, kRightPlain = 30, kLegend = 230;
 
+// The legend takes at most a quarter of a small picture.
 int rightMargin(const SliceStyle& s) {
-  return s.legend ? kLegend : kRightPlain;
+  return s.legend ? std::min(kLegend, s.width / 4) : kRightPlain;
 }
 
 // The raster's image geometry in VTK: point data at pixel centres, row 0 at the bottom.
@@ -165,13 +168,15 @@ std::vector<std::array<Eigen::Vector2d, 2>> contactSegments(const vdb::SliceRast
   return out;
 }
 
-void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyle& style) {
+std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
+                                                   const SliceStyle& style) {
+  std::vector<vtkSmartPointer<vtkProp3D>> props;
   const auto& w = r.window;
   const std::size_t n = r.value.size();
   // Fills (or the field's colour map), as an unsmoothed image so regions stay pixel-exact.
   auto fill = imageGeometry(r);
   vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfComponents(4);
   rgb->SetNumberOfTuples(vtkIdType(n));
   vtkNew<vtkLookupTable> lut;
   float top = 0;
@@ -183,29 +188,34 @@ void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const Slic
     for (int i = 0; i < w.width; ++i) {
       const std::size_t k = r.index(i, j);
       Vec3 c(1, 1, 1);
+      bool empty = false;  // no field here: transparent (the 2D picture's white background)
       if (style.fieldMap) {
         double m[3];
         lut->GetColor(double(r.value[k]), m);
-        c = r.value[k] > 0 ? Vec3(m[0], m[1], m[2]) : Vec3(1, 1, 1);
+        empty = !(r.value[k] > 0);
+        if (!empty) c = Vec3(m[0], m[1], m[2]);
       } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < r.colours.size()) {
         const Vec3& lin = r.colours[std::size_t(r.winner[k])];
         c = Vec3(display(lin.x()), display(lin.y()), display(lin.z()));
+      } else {
+        empty = true;
       }
       const vtkIdType t = vtkIdType(w.height - 1 - j) * w.width + i;
-      rgb->SetTuple3(t, byte(c.x()) * 1.0, byte(c.y()) * 1.0, byte(c.z()) * 1.0);
+      rgb->SetTuple4(t, byte(c.x()), byte(c.y()), byte(c.z()), empty ? 0 : 255);
     }
   }
   fill->GetPointData()->SetScalars(rgb);
-  vtkNew<vtkImageActor> image;
+  auto image = vtkSmartPointer<vtkImageActor>::New();
   image->GetMapper()->SetInputData(fill);
   image->InterpolateOff();
-  renderer->AddActor(image);
+  image->ForceTranslucentOn();
+  props.push_back(image);
 
   auto field = scalarImage(r, r.value);
   if (!style.contours.empty()) {
-    renderer->AddActor(lineActor(contour(field, style.contours), Vec3(0.35, 0.35, 0.35), 1, 0.01));
+    props.push_back(lineActor(contour(field, style.contours), Vec3(0.35, 0.35, 0.35), 1, 0.01));
   }
-  renderer->AddActor(lineActor(contour(field, {r.iso}), Vec3(0, 0, 0), 2, 0.02));
+  props.push_back(lineActor(contour(field, {r.iso}), Vec3(0, 0, 0), 2, 0.02));
   // Contact lines dashed black and white, distinct on any fill: the dash is chosen by the
   // segment's position along a diagonal, so it needs no ordering of the segments.
   for (const int dash : {0, 1}) {
@@ -223,7 +233,7 @@ void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const Slic
     vtkNew<vtkPolyData> lines;
     lines->SetPoints(points);
     lines->SetLines(cells);
-    renderer->AddActor(lineActor(lines, dash ? Vec3(1, 1, 1) : Vec3(0, 0, 0), 3, 0.03));
+    props.push_back(lineActor(lines, dash ? Vec3(1, 1, 1) : Vec3(0, 0, 0), 3, 0.03));
   }
   if (style.primitives) {
     for (const bool positive : {true, false}) {
@@ -239,10 +249,15 @@ void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const Slic
       vtkNew<vtkPolyData> lines;
       lines->SetPoints(points);
       lines->SetLines(cells);
-      renderer->AddActor(
+      props.push_back(
           lineActor(lines, positive ? Vec3(0.62, 0.62, 0.62) : Vec3(0.12, 0.12, 0.12), 1, 0.015));
     }
   }
+  return props;
+}
+
+void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyle& style) {
+  for (const auto& p : sliceProps(r, style)) renderer->AddViewProp(p);
 }
 
 void requireDisplay(const char* what) {
@@ -336,7 +351,7 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
     vtkNew<vtkCellArray> quads;
     vtkNew<vtkUnsignedCharArray> colours;
     colours->SetNumberOfComponents(3);
-    const int x0 = style.width - kLegend + 12;
+    const int x0 = style.width - rightMargin(style) + 12;
     for (int e = 0; e < shown; ++e) {
       const int y = style.height - kTop - 20 * (e + 1);
       const Vec3& lin = r.colours[std::size_t(present[std::size_t(e)])];

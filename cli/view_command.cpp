@@ -1,0 +1,111 @@
+// `clay view`: the interactive VTK window (viewer/interactive_view.h) on a model, a model
+// with an animation or motion cache, or .vdb frames.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/frame_inputs.h"
+#include "core/scene_builder.h"
+#include "viewer/interactive_view.h"
+
+namespace clay::cli {
+namespace {
+
+struct ViewCommandOptions {
+  FrameInputOptions input;
+  std::string size = "1280x800";
+  std::string screenshot = "clay-view.####.png";
+  std::vector<std::string> keys;
+  bool exitAfterKeys = false;
+  std::string blending = "conditional";
+};
+
+int view(const ViewCommandOptions& opt) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(opt.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
+      (x != 'x' && x != 'X') || w < 200 || h < 150 || w > 8192 || h > 8192) {
+    throw UsageError(fmt::format("--size '{}': expected WxH, at least 200x150", opt.size));
+  }
+  FrameInputOptions inputOptions = opt.input;
+  if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
+    // A voxel a 128th of the model's largest extent: a smooth surface in about a second.
+    const Aabb box = loadScene(inputOptions.input).influenceBounds();
+    inputOptions.voxel = std::max(1e-3, (box.max - box.min).maxCoeff() / 128);
+  }
+  FrameInputs inputs(inputOptions);
+  const FrameRange range = inputs.frames();
+  for (const std::string& warning : inputs.warnings()) {
+    std::fprintf(stderr, "clay view: warning: %s\n", warning.c_str());
+  }
+  viewer::ViewOptions vo;
+  vo.width = w;
+  vo.height = h;
+  vo.firstFrame = range.first;
+  vo.lastFrame = range.last;
+  vo.screenshot = opt.screenshot;
+  vo.keys = opt.keys;
+  vo.exitAfterKeys = opt.exitAfterKeys;
+  vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  vo.message = [](const std::string& m) { std::fprintf(stderr, "clay view: %s\n", m.c_str()); };
+  viewer::runView(
+      [&](int f) {
+        const InputFrame frame = inputs.frame(f);
+        viewer::ViewFrame out;
+        out.mesh = frameMesh(frame, 0.0, MeshSource::Auto, true);
+        out.scene = frame.scene;
+        out.density = frame.density;
+        out.component = frame.component;
+        out.colour = frame.colour;
+        out.iso = frame.iso;
+        out.names = frame.componentNames;
+        return out;
+      },
+      vo);
+  return kExitOk;
+}
+
+int runView(const ViewCommandOptions& opt) {
+  try {
+    return view(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clay view: %s\n", e.what());
+    return kExitUsage;
+  }
+}
+
+}  // namespace
+
+void addViewCommand(CLI::App& app, CommandRun& run) {
+  auto opt = std::make_shared<ViewCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "view",
+      "An interactive VTK window: the surface in component colours, a slice plane to drag "
+      "showing the cross-section of `clay slice`, primitives (toggle), flesh (toggle), frame "
+      "stepping with keys and a slider, and a screenshot key. Keys:\n" +
+          viewer::viewKeyHelp());
+  addFrameInputOptions(cmd, opt->input);
+  cmd->get_option("--voxel")->description(
+      "Voxel size for meshing a model, world units (default: a 128th of its largest extent)");
+  cmd->add_option("--size", opt->size, "Window size WxH in pixels")->capture_default_str();
+  cmd->add_option("--screenshot", opt->screenshot,
+                  "Where the i key saves: a pattern with #### (numbered from 1) or a path "
+                  "(.png, .jpg or .exr)")
+      ->capture_default_str();
+  cmd->add_option("--keys", opt->keys,
+                  "Key presses to send once the window is up, comma-separated key symbols "
+                  "(Right,p,i): for scripted screenshots and tests")
+      ->delimiter(',');
+  cmd->add_flag("--exit-after-keys", opt->exitAfterKeys,
+                "Close once the --keys are sent instead of waiting for the user");
+  cmd->add_option("--blending", opt->blending, "Blending term for slices: conditional or naive")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"conditional", "naive"}));
+  cmd->callback([opt, &run] { run = [opt] { return runView(*opt); }; });
+}
+
+}  // namespace clay::cli

@@ -1,0 +1,168 @@
+"""`clay slice` and `clay view` as a person would use them, under the suite's Xvfb: the
+pictures exist at the asked size and show something (decoded here, not just named), key
+presses drive the viewer, and bad input fails with a clear message.
+
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment, and DISPLAY
+from scripts/test.sh's xvfb-run.
+"""
+import os
+import struct
+import subprocess
+import tempfile
+import unittest
+import zlib
+
+CLAY = os.environ.get("CLAY", "clay")
+SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+EXAMPLES = os.path.join(SRC, "examples")
+TWO = os.path.join(EXAMPLES, "collision-two.model")
+STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
+JUMP = os.path.join(EXAMPLES, "stickleg-jump.anim")
+HAS_DISPLAY = bool(os.environ.get("DISPLAY"))
+
+
+def clay(*args, env=None, timeout=600):
+    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout,
+                          env=env)
+
+
+def png_pixels(path):
+    """(width, height, rows of (r, g, b) tuples) of an 8-bit RGB or RGBA PNG."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, width = 8, b"", 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and colour in (2, 6), (depth, colour)
+            channels = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        kind = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - channels] if i >= channels else 0
+            b = previous[i]
+            c = previous[i - channels] if i >= channels else 0
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
+        previous = line
+    return width, height, rows
+
+
+class Case(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="clay-slice-")
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def ok(self, *args):
+        r = clay(*args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def fails(self, code, *args, env=None):
+        r = clay(*args, env=env)
+        self.assertEqual(r.returncode, code, r.stderr)
+        return r
+
+
+@unittest.skipUnless(HAS_DISPLAY, "no X display: run under xvfb-run -a")
+class Slice(Case):
+    def test_two_balls_show_both_colours_and_a_contact_line(self):
+        out = self.path("sub/two.png")
+        r = self.ok("slice", TWO, "--axis", "z", "--at", "0", "-o", out, "--size", "400x300")
+        self.assertIn("1 contact line", r.stderr)
+        w, h, rows = png_pixels(out)
+        self.assertEqual((w, h), (400, 300))
+        colours = {}
+        for row in rows:
+            for p in row:
+                colours[p] = colours.get(p, 0) + 1
+        # The balls are pure red and blue in the model; white is the background.
+        self.assertGreater(colours.get((255, 0, 0), 0), 2000)
+        self.assertGreater(colours.get((0, 0, 255), 0), 2000)
+        self.assertGreater(colours.get((255, 255, 255), 0), 20000)
+
+    def test_sequence_from_an_animation_and_from_baked_frames(self):
+        self.ok("slice", STICKLEG, "--anim", JUMP, "--frames", "0-1", "--axis", "x", "--at", "0",
+                "-o", self.path("leg.####.png"), "--size", "300x300", "-q")
+        for f in (0, 1):
+            self.assertTrue(os.path.exists(self.path(f"leg.{f:04d}.png")))
+        self.ok("bake", TWO, "--voxel", "0.2", "-o", self.path("two.vdb"), "-q")
+        self.ok("slice", self.path("two.vdb"), "--plane", "0,0,0,0,0,1", "--field", "--contours",
+                "0.2,0.4", "-o", self.path("vdb.png"), "--size", "300x240", "-q")
+        self.assertEqual(png_pixels(self.path("vdb.png"))[:2], (300, 240))
+
+    def test_bad_planes_are_usage_errors(self):
+        r = self.fails(2, "slice", TWO, "--axis", "w", "-o", self.path("x.png"))
+        self.assertIn("expected x, y or z", r.stderr)
+        r = self.fails(2, "slice", TWO, "--axis", "z", "--plane", "0,0,0,0,0,1", "-o",
+                       self.path("x.png"))
+        self.assertIn("either", r.stderr)
+        r = self.fails(2, "slice", TWO, "--plane", "0,0,0,0,0,0", "-o", self.path("x.png"))
+        self.assertIn("normal", r.stderr)
+        r = self.fails(2, "slice", TWO, "--axis", "z", "--size", "10x10", "-o", self.path("x.png"))
+        self.assertIn("--size", r.stderr)
+        self.assertFalse(os.path.exists(self.path("x.png")))
+
+
+class NoDisplay(Case):
+    def test_without_a_display_the_error_names_xvfb(self):
+        env = dict(os.environ)
+        env.pop("DISPLAY", None)
+        r = self.fails(3, "slice", TWO, "--axis", "z", "-o", self.path("x.png"), env=env)
+        self.assertIn("xvfb-run", r.stderr)
+        self.assertFalse(os.path.exists(self.path("x.png")))
+        r = self.fails(3, "view", TWO, env=env)
+        self.assertIn("xvfb-run", r.stderr)
+
+
+@unittest.skipUnless(HAS_DISPLAY, "no X display: run under xvfb-run -a")
+class View(Case):
+    def test_keys_step_frames_toggle_layers_and_save_screenshots(self):
+        shots = self.path("shot.####.png")
+        r = self.ok("view", STICKLEG, "--anim", JUMP, "--frames", "0-2", "--size", "480x360",
+                    "--screenshot", shots, "--keys", "i,Right,p,i,k,c,i", "--exit-after-keys")
+        self.assertIn("frame 1:", r.stderr)  # the Right key loaded the next frame
+        pictures = []
+        for n in (1, 2, 3):
+            path = self.path(f"shot.{n:04d}.png")
+            self.assertIn(f"screenshot: {path}", r.stderr)
+            w, h, rows = png_pixels(path)
+            self.assertEqual((w, h), (480, 360))
+            pictures.append(rows)
+        # Not a blank window: the surface covers part of it in many shades.
+        background = pictures[0][h // 2][2]
+        covered = sum(p != background for row in pictures[0] for p in row)
+        self.assertGreater(covered, 0.05 * w * h)
+        self.assertGreater(len({p for row in pictures[0] for p in row}), 50)
+        # Each key changed the picture.
+        self.assertNotEqual(pictures[0], pictures[1])
+        self.assertNotEqual(pictures[1], pictures[2])
+
+
+if __name__ == "__main__":
+    unittest.main()
