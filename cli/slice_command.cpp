@@ -95,7 +95,7 @@ int slice(const SliceCommandOptions& opt) {
   const vdb::FramePattern pattern = asUsage([&] {
     return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
   });
-  viewer::requireDisplay("clay slice");
+  viewer::requireDisplay("slice");
   FieldOptions fieldOptions;
   fieldOptions.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
   Progress progress("frames", range.count(), opt.quiet);
@@ -171,7 +171,8 @@ void addSliceCommand(CLI::App& app, CommandRun& run) {
       "slice",
       "A 2D cross-section through a frame, as the thesis draws them: each component's inside "
       "region in its colour, the isocontour (black), contact lines between unblendable "
-      "components (dashed black and white), the areas of influence the plane cuts (grey: positive strength, "
+      "components (dashed black and white), the areas of influence the plane cuts (grey: positive "
+      "strength, "
       "black: negative), axes in world units, a scale bar and a legend. Rendered off screen "
       "with VTK (needs an X display: run under xvfb-run -a without one).");
   addFrameInputOptions(cmd, opt->input);

@@ -452,12 +452,13 @@ void View::run() {
 
 std::string viewKeyHelp() {
   return "Right/n, Left/b, Home, End: frames   p: primitives   f: flesh   k: slice plane   "
-         "x/y/z: slice normal   c: cutaway\ni: screenshot   mouse: rotate (left), pan (middle), zoom "
+         "x/y/z: slice normal   c: cutaway\ni: screenshot   mouse: rotate (left), pan (middle), "
+         "zoom "
          "(right, wheel); drag the plane's arrow or outline to move the slice   q: quit";
 }
 
 void runView(const std::function<ViewFrame(int)>& frameAt, const ViewOptions& options) {
-  requireDisplay("clay view");
+  requireDisplay("view");
   View view(frameAt, options);
   view.run();
 }

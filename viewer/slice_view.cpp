@@ -241,10 +241,19 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
       vtkNew<vtkCellArray> cells;
       for (const vdb::PrimitiveSection& s : r.sections) {
         if (s.positive != positive) continue;
-        std::vector<vtkIdType> ids;
-        for (const auto& p : s.outline) ids.push_back(points->InsertNextPoint(p.x(), p.y(), 0));
-        ids.push_back(ids.front());
-        cells->InsertNextCell(vtkIdType(ids.size()), ids.data());
+        // Edge by edge, keeping those inside the window (a --region may cut outlines).
+        const double aMax = w.aMin + w.width * w.pixel, bMin = w.bMax - w.height * w.pixel;
+        auto inside = [&](const Eigen::Vector2d& p) {
+          return p.x() >= w.aMin && p.x() <= aMax && p.y() >= bMin && p.y() <= w.bMax;
+        };
+        for (std::size_t e = 0; e < s.outline.size(); ++e) {
+          const auto& p = s.outline[e];
+          const auto& q = s.outline[(e + 1) % s.outline.size()];
+          if (!inside(p) || !inside(q)) continue;
+          const vtkIdType ids[2] = {points->InsertNextPoint(p.x(), p.y(), 0),
+                                    points->InsertNextPoint(q.x(), q.y(), 0)};
+          cells->InsertNextCell(2, ids);
+        }
       }
       vtkNew<vtkPolyData> lines;
       lines->SetPoints(points);
@@ -264,8 +273,8 @@ void requireDisplay(const char* what) {
   const char* d = std::getenv("DISPLAY");
   if (!d || !*d) {
     throw IoError(std::string(what) +
-                  ": VTK renders through X here and there is no DISPLAY; run under "
-                  "`xvfb-run -a` (package xvfb) for off-screen pictures");
+                  " needs an X display for VTK, and DISPLAY is not set: run it under "
+                  "`xvfb-run -a` (package xvfb) to render off screen");
   }
 }
 

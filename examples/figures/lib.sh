@@ -1,0 +1,49 @@
+# Shared by the figure scripts: source it, then call `still` or `strip`.
+# CLAY (the binary), OUT (the output directory) and SIZE (WxH of each panel) come from
+# make-all.sh; the scripts also run alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+EX="$(cd "$here/.." && pwd)"
+CLAY="${CLAY:-$(cd "$EX/.." && pwd)/build/cli/clay}"
+OUT="${OUT:-$(cd "$EX/.." && pwd)/out/figures}"
+SIZE="${SIZE:-640x480}"
+W="${SIZE%x*}"
+H="${SIZE#*x}"
+mkdir -p "$OUT"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# still NAME MODEL [SLICE OPTIONS...] [-- RENDER OPTIONS...]: the exact 3D picture of the
+# model beside its cross-section (`clay slice`), as OUT/NAME.png.
+still() {
+  local name="$1" model="$2"
+  shift 2
+  local slice=() render=()
+  while (($#)); do
+    if [[ "$1" == "--" ]]; then shift; render=("$@"); break; fi
+    slice+=("$1")
+    shift
+  done
+  "$CLAY" render "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
+    -o "$tmp/$name-3d.jpg" -q "${render[@]+"${render[@]}"}"
+  "$CLAY" slice "$model" --size "$SIZE" -o "$tmp/$name-slice.png" -q "${slice[@]}"
+  oiiotool "$tmp/$name-3d.jpg" "$tmp/$name-slice.png" --ch R,G,B --mosaic 2x1 -o "$OUT/$name.png"
+  echo "$OUT/$name.png"
+}
+
+# strip NAME MODEL ANIM "F1 F2 ..." [RENDER OPTIONS...]: frames of an animation rendered
+# with the exact method, side by side in one row, as OUT/NAME.png.
+strip() {
+  local name="$1" model="$2" anim="$3" frames="$4"
+  shift 4
+  local first last
+  first="$(echo "$frames" | tr ' ' '\n' | sort -n | head -1)"
+  last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
+  "$CLAY" render "$model" --anim "$anim" --frames "$first-$last" --method exact \
+    --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
+    -o "$tmp/$name.####.jpg" -q "$@"
+  local panels=()
+  for f in $frames; do panels+=("$(printf '%s/%s.%04d.jpg' "$tmp" "$name" "$f")"); done
+  oiiotool "${panels[@]}" --mosaic "${#panels[@]}x1" -o "$OUT/$name.png"
+  echo "$OUT/$name.png"
+}
