@@ -10,6 +10,7 @@
 #include "cli/exit_codes.h"
 #include "cli/frame_inputs.h"
 #include "core/scene_builder.h"
+#include "vdb/frame_pattern.h"
 #include "viewer/interactive_view.h"
 
 namespace clay::cli {
@@ -31,6 +32,10 @@ int view(const ViewCommandOptions& opt) {
       (x != 'x' && x != 'X') || w < 200 || h < 150 || w > 8192 || h > 8192) {
     throw UsageError(fmt::format("--size '{}': expected WxH, at least 200x150", opt.size));
   }
+  // A bad screenshot path is a usage error now, not a failed key press later.
+  asUsage([&] {
+    return vdb::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
+  });
   FrameInputOptions inputOptions = opt.input;
   if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
     // A voxel a 128th of the model's largest extent: a smooth surface in about a second.

@@ -8,7 +8,7 @@ packages=(
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libtbb-dev libblosc-dev
   libopenimageio-dev openimageio-tools libopencv-core-dev
   libembree-dev
-  libvtk9-dev xvfb xauth
+  libvtk9-dev xvfb xauth xdotool
   libtet1.5-dev
   libeigen3-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

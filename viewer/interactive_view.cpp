@@ -129,6 +129,7 @@ class View {
   ViewOptions o_;
   ViewFrame frame_;
   int current_ = 1, shots_ = 0;
+  std::string failed_;  // the last screenshot error, reported when the view closes
   bool showPrimitives_ = false, showFlesh_ = true, showSlice_ = true, cutaway_ = true;
   vtkNew<vtkPlane> clip_;  // the cutaway: the surface's half nearer the camera is removed
   vtkNew<vtkRenderer> renderer_;
@@ -309,7 +310,7 @@ void View::screenshot() {
     }
   }
   ++shots_;
-  const vdb::FramePattern pattern(o_.screenshot, false, {".png", ".jpg", ".jpeg", ".exr"});
+  const vdb::FramePattern pattern(o_.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   const std::string path = pattern.hasFrameToken() ? pattern.path(shots_) : o_.screenshot;
   vdb::ImageWriteOptions wo;
   wo.opaque = true;
@@ -346,7 +347,13 @@ bool View::key(const std::string& sym) {
     updateSlice();
   } else if (sym == "i") {
     window_->Render();
-    screenshot();
+    // A failed screenshot must not end an interactive session: say so, and fail at the end.
+    try {
+      screenshot();
+    } catch (const Error& e) {
+      failed_ = e.what();
+      if (o_.message) o_.message(std::string("screenshot failed: ") + e.what());
+    }
     return true;
   } else {
     return false;
@@ -446,6 +453,7 @@ void View::run() {
   if (!o_.exitAfterKeys) interactor_->Start();
   plane_->Off();
   slider_->Off();
+  if (!failed_.empty()) throw IoError(failed_);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStripper.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -91,9 +92,13 @@ vtkSmartPointer<vtkPolyData> contour(vtkImageData* image, const std::vector<doub
   vtkNew<vtkContourFilter> filter;
   filter->SetInputData(image);
   for (std::size_t k = 0; k < values.size(); ++k) filter->SetValue(int(k), values[k]);
-  filter->Update();
+  // Joined into polylines: separate 2-point segments draw with gaps at their joints.
+  vtkNew<vtkStripper> strip;
+  strip->SetInputConnection(filter->GetOutputPort());
+  strip->JoinContiguousSegmentsOn();
+  strip->Update();
   auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(filter->GetOutput());
+  out->DeepCopy(strip->GetOutput());
   return out;
 }
 

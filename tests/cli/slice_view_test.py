@@ -6,7 +6,9 @@ Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment, and 
 from scripts/test.sh's xvfb-run.
 """
 import os
+import shutil
 import struct
+import time
 import subprocess
 import tempfile
 import unittest
@@ -162,6 +164,41 @@ class View(Case):
         # Each key changed the picture.
         self.assertNotEqual(pictures[0], pictures[1])
         self.assertNotEqual(pictures[1], pictures[2])
+
+
+@unittest.skipUnless(HAS_DISPLAY and shutil.which("xdotool"), "needs an X display and xdotool")
+class ViewByHand(Case):
+    """Real X key events (xdotool) to a running `clay view`, as a person types them."""
+
+    def xdotool(self, *args):
+        return subprocess.run(["xdotool", *args], capture_output=True, text=True, timeout=60,
+                              check=True).stdout
+
+    def test_x_key_events_drive_a_running_view(self):
+        shots = self.path("hand.####.png")
+        view = subprocess.Popen([CLAY, "view", STICKLEG, "--anim", JUMP, "--frames", "0-2",
+                                 "--size", "480x360", "--screenshot", shots],
+                                stderr=subprocess.PIPE, text=True)
+        try:
+            window = self.xdotool("search", "--sync", "--name", "clay view").split()[0]
+            time.sleep(1)  # the first frame is meshed and drawn after the window maps
+            self.xdotool("mousemove", "--window", window, "240", "180")
+            self.xdotool("key", "--window", window, "i")
+            time.sleep(0.5)
+            self.xdotool("key", "--window", window, "Right", "p", "i")
+            time.sleep(1)
+            self.xdotool("key", "--window", window, "q")
+            _, err = view.communicate(timeout=60)
+        finally:
+            if view.poll() is None:
+                view.kill()
+        self.assertEqual(view.returncode, 0, err)
+        self.assertIn("frame 1:", err)
+        first = png_pixels(self.path("hand.0001.png"))
+        second = png_pixels(self.path("hand.0002.png"))
+        self.assertEqual(first[:2], (480, 360))
+        self.assertGreater(len({p for row in first[2] for p in row}), 50)
+        self.assertNotEqual(first[2], second[2])
 
 
 if __name__ == "__main__":
