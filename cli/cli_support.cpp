@@ -34,4 +34,15 @@ void createParentDirectories(const std::string& path) {
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
 }
 
+std::array<int, 2> parseImageSize(const std::string& text, const char* option, int minimum) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < minimum || h < minimum || w > 8192 || h > 8192) {
+    throw UsageError(fmt::format("{} '{}': expected WxH with each from {} to 8192 pixels", option,
+                                 text, minimum));
+  }
+  return {w, h};
+}
+
 }  // namespace clay::cli

@@ -1,6 +1,7 @@
 // Pieces shared by clay's subcommands: frame ranges on the command line and usage errors.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "core/error.h"
@@ -18,6 +19,10 @@ class UsageError : public Error {
 /// Parses `--frames` text, "A-B" or "N", and checks it lies in `available`. Empty text
 /// gives `available`. Throws Error with a message naming the option.
 FrameRange parseFrames(const std::string& text, const FrameRange& available);
+
+/// Parses a `--size` value "WxH" (pixels), each in [minimum, 8192]. Throws UsageError
+/// naming `option` otherwise.
+std::array<int, 2> parseImageSize(const std::string& text, const char* option, int minimum);
 
 /// Creates the directories an output file will go in (nothing for a bare name); a failure
 /// shows when the file itself is written.

@@ -36,16 +36,6 @@ struct SliceCommandOptions {
   bool quiet = false;
 };
 
-std::array<int, 2> parseSize(const std::string& s) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 64 || h < 64 || w > 8192 || h > 8192) {
-    throw UsageError(fmt::format("--size '{}': expected WxH with each from 64 to 8192", s));
-  }
-  return {w, h};
-}
-
 int slice(const SliceCommandOptions& opt) {
   if (opt.axis.empty() == opt.plane.empty()) {
     throw UsageError(
@@ -62,7 +52,7 @@ int slice(const SliceCommandOptions& opt) {
     throw UsageError("--region: expected A0,A1,B0,B1 with A0 < A1 and B0 < B1 (plane units)");
   }
   viewer::SliceStyle style;
-  const auto size = parseSize(opt.size);
+  const auto size = parseImageSize(opt.size, "--size", 64);
   style.width = size[0];
   style.height = size[1];
   style.fieldMap = opt.field;
@@ -134,8 +124,7 @@ int slice(const SliceCommandOptions& opt) {
                        : fmt::format("plane through ({:g}, {:g}, {:g}), normal ({:g}, {:g}, {:g})",
                                      opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],
                                      opt.plane[4], opt.plane[5]);
-    if (range.count() > 1 || inputs.fromModel() == false)
-      style.title += fmt::format("   frame {}", f);
+    if (range.count() > 1 || !inputs.fromModel()) style.title += fmt::format("   frame {}", f);
     const vdb::RenderedImage image = viewer::renderSlice(raster, style);
     const std::string path = pattern.path(f);
     createParentDirectories(path);

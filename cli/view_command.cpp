@@ -26,12 +26,7 @@ struct ViewCommandOptions {
 };
 
 int view(const ViewCommandOptions& opt) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(opt.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
-      (x != 'x' && x != 'X') || w < 200 || h < 150 || w > 8192 || h > 8192) {
-    throw UsageError(fmt::format("--size '{}': expected WxH, at least 200x150", opt.size));
-  }
+  const auto [w, h] = parseImageSize(opt.size, "--size", 200);
   // A bad screenshot path is a usage error now, not a failed key press later.
   asUsage([&] {
     return vdb::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});

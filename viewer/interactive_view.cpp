@@ -29,7 +29,6 @@
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,10 +42,6 @@
 namespace clay::viewer {
 
 namespace {
-
-double display(double linear) {
-  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
-}
 
 bool isFlesh(const std::string& name) {
   return name.find("/flesh") != std::string::npos || name.find("/strand#") != std::string::npos;
@@ -85,8 +80,8 @@ vtkSmartPointer<vtkPolyData> meshPolyData(const TriangleMesh& m,
     c->SetNumberOfComponents(3);
     c->SetNumberOfTuples(vtkIdType(m.colours.size()));
     for (std::size_t i = 0; i < m.colours.size(); ++i) {
-      c->SetTuple3(vtkIdType(i), 255 * display(m.colours[i].x()), 255 * display(m.colours[i].y()),
-                   255 * display(m.colours[i].z()));
+      c->SetTuple3(vtkIdType(i), 255 * displayValue(m.colours[i].x()),
+                   255 * displayValue(m.colours[i].y()), 255 * displayValue(m.colours[i].z()));
     }
     poly->GetPointData()->SetScalars(c);
   }
@@ -223,7 +218,8 @@ void View::updatePrimitives() {
       }
       auto actor = vtkSmartPointer<vtkActor>::New();
       actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(display(c.colour.r), display(c.colour.g), display(c.colour.b));
+      actor->GetProperty()->SetColor(displayValue(c.colour.r), displayValue(c.colour.g),
+                                     displayValue(c.colour.b));
       actor->GetProperty()->SetOpacity(p.strength() > 0 ? 0.45 : 0.9);
       if (p.strength() < 0) actor->GetProperty()->SetColor(0.1, 0.1, 0.1);
       renderer_->AddViewProp(actor);
@@ -285,30 +281,7 @@ void View::updateSlice() {
 }
 
 void View::screenshot() {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window_);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* shot = grab->GetOutput();
-  int dims[3];
-  shot->GetDimensions(dims);
-  vdb::RenderedImage image;
-  image.width = dims[0];
-  image.height = dims[1];
-  image.rgba.assign(4 * std::size_t(dims[0]) * std::size_t(dims[1]), 1.0f);
-  const auto* data = static_cast<const unsigned char*>(shot->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y) {
-    for (int x = 0; x < dims[0]; ++x) {
-      const unsigned char* p =
-          data + 3 * (std::size_t(dims[1] - 1 - y) * std::size_t(dims[0]) + std::size_t(x));
-      float* q = image.rgba.data() + 4 * (std::size_t(y) * std::size_t(dims[0]) + std::size_t(x));
-      for (int c = 0; c < 3; ++c) {
-        const double s = p[c] / 255.0;
-        q[c] = float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-      }
-    }
-  }
+  const vdb::RenderedImage image = windowImage(window_);
   ++shots_;
   const vdb::FramePattern pattern(o_.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   const std::string path = pattern.hasFrameToken() ? pattern.path(shots_) : o_.screenshot;

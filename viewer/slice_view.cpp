@@ -106,11 +106,6 @@ unsigned char byte(double v) {
   return static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255 + 0.5);
 }
 
-// Linear RGB in [0, 1] to display values (VTK draws colours as given).
-double display(double linear) {
-  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
-}
-
 // A "nice" length (1, 2 or 5 times a power of ten) near a fifth of `span`.
 double niceLength(double span) {
   const double target = span / 5, p = std::pow(10.0, std::floor(std::log10(target)));
@@ -133,6 +128,40 @@ vtkSmartPointer<vtkTextActor> text(const std::string& s, int size, double x, dou
 }
 
 }  // namespace
+
+double displayValue(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+vdb::RenderedImage windowImage(vtkRenderWindow* window) {
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* shot = grab->GetOutput();
+  int dims[3];
+  shot->GetDimensions(dims);
+  vdb::RenderedImage out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgba.assign(4 * std::size_t(out.width) * std::size_t(out.height), 1.0f);
+  const auto* data = static_cast<const unsigned char*>(shot->GetScalarPointer());
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      // VTK's rows start at the bottom.
+      const unsigned char* p =
+          data + 3 * (std::size_t(out.height - 1 - y) * std::size_t(out.width) + std::size_t(x));
+      float* q = out.rgba.data() + 4 * (std::size_t(y) * std::size_t(out.width) + std::size_t(x));
+      for (int c = 0; c < 3; ++c) {
+        const double v = p[c] / 255.0;
+        q[c] = float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+      }
+    }
+  }
+  return out;
+}
 
 std::array<int, 2> plotSize(const SliceStyle& style) {
   return {std::max(16, style.width - kLeft - rightMargin(style)),
@@ -201,7 +230,7 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
         if (!empty) c = Vec3(m[0], m[1], m[2]);
       } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < r.colours.size()) {
         const Vec3& lin = r.colours[std::size_t(r.winner[k])];
-        c = Vec3(display(lin.x()), display(lin.y()), display(lin.z()));
+        c = Vec3(displayValue(lin.x()), displayValue(lin.y()), displayValue(lin.z()));
       } else {
         empty = true;
       }
@@ -375,8 +404,8 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
         ids[c] = points->InsertNextPoint(x0 + corners[c][0], y + corners[c][1], 0);
       }
       quads->InsertNextCell(4, ids);
-      colours->InsertNextTuple3(byte(display(lin.x())), byte(display(lin.y())),
-                                byte(display(lin.z())));
+      colours->InsertNextTuple3(byte(displayValue(lin.x())), byte(displayValue(lin.y())),
+                                byte(displayValue(lin.z())));
       const std::string name = e == 23 && present.size() > 24
                                    ? fmt::format("... {} more", present.size() - 23)
                                    : r.names[std::size_t(present[std::size_t(e)])];
@@ -399,31 +428,7 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
   window->SetSize(style.width, style.height);
   window->SetMultiSamples(0);
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* shot = grab->GetOutput();
-  int dims[3];
-  shot->GetDimensions(dims);
-  vdb::RenderedImage out;
-  out.width = dims[0];
-  out.height = dims[1];
-  out.rgba.assign(4 * std::size_t(out.width) * std::size_t(out.height), 1.0f);
-  auto* data = static_cast<unsigned char*>(shot->GetScalarPointer());
-  auto linear = [](unsigned char v) {
-    const double s = v / 255.0;
-    return float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-  };
-  for (int y = 0; y < out.height; ++y) {
-    for (int x = 0; x < out.width; ++x) {
-      const unsigned char* p =
-          data + 3 * (std::size_t(out.height - 1 - y) * std::size_t(out.width) + std::size_t(x));
-      float* q = out.rgba.data() + 4 * (std::size_t(y) * std::size_t(out.width) + std::size_t(x));
-      for (int c = 0; c < 3; ++c) q[c] = linear(p[c]);
-    }
-  }
+  vdb::RenderedImage out = windowImage(window);
   out.background = {1.0f, 1.0f, 1.0f};
   return out;
 }
