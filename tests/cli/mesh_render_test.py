@@ -5,21 +5,13 @@ Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
 import csv
 import os
-import struct
-import subprocess
-import tempfile
 import unittest
 
-CLAY = os.environ.get("CLAY", "clay")
-SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-EXAMPLES = os.path.join(SRC, "examples")
+from clay_support import EXAMPLES, Case, png_size
+
 TWO = os.path.join(EXAMPLES, "collision-two.model")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
-
-
-def clay(*args, timeout=600):
-    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout)
 
 
 def ply_counts(path):
@@ -35,35 +27,6 @@ def ply_counts(path):
         if parts[:1] == ["format"]:
             counts["format"] = parts[1]
     return counts
-
-
-def png_size(path):
-    with open(path, "rb") as f:
-        head = f.read(24)
-    assert head[:8] == b"\x89PNG\r\n\x1a\n"
-    return struct.unpack(">II", head[16:24])
-
-
-class Case(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="clay-mesh-")
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def ok(self, *args):
-        r = clay(*args)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        return r
-
-    def fails(self, code, *args):
-        r = clay(*args)
-        self.assertEqual(r.returncode, code, r.stderr)
-        return r
 
 
 class Mesh(Case):
