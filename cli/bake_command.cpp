@@ -163,6 +163,7 @@ int bake(const BakeOptions& opt) {
     meta.iso = scene.iso;
     meta.model = opt.model;
     meta.components = scene.componentNames();
+    meta.blendable = scene.blending.pairs();
 
     createParentDirectories(path);
     const std::string temp = vdb::temporaryPathFor(path);

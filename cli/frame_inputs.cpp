@@ -140,6 +140,8 @@ InputFrame FrameInputs::frame(int f) {
     out.component = file.component;
     out.colour = file.colour;
     out.componentNames = std::move(file.components);
+    out.blendable = std::move(file.blendable);
+    out.hasBlending = file.hasBlending;
     out.source = path;
     return out;
   }

@@ -46,6 +46,9 @@ struct InputFrame {
   openvdb::Vec3SGrid::Ptr colour;      ///< May be null.
   std::shared_ptr<const Scene> scene;  ///< Null for .vdb inputs.
   std::vector<std::string> componentNames;
+  /// .vdb frames: the file's blendable pairs, when it records them (hasBlending).
+  std::vector<std::pair<int, int>> blendable;
+  bool hasBlending = false;
   std::string source;  ///< The .vdb path, or the model's.
 };
 

@@ -63,6 +63,8 @@ int view(const ViewCommandOptions& opt) {
         out.colour = frame.colour;
         out.iso = frame.iso;
         out.names = frame.componentNames;
+        out.blendable = frame.blendable;
+        out.hasBlending = frame.hasBlending;
         return out;
       },
       vo);

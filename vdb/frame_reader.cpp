@@ -42,6 +42,19 @@ FrameFile readFrameFile(const std::string& path) {
     if (auto frame = meta->getMetadata<openvdb::Int32Metadata>(kMetaFrame)) {
       out.frame = frame->value();
     }
+    if (auto pairs = meta->getMetadata<openvdb::StringMetadata>(kMetaBlendable)) {
+      const auto json = nlohmann::json::parse(pairs->value(), nullptr, false);
+      if (json.is_array()) {
+        out.hasBlending = true;
+        for (const auto& p : json) {
+          if (p.is_array() && p.size() == 2 && p[0].is_number_integer() &&
+              p[1].is_number_integer()) {
+            out.blendable.emplace_back(std::min(p[0].get<int>(), p[1].get<int>()),
+                                       std::max(p[0].get<int>(), p[1].get<int>()));
+          }
+        }
+      }
+    }
     if (auto names = meta->getMetadata<openvdb::StringMetadata>(kMetaComponents)) {
       const auto json = nlohmann::json::parse(names->value(), nullptr, false);
       if (json.is_array()) {

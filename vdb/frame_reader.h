@@ -19,6 +19,10 @@ struct FrameFile {
   double iso = 0.0;                     ///< The file's `isovalue` metadata; 0 if absent.
   int frame = 0;                        ///< The file's `frame` metadata; 0 if absent.
   std::vector<std::string> components;  ///< From `clay_components`; empty if absent.
+  /// From `clay_blendable`: the blendable pairs (a < b); false `hasBlending` if absent
+  /// (files from other tools, or from Clay before it wrote them).
+  std::vector<std::pair<int, int>> blendable;
+  bool hasBlending = false;
 };
 
 /// Reads the grids of a frame file by name (density, surface, component, Cd: others are

@@ -43,6 +43,12 @@ void describe(openvdb::MetaMap& m, const FrameMetadata& meta, bool withComponent
   m.insertMeta(kMetaModel, openvdb::StringMetadata(meta.model));
   if (withComponents) {
     m.insertMeta(kMetaComponents, openvdb::StringMetadata(componentTable(meta.components)));
+    std::string pairs = "[";
+    for (size_t i = 0; i < meta.blendable.size(); ++i) {
+      pairs += fmt::format("{}[{}, {}]", i ? ", " : "", meta.blendable[i].first,
+                           meta.blendable[i].second);
+    }
+    m.insertMeta(kMetaBlendable, openvdb::StringMetadata(pairs + "]"));
   }
 }
 

@@ -25,6 +25,9 @@ struct FrameMetadata {
   double iso = 0.5;
   std::string model;                    ///< The model script's path as given.
   std::vector<std::string> components;  ///< Component names by index ("Obj/comp").
+  /// The blendable pairs (a < b, component indices), so that readers know which touching
+  /// components have a contact surface between them.
+  std::vector<std::pair<int, int>> blendable;
 };
 
 struct WriteOptions {
@@ -46,5 +49,6 @@ inline constexpr const char* kMetaFrame = "frame";
 inline constexpr const char* kMetaIso = "isovalue";
 inline constexpr const char* kMetaModel = "clay_model";
 inline constexpr const char* kMetaComponents = "clay_components";  ///< JSON array of names
+inline constexpr const char* kMetaBlendable = "clay_blendable";    ///< JSON array of [a, b]
 
 }  // namespace clay::vdb

@@ -142,7 +142,8 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
 SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Grid* component,
                        const openvdb::Vec3SGrid* colour, double iso,
                        const std::vector<std::string>& names, const SlicePlane& plane,
-                       const SliceWindow& window) {
+                       const SliceWindow& window,
+                       const std::vector<std::pair<int, int>>* blendable) {
   SliceRaster r = emptyRaster(plane, window, iso);
   const std::size_t n = r.value.size();
   std::vector<Vec3> pixelColour(colour ? n : 0, Vec3::Zero());
@@ -183,8 +184,13 @@ SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Gr
     const double m = pixels[std::size_t(c)];
     r.colours.push_back(colour && m > 0 ? Vec3(sum[std::size_t(c)] / m) : Vec3(0.7, 0.7, 0.7));
   }
-  // Labels meeting between 4-neighbours; grids carry no blending graph, so every pair of
-  // different components that touch inside is a contact.
+  // Labels meeting between 4-neighbours, less the pairs the file says blend (without that
+  // record every touching pair is a contact).
+  std::vector<std::pair<int, int>> blends;
+  if (blendable) {
+    blends = *blendable;
+    std::sort(blends.begin(), blends.end());
+  }
   std::set<std::pair<int, int>> pairs;
   const SliceWindow& w = window;
   for (int j = 0; j < w.height; ++j) {
@@ -194,7 +200,10 @@ SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Gr
       for (const auto& [di, dj] : {std::pair<int, int>{1, 0}, {0, 1}}) {
         if (i + di >= w.width || j + dj >= w.height) continue;
         const int b = r.winner[r.index(i + di, j + dj)];
-        if (b >= 0 && b != a) pairs.insert({std::min(a, b), std::max(a, b)});
+        if (b < 0 || b == a) continue;
+        const std::pair<int, int> pair{std::min(a, b), std::max(a, b)};
+        if (std::binary_search(blends.begin(), blends.end(), pair)) continue;
+        pairs.insert(pair);
       }
     }
   }

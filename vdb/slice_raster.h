@@ -72,11 +72,14 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
 /// Samples baked grids: `density` (trilinear) against `iso`, the `component` labels
 /// (nearest voxel; may be null: one region) and `colour` (Cd, may be null) for each
 /// component's fill, the mean over its pixels. `names` labels the components (missing
-/// names become "component k"). Same limit as sliceScene.
+/// names become "component k"). Touching labels are contacts unless `blendable` (the
+/// file's pairs, a < b; null when the file does not record them) lists them. Same limit
+/// as sliceScene.
 SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Grid* component,
                        const openvdb::Vec3SGrid* colour, double iso,
                        const std::vector<std::string>& names, const SlicePlane& plane,
-                       const SliceWindow& window);
+                       const SliceWindow& window,
+                       const std::vector<std::pair<int, int>>* blendable = nullptr);
 
 /// The box where a grid's active voxels lie (world), for fitWindow.
 Aabb activeBounds(const openvdb::FloatGrid& grid);

@@ -259,8 +259,9 @@ void View::updateSlice() {
   if (frame_.scene) {
     raster = vdb::sliceScene(*frame_.scene, o_.field, plane, w);
   } else if (frame_.density) {
-    raster = vdb::sliceGrids(*frame_.density, frame_.component.get(), frame_.colour.get(),
-                             frame_.iso, frame_.names, plane, w);
+    raster =
+        vdb::sliceGrids(*frame_.density, frame_.component.get(), frame_.colour.get(), frame_.iso,
+                        frame_.names, plane, w, frame_.hasBlending ? &frame_.blendable : nullptr);
   } else {
     return;
   }

@@ -26,7 +26,9 @@ struct ViewFrame {
   openvdb::Int32Grid::Ptr component;
   openvdb::Vec3SGrid::Ptr colour;
   double iso = 0.5;
-  std::vector<std::string> names;  ///< Component names.
+  std::vector<std::string> names;              ///< Component names.
+  std::vector<std::pair<int, int>> blendable;  ///< .vdb frames: the file's blendable pairs,
+  bool hasBlending = false;                    ///< when it records them.
 };
 
 struct ViewOptions {

@@ -6,9 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include "core/error.h"
 #include "tests/core/test_support.h"
+
+#include "vdb/frame_reader.h"
 #include "vdb/frame_sampler.h"
+#include "vdb/frame_writer.h"
 
 namespace clay::vdb {
 namespace {
@@ -85,6 +89,38 @@ TEST(SliceRaster, BakedGridsGiveTheModelsRegions) {
   EXPECT_GT(double(same) / inside, 0.98);
   EXPECT_EQ(a.contactPairs, b.contactPairs);
   EXPECT_EQ(b.names, a.names);
+}
+
+TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
+  // The hinge blends with both links; only the links collide. A baked frame records the
+  // blendable pairs, so its slice draws the one contact the model has.
+  const Scene scene = test::loadExample("self-collision.model");
+  FrameSampler sampler({0.05});
+  sampler.sampleFull(scene);
+  OutputGrids out;
+  out.density = sampler.grids().density;
+  out.component = sampler.grids().component;
+  FrameMetadata meta;
+  meta.iso = scene.iso;
+  meta.components = scene.componentNames();
+  meta.blendable = scene.blending.pairs();
+  const auto path =
+      (std::filesystem::temp_directory_path() / "clay-slice-blending-test.vdb").string();
+  writeFrame(path, out, meta, {});
+  const FrameFile file = readFrameFile(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(file.hasBlending);
+  EXPECT_EQ(file.blendable, scene.blending.pairs());
+  const SlicePlane plane = axisPlane(2, 0);
+  const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 200, 160);
+  const SliceRaster model = sliceScene(scene, {}, plane, w);
+  const SliceRaster withGraph = sliceGrids(*file.density, file.component.get(), nullptr, file.iso,
+                                           file.components, plane, w, &file.blendable);
+  const SliceRaster without =
+      sliceGrids(*file.density, file.component.get(), nullptr, file.iso, file.components, plane, w);
+  EXPECT_EQ(withGraph.contactPairs, model.contactPairs);
+  EXPECT_EQ(model.contactPairs.size(), 1u);
+  EXPECT_EQ(without.contactPairs.size(), 3u);  // every touching pair, hinge-link ones too
 }
 
 TEST(SliceRaster, RefusesHugeWindows) {
