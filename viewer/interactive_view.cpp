@@ -107,7 +107,8 @@ class View {
 
   void run();
   bool key(const std::string& sym);  // true if it was one of the view's keys
-  void updateSlice();
+  /// Resamples the section at `pixels` x `pixels` (coarse while the plane is dragged).
+  void updateSlice(int pixels = 320);
   void goTo(int f) {
     if (f == current_) return;
     loadFrame(f);
@@ -228,7 +229,7 @@ void View::updatePrimitives() {
   }
 }
 
-void View::updateSlice() {
+void View::updateSlice(int pixels) {
   for (const auto& p : sliceProps_) renderer_->RemoveViewProp(p);
   sliceProps_.clear();
   planeRep_->SetVisibility(showSlice_);
@@ -254,7 +255,7 @@ void View::updateSlice() {
   if (!showSlice_) return;
   const SlicePlane plane =
       planeThrough(Vec3(origin[0], origin[1], origin[2]), Vec3(normal[0], normal[1], normal[2]));
-  const vdb::SliceWindow w = vdb::fitWindow(bounds_, plane, 320, 320, 0.0);
+  const vdb::SliceWindow w = vdb::fitWindow(bounds_, plane, pixels, pixels, 0.0);
   vdb::SliceRaster raster;
   if (frame_.scene) {
     raster = vdb::sliceScene(*frame_.scene, o_.field, plane, w);
@@ -379,6 +380,13 @@ void View::run() {
     static_cast<View*>(self)->updateSlice();
   });
   plane_->AddObserver(vtkCommand::EndInteractionEvent, onPlane);
+  // While dragging, a coarse section follows the plane; letting go refines it.
+  vtkNew<vtkCallbackCommand> onDrag;
+  onDrag->SetClientData(this);
+  onDrag->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<View*>(self)->updateSlice(80);
+  });
+  plane_->AddObserver(vtkCommand::InteractionEvent, onDrag);
   // Rotating the camera to the other side of the plane flips the cutaway.
   vtkNew<vtkCallbackCommand> onCamera;
   onCamera->SetClientData(this);

@@ -335,18 +335,29 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
   camera->SetParallelScale(0.5 * style.height * px);
   camera->SetClippingRange(1, 100);
   if (style.axes) {
-    auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi,
-                    const std::string& title) {
+    // Axes from the first to the last "nice" tick inside the plot, so that every label
+    // stands where its value is (VTK's label adjustment would relabel the same line).
+    auto axis = [&](bool horizontal, double lo, double hi, const std::string& title) {
+      const double step = niceLength(hi - lo);
+      const double first = std::ceil(lo / step - 1e-9) * step;
+      const double last = std::floor(hi / step + 1e-9) * step;
+      const int labels = int(std::lround((last - first) / step)) + 1;
       vtkNew<vtkAxisActor2D> a;
       a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-      a->GetPositionCoordinate()->SetValue(x0, y0, 0);
       a->GetPosition2Coordinate()->SetCoordinateSystemToWorld();
-      a->GetPosition2Coordinate()->SetValue(x1, y1, 0);
-      a->SetRange(lo, hi);
+      if (horizontal) {
+        a->GetPositionCoordinate()->SetValue(first, bMin, 0);
+        a->GetPosition2Coordinate()->SetValue(last, bMin, 0);
+        a->SetRange(first, last);
+      } else {  // downwards, so that the ticks face outwards
+        a->GetPositionCoordinate()->SetValue(w.aMin, last, 0);
+        a->GetPosition2Coordinate()->SetValue(w.aMin, first, 0);
+        a->SetRange(last, first);
+      }
       a->SetTitle(title.c_str());
-      a->SetNumberOfLabels(6);
-      a->AdjustLabelsOn();
-      a->SetLabelFormat("%-#6.3g");
+      a->SetNumberOfLabels(std::max(2, labels));
+      a->AdjustLabelsOff();
+      a->SetLabelFormat("%g");
       a->SetFontFactor(0.9);
       a->GetProperty()->SetColor(0, 0, 0);
       a->GetLabelTextProperty()->SetColor(0, 0, 0);
@@ -355,9 +366,22 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
       a->GetTitleTextProperty()->ShadowOff();
       renderer->AddViewProp(a);
     };
-    // Bottom axis left to right; the left axis runs downwards so its ticks face outwards.
-    axis(w.aMin, bMin, aMax, bMin, w.aMin, aMax, style.horizontalLabel);
-    axis(w.aMin, w.bMax, w.aMin, bMin, w.bMax, bMin, style.verticalLabel);
+    axis(true, w.aMin, aMax, style.horizontalLabel);
+    axis(false, bMin, w.bMax, style.verticalLabel);
+    {
+      // A thin frame round the plot.
+      vtkNew<vtkPoints> points;
+      vtkNew<vtkCellArray> cells;
+      const double c[5][2] = {
+          {w.aMin, bMin}, {aMax, bMin}, {aMax, w.bMax}, {w.aMin, w.bMax}, {w.aMin, bMin}};
+      vtkIdType ids[5];
+      for (int k = 0; k < 5; ++k) ids[k] = points->InsertNextPoint(c[k][0], c[k][1], 0);
+      cells->InsertNextCell(5, ids);
+      vtkNew<vtkPolyData> frame;
+      frame->SetPoints(points);
+      frame->SetLines(cells);
+      renderer->AddActor(lineActor(frame, Vec3(0.55, 0.55, 0.55), 1, 0.04));
+    }
     // Scale bar in the plot's lower right corner.
     const double len = niceLength(aMax - w.aMin);
     const double x1 = aMax - 12 * px, x0 = x1 - len, y = bMin + 14 * px;
