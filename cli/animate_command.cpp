@@ -117,15 +117,6 @@ int animate(const AnimateOptions& opt) {
   return kExitOk;
 }
 
-int runAnimate(const AnimateOptions& opt) {
-  try {
-    return animate(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay animate: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addAnimateCommand(CLI::App& app, CommandRun& run) {
@@ -150,7 +141,7 @@ void addAnimateCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str();
   addAnimInputOptions(cmd, opt->inputs);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines (warnings still)");
-  cmd->callback([opt, &run] { run = [opt] { return runAnimate(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return animate(*opt); }; });
 }
 
 }  // namespace clay::cli

@@ -77,15 +77,6 @@ std::string count(std::uint64_t n) {
 
 int bake(const BakeOptions& opt);
 
-int runBake(const BakeOptions& opt) {
-  try {
-    return bake(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay bake: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 int bake(const BakeOptions& opt) {
   if (opt.anim.empty() && (!opt.inputs.sets.empty() || !opt.inputs.knobs.empty())) {
     throw UsageError("--set and --knob change an animation script's parameters: give --anim");
@@ -239,7 +230,7 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines (errors still)");
-  cmd->callback([opt, &run] { run = [opt] { return runBake(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return bake(*opt); }; });
 }
 
 }  // namespace clay::cli

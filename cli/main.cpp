@@ -6,6 +6,7 @@
 #include <iostream>
 #include <new>
 
+#include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "core/error.h"
@@ -54,6 +55,12 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : kExitUsage;
+  } catch (const UsageError& e) {
+    // A bad option value found while working: named by its subcommand, like CLI11's own.
+    const auto chosen = app.get_subcommands();
+    std::cerr << "clay" << (chosen.empty() ? "" : " " + chosen.front()->get_name()) << ": "
+              << e.what() << "\n";
+    return kExitUsage;
   } catch (const clay::ScriptError& e) {
     std::cerr << e.what() << "\n";
     return kExitInputError;

@@ -65,15 +65,6 @@ int mesh(const MeshOptions& opt) {
   return kExitOk;
 }
 
-int runMesh(const MeshOptions& opt) {
-  try {
-    return mesh(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay mesh: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addMeshCommand(CLI::App& app, CommandRun& run) {
@@ -99,7 +90,7 @@ void addMeshCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "density", "surface"}));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
-  cmd->callback([opt, &run] { run = [opt] { return runMesh(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return mesh(*opt); }; });
 }
 
 }  // namespace clay::cli

@@ -162,15 +162,6 @@ int render(const RenderCommandOptions& opt) {
   return kExitOk;
 }
 
-int runRender(const RenderCommandOptions& opt) {
-  try {
-    return render(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay render: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addRenderCommand(CLI::App& app, CommandRun& run) {
@@ -222,7 +213,7 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
-  cmd->callback([opt, &run] { run = [opt] { return runRender(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return render(*opt); }; });
 }
 
 }  // namespace clay::cli

@@ -144,15 +144,6 @@ int slice(const SliceCommandOptions& opt) {
   return kExitOk;
 }
 
-int runSlice(const SliceCommandOptions& opt) {
-  try {
-    return slice(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay slice: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addSliceCommand(CLI::App& app, CommandRun& run) {
@@ -199,7 +190,7 @@ void addSliceCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
   cmd->add_flag("-q,--quiet", opt->quiet, "No per-frame progress lines");
-  cmd->callback([opt, &run] { run = [opt] { return runSlice(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return slice(*opt); }; });
 }
 
 }  // namespace clay::cli

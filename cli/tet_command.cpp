@@ -83,15 +83,6 @@ int tet(const TetCommandOptions& opt) {
   return kExitOk;
 }
 
-int runTet(const TetCommandOptions& opt) {
-  try {
-    return tet(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay tet: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addTetCommand(CLI::App& app, CommandRun& run) {
@@ -118,7 +109,7 @@ void addTetCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
-  cmd->callback([opt, &run] { run = [opt] { return runTet(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return tet(*opt); }; });
 }
 
 }  // namespace clay::cli

@@ -71,15 +71,6 @@ int view(const ViewCommandOptions& opt) {
   return kExitOk;
 }
 
-int runView(const ViewCommandOptions& opt) {
-  try {
-    return view(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay view: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addViewCommand(CLI::App& app, CommandRun& run) {
@@ -107,7 +98,7 @@ void addViewCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("--blending", opt->blending, "Blending term for slices: conditional or naive")
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
-  cmd->callback([opt, &run] { run = [opt] { return runView(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return view(*opt); }; });
 }
 
 }  // namespace clay::cli

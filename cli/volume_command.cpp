@@ -110,15 +110,6 @@ int volume(const VolumeOptions& opt) {
   return kExitOk;
 }
 
-int runVolume(const VolumeOptions& opt) {
-  try {
-    return volume(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "clay volume: %s\n", e.what());
-    return kExitUsage;
-  }
-}
-
 }  // namespace
 
 void addVolumeCommand(CLI::App& app, CommandRun& run) {
@@ -136,7 +127,7 @@ void addVolumeCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::Range(1.0, 100.0));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
-  cmd->callback([opt, &run] { run = [opt] { return runVolume(*opt); }; });
+  cmd->callback([opt, &run] { run = [opt] { return volume(*opt); }; });
 }
 
 }  // namespace clay::cli
