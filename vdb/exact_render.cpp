@@ -17,12 +17,6 @@ namespace clay::vdb {
 
 namespace {
 
-struct Shaded {
-  Vec3 colour;
-  Vec3 normal;
-  std::int32_t component;
-};
-
 class Shader {
  public:
   Shader(const ExactSurface& surface, const RenderOptions& options)
@@ -38,22 +32,13 @@ class Shader {
     const Vec3 view = -ray.direction.normalized();
     Vec3 n = hit.normal.squaredNorm() > 0 ? hit.normal : view;
     if (n.dot(view) < 0) n = -n;  // seen from inside: light the side facing the camera
-    Vec3 colour = options_.ambient.cwiseProduct(hit.colour);
-    for (std::size_t i = 0; i < lightDirs_.size(); ++i) {
-      const Vec3& l = lightDirs_[i];
-      const double lambert = n.dot(l);
-      if (lambert <= 0) continue;
-      if (options_.shadows) {
-        Ray shadow;
-        shadow.origin = hit.point + shadowOffset_ * n;
-        shadow.direction = l;
-        ++shadowRays;
-        if (surface_.occluded(shadow, std::numeric_limits<double>::infinity())) continue;
-      }
-      const Vec3 h = (l + view).normalized();
-      const double spec = options_.specular * std::pow(std::max(0.0, n.dot(h)), options_.shininess);
-      colour += options_.lights[i].colour.cwiseProduct(lambert * hit.colour + Vec3::Constant(spec));
-    }
+    const Vec3 colour = lightPoint(options_, lightDirs_, n, view, hit.colour, [&](const Vec3& l) {
+      Ray shadow;
+      shadow.origin = hit.point + shadowOffset_ * n;
+      shadow.direction = l;
+      ++shadowRays;
+      return surface_.occluded(shadow, std::numeric_limits<double>::infinity());
+    });
     return {colour, n, hit.component};
   }
 

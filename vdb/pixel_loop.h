@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -35,6 +36,33 @@ inline std::vector<Vec3> lightDirections(const RenderOptions& options) {
   for (const Light& light : options.lights) dirs.push_back(light.direction.normalized());
   return dirs;
 }
+
+/// Ambient plus, for each light whose direction l (from lightDirections) faces the unit
+/// normal n and for which `occluded(l)` is false, Lambert and Blinn-Phong as seen along
+/// `view` (unit, towards the eye), on the linear base colour. `occluded` is called only
+/// when options.shadows is on, and only for lights facing n (each call is a shadow ray).
+template <class Occluded>
+Vec3 lightPoint(const RenderOptions& options, const std::vector<Vec3>& lightDirs, const Vec3& n,
+                const Vec3& view, const Vec3& base, Occluded&& occluded) {
+  Vec3 colour = options.ambient.cwiseProduct(base);
+  for (std::size_t i = 0; i < lightDirs.size(); ++i) {
+    const Vec3& l = lightDirs[i];
+    const double lambert = n.dot(l);
+    if (lambert <= 0) continue;
+    if (options.shadows && occluded(l)) continue;
+    const Vec3 h = (l + view).normalized();
+    const double spec = options.specular * std::pow(std::max(0.0, n.dot(h)), options.shininess);
+    colour += options.lights[i].colour.cwiseProduct(lambert * base + Vec3::Constant(spec));
+  }
+  return colour;
+}
+
+/// A hit's shading: linear colour, the normal facing the camera, the component.
+struct Shaded {
+  Vec3 colour;
+  Vec3 normal;
+  std::int32_t component;
+};
 
 /// What one sample of a pixel saw: the hit's distance along the (unit) primary ray and its
 /// shading.

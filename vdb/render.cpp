@@ -19,12 +19,6 @@ namespace clay::vdb {
 namespace {
 
 constexpr double kDefaultGrey = 0.7;
-struct Shaded {
-  Vec3 colour;
-  Vec3 normal;
-  std::int32_t component;
-};
-
 class Shader {
  public:
   Shader(const EmbreeMesh& scene, const TriangleMesh& mesh, const RenderOptions& options)
@@ -61,22 +55,13 @@ class Shader {
              w[2] * mesh_.colours[tri[2]];
     }
 
-    Vec3 colour = options_.ambient.cwiseProduct(base);
-    for (std::size_t i = 0; i < lightDirs_.size(); ++i) {
-      const Vec3& l = lightDirs_[i];
-      const double lambert = n.dot(l);
-      if (lambert <= 0) continue;
-      if (options_.shadows) {
-        Ray shadow;
-        shadow.origin = p + shadowOffset_ * ng;
-        shadow.direction = l;
-        ++shadowRays;
-        if (scene_.occluded(shadow, std::numeric_limits<double>::infinity())) continue;
-      }
-      const Vec3 h = (l + view).normalized();
-      const double spec = options_.specular * std::pow(std::max(0.0, n.dot(h)), options_.shininess);
-      colour += options_.lights[i].colour.cwiseProduct(lambert * base + Vec3::Constant(spec));
-    }
+    const Vec3 colour = lightPoint(options_, lightDirs_, n, view, base, [&](const Vec3& l) {
+      Ray shadow;
+      shadow.origin = p + shadowOffset_ * ng;
+      shadow.direction = l;
+      ++shadowRays;
+      return scene_.occluded(shadow, std::numeric_limits<double>::infinity());
+    });
 
     std::int32_t component = -1;
     if (!mesh_.components.empty()) {
