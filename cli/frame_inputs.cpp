@@ -141,7 +141,6 @@ InputFrame FrameInputs::frame(int f) {
     out.colour = file.colour;
     out.componentNames = std::move(file.components);
     out.blendable = std::move(file.blendable);
-    out.hasBlending = file.hasBlending;
     out.source = path;
     return out;
   }

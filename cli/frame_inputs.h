@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,9 +47,8 @@ struct InputFrame {
   openvdb::Vec3SGrid::Ptr colour;      ///< May be null.
   std::shared_ptr<const Scene> scene;  ///< Null for .vdb inputs.
   std::vector<std::string> componentNames;
-  /// .vdb frames: the file's blendable pairs, when it records them (hasBlending).
-  std::vector<std::pair<int, int>> blendable;
-  bool hasBlending = false;
+  /// .vdb frames: the file's blendable pairs, when it records them.
+  std::optional<std::vector<std::pair<int, int>>> blendable;
   std::string source;  ///< The .vdb path, or the model's.
 };
 

@@ -120,7 +120,7 @@ int slice(const SliceCommandOptions& opt) {
         frame.scene ? vdb::sliceScene(*frame.scene, fieldOptions, plane, *window)
                     : vdb::sliceGrids(*frame.density, frame.component.get(), frame.colour.get(),
                                       frame.iso, frame.componentNames, plane, *window,
-                                      frame.hasBlending ? &frame.blendable : nullptr);
+                                      frame.blendable ? &*frame.blendable : nullptr);
     style.title = axis ? fmt::format("{} = {:g}", kNames[*axis], opt.at)
                        : fmt::format("plane through ({:g}, {:g}, {:g}), normal ({:g}, {:g}, {:g})",
                                      opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],

@@ -64,7 +64,6 @@ int view(const ViewCommandOptions& opt) {
         out.iso = frame.iso;
         out.names = frame.componentNames;
         out.blendable = frame.blendable;
-        out.hasBlending = frame.hasBlending;
         return out;
       },
       vo);

@@ -45,12 +45,12 @@ FrameFile readFrameFile(const std::string& path) {
     if (auto pairs = meta->getMetadata<openvdb::StringMetadata>(kMetaBlendable)) {
       const auto json = nlohmann::json::parse(pairs->value(), nullptr, false);
       if (json.is_array()) {
-        out.hasBlending = true;
+        out.blendable.emplace();
         for (const auto& p : json) {
           if (p.is_array() && p.size() == 2 && p[0].is_number_integer() &&
               p[1].is_number_integer()) {
-            out.blendable.emplace_back(std::min(p[0].get<int>(), p[1].get<int>()),
-                                       std::max(p[0].get<int>(), p[1].get<int>()));
+            out.blendable->emplace_back(std::min(p[0].get<int>(), p[1].get<int>()),
+                                        std::max(p[0].get<int>(), p[1].get<int>()));
           }
         }
       }

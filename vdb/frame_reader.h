@@ -5,6 +5,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,9 @@ struct FrameFile {
   double iso = 0.0;                     ///< The file's `isovalue` metadata; 0 if absent.
   int frame = 0;                        ///< The file's `frame` metadata; 0 if absent.
   std::vector<std::string> components;  ///< From `clay_components`; empty if absent.
-  /// From `clay_blendable`: the blendable pairs (a < b); false `hasBlending` if absent
-  /// (files from other tools, or from Clay before it wrote them).
-  std::vector<std::pair<int, int>> blendable;
-  bool hasBlending = false;
+  /// From `clay_blendable`: the blendable pairs (a < b); nullopt if absent (files from
+  /// other tools, or from Clay before it wrote them).
+  std::optional<std::vector<std::pair<int, int>>> blendable;
 };
 
 /// Reads the grids of a frame file by name (density, surface, component, Cd: others are

@@ -116,7 +116,8 @@ class View {
   }
 
  private:
-  void loadFrame(int f);
+  void loadFrame(int f);  // fetches frame f, then showFrame()
+  void showFrame();       // puts frame_ on screen
   void updatePrimitives();
   void screenshot();
   void status();
@@ -166,6 +167,10 @@ void View::status() {
 void View::loadFrame(int f) {
   current_ = std::clamp(f, o_.firstFrame, o_.lastFrame);
   frame_ = frameAt_(current_);
+  showFrame();
+}
+
+void View::showFrame() {
   for (const bool flesh : {false, true}) {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(meshPolyData(frame_.mesh, frame_.names, flesh));
@@ -173,11 +178,6 @@ void View::loadFrame(int f) {
     (flesh ? flesh_ : body_)->SetMapper(mapper);
   }
   flesh_->SetVisibility(showFlesh_);
-  if (bounds_.empty()) {
-    for (const Vec3& p : frame_.mesh.points) bounds_.extend(p);
-    if (frame_.scene) bounds_.extend(frame_.scene->influenceBounds());
-    if (bounds_.empty()) bounds_.extend(Vec3::Zero());
-  }
   updatePrimitives();
   updateSlice();
   slider_->GetSliderRepresentation()->SetValue(current_);
@@ -262,7 +262,7 @@ void View::updateSlice(int pixels) {
   } else if (frame_.density) {
     raster =
         vdb::sliceGrids(*frame_.density, frame_.component.get(), frame_.colour.get(), frame_.iso,
-                        frame_.names, plane, w, frame_.hasBlending ? &frame_.blendable : nullptr);
+                        frame_.names, plane, w, frame_.blendable ? &*frame_.blendable : nullptr);
   } else {
     return;
   }
@@ -359,7 +359,8 @@ void View::run() {
   renderer_->AddViewProp(status_);
   renderer_->AddViewProp(help_);
   // The first frame fixes the bounds the plane widget and slices use.
-  frame_ = frameAt_(o_.firstFrame);
+  current_ = o_.firstFrame;
+  frame_ = frameAt_(current_);
   for (const Vec3& p : frame_.mesh.points) bounds_.extend(p);
   if (frame_.scene) bounds_.extend(frame_.scene->influenceBounds());
   if (bounds_.empty()) bounds_.extend(Vec3::Zero());
@@ -417,7 +418,7 @@ void View::run() {
   interactor_->Initialize();
   plane_->On();
   if (o_.lastFrame > o_.firstFrame) slider_->On();
-  loadFrame(o_.firstFrame);
+  showFrame();  // frame_ is the first frame, fetched above
   renderer_->ResetCamera();
   // A three-quarter view, so that the slice plane and the surface both show.
   renderer_->GetActiveCamera()->Azimuth(35);

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,9 @@ struct ViewFrame {
   openvdb::Int32Grid::Ptr component;
   openvdb::Vec3SGrid::Ptr colour;
   double iso = 0.5;
-  std::vector<std::string> names;              ///< Component names.
-  std::vector<std::pair<int, int>> blendable;  ///< .vdb frames: the file's blendable pairs,
-  bool hasBlending = false;                    ///< when it records them.
+  std::vector<std::string> names;  ///< Component names.
+  /// .vdb frames: the file's blendable pairs, when it records them.
+  std::optional<std::vector<std::pair<int, int>>> blendable;
 };
 
 struct ViewOptions {

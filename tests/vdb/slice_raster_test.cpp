@@ -109,13 +109,13 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   writeFrame(path, out, meta, {});
   const FrameFile file = readFrameFile(path);
   std::filesystem::remove(path);
-  ASSERT_TRUE(file.hasBlending);
-  EXPECT_EQ(file.blendable, scene.blending.pairs());
+  ASSERT_TRUE(file.blendable);
+  EXPECT_EQ(*file.blendable, scene.blending.pairs());
   const SlicePlane plane = axisPlane(2, 0);
   const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 200, 160);
   const SliceRaster model = sliceScene(scene, {}, plane, w);
   const SliceRaster withGraph = sliceGrids(*file.density, file.component.get(), nullptr, file.iso,
-                                           file.components, plane, w, &file.blendable);
+                                           file.components, plane, w, &*file.blendable);
   const SliceRaster without =
       sliceGrids(*file.density, file.component.get(), nullptr, file.iso, file.components, plane, w);
   EXPECT_EQ(withGraph.contactPairs, model.contactPairs);
