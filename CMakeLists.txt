@@ -19,6 +19,9 @@ add_library(clay_warnings INTERFACE)
 target_compile_options(clay_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wconversion -Wno-sign-conversion -Wdouble-promotion -Wformat=2)
+# __FILE__ relative to the source root: CLAY_CHECK's messages name core/field.cpp, not the
+# checkout's path.
+target_compile_options(clay_warnings INTERFACE "-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=")
 if(CLAY_WERROR)
   target_compile_options(clay_warnings INTERFACE -Werror)
 endif()
@@ -39,7 +42,6 @@ find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
-find_package(spdlog CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 add_library(clay_tetgen INTERFACE)
@@ -48,7 +50,11 @@ target_compile_definitions(clay_tetgen INTERFACE TETLIBRARY)
 target_link_libraries(clay_tetgen INTERFACE ${TET_LIB})
 
 add_subdirectory(core)
+add_subdirectory(anim)
+add_subdirectory(io)
 add_subdirectory(vdb)
+add_subdirectory(render)
+add_subdirectory(tet)
 add_subdirectory(viewer)
 add_subdirectory(cli)
 

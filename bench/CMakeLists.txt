@@ -22,7 +22,7 @@ endif()
 
 # Frames per second of the animation engine on the flesh examples (docs/benchmarks/animate.md).
 add_executable(clay_animate_bench animate_bench.cpp)
-target_link_libraries(clay_animate_bench PRIVATE clay_core clay_warnings)
+target_link_libraries(clay_animate_bench PRIVATE clay_anim clay_core clay_warnings)
 target_compile_definitions(clay_animate_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # A smoke test, not a timing: every case sets up and runs its first frames.
@@ -34,7 +34,7 @@ endif()
 # Meshing throughput and rays per second of the mesh method, against vdb_tool and POV-Ray
 # (docs/benchmarks/render.md).
 add_executable(clay_render_bench render_bench.cpp)
-target_link_libraries(clay_render_bench PRIVATE clay_vdb clay_core TBB::tbb clay_warnings)
+target_link_libraries(clay_render_bench PRIVATE clay_render clay_vdb clay_core TBB::tbb clay_warnings)
 target_compile_definitions(clay_render_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CLAY_BUILD_TESTS)
   add_test(NAME bench.render.runs COMMAND clay_render_bench --quick)

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/anim_parser.h"
-#include "core/animation.h"
-#include "core/motion_cache_writer.h"
+#include "anim/anim_parser.h"
+#include "anim/animation.h"
+#include "anim/motion_cache_writer.h"
 #include "core/scene_builder.h"
 
 namespace {
@@ -75,18 +75,18 @@ int main(int argc, char** argv) {
       int frames = 0, flesh = 0;
       for (int r = 0; r < repeat; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        clay::AnimScript script = clay::loadAnimation(dir + c.anim, model, overrides);
-        clay::AnimationSource source(model, std::move(script));
+        clay::anim::AnimScript script = clay::anim::loadAnimation(dir + c.anim, model, overrides);
+        clay::anim::AnimationSource source(model, std::move(script));
         bestSetup = std::min(bestSetup, seconds(t0));
         const auto t1 = std::chrono::steady_clock::now();
-        bytes = clay::motionCacheHeader(c.model, source.iso(), source.connections()).size();
-        const clay::FrameRange range =
-            quick ? clay::FrameRange{source.frames().first,
+        bytes = clay::anim::motionCacheHeader(c.model, source.iso(), source.connections()).size();
+        const clay::anim::FrameRange range =
+            quick ? clay::anim::FrameRange{source.frames().first,
                                      std::min(source.frames().last, source.frames().first + 3)}
                   : source.frames();
         for (int f = range.first; f <= range.last; ++f) {
           const clay::Scene scene = source.sceneAt(f);
-          bytes += clay::motionCacheFrame(f, scene, source.lastReport().changed).size() + 1;
+          bytes += clay::anim::motionCacheFrame(f, scene, source.lastReport().changed).size() + 1;
           prims = scene.primitives.size();
         }
         bestRun = std::min(bestRun, seconds(t1));

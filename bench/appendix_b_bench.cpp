@@ -77,7 +77,7 @@ StaticResult runStatic(const Options& opt, Mode mode, int count, double radius) 
       res.stats = sampler->sampleFull(scene);
       fullMs.push_back(fullClock.elapsed());
       if (r == 0 && opt.naive) {
-        const auto [worst, over] = compareDense(dense, *sampler->grids().density, 1e-5);
+        const auto [worst, over] = compareDense(dense, *sampler->frame().density, 1e-5);
         res.maxDiff = worst;
         res.overTol = over;
       }
@@ -247,8 +247,8 @@ AnimResult runAnimation(const Options& opt, Mode mode, int count, double radius,
     if (r == 0) {
       // The incremental sampler is at frame `done`: its grids must be a full resample's.
       if (res.fullFrames != done) full.sampleFull(frames[static_cast<size_t>(done)]);
-      res.active = double(full.grids().density->activeVoxelCount());
-      if (auto d = frameDifference(inc.grids(), full.grids())) {
+      res.active = double(full.frame().density->activeVoxelCount());
+      if (auto d = frameDifference(inc.frame(), full.frame())) {
         std::fprintf(stderr,
                      "error: %s N=%d R=%g moved=%d: incremental grids differ from a full "
                      "resample: %s\n",

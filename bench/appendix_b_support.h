@@ -298,8 +298,8 @@ std::optional<std::string> gridDifference(const GridT& a, const GridT& b) {
   return std::nullopt;
 }
 
-std::optional<std::string> frameDifference(const clay::vdb::FrameGrids& a,
-                                           const clay::vdb::FrameGrids& b) {
+std::optional<std::string> frameDifference(const clay::vdb::Frame& a,
+                                           const clay::vdb::Frame& b) {
   if (auto d = gridDifference(*a.density, *b.density)) return *d + " (density)";
   if (auto d = gridDifference(*a.component, *b.component)) return *d + " (component)";
   if (auto d = gridDifference(*a.colour, *b.colour)) return *d + " (Cd)";

@@ -24,14 +24,14 @@
 #include <string>
 
 #include "core/scene_builder.h"
-#include "vdb/camera.h"
-#include "vdb/embree_mesh.h"
-#include "vdb/exact_render.h"
+#include "render/camera.h"
+#include "render/embree_mesh.h"
+#include "render/exact_render.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/frame_writer.h"
 #include "vdb/mesh.h"
-#include "vdb/mesh_io.h"
-#include "vdb/render.h"
+#include "io/mesh_io.h"
+#include "render/render.h"
 #include "vdb/surface.h"
 
 namespace {
@@ -58,7 +58,7 @@ Scene blob200() {
   return clay::loadScene(path);
 }
 
-void writePov(const Scene& s, const clay::vdb::Camera& c, const std::string& path) {
+void writePov(const Scene& s, const clay::render::Camera& c, const std::string& path) {
   std::ofstream f(path);
   // POV-Ray is left-handed: mirror z so the picture is the same.
   auto v = [](const Vec3& p) { return fmt::format("<{},{},{}>", p.x(), p.y(), -p.z()); };
@@ -104,7 +104,7 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   so.voxelSize = voxel;
   clay::vdb::FrameSampler sampler(so);
   sampler.sampleFull(scene);
-  const auto& g = sampler.grids();
+  const auto& g = sampler.frame();
   r.activeVoxels = static_cast<double>(g.density->activeVoxelCount());
   const auto t0 = std::chrono::steady_clock::now();
   const clay::TriangleMesh mesh = clay::vdb::meshFromDensity(*g.density, scene.iso, 0.0);
@@ -112,16 +112,16 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   r.triangles = mesh.triangles.size();
   clay::Aabb bounds;
   for (const Vec3& p : mesh.points) bounds.extend(p);
-  clay::vdb::RenderOptions ro;
-  ro.camera = clay::vdb::framing(bounds, w, h, 40.0);
+  clay::render::RenderOptions ro;
+  ro.camera = clay::render::framing(bounds, w, h, 40.0);
   ro.shadows = false;  // primary rays only, comparable with POV-Ray's and Embree's rates
-  clay::vdb::RenderStats st;
-  clay::vdb::renderMesh(mesh, ro, &st);
+  clay::render::RenderStats st;
+  clay::render::renderMesh(mesh, ro, &st);
   r.raysPerSecond = st.raysPerSecond();
   r.traceSeconds = st.traceSeconds;
   {
     // Embree's own rate on the same rays: intersect only, rows in parallel.
-    const clay::vdb::EmbreeMesh embree(mesh);
+    const clay::render::EmbreeMesh embree(mesh);
     const auto& cam = ro.camera;
     const auto t2 = std::chrono::steady_clock::now();
     const long hits = tbb::parallel_reduce(
@@ -139,9 +139,9 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   // The exact method: best of three (the machine is a shared VM), surface build included.
   r.exactSeconds = 1e30;
   for (int run = 0; run < 3; ++run) {
-    clay::vdb::RenderStats ex;
+    clay::render::RenderStats ex;
     const auto t1 = std::chrono::steady_clock::now();
-    clay::vdb::renderExact(scene, ro, &ex);
+    clay::render::renderExact(scene, ro, &ex);
     const double seconds = since(t1);
     if (seconds < r.exactSeconds) {
       r.exactSeconds = seconds;
@@ -193,12 +193,12 @@ int main(int argc, char** argv) {
       so.voxelSize = 0.1;
       clay::vdb::FrameSampler sampler(so);
       sampler.sampleFull(dancer);
-      auto surface = clay::vdb::surfaceFromDensity(*sampler.grids().density, dancer.iso, 3.0);
+      auto surface = clay::vdb::surfaceFromDensity(*sampler.frame().density, dancer.iso, 3.0);
       surface->setName("surface");
       openvdb::io::File((dir / "clay-bench-surface.vdb").string()).write({surface});
       auto t0 = std::chrono::steady_clock::now();
       const clay::TriangleMesh m = clay::vdb::meshFromLevelSet(*surface, 0.0);
-      clay::vdb::writeObj((dir / "clay-bench-clay.obj").string(), m);
+      clay::io::writeObj((dir / "clay-bench-clay.obj").string(), m);
       const double ours = since(t0);
       const std::string cmd = fmt::format("vdb_tool -read {} -ls2mesh -write {} > /dev/null 2>&1",
                                           (dir / "clay-bench-surface.vdb").string(),
@@ -218,10 +218,10 @@ int main(int argc, char** argv) {
       so.voxelSize = 0.08;
       clay::vdb::FrameSampler sampler(so);
       sampler.sampleFull(blob);
-      const auto mesh = clay::vdb::meshFromDensity(*sampler.grids().density, blob.iso, 0.0);
+      const auto mesh = clay::vdb::meshFromDensity(*sampler.frame().density, blob.iso, 0.0);
       clay::Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
-      const auto cam = clay::vdb::framing(bounds, w, h, 40.0);
+      const auto cam = clay::render::framing(bounds, w, h, 40.0);
       writePov(blob, cam, (dir / "clay-bench-blob.pov").string());
       const std::string log = (dir / "clay-bench-povray.log").string();
       const std::string cmd =

@@ -21,6 +21,7 @@ add_executable(clay
 )
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).
 target_link_options(clay PRIVATE -Wl,--as-needed)
-target_link_libraries(clay PRIVATE clay_viewer clay_vdb clay_core CLI11::CLI11
+target_link_libraries(clay PRIVATE clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core
+  CLI11::CLI11
   nlohmann_json::nlohmann_json clay_warnings)
 add_dependencies(clay clay_image)

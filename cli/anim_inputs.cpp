@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "cli/cli_support.h"
-#include "core/anim_parser.h"
+#include "anim/anim_parser.h"
 
 namespace clay::cli {
 
@@ -33,11 +33,12 @@ std::vector<SourceText> overrideTexts(const AnimInputs& inputs) {
   return out;
 }
 
-std::unique_ptr<AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
-                                               const AnimInputs& inputs,
-                                               std::optional<FrameRange> range) {
-  AnimScript script = loadAnimation(animPath, model, overrideTexts(inputs));
-  return std::make_unique<AnimationSource>(model, std::move(script), range);
+std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
+                                                     const std::string& animPath,
+                                                     const AnimInputs& inputs,
+                                                     std::optional<anim::FrameRange> range) {
+  anim::AnimScript script = anim::loadAnimation(animPath, model, overrideTexts(inputs));
+  return std::make_unique<anim::AnimationSource>(model, std::move(script), range);
 }
 
 }  // namespace clay::cli

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/animation.h"
+#include "anim/animation.h"
 #include "core/scene.h"
 #include "core/source.h"
 
@@ -30,8 +30,8 @@ std::vector<SourceText> overrideTexts(const AnimInputs& inputs);
 
 /// Loads `animPath` for `model` with the overrides and sets up the engine over `range`
 /// (the script's frames when absent). Throws IoError, ScriptError, ModelError.
-std::unique_ptr<AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
+std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
                                                const AnimInputs& inputs,
-                                               std::optional<FrameRange> range);
+                                               std::optional<anim::FrameRange> range);
 
 }  // namespace clay::cli

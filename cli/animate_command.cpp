@@ -3,11 +3,8 @@
 // `clay bake --motion` reads (docs/motion-cache.md).
 #include <fmt/format.h>
 
-#include <climits>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <memory>
 
 #include "cli/anim_inputs.h"
@@ -16,9 +13,9 @@
 #include "cli/exit_codes.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "core/motion_cache_writer.h"
+#include "anim/motion_cache_writer.h"
 #include "core/scene_builder.h"
-#include "vdb/frame_writer.h"
+#include "io/atomic_file.h"
 
 namespace clay::cli {
 namespace {
@@ -34,86 +31,48 @@ struct AnimateOptions {
 
 int animate(const AnimateOptions& opt) {
   const bool toStdout = opt.output == "-";
+  const FrameSelection selection(opt.frames);
   std::optional<FrameRange> range;
-  if (!opt.frames.empty()) {
-    range = asUsage([&] { return parseFrames(opt.frames, FrameRange{0, INT_MAX / 2}); });
-  }
+  if (selection.given()) range = selection.within(anim::kAnimationFrames);
   overrideTexts(opt.inputs);  // a malformed --knob is a usage error before any work
   const Scene model = loadScene(opt.model);
-  std::unique_ptr<AnimationSource> source = openAnimation(model, opt.anim, opt.inputs, range);
+  std::unique_ptr<anim::AnimationSource> source = openAnimation(model, opt.anim, opt.inputs, range);
   const FrameRange frames = source->frames();
 
   Progress progress("frames", frames.count(), opt.quiet);
   for (const std::string& w : source->warnings()) progress.message("clay animate: warning: " + w);
 
-  std::string temp;
-  std::ofstream file;
-  if (!toStdout) {
-    createParentDirectories(opt.output);
-    temp = vdb::temporaryPathFor(opt.output);
-    installInterruptHandlers();
-    guardTemporary(temp);
-    file.open(temp, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      guardTemporary("");
-      throw IoError(fmt::format("{}: cannot open for writing", opt.output));
-    }
+  if (!toStdout) createParentDirectories(opt.output);
+  installInterruptHandlers();
+  io::AtomicFile file(opt.output);
+  std::ostream& out = file.stream();
+  out << anim::motionCacheHeader(opt.model, source->iso(), source->connections()) << '\n';
+  std::uint64_t primitives = 0;
+  for (int frame = frames.first; frame <= frames.last; ++frame) {
+    const auto t0 = progress.elapsed();
+    const Scene scene = source->sceneAt(frame);
+    const anim::AnimationFrameReport& r = source->lastReport();
+    out << anim::motionCacheFrame(frame, scene, r.changed) << '\n';
+    primitives = scene.primitives.size();
+    std::string line = fmt::format("frame {}: {} primitives, {} changed", frame,
+                                   scene.primitives.size(), r.changed.size());
+    if (r.coherenceMoved > 0 || r.breached > 0)
+      line += fmt::format("; coherence moved {}, {} connection{} breached", r.coherenceMoved,
+                          r.breached, r.breached == 1 ? "" : "s");
+    if (r.floorLifted > 0) line += fmt::format("; floor lifted {}", r.floorLifted);
+    if (source->fleshCount() > 0)
+      line += fmt::format("; flesh kinetic energy {:.4g}", r.kineticEnergy);
+    line += fmt::format(" ({:.3f} s)", progress.elapsed() - t0);
+    progress.step(frame - frames.first + 1, line);
   }
-  std::ostream& out = toStdout ? std::cout : file;
-  auto fail = [&](const std::string& what) {
-    if (!toStdout) {
-      file.close();
-      std::remove(temp.c_str());
-      guardTemporary("");
-    }
-    throw IoError(fmt::format("{}: {}", toStdout ? "stdout" : opt.output, what));
-  };
-
-  try {
-    out << motionCacheHeader(opt.model, source->iso(), source->connections()) << '\n';
-    std::uint64_t primitives = 0;
-    for (int frame = frames.first; frame <= frames.last; ++frame) {
-      const auto t0 = progress.elapsed();
-      const Scene scene = source->sceneAt(frame);
-      const AnimationFrameReport& r = source->lastReport();
-      out << motionCacheFrame(frame, scene, r.changed) << '\n';
-      if (!out) fail("write failed (disk full?)");
-      primitives = scene.primitives.size();
-      std::string line = fmt::format("frame {}: {} primitives, {} changed", frame,
-                                     scene.primitives.size(), r.changed.size());
-      if (r.coherenceMoved > 0 || r.breached > 0)
-        line += fmt::format("; coherence moved {}, {} connection{} breached", r.coherenceMoved,
-                            r.breached, r.breached == 1 ? "" : "s");
-      if (r.floorLifted > 0) line += fmt::format("; floor lifted {}", r.floorLifted);
-      if (source->fleshCount() > 0)
-        line += fmt::format("; flesh kinetic energy {:.4g}", r.kineticEnergy);
-      line += fmt::format(" ({:.3f} s)", progress.elapsed() - t0);
-      progress.step(frame - frames.first + 1, line);
-    }
-    out.flush();
-    if (!out) fail("write failed (disk full?)");
-    if (!toStdout) {
-      file.close();
-      if (!file) fail("write failed (disk full?)");
-      std::error_code ec;
-      std::filesystem::rename(temp, opt.output, ec);
-      if (ec) fail("cannot rename the temporary file into place: " + ec.message());
-      guardTemporary("");
-    }
-    const double seconds = progress.elapsed();
-    progress.message(
-        fmt::format("animated {} frame{} in {:.2f} s ({:.1f} frames/s); {} primitives a frame ({} "
-                    "flesh); {} connections; wrote {}",
-                    frames.count(), frames.count() == 1 ? "" : "s", seconds,
-                    seconds > 0 ? frames.count() / seconds : 0.0, primitives, source->fleshCount(),
-                    source->connections().size(), toStdout ? "stdout" : opt.output));
-  } catch (...) {
-    if (!toStdout && !temp.empty()) {
-      std::remove(temp.c_str());
-      guardTemporary("");
-    }
-    throw;
-  }
+  file.commit();
+  const double seconds = progress.elapsed();
+  progress.message(
+      fmt::format("animated {} frame{} in {:.2f} s ({:.1f} frames/s); {} primitives a frame ({} "
+                  "flesh); {} connections; wrote {}",
+                  frames.count(), frames.count() == 1 ? "" : "s", seconds,
+                  seconds > 0 ? frames.count() / seconds : 0.0, primitives, source->fleshCount(),
+                  source->connections().size(), toStdout ? "stdout" : opt.output));
   return kExitOk;
 }
 

@@ -3,7 +3,6 @@
 // primitives moved.
 #include <fmt/format.h>
 
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,11 +16,8 @@
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "core/error.h"
-#include "core/scene_builder.h"
-#include "vdb/frame_pattern.h"
-#include "vdb/frame_sampler.h"
+#include "io/frame_pattern.h"
 #include "vdb/frame_writer.h"
-#include "vdb/surface.h"
 #include "vdb/voxel_budget.h"
 
 namespace clay::cli {
@@ -75,8 +71,6 @@ std::string count(std::uint64_t n) {
   return std::to_string(n);
 }
 
-int bake(const BakeOptions& opt);
-
 int bake(const BakeOptions& opt) {
   if (opt.anim.empty() && (!opt.inputs.sets.empty() || !opt.inputs.knobs.empty())) {
     throw UsageError("--set and --knob change an animation script's parameters: give --anim");
@@ -87,26 +81,35 @@ int bake(const BakeOptions& opt) {
         fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
   }
   const GridChoice grids = asUsage([&] { return parseGrids(opt.grids); });
-  // A model alone is one static frame, or the same scene at every frame asked for.
-  const FrameRange any{INT_MIN / 2, INT_MAX / 2};
-  const FrameRange staticRange =
-      opt.frames.empty() ? FrameRange{1, 1} : asUsage([&] { return parseFrames(opt.frames, any); });
-  if (opt.motion.empty() && opt.anim.empty()) {
-    asUsage([&] { return vdb::FramePattern(opt.output, staticRange.count() == 1); });
+  if (isVdbInput(opt.model)) {
+    throw UsageError(fmt::format("{}: bake takes a modelling script (.model), not .vdb frames",
+                                 opt.model));
   }
-  const Scene model = loadScene(opt.model);
-  std::vector<std::string> warnings;
-  const std::unique_ptr<FrameSource> source =
-      openFrameSource(model, opt.motion, opt.anim, opt.inputs, opt.frames, &warnings);
-  for (const std::string& w : warnings) std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
-  const FrameRange range = asUsage([&] { return parseFrames(opt.frames, source->frames()); });
-  const vdb::FramePattern pattern =
-      asUsage([&] { return vdb::FramePattern(opt.output, range.count() == 1); });
-
-  vdb::SamplerOptions so;
-  so.voxelSize = opt.voxel;
-  so.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
-  vdb::FrameSampler sampler(so);
+  if (opt.motion.empty() && opt.anim.empty()) {
+    // A model alone: the output pattern is checked before the model is loaded.
+    const FrameSelection frames(opt.frames);
+    const bool single = frames.range().value_or(FrameRange{1, 1}).count() == 1;
+    asUsage([&] { return io::FramePattern(opt.output, single); });
+  }
+  FrameInputOptions in;
+  in.input = opt.model;
+  in.anim = opt.anim;
+  in.motion = opt.motion;
+  in.animInputs = opt.inputs;
+  in.frames = opt.frames;
+  in.voxel = opt.voxel;
+  in.maxVoxels = opt.maxVoxels;
+  in.sampler.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  in.sampler.surface = grids.surface;
+  in.sampler.halfWidth = opt.halfWidth;
+  in.full = opt.full;
+  FrameInputs inputs(in);
+  for (const std::string& w : inputs.warnings()) {
+    std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
+  }
+  const FrameRange range = inputs.frames();
+  const io::FramePattern pattern =
+      asUsage([&] { return io::FramePattern(opt.output, range.count() == 1); });
   vdb::WriteOptions wo;
   wo.half = opt.half;
 
@@ -116,7 +119,6 @@ int bake(const BakeOptions& opt) {
   int written = 0, skipped = 0;
   std::uintmax_t bytes = 0;
   std::uint64_t evaluations = 0, fullEvaluations = 0;
-  openvdb::FloatGrid::Ptr surface;
   for (int frame = range.first; frame <= range.last; ++frame) {
     const std::string path = pattern.path(frame);
     const int step = frame - range.first + 1;
@@ -126,41 +128,17 @@ int bake(const BakeOptions& opt) {
       continue;
     }
     const auto t0 = progress.elapsed();
-    const Scene scene = source->sceneAt(frame);
-    const vdb::VoxelEstimate estimate = vdb::estimateVoxels(scene, opt.voxel);
-    if (estimate.total() > opt.maxVoxels) {
-      throw LimitError(fmt::format(
-          "frame {} would need up to {} voxels at voxel size {:g}, over --max-voxels {}; "
-          "a voxel size of {:g} would fit (or raise --max-voxels)",
-          frame, estimate.total(), opt.voxel, opt.maxVoxels,
-          vdb::voxelSizeToFit(scene, opt.voxel, opt.maxVoxels)));
-    }
-    const vdb::SampleStats stats = opt.full ? sampler.sampleFull(scene) : sampler.update(scene);
+    InputFrame input = inputs.frame(frame);
+    const vdb::SampleStats& stats = inputs.lastStats();
     evaluations += stats.evaluations;
     if (stats.full) fullEvaluations += stats.evaluations;
 
-    vdb::OutputGrids out;
-    const auto& g = sampler.grids();
-    if (grids.density) out.density = g.density;
-    if (grids.component) out.component = g.component;
-    if (grids.colour) out.colour = g.colour;
-    // The level set is rebuilt from the whole density: reuse it while nothing moves.
-    if (grids.surface && (!surface || stats.full || stats.changedPrimitives > 0)) {
-      surface = vdb::surfaceFromDensity(*g.density, scene.iso, opt.halfWidth);
-    }
-    out.surface = surface;
-    vdb::FrameMetadata meta;
-    meta.frame = frame;
-    meta.iso = scene.iso;
-    meta.model = opt.model;
-    meta.components = scene.componentNames();
-    meta.blendable = scene.blending.pairs();
-
+    vdb::Frame& out = input.grids;
+    if (!grids.density) out.density = nullptr;
+    if (!grids.component) out.component = nullptr;
+    if (!grids.colour) out.colour = nullptr;
     createParentDirectories(path);
-    const std::string temp = vdb::temporaryPathFor(path);
-    guardTemporary(temp);
-    bytes += vdb::writeFrame(path, out, meta, wo);
-    guardTemporary("");
+    bytes += vdb::writeFrame(path, out, wo);
     ++written;
     progress.step(
         step,

@@ -7,25 +7,31 @@
 
 namespace clay::cli {
 
-FrameRange parseFrames(const std::string& text, const FrameRange& available) {
-  if (text.empty()) return available;
+FrameSelection::FrameSelection(std::string text) : text_(std::move(text)) {
+  if (text_.empty()) return;
   int a = 0, b = 0;
   char dash = 0, extra = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
+  const int n = std::sscanf(text_.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
   FrameRange r;
   if (n == 1) {
     r = {a, a};
   } else if (n == 3 && dash == '-') {
     r = {a, b};
   } else {
-    throw Error(fmt::format("--frames '{}': expected A-B (e.g. 1-48) or one frame number", text));
+    throw UsageError(
+        fmt::format("--frames '{}': expected A-B (e.g. 1-48) or one frame number", text_));
   }
-  if (r.last < r.first) throw Error(fmt::format("--frames {}: the range is backwards", text));
-  if (!available.contains(r.first) || !available.contains(r.last)) {
-    throw Error(fmt::format("--frames {}: the input has frames {} to {}", text, available.first,
-                            available.last));
+  if (r.last < r.first) throw UsageError(fmt::format("--frames {}: the range is backwards", text_));
+  range_ = r;
+}
+
+FrameRange FrameSelection::within(const FrameRange& available) const {
+  if (!range_) return available;
+  if (!available.contains(range_->first) || !available.contains(range_->last)) {
+    throw UsageError(fmt::format("--frames {}: the input has frames {} to {}", text_,
+                                 available.first, available.last));
   }
-  return r;
+  return *range_;
 }
 
 void createParentDirectories(const std::string& path) {

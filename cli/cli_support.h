@@ -2,12 +2,15 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
-#include "core/frame_source.h"
+#include "anim/frame_source.h"
 
 namespace clay::cli {
+
+using anim::FrameRange;
 
 /// A bad option value (--frames, -o, --grids, --voxel, ...): a command-line error, exit 2,
 /// whatever layer noticed it.
@@ -16,9 +19,23 @@ class UsageError : public Error {
   using Error::Error;
 };
 
-/// Parses `--frames` text, "A-B" or "N", and checks it lies in `available`. Empty text
-/// gives `available`. Throws Error with a message naming the option.
-FrameRange parseFrames(const std::string& text, const FrameRange& available);
+/// A `--frames` value, parsed once: "A-B", "N", or nothing given.
+class FrameSelection {
+ public:
+  /// Parses `text` ("" for none). Throws UsageError naming --frames for bad syntax or a
+  /// backwards range.
+  explicit FrameSelection(std::string text = "");
+  bool given() const { return range_.has_value(); }
+  /// The range given, or nullopt.
+  const std::optional<FrameRange>& range() const { return range_; }
+  /// The range given, checked to lie in `available`; `available` itself when none was
+  /// given. Throws UsageError naming --frames and the available frames.
+  FrameRange within(const FrameRange& available) const;
+
+ private:
+  std::string text_;
+  std::optional<FrameRange> range_;
+};
 
 /// Parses a `--size` value "WxH" (pixels), each in [minimum, 8192]. Throws UsageError
 /// naming `option` otherwise.

@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "cli/anim_inputs.h"
-#include "core/frame_source.h"
+#include "anim/frame_source.h"
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
-#include "vdb/frame_pattern.h"
+#include "io/frame_pattern.h"
+#include "cli/cli_support.h"
 #include "vdb/frame_sampler.h"
 
 namespace clay::cli {
@@ -31,25 +32,24 @@ struct FrameInputOptions {
   /// False when the command only needs a model frame's scene (the exact renderer): --voxel
   /// is then not required, and frames carry no grids.
   bool sampleGrids = true;
+  /// How a model's frames are sampled (the voxel size comes from `voxel`).
+  vdb::SamplerOptions sampler;
+  /// Resample every model frame from scratch instead of updating it (`clay bake --full`).
+  bool full = false;
 };
 
 /// Registers INPUT, --anim, --motion, --set, --knob, --frames, --voxel, --max-voxels.
 void addFrameInputOptions(CLI::App* cmd, FrameInputOptions& options);
 
-/// One frame's grids, and its scene when the input is a model (so analytic normals and
-/// colours are at hand).
+/// One frame of the input: its grids and metadata, and its scene when the input is a model
+/// (so analytic normals and colours are at hand).
 struct InputFrame {
-  int frame = 0;
-  double iso = 0.0;
-  openvdb::FloatGrid::Ptr density;     ///< Fog volume, inside where > iso; may be null.
-  openvdb::FloatGrid::Ptr surface;     ///< Level set, inside where < 0; may be null.
-  openvdb::Int32Grid::Ptr component;   ///< May be null.
-  openvdb::Vec3SGrid::Ptr colour;      ///< May be null.
+  int number = 0;  ///< The frame's number in the sequence asked for (names outputs).
+  /// The grids (none for a model when sampleGrids is false) and metadata: from the file for
+  /// .vdb frames, else the sampler's with `frame` = number and `model` = the script's path.
+  vdb::Frame grids;
   std::shared_ptr<const Scene> scene;  ///< Null for .vdb inputs.
-  std::vector<std::string> componentNames;
-  /// .vdb frames: the file's blendable pairs, when it records them.
-  std::optional<std::vector<std::pair<int, int>>> blendable;
-  std::string source;  ///< The .vdb path, or the model's.
+  std::string source;                  ///< The .vdb path, or the model's.
 };
 
 class FrameInputs {
@@ -67,13 +67,17 @@ class FrameInputs {
   /// increasing order are sampled incrementally. Throws LimitError when a model frame would
   /// exceed --max-voxels.
   InputFrame frame(int frame);
+  /// What sampling the last model frame did (zero for .vdb inputs).
+  const vdb::SampleStats& lastStats() const { return stats_; }
 
  private:
   FrameInputOptions options_;
+  FrameSelection selection_;
+  vdb::SampleStats stats_;
   FrameRange range_;
-  std::unique_ptr<FrameSource> source_;  // model inputs
+  std::unique_ptr<anim::FrameSource> source_;  // model inputs
   std::unique_ptr<vdb::FrameSampler> sampler_;
-  std::unique_ptr<vdb::FramePattern> pattern_;  // .vdb inputs
+  std::unique_ptr<io::FramePattern> pattern_;  // .vdb inputs
   std::vector<std::string> warnings_;
 };
 
@@ -81,10 +85,11 @@ class FrameInputs {
 /// script `anim` (with its overrides; `frames` then sets its range, from 0 up), else the
 /// model alone at every frame of `frames` (frame 1 by default). Setting-up warnings go to
 /// `warnings`. Throws UsageError for a bad --frames, and what the readers throw.
-std::unique_ptr<FrameSource> openFrameSource(const Scene& model, const std::string& motion,
-                                             const std::string& anim, const AnimInputs& animInputs,
-                                             const std::string& frames,
-                                             std::vector<std::string>* warnings);
+std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std::string& motion,
+                                                   const std::string& anim,
+                                                   const AnimInputs& animInputs,
+                                                   const FrameSelection& frames,
+                                                   std::vector<std::string>* warnings);
 
 /// Which grid a frame's mesh comes from: the density at the isovalue, the level set, or
 /// the density when the frame has one with an isovalue (else the level set).

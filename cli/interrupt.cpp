@@ -3,16 +3,16 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <cstdio>
+
+#include "io/atomic_file.h"
 
 namespace clay::cli {
 namespace {
 
-// A signal handler may only call async-signal-safe functions: unlink and _exit.
-char gTemporary[4096] = {0};
-
+// A signal handler may only call async-signal-safe functions: unlink (inside
+// removeTemporariesNow) and _exit.
 extern "C" void onInterrupt(int sig) {
-  if (gTemporary[0]) ::unlink(gTemporary);
+  io::removeTemporariesNow();
   ::_exit(128 + sig);
 }
 
@@ -22,10 +22,6 @@ void installInterruptHandlers() {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   std::signal(SIGHUP, onInterrupt);
-}
-
-void guardTemporary(const std::string& path) {
-  std::snprintf(gTemporary, sizeof gTemporary, "%s", path.c_str());
 }
 
 }  // namespace clay::cli

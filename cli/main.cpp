@@ -10,6 +10,8 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "core/error.h"
+#include "render/libraries.h"
+#include "tet/libraries.h"
 #include "vdb/libraries.h"
 #include "viewer/libraries.h"
 
@@ -21,6 +23,8 @@ std::string versionText() {
     for (const auto& [name, version] : libs) out += fmt::format("\n  {} {}", name, version);
   };
   add(clay::vdb::libraryVersions());
+  add(clay::render::libraryVersions());
+  add(clay::tet::libraryVersions());
   add(clay::viewer::libraryVersions());
   return out;
 }

@@ -11,9 +11,8 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/frame_writer.h"
 #include "vdb/mesh.h"
-#include "vdb/mesh_io.h"
+#include "io/mesh_io.h"
 
 namespace clay::cli {
 namespace {
@@ -29,8 +28,8 @@ struct MeshOptions {
 int mesh(const MeshOptions& opt) {
   FrameInputs inputs(opt.input);
   const FrameRange range = inputs.frames();
-  const vdb::FramePattern pattern = asUsage([&] {
-    return vdb::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
+  const io::FramePattern pattern = asUsage([&] {
+    return io::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
   });
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay mesh: warning: " + w);
@@ -44,12 +43,10 @@ int mesh(const MeshOptions& opt) {
     const TriangleMesh m = frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
     const std::string path = pattern.path(f);
     createParentDirectories(path);
-    guardTemporary(vdb::temporaryPathFor(path));
-    if (vdb::meshFormatFor(path) == "obj")
-      vdb::writeObj(path, m);
+    if (io::meshFormatFor(path) == "obj")
+      io::writeObj(path, m);
     else
-      vdb::writePly(path, m);
-    guardTemporary("");
+      io::writePly(path, m);
     const vdb::MeshStats s = vdb::meshStats(m);
     progress.step(
         f - range.first + 1,

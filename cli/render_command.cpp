@@ -15,11 +15,11 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/camera.h"
-#include "vdb/exact_render.h"
+#include "render/camera.h"
+#include "render/exact_render.h"
 #include "vdb/frame_writer.h"
-#include "vdb/image_plugin.h"
-#include "vdb/render.h"
+#include "render/image_plugin.h"
+#include "render/render.h"
 
 namespace clay::cli {
 namespace {
@@ -38,7 +38,7 @@ struct RenderCommandOptions {
 };
 
 // --light X,Y,Z[,I]: a directional light towards (X,Y,Z), white of intensity I (default 1).
-vdb::Light parseLight(const std::string& text) {
+render::Light parseLight(const std::string& text) {
   std::vector<double> v;
   size_t start = 0;
   while (start <= text.size()) {
@@ -88,21 +88,21 @@ int render(const RenderCommandOptions& opt) {
   }
   FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
-  const vdb::FramePattern pattern = asUsage([&] {
-    return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
+  const io::FramePattern pattern = asUsage([&] {
+    return io::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
   });
   if (!opt.eye.empty()) vec(opt.eye, "--eye");
   if (!opt.target.empty()) vec(opt.target, "--target");
   if (!opt.up.empty()) vec(opt.up, "--up");
   if (!opt.background.empty()) vec(opt.background, "--background");
-  std::vector<vdb::Light> lights;
+  std::vector<render::Light> lights;
   for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
   for (const std::string& n : notes) progress.message(n);
   installInterruptHandlers();
-  std::optional<vdb::Camera> camera;  // fixed over the sequence: from the first frame
-  vdb::RenderStats total;
+  std::optional<render::Camera> camera;  // fixed over the sequence: from the first frame
+  render::RenderStats total;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
@@ -117,7 +117,7 @@ int render(const RenderCommandOptions& opt) {
       if (exact && frame.scene) bounds.extend(frame.scene->influenceBounds());
       if (bounds.empty()) bounds.extend(Vec3::Zero());
       if (!opt.eye.empty() || !opt.target.empty()) {
-        vdb::Camera c;
+        render::Camera c;
         c.target = opt.target.empty() ? Vec3(0.5 * (bounds.min + bounds.max))
                                       : vec(opt.target, "--target");
         c.eye = opt.eye.empty() ? Vec3(c.target + Vec3(0, 0, 10)) : vec(opt.eye, "--eye");
@@ -127,28 +127,28 @@ int render(const RenderCommandOptions& opt) {
         if (!opt.up.empty()) c.up = vec(opt.up, "--up");
         camera = c;
       } else {
-        camera = vdb::framing(bounds, opt.width, opt.height, opt.fov);
+        camera = render::framing(bounds, opt.width, opt.height, opt.fov);
       }
       asUsage([&] {
         camera->validate();
         return 0;
       });
     }
-    vdb::RenderOptions ro;
+    render::RenderOptions ro;
     ro.camera = *camera;
     ro.spp = opt.spp;
     ro.shadows = !opt.noShadows;
     if (!lights.empty()) ro.lights = lights;
     if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
-    vdb::RenderStats stats;
-    const vdb::RenderedImage image =
-        exact ? vdb::renderExact(*frame.scene, ro, &stats) : vdb::renderMesh(mesh, ro, &stats);
+    render::RenderStats stats;
+    const render::RenderedImage image =
+        exact ? render::renderExact(*frame.scene, ro, &stats) : render::renderMesh(mesh, ro, &stats);
     total.primaryRays += stats.primaryRays;
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
     const std::string path = pattern.path(f);
     createParentDirectories(path);
-    vdb::writeImage(path, image);
+    render::writeImage(path, image);
     progress.step(
         f - range.first + 1,
         fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", f, path,

@@ -13,7 +13,7 @@
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "core/plane_section.h"
-#include "vdb/image_plugin.h"
+#include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
 #include "viewer/slice_view.h"
 
@@ -82,8 +82,8 @@ int slice(const SliceCommandOptions& opt) {
   }
   FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
-  const vdb::FramePattern pattern = asUsage([&] {
-    return vdb::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
+  const io::FramePattern pattern = asUsage([&] {
+    return io::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
   });
   viewer::requireDisplay("slice");
   FieldOptions fieldOptions;
@@ -96,7 +96,7 @@ int slice(const SliceCommandOptions& opt) {
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    if (!frame.scene && !frame.density) {
+    if (!frame.scene && !frame.grids.density) {
       throw IoError(
           fmt::format("{}: no density grid to slice (a `surface`-only file)", frame.source));
     }
@@ -111,27 +111,25 @@ int slice(const SliceCommandOptions& opt) {
         w.bMax = 0.5 * (opt.region[2] + opt.region[3]) + 0.5 * w.pixel * plot[1];
         window = w;
       } else {
-        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(*frame.density);
+        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(*frame.grids.density);
         if (box.empty()) box.extend(Vec3::Zero());
         window = vdb::fitWindow(box, plane, plot[0], plot[1]);
       }
     }
     const vdb::SliceRaster raster =
         frame.scene ? vdb::sliceScene(*frame.scene, fieldOptions, plane, *window)
-                    : vdb::sliceGrids(*frame.density, frame.component.get(), frame.colour.get(),
-                                      frame.iso, frame.componentNames, plane, *window,
-                                      frame.blendable ? &*frame.blendable : nullptr);
+                    : vdb::sliceGrids(frame.grids, plane, *window);
     style.title = axis ? fmt::format("{} = {:g}", kNames[*axis], opt.at)
                        : fmt::format("plane through ({:g}, {:g}, {:g}), normal ({:g}, {:g}, {:g})",
                                      opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],
                                      opt.plane[4], opt.plane[5]);
     if (range.count() > 1 || !inputs.fromModel()) style.title += fmt::format("   frame {}", f);
-    const vdb::RenderedImage image = viewer::renderSlice(raster, style);
+    const render::RenderedImage image = viewer::renderSlice(raster, style);
     const std::string path = pattern.path(f);
     createParentDirectories(path);
-    vdb::ImageWriteOptions wo;
+    render::ImageWriteOptions wo;
     wo.opaque = true;
-    vdb::writeImage(path, image, wo);
+    render::writeImage(path, image, wo);
     std::size_t contacts = 0;
     for (std::size_t q = 0; q < raster.contactPairs.size(); ++q) {
       contacts += viewer::contactSegments(raster, q).empty() ? 0 : 1;

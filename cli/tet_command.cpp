@@ -11,10 +11,9 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/frame_writer.h"
 #include "vdb/mesh.h"
-#include "vdb/mesh_io.h"
-#include "vdb/tet_mesh.h"
+#include "io/mesh_io.h"
+#include "tet/tet_mesh.h"
 #include "viewer/vtu_writer.h"
 
 namespace clay::cli {
@@ -33,7 +32,7 @@ struct TetCommandOptions {
 // The closed surface of a frame: a .ply mesh as given, else the frame's isosurface.
 TriangleMesh surfaceOf(FrameInputs* inputs, const std::string& plyPath, int frame,
                        double adaptivity) {
-  if (!plyPath.empty()) return vdb::readPly(plyPath);
+  if (!plyPath.empty()) return io::readPly(plyPath);
   return frameMesh(inputs->frame(frame), adaptivity, MeshSource::Auto, /*attributes=*/false);
 }
 
@@ -46,9 +45,9 @@ int tet(const TetCommandOptions& opt) {
     inputs = std::make_unique<FrameInputs>(opt.input);
     range = inputs->frames();
   }
-  const vdb::FramePattern pattern =
-      asUsage([&] { return vdb::FramePattern(opt.output, range.count() == 1, {".vtu"}); });
-  vdb::TetOptions to;
+  const io::FramePattern pattern =
+      asUsage([&] { return io::FramePattern(opt.output, range.count() == 1, {".vtu"}); });
+  tet::TetOptions to;
   to.minRadiusEdgeRatio = opt.quality;
   to.maxVolume = opt.maxVolume;
   Progress progress("frames", range.count(), opt.quiet);
@@ -60,14 +59,12 @@ int tet(const TetCommandOptions& opt) {
     const auto t0 = progress.elapsed();
     const TriangleMesh surface =
         surfaceOf(inputs.get(), plyInput ? opt.input.input : "", f, opt.adaptivity);
-    const vdb::TetMesh tets = vdb::tetrahedralize(surface, to);
-    const vdb::TetStats s = vdb::tetStats(tets);
+    const tet::TetMesh tets = tet::tetrahedralize(surface, to);
+    const tet::TetStats s = tet::tetStats(tets);
     const std::string path = pattern.path(f);
     createParentDirectories(path);
-    guardTemporary(vdb::temporaryPathFor(path));
     viewer::writeVtu(path, tets);
-    guardTemporary("");
-    if (opt.tetgenFiles) vdb::writeTetGenFiles(path.substr(0, path.size() - 4), tets);
+    if (opt.tetgenFiles) tet::writeTetGenFiles(path.substr(0, path.size() - 4), tets);
     const vdb::MeshStats ms = vdb::meshStats(surface);
     progress.step(
         f - range.first + 1,

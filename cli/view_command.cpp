@@ -10,7 +10,7 @@
 #include "cli/exit_codes.h"
 #include "cli/frame_inputs.h"
 #include "core/scene_builder.h"
-#include "vdb/frame_pattern.h"
+#include "io/frame_pattern.h"
 #include "viewer/interactive_view.h"
 
 namespace clay::cli {
@@ -29,7 +29,7 @@ int view(const ViewCommandOptions& opt) {
   const auto [w, h] = parseImageSize(opt.size, "--size", 200);
   // A bad screenshot path is a usage error now, not a failed key press later.
   asUsage([&] {
-    return vdb::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
+    return io::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   });
   FrameInputOptions inputOptions = opt.input;
   if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
@@ -58,12 +58,7 @@ int view(const ViewCommandOptions& opt) {
         viewer::ViewFrame out;
         out.mesh = frameMesh(frame, 0.0, MeshSource::Auto, true);
         out.scene = frame.scene;
-        out.density = frame.density;
-        out.component = frame.component;
-        out.colour = frame.colour;
-        out.iso = frame.iso;
-        out.names = frame.componentNames;
-        out.blendable = frame.blendable;
+        out.grids = frame.grids;
         return out;
       },
       vo);

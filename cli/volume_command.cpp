@@ -16,9 +16,9 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/frame_writer.h"
-#include "vdb/object_volumes.h"
-#include "vdb/volume_plot.h"
+#include "io/atomic_file.h"
+#include "tet/object_volumes.h"
+#include "render/volume_plot.h"
 
 namespace clay::cli {
 namespace {
@@ -40,28 +40,29 @@ int volume(const VolumeOptions& opt) {
       throw UsageError(fmt::format("--plot '{}': expected a .png, .jpg or .exr file", opt.plot));
     }
   }
-  vdb::TetOptions to;
+  tet::TetOptions to;
   to.minRadiusEdgeRatio = opt.quality;
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay volume: warning: " + w);
   std::string csv = "frame,object,voxels,voxel_volume,tet_volume,tets,voxel_change,tet_change\n";
   std::map<std::string, std::pair<double, double>> first;  // object -> (voxel, tet) volume
-  std::vector<vdb::PlotSeries> series;
+  std::vector<render::PlotSeries> series;
   std::vector<int> frames;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    if (!frame.density || !frame.component || !(frame.iso > 0.0)) {
+    const vdb::Frame& g = frame.grids;
+    if (!g.density || !g.component || !(g.meta.iso > 0.0)) {
       throw IoError(
           fmt::format("{}: frame {} needs the density and component grids and an "
                       "isovalue (bake with --grids density,component or all)",
                       frame.source, f));
     }
     const auto volumes =
-        vdb::objectVolumes(*frame.density, *frame.component, frame.componentNames, frame.iso, to);
+        tet::objectVolumes(*g.density, *g.component, g.meta.components, g.meta.iso, to);
     frames.push_back(f);
     std::string line = fmt::format("frame {}:", f);
-    for (const vdb::ObjectVolume& v : volumes) {
+    for (const tet::ObjectVolume& v : volumes) {
       auto [it, added] = first.emplace(v.object, std::make_pair(v.voxelVolume, v.tetVolume));
       const double dv = it->second.first > 0 ? v.voxelVolume / it->second.first - 1.0 : 0.0;
       const double dt = it->second.second > 0 ? v.tetVolume / it->second.second - 1.0 : 0.0;
@@ -70,7 +71,7 @@ int volume(const VolumeOptions& opt) {
       line += fmt::format(" {} {:.6g} (voxels) {:.6g} (tets), {:+.2f}%", v.object, v.voxelVolume,
                           v.tetVolume, 100.0 * dt);
       auto s = std::find_if(series.begin(), series.end(),
-                            [&](const vdb::PlotSeries& p) { return p.name == v.object; });
+                            [&](const render::PlotSeries& p) { return p.name == v.object; });
       if (s == series.end()) {
         series.push_back({v.object, {}});
         s = series.end() - 1;
@@ -81,29 +82,12 @@ int volume(const VolumeOptions& opt) {
     progress.step(f - range.first + 1, line + fmt::format(" ({:.2f} s)", progress.elapsed() - t0));
   }
   installInterruptHandlers();
-  if (opt.output == "-") {
-    std::cout << csv;
-  } else {
-    const std::string temp = vdb::temporaryPathFor(opt.output);
-    guardTemporary(temp);
-    {
-      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      out << csv;
-      if (!out.flush()) {
-        std::remove(temp.c_str());
-        throw IoError(fmt::format("{}: cannot write", opt.output));
-      }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, opt.output, ec);
-    guardTemporary("");
-    if (ec) throw IoError(fmt::format("{}: cannot write ({})", opt.output, ec.message()));
-  }
+  io::writeFileAtomically(opt.output, csv);
   if (!opt.plot.empty()) {
-    vdb::writeVolumePlot(opt.plot, frames, series);
+    render::writeVolumePlot(opt.plot, frames, series);
     std::string legend;
     for (size_t i = 0; i < series.size(); ++i) {
-      legend += fmt::format("{}{} {}", i ? ", " : "", vdb::plotColourName(i), series[i].name);
+      legend += fmt::format("{}{} {}", i ? ", " : "", render::plotColourName(i), series[i].name);
     }
     progress.message(fmt::format("plot {}: tet volume per frame; {}", opt.plot, legend));
   }

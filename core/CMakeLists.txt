@@ -1,25 +1,13 @@
-# core/: the model of the thesis. No OpenVDB, Embree, VTK or OIIO here.
+# core/: the model of the thesis (chapters 2 and 3): potentials, primitives, modelling
+# scripts, the appearance graph, blending and the ABC field. No OpenVDB, Embree, VTK or OIIO.
 add_library(clay_core STATIC
-  anim_parser.cpp
-  anim_parser_names.cpp
-  anim_parser_parameters.cpp
-  animation.cpp
   blending.cpp
-  coherence.cpp
+  check.cpp
   colour.cpp
-  dance.cpp
-  derived_components.cpp
-  distance_constraint.cpp
   error.cpp
   field.cpp
-  flesh.cpp
-  flesh_motion.cpp
-  json_lines.cpp
-  knobs.cpp
   math.cpp
   model_parser.cpp
-  motion_cache.cpp
-  motion_cache_writer.cpp
   positioning.cpp
   plane_section.cpp
   potential.cpp
@@ -33,7 +21,5 @@ add_library(clay_core STATIC
   token_stream.cpp
 )
 target_include_directories(clay_core PUBLIC ${PROJECT_SOURCE_DIR})
-# nlohmann_json is PUBLIC because core/json_lines.h declares its checks on nlohmann::json.
-target_link_libraries(clay_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE clay_warnings)
+target_link_libraries(clay_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE clay_warnings)
 target_compile_definitions(clay_core PUBLIC CLAY_VERSION="${PROJECT_VERSION}")

@@ -24,16 +24,14 @@ class BlendingGraph {
   /// blendable set B(C).
   bool blendable(int a, int b) const;
   /// B(C) as sorted component indices.
-  const std::vector<std::uint32_t>& blendableWith(int c) const {
-    return blendable_[static_cast<size_t>(c)];
-  }
+  const std::vector<int>& blendableWith(int c) const { return blendable_[c]; }
   /// All blendable pairs (a < b), sorted.
   std::vector<std::pair<int, int>> pairs() const;
 
   bool operator==(const BlendingGraph& o) const { return blendable_ == o.blendable_; }
 
  private:
-  std::vector<std::vector<std::uint32_t>> blendable_;
+  std::vector<std::vector<int>> blendable_;
 };
 
 }  // namespace clay

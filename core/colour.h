@@ -2,6 +2,7 @@
 // them) or explicit RGB triples in [0, 1].
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,12 @@ struct Colour {
 /// The colour of a POV-Ray name from colors.inc, matched without regard to case
 /// ("Wheat", "wheat"). nullopt if unknown.
 std::optional<Colour> povColour(std::string_view name);
+
+/// A linear channel value in [0, 1] encoded with the sRGB transfer curve (IEC 61966-2-1), as
+/// 8-bit images and displays show it. Inline: the image plugin uses it without linking core.
+inline double linearToSrgb(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
 
 /// Every POV-Ray colour name known, as colors.inc spells them.
 const std::vector<std::string>& povColourNames();

@@ -5,18 +5,16 @@
 namespace clay {
 namespace {
 
-using Entry = ComponentTerm;
-
 // Per-query accumulator: a point is influenced by few components, so they live on the
 // stack; the heap takes over only for pathological scenes.
 class Entries {
  public:
   size_t size() const { return size_; }
-  Entry& operator[](size_t i) { return data()[i]; }
-  const Entry* begin() { return data(); }
-  Entry& back() { return data()[size_ - 1]; }
+  ComponentTerm& operator[](size_t i) { return data()[i]; }
+  const ComponentTerm* begin() { return data(); }
+  ComponentTerm& back() { return data()[size_ - 1]; }
   bool empty() const { return size_ == 0; }
-  void push(std::uint32_t component) {
+  void push(int component) {
     if (size_ == kInline && heap_.empty()) heap_.assign(inline_, inline_ + kInline);
     if (size_ >= kInline) {
       heap_.push_back({component, 0.0, Vec3::Zero()});
@@ -27,15 +25,15 @@ class Entries {
   }
 
  private:
-  Entry* data() { return size_ > kInline || !heap_.empty() ? heap_.data() : inline_; }
+  ComponentTerm* data() { return size_ > kInline || !heap_.empty() ? heap_.data() : inline_; }
   static constexpr size_t kInline = 32;
-  Entry inline_[kInline];
-  std::vector<Entry> heap_;
+  ComponentTerm inline_[kInline];
+  std::vector<ComponentTerm> heap_;
   size_t size_ = 0;
 };
 
 // Strict order "a's field beats b's": larger field, ties to the lower index.
-inline bool beats(const Entry& a, const Entry& b) {
+inline bool beats(const ComponentTerm& a, const ComponentTerm& b) {
   return a.f > b.f || (a.f == b.f && a.component < b.component);
 }
 
@@ -50,9 +48,9 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   for (size_t k = 1; k < n; ++k) {
     if (beats(terms[k], terms[w])) w = k;
   }
-  const Entry& win = terms[w];
+  const ComponentTerm& win = terms[w];
   if (!(win.f > 0.0)) return out;
-  const int wc = static_cast<int>(win.component);
+  const int wc = win.component;
   out.component = wc;
   out.value = win.f;
   if constexpr (WithGradient) out.gradient = win.g;
@@ -62,7 +60,7 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   bool collides = false;
   for (size_t b = 0; b < n; ++b) {
     if (b == w) continue;
-    const int bc = static_cast<int>(terms[b].component);
+    const int bc = terms[b].component;
     if (!blending.blendable(wc, bc)) {
       collisionTerm += terms[b].f;
       if constexpr (WithGradient) collisionGradient += terms[b].g;
@@ -72,7 +70,7 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
     bool counts = true;
     if (rule == BlendingRule::Conditional) {
       for (size_t u = 0; u < n && counts; ++u) {
-        if (u == b || blending.blendable(bc, static_cast<int>(terms[u].component))) continue;
+        if (u == b || blending.blendable(bc, terms[u].component)) continue;
         if (!beats(terms[b], terms[u])) counts = false;
       }
     }
@@ -93,6 +91,24 @@ template FieldSample combineTerms<false>(const ComponentTerm*, size_t, const Ble
 template FieldSample combineTerms<true>(const ComponentTerm*, size_t, const BlendingGraph&, double,
                                         BlendingRule);
 
+std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours) {
+  double weight = 0.0;
+  Vec3 mix = Vec3::Zero();
+  int positive = 0;
+  const ComponentTerm* last = nullptr;
+  for (const ComponentTerm* t = terms; t != terms + n; ++t) {
+    if (!(t->f > 0.0)) continue;
+    weight += t->f;
+    mix += t->f * colours[t->component];
+    ++positive;
+    last = t;
+  }
+  if (positive == 0) return std::nullopt;
+  // A lone component keeps its colour exactly, without the mean's rounding.
+  if (positive == 1) return colours[last->component];
+  return Vec3(mix / weight);
+}
+
 SceneField::SceneField(const Scene& scene, FieldOptions options)
     : iso_(scene.iso), options_(options), blending_(scene.blending) {
   prims_.reserve(scene.primitives.size());
@@ -101,15 +117,7 @@ SceneField::SceneField(const Scene& scene, FieldOptions options)
   for (const auto& c : scene.components) {
     for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
       const Primitive& p = scene.primitives[k];
-      Packed q;
-      q.a = p.center;
-      q.d = p.generator == GeneratorKind::Segment ? Vec3(p.end - p.center) : Vec3::Zero();
-      const double len2 = q.d.squaredNorm();
-      q.invLength2 = len2 > 0.0 ? 1.0 / len2 : 0.0;
-      q.radius2 = p.radius() * p.radius();
-      q.potential = p.potential;
-      q.component = static_cast<std::uint32_t>(&c - scene.components.data());
-      prims_.push_back(q);
+      prims_.emplace_back(p, static_cast<int>(&c - scene.components.data()));
       boxes.push_back(p.bounds());
     }
   }
@@ -119,12 +127,8 @@ SceneField::SceneField(const Scene& scene, FieldOptions options)
 template <class F>
 void SceneField::forEachInfluence(const Vec3& p, F&& f) const {
   index_.forEachCandidate(p, [&](std::uint32_t i) {
-    const Packed& q = prims_[i];
-    Vec3 delta = p - q.a;
-    if (q.invLength2 > 0.0) {
-      const double t = std::clamp(delta.dot(q.d) * q.invLength2, 0.0, 1.0);
-      delta -= t * q.d;
-    }
+    const PackedPrimitive& q = prims_[i];
+    const Vec3 delta = q.offset(p);
     const double r2 = delta.squaredNorm();
     if (r2 < q.radius2) f(q, r2, delta);
   });
@@ -135,11 +139,11 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
   Entries e;
   // Cell lists are in increasing primitive order and primitives are grouped by component,
   // so each component's primitives arrive consecutively.
-  forEachInfluence(p, [&](const Packed& q, double r2, const Vec3& delta) {
+  forEachInfluence(p, [&](const PackedPrimitive& q, double r2, const Vec3& delta) {
     double f, slope;
     q.potential.evaluateSquared(r2, f, slope);
     if (e.empty() || e.back().component != q.component) e.push(q.component);
-    Entry& cur = e.back();
+    ComponentTerm& cur = e.back();
     cur.f += f;
     if constexpr (WithGradient) cur.g += slope * delta;
   });
@@ -155,13 +159,11 @@ FieldSample SceneField::sample(const Vec3& p) const {
   return evaluate<true>(p);
 }
 
-std::vector<ComponentValue> SceneField::componentValues(const Vec3& p) const {
-  std::vector<ComponentValue> out;
-  forEachInfluence(p, [&](const Packed& q, double r2, const Vec3&) {
-    if (out.empty() || out.back().component != static_cast<int>(q.component)) {
-      out.push_back({static_cast<int>(q.component), 0.0});
-    }
-    out.back().value += q.potential.valueSquared(r2);
+std::vector<ComponentTerm> SceneField::componentValues(const Vec3& p) const {
+  std::vector<ComponentTerm> out;
+  forEachInfluence(p, [&](const PackedPrimitive& q, double r2, const Vec3&) {
+    if (out.empty() || out.back().component != q.component) out.push_back({q.component, 0.0});
+    out.back().f += q.potential.valueSquared(r2);
   });
   return out;
 }

@@ -18,9 +18,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/math.h"
+#include "core/packed_primitive.h"
 #include "core/potential.h"
 #include "core/scene.h"
 #include "core/spatial_index.h"
@@ -45,15 +47,10 @@ struct FieldSample {
   Vec3 gradient = Vec3::Zero();  ///< Analytic gradient of the winner's deformed field.
 };
 
-/// One component's undeformed field at a point.
-struct ComponentValue {
-  int component = 0;
-  double value = 0.0;
-};
-
-/// F_C and its gradient at a point, for one component C influencing it.
+/// F_C, C's undeformed field, and its gradient at a point, for one component C influencing
+/// it.
 struct ComponentTerm {
-  std::uint32_t component = 0;
+  int component = 0;
   double f = 0.0;
   Vec3 g = Vec3::Zero();  ///< Read only when the gradient is wanted.
 };
@@ -66,6 +63,12 @@ template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
                          double iso, BlendingRule rule);
 
+/// The colour at a point with these terms (as combineTerms takes them): the mean of the
+/// colours of the components whose F_C > 0, weighted by F_C; a lone such component's own
+/// colour exactly. nullopt where no F_C is positive. `colours[c]` is component c's linear
+/// RGB. The one colour rule of the Cd grid, meshes and renders.
+std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours);
+
 /// Evaluates a scene's ABC field. Keeps its own copy of what it needs, so the scene may
 /// change or go away afterwards. Thread-safe for concurrent queries.
 class SceneField {
@@ -77,8 +80,8 @@ class SceneField {
   double value(const Vec3& p) const;
   /// Value, winning component and gradient at p.
   FieldSample sample(const Vec3& p) const;
-  /// F_C(p) of every component influencing p, in component order.
-  std::vector<ComponentValue> componentValues(const Vec3& p) const;
+  /// F_C(p) of every component influencing p, in component order (gradients left zero).
+  std::vector<ComponentTerm> componentValues(const Vec3& p) const;
   FieldOptions options() const { return options_; }
 
   double iso() const { return iso_; }
@@ -87,15 +90,6 @@ class SceneField {
   const UniformGrid& index() const { return index_; }
 
  private:
-  struct Packed {
-    Vec3 a;             // point, or segment start
-    Vec3 d;             // segment direction b - a (zero for points)
-    double invLength2;  // 1 / |d|², 0 for points
-    double radius2;
-    Potential potential;
-    std::uint32_t component;
-  };
-
   template <bool WithGradient>
   FieldSample evaluate(const Vec3& p) const;
   /// Calls f(primitive, r², p - closest point) for every primitive whose area of influence
@@ -106,7 +100,7 @@ class SceneField {
   double iso_;
   FieldOptions options_;
   BlendingGraph blending_;
-  std::vector<Packed> prims_;
+  std::vector<PackedPrimitive> prims_;
   UniformGrid index_;
 };
 

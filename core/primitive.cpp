@@ -29,13 +29,18 @@ std::optional<std::string> Primitive::problem() const {
   return std::nullopt;
 }
 
-Vec3 Primitive::closestPoint(const Vec3& p) const {
-  if (generator == GeneratorKind::Point) return center;
+double Primitive::closestParameter(const Vec3& p) const {
+  if (generator == GeneratorKind::Point) return 0.0;
   const Vec3 d = end - center;
   const double len2 = d.squaredNorm();
-  if (len2 == 0.0) return center;
-  const double t = std::clamp((p - center).dot(d) / len2, 0.0, 1.0);
-  return center + t * d;
+  if (len2 == 0.0) return 0.0;
+  return std::clamp((p - center).dot(d) / len2, 0.0, 1.0);
+}
+
+Vec3 Primitive::closestPoint(const Vec3& p) const {
+  if (generator == GeneratorKind::Point) return center;
+  const double t = closestParameter(p);
+  return center + t * (end - center);
 }
 
 double Primitive::distance(const Vec3& p, Vec3* gradient) const {

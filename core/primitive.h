@@ -30,6 +30,9 @@ struct Primitive {
   /// or nullopt if it can.
   std::optional<std::string> problem() const;
 
+  /// The parameter t in [0, 1] of the generator point closest to p: center + t (end -
+  /// center); 0 for points.
+  double closestParameter(const Vec3& p) const;
   /// The point of the generator closest to p.
   Vec3 closestPoint(const Vec3& p) const;
   /// Squared Euclidean distance from p to the generator (world units²).

@@ -30,6 +30,13 @@ Aabb Scene::influenceBounds() const {
   return box;
 }
 
+std::vector<Vec3> Scene::componentColours() const {
+  std::vector<Vec3> out;
+  out.reserve(components.size());
+  for (const auto& c : components) out.emplace_back(c.colour.r, c.colour.g, c.colour.b);
+  return out;
+}
+
 std::vector<std::string> Scene::componentNames() const {
   std::vector<std::string> names;
   names.reserve(components.size());

@@ -80,6 +80,8 @@ class Scene {
   Aabb influenceBounds() const;
   /// Every component name, in order (for suggestions).
   std::vector<std::string> componentNames() const;
+  /// Every component's colour as linear RGB, in order (as blendColours takes them).
+  std::vector<Vec3> componentColours() const;
 
   /// Checks the invariants the field relies on: iso > 0 and finite, primitives grouped by
   /// component, every primitive evaluable, blending graph sized to the components.

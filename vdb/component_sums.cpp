@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/packed_primitive.h"
 
 namespace clay::vdb {
 namespace {
@@ -18,28 +19,6 @@ using openvdb::CoordBBox;
 
 constexpr std::int64_t kCountUnit = std::int64_t{1} << kCountBits;
 
-// The same distance arithmetic as SceneField, so the voxels counted as influenced are
-// exactly those where the field sees the primitive.
-struct Generator {
-  Vec3 a, d;
-  double invLength2, radius2;
-  explicit Generator(const Primitive& p)
-      : a(p.center),
-        d(p.generator == GeneratorKind::Segment ? Vec3(p.end - p.center) : Vec3::Zero()) {
-    const double len2 = d.squaredNorm();
-    invLength2 = len2 > 0.0 ? 1.0 / len2 : 0.0;
-    radius2 = p.radius() * p.radius();
-  }
-  double distance2(const Vec3& p) const {
-    Vec3 delta = p - a;
-    if (invLength2 > 0.0) {
-      const double t = std::clamp(delta.dot(d) * invLength2, 0.0, 1.0);
-      delta -= t * d;
-    }
-    return delta.squaredNorm();
-  }
-};
-
 // Adds sign * (contribution, 1) of p to every voxel of `leaf` that p influences and marks
 // them in `dirty`; returns the number of voxels evaluated.
 std::uint64_t accumulate(SumLeaf& leaf, SumLeaf::NodeMaskType& dirty, const Primitive& p,
@@ -47,8 +26,10 @@ std::uint64_t accumulate(SumLeaf& leaf, SumLeaf::NodeMaskType& dirty, const Prim
   CoordBBox box = voxelBounds(p, voxelSize);
   box.intersect(leaf.getNodeBoundingBox());
   if (box.empty()) return 0;
-  const Generator g(p);
-  const bool point = g.invLength2 == 0.0;
+  // SceneField's distance arithmetic, so the voxels counted as influenced are exactly those
+  // where the field sees the primitive.
+  const PackedPrimitive g(p, 0);
+  const bool point = g.isPoint();
   std::int64_t* data = leaf.buffer().data();
   std::uint64_t evaluated = 0;
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
@@ -148,7 +129,7 @@ size_t ComponentSums::leafCount() const {
 
 std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& changes) {
   struct Entry {
-    std::uint32_t component;
+    int component;
     Coord origin;
     std::uint32_t change;
     bool operator<(const Entry& o) const {
@@ -174,7 +155,7 @@ std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& 
 
   // One task per (component, leaf); tree topology changes only outside the parallel loop.
   struct Task {
-    std::uint32_t component;
+    int component;
     SumLeaf* leaf;
     size_t begin, end;
     SumLeaf::NodeMaskType dirty;

@@ -40,7 +40,7 @@ inline std::int64_t fixedSum(std::int64_t acc) {
 /// primitive does not exist on that side (added: before == nullptr; removed: after ==
 /// nullptr). The pointers must stay valid during ComponentSums::apply.
 struct PrimitiveChange {
-  std::uint32_t component = 0;
+  int component = 0;
   const Primitive* before = nullptr;
   const Primitive* after = nullptr;
 };

@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "vdb/frame_writer.h"
 
 namespace clay::vdb {
 namespace {
@@ -26,10 +25,11 @@ typename GridT::Ptr gridOf(openvdb::io::File& file, const std::string& name,
 
 }  // namespace
 
-FrameFile readFrameFile(const std::string& path) {
+Frame readFrame(const std::string& path) {
   openvdb::initialize();
-  FrameFile out;
-  out.path = path;
+  Frame out;
+  FrameMetadata& meta = out.meta;
+  meta.frame = 0;
   try {
     openvdb::io::File file(path);
     file.open();
@@ -37,29 +37,29 @@ FrameFile readFrameFile(const std::string& path) {
     out.surface = gridOf<openvdb::FloatGrid>(file, "surface", path);
     out.component = gridOf<openvdb::Int32Grid>(file, "component", path);
     out.colour = gridOf<openvdb::Vec3SGrid>(file, "Cd", path);
-    const openvdb::MetaMap::Ptr meta = file.getMetadata();
-    if (auto iso = meta->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) out.iso = iso->value();
-    if (auto frame = meta->getMetadata<openvdb::Int32Metadata>(kMetaFrame)) {
-      out.frame = frame->value();
+    const openvdb::MetaMap::Ptr fileMeta = file.getMetadata();
+    if (auto iso = fileMeta->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) meta.iso = iso->value();
+    if (auto frame = fileMeta->getMetadata<openvdb::Int32Metadata>(kMetaFrame)) {
+      meta.frame = frame->value();
     }
-    if (auto pairs = meta->getMetadata<openvdb::StringMetadata>(kMetaBlendable)) {
+    if (auto pairs = fileMeta->getMetadata<openvdb::StringMetadata>(kMetaBlendable)) {
       const auto json = nlohmann::json::parse(pairs->value(), nullptr, false);
       if (json.is_array()) {
-        out.blendable.emplace();
+        meta.blendable.emplace();
         for (const auto& p : json) {
           if (p.is_array() && p.size() == 2 && p[0].is_number_integer() &&
               p[1].is_number_integer()) {
-            out.blendable->emplace_back(std::min(p[0].get<int>(), p[1].get<int>()),
+            meta.blendable->emplace_back(std::min(p[0].get<int>(), p[1].get<int>()),
                                         std::max(p[0].get<int>(), p[1].get<int>()));
           }
         }
       }
     }
-    if (auto names = meta->getMetadata<openvdb::StringMetadata>(kMetaComponents)) {
+    if (auto names = fileMeta->getMetadata<openvdb::StringMetadata>(kMetaComponents)) {
       const auto json = nlohmann::json::parse(names->value(), nullptr, false);
       if (json.is_array()) {
         for (const auto& n : json) {
-          if (n.is_string()) out.components.push_back(n.get<std::string>());
+          if (n.is_string()) meta.components.push_back(n.get<std::string>());
         }
       }
     }
@@ -67,12 +67,12 @@ FrameFile readFrameFile(const std::string& path) {
   } catch (const openvdb::Exception& e) {
     throw IoError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
   }
-  if (out.density && out.iso <= 0.0) {
+  if (out.density && meta.iso <= 0.0) {
     if (auto iso = out.density->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) {
-      out.iso = iso->value();
+      meta.iso = iso->value();
     }
   }
-  if (!(out.density && out.iso > 0.0) && !out.surface) {
+  if (!(out.density && meta.iso > 0.0) && !out.surface) {
     throw IoError(fmt::format(
         "{}: no float grid 'density' with an 'isovalue' and no level set 'surface' (write "
         "frames with clay bake)",

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/spatial_index.h"
+#include "vdb/surface.h"
 
 namespace clay::vdb {
 namespace {
@@ -75,11 +76,13 @@ void FrameSampler::remember(const Scene& scene) {
   blending_ = scene.blending;
   names_ = scene.componentNames();
   colours_.clear();
+  colourValues_.clear();
   primitives_.assign(scene.components.size(), {});
   std::vector<Aabb> boxes(scene.components.size());
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
     colours_.emplace_back(float(comp.colour.r), float(comp.colour.g), float(comp.colour.b));
+    colourValues_.emplace_back(colours_.back()[0], colours_.back()[1], colours_.back()[2]);
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       const Primitive& p = scene.primitives[comp.firstPrimitive + k];
       primitives_[c].push_back(p);
@@ -87,6 +90,13 @@ void FrameSampler::remember(const Scene& scene) {
     }
   }
   componentIndex_.build(boxes);
+  frame_.meta.iso = scene.iso;
+  frame_.meta.components = names_;
+  frame_.meta.blendable = scene.blending.pairs();
+}
+
+void FrameSampler::rebuildSurface() {
+  if (options_.surface) frame_.surface = surfaceFromDensity(*frame_.density, iso_, options_.halfWidth);
 }
 
 SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
@@ -96,18 +106,18 @@ SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
     const auto& comp = scene.components[c];
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       const Primitive& p = scene.primitives[comp.firstPrimitive + k];
-      changes.push_back({static_cast<std::uint32_t>(c), nullptr, &p});
+      changes.push_back({static_cast<int>(c), nullptr, &p});
     }
   }
   sums_ = std::make_unique<ComponentSums>(options_.voxelSize, fractionBitsOf(scene),
                                           scene.components.size());
   const auto dirty = sums_->apply(changes);
-  grids_.density = openvdb::FloatGrid::create(0.0f);
-  grids_.component = openvdb::Int32Grid::create(-1);
-  grids_.colour = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-  grids_.density->setTransform(transform());
-  grids_.component->setTransform(transform());
-  grids_.colour->setTransform(transform());
+  frame_.density = openvdb::FloatGrid::create(0.0f);
+  frame_.component = openvdb::Int32Grid::create(-1);
+  frame_.colour = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+  frame_.density->setTransform(transform());
+  frame_.component->setTransform(transform());
+  frame_.colour->setTransform(transform());
   remember(scene);
 
   SampleStats stats;
@@ -116,7 +126,8 @@ SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
   stats.changedPrimitives = changes.size();
   stats.evaluations = sums_->lastEvaluations();
   stats.combinedVoxels = combine(dirty);
-  stats.activeVoxels = grids_.density->activeVoxelCount();
+  stats.activeVoxels = frame_.density->activeVoxelCount();
+  rebuildSurface();
   return stats;
 }
 
@@ -141,134 +152,56 @@ SampleStats FrameSampler::update(const Scene& scene) {
       const Primitive* after =
           k < comp.primitiveCount ? &scene.primitives[comp.firstPrimitive + k] : nullptr;
       if (before && after && samePrimitive(*before, *after)) continue;
-      changes.push_back({static_cast<std::uint32_t>(c), before, after});
+      changes.push_back({static_cast<int>(c), before, after});
     }
   }
   SampleStats stats;
   stats.changedPrimitives = changes.size();
   if (changes.empty()) {
-    stats.activeVoxels = grids_.density->activeVoxelCount();
+    stats.activeVoxels = frame_.density->activeVoxelCount();
     return stats;
   }
   const auto dirty = sums_->apply(changes);  // reads the old primitives: before remember
   remember(scene);
   stats.evaluations = sums_->lastEvaluations();
   stats.combinedVoxels = combine(dirty);
-  stats.activeVoxels = grids_.density->activeVoxelCount();
+  stats.activeVoxels = frame_.density->activeVoxelCount();
+  rebuildSurface();
   return stats;
 }
 
+struct FrameSampler::LeafTargets {
+  openvdb::FloatTree::LeafNodeType* density;
+  openvdb::Int32Tree::LeafNodeType* component;
+  openvdb::Vec3STree::LeafNodeType* colour;
+};
+
+// A thread's buffers for combineLeaf, kept between leaves.
+struct FrameSampler::CombineScratch {
+  std::vector<const SumLeaf*> sums;
+  std::vector<int> owners;
+  std::vector<ComponentTerm> terms;
+  std::vector<std::uint32_t> start = std::vector<std::uint32_t>(SumLeaf::SIZE + 1);
+};
+
 std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
-  using FloatLeaf = openvdb::FloatTree::LeafNodeType;
-  using IntLeaf = openvdb::Int32Tree::LeafNodeType;
-  using ColourLeaf = openvdb::Vec3STree::LeafNodeType;
-  auto& densityTree = grids_.density->tree();
-  auto& componentTree = grids_.component->tree();
-  auto& colourTree = grids_.colour->tree();
-  struct Target {
-    FloatLeaf* density;
-    IntLeaf* component;
-    ColourLeaf* colour;
-  };
-  std::vector<Target> targets;
+  auto& densityTree = frame_.density->tree();
+  auto& componentTree = frame_.component->tree();
+  auto& colourTree = frame_.colour->tree();
+  // Tree topology changes only outside the parallel loop.
+  std::vector<LeafTargets> targets;
   targets.reserve(dirty.size());
   for (const DirtyLeaf& d : dirty) {
     targets.push_back({densityTree.touchLeaf(d.origin), componentTree.touchLeaf(d.origin),
                        colourTree.touchLeaf(d.origin)});
   }
-
-  const double h = options_.voxelSize;
-  const double iso = iso_;
-  const BlendingRule rule = options_.rule;
   std::atomic<std::uint64_t> combined{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
-    std::vector<const SumLeaf*> sums;
-    std::vector<std::uint32_t> owners;
-    std::vector<ComponentTerm> terms;
-    std::vector<std::uint32_t> start(FloatLeaf::SIZE + 1);
-    for (size_t t = r.begin(); t != r.end(); ++t) {
-      const Coord& o = dirty[t].origin;
-      // A component with a voxel here has a primitive box holding that voxel's centre.
-      Aabb box;
-      box.extend(Vec3((o.x() - 1) * h, (o.y() - 1) * h, (o.z() - 1) * h));
-      box.extend(Vec3((o.x() + 8) * h, (o.y() + 8) * h, (o.z() + 8) * h));
-      sums.clear();
-      owners.clear();
-      FloatLeaf::NodeMaskType influenced;
-      for (std::uint32_t c : componentIndex_.query(box)) {
-        if (const SumLeaf* leaf = sums_->tree(c).probeConstLeaf(o)) {
-          sums.push_back(leaf);
-          owners.push_back(c);
-          influenced |= leaf->getValueMask();
-        }
-      }
-      // Outside the dirty voxels nothing changed, values nor activity.
-      FloatLeaf::NodeMaskType todo = influenced, gone = dirty[t].voxels;
-      todo &= dirty[t].voxels;
-      gone -= influenced;
-      combined += todo.countOn();
-      Target& target = targets[t];
-      float* density = target.density->buffer().data();
-      std::int32_t* component = target.component->buffer().data();
-      openvdb::Vec3s* colour = target.colour->buffer().data();
-      for (auto it = gone.beginOn(); it; ++it) {
-        density[it.pos()] = 0.0f;
-        component[it.pos()] = -1;
-        colour[it.pos()] = openvdb::Vec3s(0.0f);
-      }
-      // Each voxel's terms, in component order, gathered leaf by leaf over the voxels each
-      // component influences (a voxel sees few of the components whose leaves are here).
-      std::fill(start.begin(), start.end(), 0u);
-      for (const SumLeaf* leaf : sums) {
-        FloatLeaf::NodeMaskType mine = leaf->getValueMask();
-        mine &= todo;
-        for (auto it = mine.beginOn(); it; ++it) ++start[it.pos() + 1];
-      }
-      for (size_t n = 0; n < FloatLeaf::SIZE; ++n) start[n + 1] += start[n];
-      terms.resize(start[FloatLeaf::SIZE]);
-      for (size_t k = 0; k < sums.size(); ++k) {
-        FloatLeaf::NodeMaskType mine = sums[k]->getValueMask();
-        mine &= todo;
-        const std::int64_t* acc = sums[k]->buffer().data();
-        for (auto it = mine.beginOn(); it; ++it) {
-          ComponentTerm& term = terms[start[it.pos()]++];
-          term.component = owners[k];
-          term.f = sums_->toField(fixedSum(acc[it.pos()]));
-        }
-      }
-      // start[n] now ends voxel n's terms; they begin where voxel n - 1's end.
-      for (auto it = todo.beginOn(); it; ++it) {
-        const openvdb::Index n = it.pos();
-        const ComponentTerm* first = terms.data() + (n == 0 ? 0 : start[n - 1]);
-        const size_t count = start[n] - (n == 0 ? 0 : start[n - 1]);
-        if (count == 1) {
-          // A lone component: its own field, winner and colour (what combineTerms and the
-          // weighted mean give, without their rounding).
-          const bool positive = first[0].f > 0.0;
-          density[n] = positive ? static_cast<float>(first[0].f) : 0.0f;
-          component[n] = positive ? static_cast<std::int32_t>(first[0].component) : -1;
-          colour[n] = positive ? colours_[first[0].component] : openvdb::Vec3s(0.0f);
-          continue;
-        }
-        const FieldSample s = combineTerms<false>(first, count, blending_, iso, rule);
-        double weight = 0.0;
-        openvdb::Vec3d mix(0.0);
-        for (const ComponentTerm* term = first; term != first + count; ++term) {
-          if (term->f > 0.0) {
-            weight += term->f;
-            mix += term->f * openvdb::Vec3d(colours_[term->component]);
-          }
-        }
-        density[n] = static_cast<float>(s.value);
-        component[n] = s.component;
-        colour[n] = weight > 0.0 ? openvdb::Vec3s(mix / weight) : openvdb::Vec3s(0.0f);
-      }
-      target.density->setValueMask(influenced);
-      target.component->setValueMask(influenced);
-      target.colour->setValueMask(influenced);
-    }
+    CombineScratch scratch;
+    std::uint64_t local = 0;
+    for (size_t t = r.begin(); t != r.end(); ++t) local += combineLeaf(dirty[t], targets[t], scratch);
+    combined += local;
   });
-
   for (size_t t = 0; t < dirty.size(); ++t) {
     if (targets[t].density->isEmpty()) {
       removeLeaf(densityTree, dirty[t].origin);
@@ -281,6 +214,78 @@ std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
   openvdb::tools::pruneInactive(componentTree);
   openvdb::tools::pruneInactive(colourTree);
   return combined;
+}
+
+std::uint64_t FrameSampler::combineLeaf(const DirtyLeaf& dirty, const LeafTargets& target,
+                                        CombineScratch& scratch) const {
+  using Mask = SumLeaf::NodeMaskType;
+  const double h = options_.voxelSize;
+  const Coord& o = dirty.origin;
+  // 1. The components with sums here: each has a primitive box holding a voxel centre here.
+  Aabb box;
+  box.extend(Vec3((o.x() - 1) * h, (o.y() - 1) * h, (o.z() - 1) * h));
+  box.extend(Vec3((o.x() + 8) * h, (o.y() + 8) * h, (o.z() + 8) * h));
+  scratch.sums.clear();
+  scratch.owners.clear();
+  Mask influenced;
+  for (std::uint32_t c : componentIndex_.query(box)) {
+    if (const SumLeaf* leaf = sums_->tree(c).probeConstLeaf(o)) {
+      scratch.sums.push_back(leaf);
+      scratch.owners.push_back(static_cast<int>(c));
+      influenced |= leaf->getValueMask();
+    }
+  }
+  // 2. Outside the dirty voxels nothing changed, values nor activity; dirty voxels no
+  // component influences any more go back to the background.
+  Mask todo = influenced, gone = dirty.voxels;
+  todo &= dirty.voxels;
+  gone -= influenced;
+  float* density = target.density->buffer().data();
+  std::int32_t* component = target.component->buffer().data();
+  openvdb::Vec3s* colour = target.colour->buffer().data();
+  for (auto it = gone.beginOn(); it; ++it) {
+    density[it.pos()] = 0.0f;
+    component[it.pos()] = -1;
+    colour[it.pos()] = openvdb::Vec3s(0.0f);
+  }
+  // 3. Each voxel's terms, in component order, gathered leaf by leaf over the voxels each
+  // component influences (a voxel sees few of the components whose leaves are here).
+  auto& start = scratch.start;
+  std::fill(start.begin(), start.end(), 0u);
+  for (const SumLeaf* leaf : scratch.sums) {
+    Mask mine = leaf->getValueMask();
+    mine &= todo;
+    for (auto it = mine.beginOn(); it; ++it) ++start[it.pos() + 1];
+  }
+  for (size_t n = 0; n < SumLeaf::SIZE; ++n) start[n + 1] += start[n];
+  scratch.terms.resize(start[SumLeaf::SIZE]);
+  for (size_t k = 0; k < scratch.sums.size(); ++k) {
+    Mask mine = scratch.sums[k]->getValueMask();
+    mine &= todo;
+    const std::int64_t* acc = scratch.sums[k]->buffer().data();
+    for (auto it = mine.beginOn(); it; ++it) {
+      ComponentTerm& term = scratch.terms[start[it.pos()]++];
+      term.component = scratch.owners[k];
+      term.f = sums_->toField(fixedSum(acc[it.pos()]));
+    }
+  }
+  // 4. The ABC value, winner and colour of each voxel; start[n] now ends voxel n's terms,
+  // which begin where voxel n - 1's end.
+  for (auto it = todo.beginOn(); it; ++it) {
+    const openvdb::Index n = it.pos();
+    const ComponentTerm* first = scratch.terms.data() + (n == 0 ? 0 : start[n - 1]);
+    const size_t count = start[n] - (n == 0 ? 0 : start[n - 1]);
+    const FieldSample s = combineTerms<false>(first, count, blending_, iso_, options_.rule);
+    density[n] = static_cast<float>(s.value);
+    component[n] = s.component;
+    const auto mix = blendColours(first, count, colourValues_.data());
+    colour[n] = mix ? openvdb::Vec3s(float(mix->x()), float(mix->y()), float(mix->z()))
+                    : openvdb::Vec3s(0.0f);
+  }
+  target.density->setValueMask(influenced);
+  target.component->setValueMask(influenced);
+  target.colour->setValueMask(influenced);
+  return todo.countOn();
 }
 
 }  // namespace clay::vdb

@@ -19,19 +19,17 @@
 #include "core/scene.h"
 #include "core/spatial_index.h"
 #include "vdb/component_sums.h"
+#include "vdb/frame.h"
 
 namespace clay::vdb {
-
-/// The grids of one frame. All share the active topology of the density grid.
-struct FrameGrids {
-  openvdb::FloatGrid::Ptr density;    ///< F_Wdef at voxel centres; background 0.
-  openvdb::Int32Grid::Ptr component;  ///< Winning component index; background -1.
-  openvdb::Vec3SGrid::Ptr colour;     ///< Field-weighted component colour; background 0.
-};
 
 struct SamplerOptions {
   double voxelSize = 0.1;  ///< World units per voxel edge. > 0.
   BlendingRule rule = BlendingRule::Conditional;
+  /// Also build the `surface` level set (vdb/surface.h), rebuilt only when the density
+  /// changed.
+  bool surface = false;
+  double halfWidth = 3.0;  ///< The level set's narrow band, in voxels. >= 1.
 };
 
 /// What the last sample or update did.
@@ -59,8 +57,11 @@ class FrameSampler {
   /// The result equals sampleFull(scene) bit for bit.
   SampleStats update(const Scene& scene);
 
-  /// The current grids (shared with the sampler: copy before modifying).
-  const FrameGrids& grids() const { return grids_; }
+  /// The current frame: density, component and Cd grids (all sharing the density's active
+  /// topology), the surface if asked for, and the metadata the scene gives (isovalue,
+  /// component names, blendable pairs; the frame number and model path are the caller's).
+  /// The grids are shared with the sampler: copy before modifying.
+  const Frame& frame() const { return frame_; }
   const SamplerOptions& options() const { return options_; }
   /// The index-to-world transform of every grid: voxel (i,j,k) centred at (i,j,k)·h.
   openvdb::math::Transform::Ptr transform() const;
@@ -70,12 +71,19 @@ class FrameSampler {
   /// Recombines the ABC value of the given voxels (those whose sums may have changed);
   /// returns how many are influenced.
   std::uint64_t combine(const std::vector<DirtyLeaf>& dirty);
+  struct LeafTargets;
+  struct CombineScratch;
+  /// combine's work on one dirty leaf, writing into the three grids' leaves there.
+  std::uint64_t combineLeaf(const DirtyLeaf& dirty, const LeafTargets& targets,
+                            CombineScratch& scratch) const;
+  /// Rebuilds the surface after the density changed (when asked for).
+  void rebuildSurface();
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.
   std::optional<std::string> structuralChange(const Scene& scene) const;
   void remember(const Scene& scene);
 
   SamplerOptions options_;
-  FrameGrids grids_;
+  Frame frame_;
   std::unique_ptr<ComponentSums> sums_;
   // What the previous frame was made of.
   bool sampled_ = false;
@@ -83,6 +91,7 @@ class FrameSampler {
   BlendingGraph blending_;
   std::vector<std::string> names_;
   std::vector<openvdb::Vec3s> colours_;
+  std::vector<Vec3> colourValues_;  // colours_ in double, as blendColours takes them
   std::vector<std::vector<Primitive>> primitives_;  // per component, in rank order
   UniformGrid componentIndex_;                      // components' influence boxes
 };

@@ -1,39 +1,21 @@
 #include "vdb/frame_writer.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
+#include <openvdb/io/Archive.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <system_error>
+#include <nlohmann/json.hpp>
 #include <type_traits>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace clay::vdb {
 namespace {
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string componentTable(const std::vector<std::string>& names) {
-  std::string out = "[";
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + jsonString(names[i]);
-  return out + "]";
+// Metadata is never a reason to fail: bytes that are not UTF-8 (a Latin-1 file name)
+// become U+FFFD.
+std::string jsonText(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 // The component table goes on the file and on the grid whose values index it.
@@ -42,13 +24,12 @@ void describe(openvdb::MetaMap& m, const FrameMetadata& meta, bool withComponent
   m.insertMeta(kMetaIso, openvdb::DoubleMetadata(meta.iso));
   m.insertMeta(kMetaModel, openvdb::StringMetadata(meta.model));
   if (withComponents) {
-    m.insertMeta(kMetaComponents, openvdb::StringMetadata(componentTable(meta.components)));
-    std::string pairs = "[";
-    for (size_t i = 0; i < meta.blendable.size(); ++i) {
-      pairs += fmt::format("{}[{}, {}]", i ? ", " : "", meta.blendable[i].first,
-                           meta.blendable[i].second);
+    m.insertMeta(kMetaComponents, openvdb::StringMetadata(jsonText(meta.components)));
+    if (meta.blendable) {
+      nlohmann::json pairs = nlohmann::json::array();
+      for (const auto& [a, b] : *meta.blendable) pairs.push_back({a, b});
+      m.insertMeta(kMetaBlendable, openvdb::StringMetadata(jsonText(pairs)));
     }
-    m.insertMeta(kMetaBlendable, openvdb::StringMetadata(pairs + "]"));
   }
 }
 
@@ -66,53 +47,44 @@ void add(openvdb::GridCPtrVec& out, const typename GridT::Ptr& grid, const char*
   out.push_back(copy);
 }
 
+// openvdb::io::File writes only to a path it opens itself; its archive writes to any
+// seekable stream, here the atomic file's.
+class StreamArchive : public openvdb::io::Archive {
+ public:
+  void writeTo(std::ostream& os, const openvdb::GridCPtrVec& grids,
+               const openvdb::MetaMap& meta) const {
+    Archive::write(os, grids, /*seekable=*/true, meta);
+  }
+};
+
 }  // namespace
 
-std::string temporaryPathFor(const std::string& path) {
-  const std::filesystem::path target(path);
-  return (target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid()))
-      .string();
-}
-
-std::uintmax_t writeFrame(const std::string& path, const OutputGrids& grids,
-                          const FrameMetadata& meta, const WriteOptions& options) {
+std::uintmax_t writeFrame(const std::string& path, const Frame& frame, const WriteOptions& options) {
   openvdb::initialize();
+  const FrameMetadata& meta = frame.meta;
   openvdb::GridCPtrVec out;
-  add<openvdb::FloatGrid>(out, grids.density, "density", openvdb::GRID_FOG_VOLUME, meta, options);
-  add<openvdb::FloatGrid>(out, grids.surface, "surface", openvdb::GRID_LEVEL_SET, meta, options);
-  add<openvdb::Int32Grid>(out, grids.component, "component", openvdb::GRID_UNKNOWN, meta, options);
-  add<openvdb::Vec3SGrid>(out, grids.colour, "Cd", openvdb::GRID_UNKNOWN, meta, options);
+  add<openvdb::FloatGrid>(out, frame.density, "density", openvdb::GRID_FOG_VOLUME, meta, options);
+  add<openvdb::FloatGrid>(out, frame.surface, "surface", openvdb::GRID_LEVEL_SET, meta, options);
+  add<openvdb::Int32Grid>(out, frame.component, "component", openvdb::GRID_UNKNOWN, meta, options);
+  add<openvdb::Vec3SGrid>(out, frame.colour, "Cd", openvdb::GRID_UNKNOWN, meta, options);
 
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp(temporaryPathFor(path));
   openvdb::MetaMap fileMeta;
   describe(fileMeta, meta, true);
   fileMeta.insertMeta("creator", openvdb::StringMetadata(std::string("clay ") + CLAY_VERSION));
+  io::AtomicFile file(path);
   try {
-    openvdb::io::File file(temp.string());
+    StreamArchive archive;
     std::uint32_t compression = openvdb::io::COMPRESS_ACTIVE_MASK;
     if (options.compress) {
       compression |= openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
                                                                  : openvdb::io::COMPRESS_ZIP;
     }
-    file.setCompression(compression);
-    file.write(out, fileMeta);
-    file.close();
+    archive.setCompression(compression);
+    archive.writeTo(file.stream(), out, fileMeta);
   } catch (const openvdb::Exception& e) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
     throw IoError(fmt::format("cannot write {}: {}", path, e.what()));
   }
-  std::error_code ec;
-  const auto size = fs::file_size(temp, ec);
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw IoError(fmt::format("cannot write {}: {}", path, ec.message()));
-  }
-  return size;
+  return file.commit();
 }
 
 }  // namespace clay::vdb

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <numeric>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace clay::vdb {
@@ -164,6 +165,8 @@ TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivi
 }
 
 void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene) {
+  CLAY_CHECK(field.componentCount() == scene.components.size());
+  const std::vector<Vec3> colours = scene.componentColours();
   const size_t n = mesh.points.size();
   mesh.normals.assign(n, Vec3::Zero());
   mesh.colours.assign(n, kGrey);
@@ -180,29 +183,18 @@ void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene
         missing = true;
       }
       mesh.components[i] = s.component;
-      // The Cd grid's weighting: undeformed component fields, positive ones only.
-      double weight = 0.0;
-      Vec3 mix = Vec3::Zero();
-      for (const ComponentValue& v : field.componentValues(p)) {
-        if (v.value <= 0.0 || v.component < 0 ||
-            static_cast<size_t>(v.component) >= scene.components.size()) {
-          continue;
-        }
-        const Colour& k = scene.components[static_cast<size_t>(v.component)].colour;
-        weight += v.value;
-        mix += v.value * Vec3(k.r, k.g, k.b);
-      }
-      if (weight > 0.0) mesh.colours[i] = mix / weight;
+      const auto terms = field.componentValues(p);
+      if (auto c = blendColours(terms.data(), terms.size(), colours.data())) mesh.colours[i] = *c;
     }
   });
   fillMissingNormals(mesh, missing);
 }
 
-void addGridAttributes(TriangleMesh& mesh, const AttributeGrids& grids) {
+void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface) {
   const size_t n = mesh.points.size();
-  const openvdb::FloatGrid* scalar = grids.surface ? grids.surface : grids.density;
+  const openvdb::FloatGrid* scalar = fromSurface ? grids.surface.get() : grids.density.get();
   // A level set grows outwards, a density inwards.
-  const double sign = grids.surface ? 1.0 : -1.0;
+  const double sign = fromSurface ? 1.0 : -1.0;
   if (scalar) mesh.normals.assign(n, Vec3::Zero());
   if (grids.colour) mesh.colours.assign(n, kGrey);
   if (grids.component) mesh.components.assign(n, -1);

@@ -10,6 +10,7 @@
 #include "core/field.h"
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
+#include "vdb/frame.h"
 
 namespace clay::vdb {
 
@@ -32,30 +33,22 @@ TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivi
 /// Fills normals, colours and components of every vertex from the analytic field:
 /// normal = -grad F / |grad F| (the field decreases outwards), colour = the mean of the
 /// colours of the components influencing the point weighted by their undeformed fields
-/// F_C > 0 (as the Cd grid of vdb::FrameSampler), grey (0.5, 0.5, 0.5) where none does,
+/// F_C > 0 (blendColours, as the Cd grid), grey (0.5, 0.5, 0.5) where none does,
 /// component = the winner (-1 for none). Where the gradient vanishes the normal is the
 /// area-weighted mean of the adjacent triangles' normals. Preconditions: `field` was made
 /// from `scene`; points in world coordinates. Parallel over vertices.
 void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene);
 
-/// The grids a mesh read from a `.vdb` frame can take attributes from; any may be null.
-struct AttributeGrids {
-  const openvdb::FloatGrid* density = nullptr;    ///< fog, inside above the isovalue
-  const openvdb::FloatGrid* surface = nullptr;    ///< level set, negative inside
-  const openvdb::Vec3SGrid* colour = nullptr;     ///< "Cd", linear RGB
-  const openvdb::Int32Grid* component = nullptr;  ///< winning component, -1 for none
-};
-
-/// Fills attributes from grids, sampling at the vertices (world coordinates, mapped by each
-/// grid's own transform):
-///  - normals from the level set's gradient if `surface` is given, else from minus the
+/// Fills attributes from a frame's grids (any may be null), sampling at the vertices (world
+/// coordinates, mapped by each grid's own transform):
+///  - normals from the level set's gradient if `fromSurface`, else from minus the
 ///    density's gradient, by central differences of trilinear samples one voxel apart;
-///    where that gradient vanishes, or with neither grid, from the adjacent triangles;
+///    where that gradient vanishes, or without that grid, from the adjacent triangles;
 ///  - colours (if `colour`) trilinearly from the active voxels around the point (inactive
 ///    ones carry no colour), grey where none is active;
 ///  - components (if `component`) from the nearest voxel.
 /// Attributes whose grid is missing are left as they are. Parallel over vertices.
-void addGridAttributes(TriangleMesh& mesh, const AttributeGrids& grids);
+void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface);
 
 /// Sets every vertex normal to the normalised area-weighted sum of the normals of the
 /// triangles using it ((0, 0, 0) for a vertex of degenerate triangles only).

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace clay::vdb {
@@ -91,9 +92,9 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
     if (!(s.value >= scene.iso)) return;
     r.winner[k] = s.component;
     double best = -1e300;
-    for (const ComponentValue& v : field.componentValues(p)) {
-      if (v.component != s.component && v.value > best) {
-        best = v.value;
+    for (const ComponentTerm& v : field.componentValues(p)) {
+      if (v.component != s.component && v.f > best) {
+        best = v.f;
         second[k] = v.component;
       }
     }
@@ -115,12 +116,12 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
     forEachPixel(window, [&](int i, int j) {
       const Eigen::Vector2d c = window.centre(i, j);
       const std::size_t k = r.index(i, j);
-      for (const ComponentValue& v : field.componentValues(plane.point(c.x(), c.y()))) {
+      for (const ComponentTerm& v : field.componentValues(plane.point(c.x(), c.y()))) {
         const auto it = byComponent.find(v.component);
         if (it == byComponent.end()) continue;
         for (const std::size_t q : it->second) {
           const float sign = r.contactPairs[q].first == v.component ? 1.0f : -1.0f;
-          r.contactFields[q][k] += sign * float(v.value);
+          r.contactFields[q][k] += sign * float(v.f);
         }
       }
     });
@@ -139,11 +140,15 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
   return r;
 }
 
-SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Grid* component,
-                       const openvdb::Vec3SGrid* colour, double iso,
-                       const std::vector<std::string>& names, const SlicePlane& plane,
-                       const SliceWindow& window,
-                       const std::vector<std::pair<int, int>>* blendable) {
+SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window) {
+  CLAY_CHECK(frame.density);
+  const openvdb::FloatGrid& density = *frame.density;
+  const openvdb::Int32Grid* component = frame.component.get();
+  const openvdb::Vec3SGrid* colour = frame.colour.get();
+  const double iso = frame.meta.iso;
+  const std::vector<std::string>& names = frame.meta.components;
+  const std::vector<std::pair<int, int>>* blendable =
+      frame.meta.blendable ? &*frame.meta.blendable : nullptr;
   SliceRaster r = emptyRaster(plane, window, iso);
   const std::size_t n = r.value.size();
   std::vector<Vec3> pixelColour(colour ? n : 0, Vec3::Zero());

@@ -14,6 +14,7 @@
 #include "core/field.h"
 #include "core/plane_section.h"
 #include "core/scene.h"
+#include "vdb/frame.h"
 
 namespace clay::vdb {
 
@@ -69,17 +70,13 @@ struct SliceRaster {
 SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const SlicePlane& plane,
                        const SliceWindow& window);
 
-/// Samples baked grids: `density` (trilinear) against `iso`, the `component` labels
-/// (nearest voxel; may be null: one region) and `colour` (Cd, may be null) for each
-/// component's fill, the mean over its pixels. `names` labels the components (missing
-/// names become "component k"). Touching labels are contacts unless `blendable` (the
-/// file's pairs, a < b; null when the file does not record them) lists them. Same limit
-/// as sliceScene.
-SliceRaster sliceGrids(const openvdb::FloatGrid& density, const openvdb::Int32Grid* component,
-                       const openvdb::Vec3SGrid* colour, double iso,
-                       const std::vector<std::string>& names, const SlicePlane& plane,
-                       const SliceWindow& window,
-                       const std::vector<std::pair<int, int>>* blendable = nullptr);
+/// Samples a baked frame: its `density` (trilinear) against the isovalue, the `component`
+/// labels (nearest voxel; may be null: one region) and `Cd` (may be null) for each
+/// component's fill, the mean over its pixels. The component names label the regions
+/// (missing names become "component k"). Touching labels are contacts unless the frame's
+/// blendable pairs (when it records them) list them. Same limit as sliceScene.
+/// Precondition: frame.density is not null.
+SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window);
 
 /// The box where a grid's active voxels lie (world), for fitWindow.
 Aabb activeBounds(const openvdb::FloatGrid& grid);

@@ -1,5 +1,6 @@
 #include "vdb/voxel_budget.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/error.h"
 #include "vdb/component_sums.h"
 
 namespace clay::vdb {
@@ -117,6 +119,15 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
     if (estimateVoxels(scene, rounded).total() <= maxVoxels) return rounded;
   }
   return twoDigits(h);
+}
+
+void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame) {
+  const VoxelEstimate estimate = estimateVoxels(scene, voxelSize);
+  if (estimate.total() <= maxVoxels) return;
+  throw LimitError(fmt::format(
+      "frame {} would need up to {} voxels at voxel size {:g}, over --max-voxels {}; a "
+      "voxel size of {:g} would fit (or raise --max-voxels)",
+      frame, estimate.total(), voxelSize, maxVoxels, voxelSizeToFit(scene, voxelSize, maxVoxels)));
 }
 
 }  // namespace clay::vdb

@@ -31,4 +31,8 @@ std::uint64_t defaultMaxVoxels();
 /// maxVoxels >= 512 (a single leaf).
 double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels);
 
+/// Refuses frame `frame` of `scene` at `voxelSize` before anything is allocated when its
+/// estimate exceeds `maxVoxels`: throws LimitError saying a voxel size that would fit.
+void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame);
+
 }  // namespace clay::vdb

@@ -5,5 +5,5 @@ add_library(clay_viewer STATIC
   slice_view.cpp
   vtu_writer.cpp
 )
-target_link_libraries(clay_viewer PUBLIC clay_vdb PRIVATE ${VTK_LIBRARIES} clay_warnings)
+target_link_libraries(clay_viewer PUBLIC clay_vdb clay_render clay_tet clay_io PRIVATE ${VTK_LIBRARIES} clay_warnings)
 vtk_module_autoinit(TARGETS clay_viewer MODULES ${VTK_LIBRARIES})

@@ -33,9 +33,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/colour.h"
 #include "core/error.h"
-#include "vdb/frame_pattern.h"
-#include "vdb/image_plugin.h"
+#include "io/frame_pattern.h"
+#include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
 #include "viewer/slice_props.h"
 
@@ -80,8 +81,8 @@ vtkSmartPointer<vtkPolyData> meshPolyData(const TriangleMesh& m,
     c->SetNumberOfComponents(3);
     c->SetNumberOfTuples(vtkIdType(m.colours.size()));
     for (std::size_t i = 0; i < m.colours.size(); ++i) {
-      c->SetTuple3(vtkIdType(i), 255 * displayValue(m.colours[i].x()),
-                   255 * displayValue(m.colours[i].y()), 255 * displayValue(m.colours[i].z()));
+      c->SetTuple3(vtkIdType(i), 255 * linearToSrgb(m.colours[i].x()),
+                   255 * linearToSrgb(m.colours[i].y()), 255 * linearToSrgb(m.colours[i].z()));
     }
     poly->GetPointData()->SetScalars(c);
   }
@@ -173,7 +174,7 @@ void View::loadFrame(int f) {
 void View::showFrame() {
   for (const bool flesh : {false, true}) {
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(meshPolyData(frame_.mesh, frame_.names, flesh));
+    mapper->SetInputData(meshPolyData(frame_.mesh, frame_.grids.meta.components, flesh));
     mapper->AddClippingPlane(clip_);
     (flesh ? flesh_ : body_)->SetMapper(mapper);
   }
@@ -219,8 +220,8 @@ void View::updatePrimitives() {
       }
       auto actor = vtkSmartPointer<vtkActor>::New();
       actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(displayValue(c.colour.r), displayValue(c.colour.g),
-                                     displayValue(c.colour.b));
+      actor->GetProperty()->SetColor(linearToSrgb(c.colour.r), linearToSrgb(c.colour.g),
+                                     linearToSrgb(c.colour.b));
       actor->GetProperty()->SetOpacity(p.strength() > 0 ? 0.45 : 0.9);
       if (p.strength() < 0) actor->GetProperty()->SetColor(0.1, 0.1, 0.1);
       renderer_->AddViewProp(actor);
@@ -259,10 +260,8 @@ void View::updateSlice(int pixels) {
   vdb::SliceRaster raster;
   if (frame_.scene) {
     raster = vdb::sliceScene(*frame_.scene, o_.field, plane, w);
-  } else if (frame_.density) {
-    raster =
-        vdb::sliceGrids(*frame_.density, frame_.component.get(), frame_.colour.get(), frame_.iso,
-                        frame_.names, plane, w, frame_.blendable ? &*frame_.blendable : nullptr);
+  } else if (frame_.grids.density) {
+    raster = vdb::sliceGrids(frame_.grids, plane, w);
   } else {
     return;
   }
@@ -283,13 +282,13 @@ void View::updateSlice(int pixels) {
 }
 
 void View::screenshot() {
-  const vdb::RenderedImage image = windowImage(window_);
+  const render::RenderedImage image = windowImage(window_);
   ++shots_;
-  const vdb::FramePattern pattern(o_.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
+  const io::FramePattern pattern(o_.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   const std::string path = pattern.hasFrameToken() ? pattern.path(shots_) : o_.screenshot;
-  vdb::ImageWriteOptions wo;
+  render::ImageWriteOptions wo;
   wo.opaque = true;
-  vdb::writeImage(path, image, wo);
+  render::writeImage(path, image, wo);
   if (o_.message) o_.message("screenshot: " + path);
 }
 

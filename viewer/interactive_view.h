@@ -16,6 +16,7 @@
 #include "core/field.h"
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
+#include "vdb/frame.h"
 
 namespace clay::viewer {
 
@@ -23,13 +24,8 @@ namespace clay::viewer {
 struct ViewFrame {
   TriangleMesh mesh;                   ///< With colours and components.
   std::shared_ptr<const Scene> scene;  ///< The model's frame; null for .vdb frames.
-  openvdb::FloatGrid::Ptr density;     ///< For slices of .vdb frames.
-  openvdb::Int32Grid::Ptr component;
-  openvdb::Vec3SGrid::Ptr colour;
-  double iso = 0.5;
-  std::vector<std::string> names;  ///< Component names.
-  /// .vdb frames: the file's blendable pairs, when it records them.
-  std::optional<std::vector<std::pair<int, int>>> blendable;
+  /// The grids (slices of .vdb frames come from them) and metadata (component names).
+  vdb::Frame grids;
 };
 
 struct ViewOptions {

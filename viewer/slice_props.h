@@ -1,4 +1,4 @@
-// The VTK side of viewer/ shared by its files: slice actors, colour encoding and reading a
+// The VTK side of viewer/ shared by its files: slice actors and reading a
 // window back (the public headers keep VTK out of their includers' way).
 #pragma once
 
@@ -17,11 +17,8 @@ namespace clay::viewer {
 std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& raster,
                                                    const SliceStyle& style);
 
-/// A linear colour channel in [0, 1] as the display value VTK draws (sRGB encoded).
-double displayValue(double linear);
-
 /// The window's current picture (rendered first), row 0 at the top, as linear RGB with
-/// alpha 1 for vdb::writeImage.
-vdb::RenderedImage windowImage(vtkRenderWindow* window);
+/// alpha 1 for render::writeImage.
+render::RenderedImage windowImage(vtkRenderWindow* window);
 
 }  // namespace clay::viewer

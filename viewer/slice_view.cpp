@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/colour.h"
 #include "core/error.h"
 
 namespace clay::viewer {
@@ -129,11 +130,7 @@ vtkSmartPointer<vtkTextActor> text(const std::string& s, int size, double x, dou
 
 }  // namespace
 
-double displayValue(double linear) {
-  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
-}
-
-vdb::RenderedImage windowImage(vtkRenderWindow* window) {
+render::RenderedImage windowImage(vtkRenderWindow* window) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -143,7 +140,7 @@ vdb::RenderedImage windowImage(vtkRenderWindow* window) {
   vtkImageData* shot = grab->GetOutput();
   int dims[3];
   shot->GetDimensions(dims);
-  vdb::RenderedImage out;
+  render::RenderedImage out;
   out.width = dims[0];
   out.height = dims[1];
   out.rgba.assign(4 * std::size_t(out.width) * std::size_t(out.height), 1.0f);
@@ -230,7 +227,7 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
         if (!empty) c = Vec3(m[0], m[1], m[2]);
       } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < r.colours.size()) {
         const Vec3& lin = r.colours[std::size_t(r.winner[k])];
-        c = Vec3(displayValue(lin.x()), displayValue(lin.y()), displayValue(lin.z()));
+        c = Vec3(linearToSrgb(lin.x()), linearToSrgb(lin.y()), linearToSrgb(lin.z()));
       } else {
         empty = true;
       }
@@ -312,7 +309,7 @@ void requireDisplay(const char* what) {
   }
 }
 
-vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& style) {
+render::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& style) {
   requireDisplay("slice");
   const auto plot = plotSize(style);
   if (r.window.width != plot[0] || r.window.height != plot[1]) {
@@ -428,8 +425,8 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
         ids[c] = points->InsertNextPoint(x0 + corners[c][0], y + corners[c][1], 0);
       }
       quads->InsertNextCell(4, ids);
-      colours->InsertNextTuple3(byte(displayValue(lin.x())), byte(displayValue(lin.y())),
-                                byte(displayValue(lin.z())));
+      colours->InsertNextTuple3(byte(linearToSrgb(lin.x())), byte(linearToSrgb(lin.y())),
+                                byte(linearToSrgb(lin.z())));
       const std::string name = e == 23 && present.size() > 24
                                    ? fmt::format("... {} more", present.size() - 23)
                                    : r.names[std::size_t(present[std::size_t(e)])];
@@ -452,7 +449,7 @@ vdb::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& styl
   window->SetSize(style.width, style.height);
   window->SetMultiSamples(0);
   window->Render();
-  vdb::RenderedImage out = windowImage(window);
+  render::RenderedImage out = windowImage(window);
   out.background = {1.0f, 1.0f, 1.0f};
   return out;
 }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "vdb/render.h"
+#include "render/render.h"
 #include "vdb/slice_raster.h"
 
 class vtkRenderer;
@@ -44,9 +44,9 @@ std::vector<std::array<Eigen::Vector2d, 2>> contactSegments(const vdb::SliceRast
 void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& raster, const SliceStyle& style);
 
 /// Renders the whole picture off screen: style.width x style.height, row 0 at the top,
-/// linear RGB with alpha 1 (for vdb::writeImage). Precondition: the raster's window has
+/// linear RGB with alpha 1 (for render::writeImage). Precondition: the raster's window has
 /// plotSize(style) pixels. Throws IoError when there is no X display to render with.
-vdb::RenderedImage renderSlice(const vdb::SliceRaster& raster, const SliceStyle& style);
+render::RenderedImage renderSlice(const vdb::SliceRaster& raster, const SliceStyle& style);
 
 /// Throws IoError naming xvfb-run when DISPLAY is unset (VTK would abort).
 void requireDisplay(const char* what);

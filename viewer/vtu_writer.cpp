@@ -22,7 +22,7 @@
 #include <system_error>
 
 #include "core/error.h"
-#include "vdb/frame_writer.h"
+#include "io/atomic_file.h"
 
 namespace clay::viewer {
 namespace {
@@ -65,7 +65,7 @@ class VtkMessages {
   std::string error_;
 };
 
-vtkNew<vtkUnstructuredGrid> toGrid(const vdb::TetMesh& mesh, const TetCellData& cellData) {
+vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& cellData) {
   const auto pointCount = static_cast<vtkIdType>(mesh.points.size());
   const auto tetCount = static_cast<vtkIdType>(mesh.tets.size());
   vtkNew<vtkUnstructuredGrid> grid;
@@ -123,19 +123,14 @@ vtkNew<vtkUnstructuredGrid> toGrid(const vdb::TetMesh& mesh, const TetCellData& 
 
 }  // namespace
 
-void writeVtu(const std::string& path, const vdb::TetMesh& tets, const TetCellData& cellData) {
-  namespace fs = std::filesystem;
+void writeVtu(const std::string& path, const tet::TetMesh& tets, const TetCellData& cellData) {
   vtkNew<vtkUnstructuredGrid> grid = toGrid(tets, cellData);
-  const std::string temp = vdb::temporaryPathFor(path);
-  const auto removeTemp = [&] {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-  };
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   VtkMessages messages;
   messages.observe(writer);
   messages.observe(writer->GetExecutive());
-  writer->SetFileName(temp.c_str());
+  // Written to memory, then to the file whole or not at all.
+  writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
@@ -143,22 +138,16 @@ void writeVtu(const std::string& path, const vdb::TetMesh& tets, const TetCellDa
   writer->SetHeaderTypeToUInt64();  // arrays over 4 GiB
   const int ok = writer->Write();
   if (!ok || messages.hasError() || writer->GetErrorCode() != vtkErrorCode::NoError) {
-    removeTemp();
     const unsigned long code = writer->GetErrorCode();
     throw IoError(fmt::format("cannot write {}: {}", path,
                               messages.hasError() ? messages.error()
                               : code != 0         ? vtkErrorCode::GetStringFromErrorCode(code)
                                                   : "VTK writer failed"));
   }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    removeTemp();
-    throw IoError(fmt::format("cannot write {}: {}", path, ec.message()));
-  }
+  io::writeFileAtomically(path, writer->GetOutputString());
 }
 
-vdb::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
+tet::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw IoError(fmt::format("cannot read {}: no such file", path));
@@ -176,7 +165,7 @@ vdb::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
     throw IoError(fmt::format("cannot read {}: {}", path,
                               messages.hasError() ? messages.error() : "not a VTK XML grid"));
   }
-  vdb::TetMesh mesh;
+  tet::TetMesh mesh;
   mesh.points.resize(size_t(grid->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) {
     double p[3];

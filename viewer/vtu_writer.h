@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "vdb/tet_mesh.h"
+#include "tet/tet_mesh.h"
 
 namespace clay::viewer {
 
@@ -20,12 +20,12 @@ using TetCellData = std::vector<std::pair<std::string, std::vector<double>>>;
 /// `path`, then renamed over it. Throws ModelError when a tet refers to a missing point or
 /// an array's size differs from the tet count, IoError (nothing left behind) when the file
 /// cannot be written. No rendering, so no X display is needed.
-void writeVtu(const std::string& path, const vdb::TetMesh& tets, const TetCellData& cellData = {});
+void writeVtu(const std::string& path, const tet::TetMesh& tets, const TetCellData& cellData = {});
 
 /// Reads a .vtu written by writeVtu (or any .vtu whose cells are all tetrahedra): points as
 /// doubles, tets, the "region" array into tetRegion, and when `cellData` is given, every
 /// other cell array with one component (converted to double). Throws IoError when the file
 /// is missing or unreadable or has a cell that is not a tetrahedron.
-vdb::TetMesh readVtu(const std::string& path, TetCellData* cellData = nullptr);
+tet::TetMesh readVtu(const std::string& path, TetCellData* cellData = nullptr);
 
 }  // namespace clay::viewer

@@ -49,7 +49,8 @@ class BakeTestCase(unittest.TestCase):
         return r
 
     def leftovers(self):
-        return [f for f in os.listdir(self.dir) if ".tmp-" in f]
+        # The atomic writer's temporaries are hidden: ".NAME.clay-PID-XXXXXX".
+        return [f for f in os.listdir(self.dir) if f.startswith(".")]
 
 
 class StaticFrame(BakeTestCase):

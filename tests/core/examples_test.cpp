@@ -70,7 +70,7 @@ TEST(Examples, CollidingObjectsReallyOverlap) {
         for (const auto& a : values) {
           for (const auto& b : values) {
             if (a.component < b.component && !scene.blending.blendable(a.component, b.component) &&
-                a.value >= scene.iso && b.value >= scene.iso) {
+                a.f >= scene.iso && b.f >= scene.iso) {
               collision = true;
             }
           }

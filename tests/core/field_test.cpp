@@ -264,8 +264,8 @@ TEST(Field, ComponentValuesListTheUndeformedFields) {
   const auto v = field.componentValues(Vec3(0, 0, 0));
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0].component, 0);
-  EXPECT_DOUBLE_EQ(v[0].value, scene.primitives[0].value(Vec3(0, 0, 0)));
-  EXPECT_DOUBLE_EQ(v[0].value, v[1].value);
+  EXPECT_DOUBLE_EQ(v[0].f, scene.primitives[0].value(Vec3(0, 0, 0)));
+  EXPECT_DOUBLE_EQ(v[0].f, v[1].f);
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ TEST_P(SamplerOnExample, VoxelsHoldTheSceneFieldAtTheirCentres) {
   const double h = voxelSizeFor(scene, 48);
   vdb::FrameSampler sampler({h});
   const auto stats = sampler.sampleFull(scene);
-  const auto& g = sampler.grids();
+  const auto& g = sampler.frame();
   ASSERT_GT(stats.activeVoxels, 0u);
   const SceneField field(scene);
   auto comp = g.component->getConstAccessor();
@@ -55,8 +55,8 @@ TEST_P(SamplerOnExample, VoxelsHoldTheSceneFieldAtTheirCentres) {
       const auto values = field.componentValues(p);
       double fGot = 0, fWant = 0;
       for (const auto& v : values) {
-        if (v.component == got) fGot = v.value;
-        if (v.component == want.component) fWant = v.value;
+        if (v.component == got) fGot = v.f;
+        if (v.component == want.component) fWant = v.f;
       }
       ASSERT_NEAR(fGot, fWant, 1e-8) << p.transpose();
     }
@@ -72,7 +72,7 @@ TEST_P(SamplerOnExample, ActiveExactlyWhereSomePrimitiveInfluences) {
   const SceneField field(scene);
   const Aabb b = scene.influenceBounds();
   std::mt19937 rng(7);
-  auto acc = sampler.grids().density->getConstAccessor();
+  auto acc = sampler.frame().density->getConstAccessor();
   int inside = 0;
   for (int i = 0; i < 20000; ++i) {
     Coord c;
@@ -85,7 +85,7 @@ TEST_P(SamplerOnExample, ActiveExactlyWhereSomePrimitiveInfluences) {
     ASSERT_EQ(acc.isValueOn(c), influenced) << c;
     if (!influenced) {
       ASSERT_EQ(acc.getValue(c), 0.0f);
-      ASSERT_EQ(sampler.grids().component->getConstAccessor().getValue(c), -1);
+      ASSERT_EQ(sampler.frame().component->getConstAccessor().getValue(c), -1);
     }
   }
   EXPECT_GT(inside, 100);
@@ -98,7 +98,7 @@ TEST(FrameSampler, ColourOfALoneComponentIsItsColour) {
   vdb::FrameSampler sampler({0.25});
   sampler.sampleFull(s);
   const auto& k = s.components[0].colour;
-  for (auto it = sampler.grids().colour->cbeginValueOn(); it; ++it) {
+  for (auto it = sampler.frame().colour->cbeginValueOn(); it; ++it) {
     ASSERT_FLOAT_EQ((*it)[0], float(k.r));
     ASSERT_FLOAT_EQ((*it)[1], float(k.g));
     ASSERT_FLOAT_EQ((*it)[2], float(k.b));
@@ -109,7 +109,7 @@ TEST(FrameSampler, ColourOfALoneComponentIsItsColour) {
   for (int x = -8; x <= 8; ++x)
     for (int y = -8; y <= 8; ++y)
       for (int z = -8; z <= 8; ++z) want += x * x + y * y + z * z < 64;
-  EXPECT_EQ(sampler.grids().density->activeVoxelCount(), want);
+  EXPECT_EQ(sampler.frame().density->activeVoxelCount(), want);
 }
 
 TEST(FrameSampler, ColourBlendsByFieldValue) {
@@ -119,7 +119,7 @@ TEST(FrameSampler, ColourBlendsByFieldValue) {
       {{Primitive::point({-1, 0, 0}, pot)}, {Primitive::point({1, 0, 0}, pot)}}, {{0, 1}});
   vdb::FrameSampler sampler({0.25});
   sampler.sampleFull(s);
-  const openvdb::Vec3s got = sampler.grids().colour->getConstAccessor().getValue(Coord(0));
+  const openvdb::Vec3s got = sampler.frame().colour->getConstAccessor().getValue(Coord(0));
   const auto& a = s.components[0].colour;
   const auto& b = s.components[1].colour;
   EXPECT_NEAR(got[0], 0.5 * (a.r + b.r), 1e-6);

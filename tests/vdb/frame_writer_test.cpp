@@ -18,17 +18,15 @@ namespace fs = std::filesystem;
 
 struct Written {
   vdb::FrameSampler sampler{{0.1}};
-  vdb::OutputGrids grids;
-  vdb::FrameMetadata meta;
+  vdb::Frame grids;
+  vdb::FrameMetadata& meta = grids.meta;
   Written() {
     const Scene s = test::loadExample("collision-two.model");
     sampler.sampleFull(s);
-    grids = {sampler.grids().density, vdb::surfaceFromDensity(*sampler.grids().density, s.iso),
-             sampler.grids().component, sampler.grids().colour};
+    grids = sampler.frame();
+    grids.surface = vdb::surfaceFromDensity(*sampler.frame().density, s.iso);
     meta.frame = 7;
-    meta.iso = s.iso;
     meta.model = "examples/collision-two.model";
-    meta.components = s.componentNames();
   }
 };
 
@@ -42,7 +40,7 @@ std::string tempDir(const std::string& name) {
 TEST(FrameWriter, WritesNamedGridsWithClassesAndMetadata) {
   Written w;
   const std::string path = tempDir("meta") + "/f.0007.vdb";
-  EXPECT_GT(vdb::writeFrame(path, w.grids, w.meta, {}), 0u);
+  EXPECT_GT(vdb::writeFrame(path, w.grids, {}), 0u);
   openvdb::io::File file(path);
   file.open();
   auto grids = file.getGrids();
@@ -60,7 +58,7 @@ TEST(FrameWriter, WritesNamedGridsWithClassesAndMetadata) {
     EXPECT_DOUBLE_EQ(g->voxelSize()[0], 0.1);
   }
   EXPECT_EQ(file.readGrid("component")->metaValue<std::string>(vdb::kMetaComponents),
-            R"(["Left/ball", "Right/ball"])");
+            R"(["Left/ball","Right/ball"])");
   // Values survive the round trip (not saved as half by default).
   auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
   EXPECT_EQ(density->activeVoxelCount(), w.grids.density->activeVoxelCount());
@@ -76,10 +74,10 @@ TEST(FrameWriter, WritesNamedGridsWithClassesAndMetadata) {
 TEST(FrameWriter, HalfFloatsAreSmallerAndCloseToTheFloats) {
   Written w;
   const std::string dir = tempDir("half");
-  const auto full = vdb::writeFrame(dir + "/a.vdb", w.grids, w.meta, {});
+  const auto full = vdb::writeFrame(dir + "/a.vdb", w.grids, {});
   vdb::WriteOptions half;
   half.half = true;
-  const auto small = vdb::writeFrame(dir + "/b.vdb", w.grids, w.meta, half);
+  const auto small = vdb::writeFrame(dir + "/b.vdb", w.grids, half);
   EXPECT_LT(small, full);
   for (const auto& g : vdb::readVdbSummary(dir + "/b.vdb").grids) {
     EXPECT_EQ(g.savedAsHalf, g.type != "int32") << g.name;
@@ -97,14 +95,14 @@ TEST(FrameWriter, ReplacesAnExistingFileWhole) {
   Written w;
   const std::string path = tempDir("replace") + "/f.vdb";
   { std::ofstream(path) << "old contents"; }
-  vdb::writeFrame(path, w.grids, w.meta, {});
+  vdb::writeFrame(path, w.grids, {});
   EXPECT_EQ(vdb::readVdbSummary(path).grids.size(), 4u);
 }
 
 TEST(FrameWriter, UnwritableDirectoryIsAnIoErrorAndLeavesNothing) {
   Written w;
   const std::string dir = tempDir("missing") + "/no/such/dir";
-  EXPECT_THROW(vdb::writeFrame(dir + "/f.vdb", w.grids, w.meta, {}), IoError);
+  EXPECT_THROW(vdb::writeFrame(dir + "/f.vdb", w.grids, {}), IoError);
   EXPECT_FALSE(fs::exists(dir));
 }
 

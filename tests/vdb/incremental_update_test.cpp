@@ -114,7 +114,7 @@ TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBit) {
     partial += !stats.full;
     vdb::FrameSampler full({h});
     full.sampleFull(scene);
-    ASSERT_TRUE(test::sameFrame(incremental.grids(), full.grids()))
+    ASSERT_TRUE(test::sameFrame(incremental.frame(), full.frame()))
         << "seed " << GetParam() << " frame " << frame;
   }
   EXPECT_GT(partial, 20) << "most frames should be incremental";
@@ -144,13 +144,13 @@ TEST(IncrementalUpdate, AnEmptiedComponentLeavesNoVoxelsBehind) {
                                                {Primitive::point({3, 0, 0}, pot)}};
   vdb::FrameSampler sampler({0.25});  // voxel centres exact in binary: the two balls match
   sampler.update(test::assembleScene(prims));
-  const auto both = sampler.grids().density->activeVoxelCount();
+  const auto both = sampler.frame().density->activeVoxelCount();
   prims[1].clear();
   sampler.update(test::assembleScene(prims));
-  EXPECT_EQ(sampler.grids().density->activeVoxelCount() * 2, both);
+  EXPECT_EQ(sampler.frame().density->activeVoxelCount() * 2, both);
   vdb::FrameSampler full({0.25});
   full.sampleFull(test::assembleScene(prims));
-  EXPECT_TRUE(test::sameFrame(sampler.grids(), full.grids()));
+  EXPECT_TRUE(test::sameFrame(sampler.frame(), full.frame()));
 }
 
 TEST(IncrementalUpdate, StrengthsThatChangeTheFixedPointScaleResample) {

@@ -22,10 +22,10 @@ double isoRadius(double R, double s, double iso) {
   return R * std::sqrt(1.0 - std::sqrt(iso / s));
 }
 
-vdb::FrameGrids sample(const Scene& scene, double voxel) {
+vdb::Frame sample(const Scene& scene, double voxel) {
   vdb::FrameSampler sampler({voxel});
   sampler.sampleFull(scene);
-  return sampler.grids();
+  return sampler.frame();
 }
 
 ::testing::AssertionResult closedAndOriented(const vdb::MeshStats& s) {
@@ -40,7 +40,7 @@ class SphereMesh : public ::testing::Test {
   const Vec3 centre{0.3, -0.2, 0.1};
   const Scene scene =
       test::assembleScene({{Primitive::point(centre, {PotentialKind::Pov, kR, kS})}}, {}, kIso);
-  const vdb::FrameGrids grids = sample(scene, kVoxel);
+  const vdb::Frame grids = sample(scene, kVoxel);
   const double r = isoRadius(kR, kS, kIso);
 };
 
@@ -89,11 +89,11 @@ TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
   TriangleMesh mesh = vdb::meshFromDensity(*grids.density, kIso, 0.0);
   const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.density, kIso);
   for (int which = 0; which < 2; ++which) {
-    vdb::AttributeGrids g;
-    (which == 0 ? g.density : g.surface) = which == 0 ? grids.density.get() : surface.get();
-    g.colour = grids.colour.get();
-    g.component = grids.component.get();
-    vdb::addGridAttributes(mesh, g);
+    vdb::Frame g;
+    (which == 0 ? g.density : g.surface) = which == 0 ? grids.density : surface;
+    g.colour = grids.colour;
+    g.component = grids.component;
+    vdb::addGridAttributes(mesh, g, /*fromSurface=*/which == 1);
     const Colour& k = scene.components[0].colour;
     for (size_t i = 0; i < mesh.points.size(); ++i) {
       const Vec3 d = mesh.points[i] - centre;
@@ -105,7 +105,7 @@ TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
   }
   // With no scalar grid, the normals come from the triangles.
   mesh.normals.clear();
-  vdb::addGridAttributes(mesh, {});
+  vdb::addGridAttributes(mesh, {}, false);
   ASSERT_EQ(mesh.normals.size(), mesh.points.size());
   for (size_t i = 0; i < mesh.points.size(); ++i) {
     const Vec3 d = mesh.points[i] - centre;
@@ -135,7 +135,7 @@ TEST(Mesh, AdaptivityKeepsTheVolumeOfALargeSphere) {
   // Radius 43 voxels: the merged facets follow the sphere to within 2.5% in volume.
   const Scene scene =
       test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 4, 1})}});
-  const vdb::FrameGrids grids = sample(scene, 0.05);
+  const vdb::Frame grids = sample(scene, 0.05);
   const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.0));
   const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.5));
   EXPECT_TRUE(closedAndOriented(half));
@@ -178,7 +178,7 @@ TEST(Mesh, TwoSeparatedSpheresAreTwoPieces) {
   const Potential pot(PotentialKind::Pov, 1.0, 1.0);
   const Scene scene = test::assembleScene(
       {{Primitive::point({-2, 0, 0}, pot)}, {Primitive::point({2, 0, 0}, pot)}});
-  const vdb::FrameGrids grids = sample(scene, 0.05);
+  const vdb::Frame grids = sample(scene, 0.05);
   const vdb::MeshStats s = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.0));
   EXPECT_TRUE(closedAndOriented(s));
   EXPECT_EQ(s.components, 2);
@@ -197,7 +197,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
         Primitive::point({3 * std::cos(a), 3 * std::sin(a), 0}, {PotentialKind::Pov, 1.2, 1.0}));
   }
   const Scene scene = test::assembleScene({ring});
-  const vdb::FrameGrids grids = sample(scene, 0.05);
+  const vdb::Frame grids = sample(scene, 0.05);
   const TriangleMesh mesh = vdb::meshFromDensity(*grids.density, 0.5, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
@@ -208,7 +208,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
 
 TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
   const Scene scene = test::loadExample("collision-two.model");
-  const vdb::FrameGrids grids = sample(scene, 0.05);
+  const vdb::Frame grids = sample(scene, 0.05);
   TriangleMesh mesh = vdb::meshFromDensity(*grids.density, scene.iso, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
@@ -231,8 +231,8 @@ TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
       ASSERT_EQ(mesh.components[i], p.x() < 0 ? 0 : 1) << p.transpose();
     }
     double fLeft = 0.0, fRight = 0.0;
-    for (const ComponentValue& v : field.componentValues(p))
-      (v.component == 0 ? fLeft : fRight) = v.value;
+    for (const ComponentTerm& v : field.componentValues(p))
+      (v.component == 0 ? fLeft : fRight) = v.f;
     const double w = fLeft / (fLeft + fRight);
     ASSERT_NEAR(mesh.colours[i].x(), w * left.r + (1 - w) * right.r, 1e-12);
     ASSERT_NEAR(mesh.colours[i].z(), w * left.b + (1 - w) * right.b, 1e-12);

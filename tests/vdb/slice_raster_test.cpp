@@ -73,12 +73,11 @@ TEST(SliceRaster, BakedGridsGiveTheModelsRegions) {
   const Scene scene = test::loadExample("collision-three.model");
   FrameSampler sampler({0.05});
   sampler.sampleFull(scene);
-  const FrameGrids& g = sampler.grids();
+  const Frame& g = sampler.frame();
   const SlicePlane plane = axisPlane(2, 0.1);
   const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 160, 120);
   const SliceRaster a = sliceScene(scene, {}, plane, w);
-  const SliceRaster b = sliceGrids(*g.density, g.component.get(), g.colour.get(), scene.iso,
-                                   scene.componentNames(), plane, w);
+  const SliceRaster b = sliceGrids(g, plane, w);
   int inside = 0, same = 0;
   for (std::size_t k = 0; k < a.winner.size(); ++k) {
     if (a.winner[k] < 0) continue;
@@ -97,27 +96,24 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   const Scene scene = test::loadExample("self-collision.model");
   FrameSampler sampler({0.05});
   sampler.sampleFull(scene);
-  OutputGrids out;
-  out.density = sampler.grids().density;
-  out.component = sampler.grids().component;
-  FrameMetadata meta;
-  meta.iso = scene.iso;
-  meta.components = scene.componentNames();
-  meta.blendable = scene.blending.pairs();
+  Frame out;
+  out.density = sampler.frame().density;
+  out.component = sampler.frame().component;
+  out.meta = sampler.frame().meta;
   const auto path =
       (std::filesystem::temp_directory_path() / "clay-slice-blending-test.vdb").string();
-  writeFrame(path, out, meta, {});
-  const FrameFile file = readFrameFile(path);
+  writeFrame(path, out, {});
+  const Frame file = readFrame(path);
   std::filesystem::remove(path);
-  ASSERT_TRUE(file.blendable);
-  EXPECT_EQ(*file.blendable, scene.blending.pairs());
+  ASSERT_TRUE(file.meta.blendable);
+  EXPECT_EQ(*file.meta.blendable, scene.blending.pairs());
   const SlicePlane plane = axisPlane(2, 0);
   const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 200, 160);
   const SliceRaster model = sliceScene(scene, {}, plane, w);
-  const SliceRaster withGraph = sliceGrids(*file.density, file.component.get(), nullptr, file.iso,
-                                           file.components, plane, w, &*file.blendable);
-  const SliceRaster without =
-      sliceGrids(*file.density, file.component.get(), nullptr, file.iso, file.components, plane, w);
+  const SliceRaster withGraph = sliceGrids(file, plane, w);
+  Frame unrecorded = file;
+  unrecorded.meta.blendable.reset();
+  const SliceRaster without = sliceGrids(unrecorded, plane, w);
   EXPECT_EQ(withGraph.contactPairs, model.contactPairs);
   EXPECT_EQ(model.contactPairs.size(), 1u);
   EXPECT_EQ(without.contactPairs.size(), 3u);  // every touching pair, hinge-link ones too

@@ -17,7 +17,7 @@ TEST(Surface, IsTheSignedDistanceToALoneBlobsIsoSphere) {
   const double h = 0.05;
   vdb::FrameSampler sampler({h});
   sampler.sampleFull(s);
-  const auto surface = vdb::surfaceFromDensity(*sampler.grids().density, s.iso, 3.0);
+  const auto surface = vdb::surfaceFromDensity(*sampler.frame().density, s.iso, 3.0);
   EXPECT_EQ(surface->getGridClass(), openvdb::GRID_LEVEL_SET);
   EXPECT_FLOAT_EQ(surface->background(), float(3.0 * h));
   EXPECT_DOUBLE_EQ(surface->voxelSize()[0], h);
@@ -40,7 +40,7 @@ TEST(Surface, NegativeInsideWhereTheDensityExceedsIso) {
   const Scene s = test::loadExample("collision-two.model");
   vdb::FrameSampler sampler({0.1});
   sampler.sampleFull(s);
-  const auto& density = *sampler.grids().density;
+  const auto& density = *sampler.frame().density;
   const auto surface = vdb::surfaceFromDensity(density, s.iso);
   auto acc = density.getConstAccessor();
   size_t checked = 0;

@@ -63,7 +63,7 @@ template <class GridT>
   return ::testing::AssertionSuccess();
 }
 
-inline ::testing::AssertionResult sameFrame(const vdb::FrameGrids& a, const vdb::FrameGrids& b) {
+inline ::testing::AssertionResult sameFrame(const vdb::Frame& a, const vdb::Frame& b) {
   if (auto r = sameGrid(*a.density, *b.density); !r) return r << " (density)";
   if (auto r = sameGrid(*a.component, *b.component); !r) return r << " (component)";
   if (auto r = sameGrid(*a.colour, *b.colour); !r) return r << " (Cd)";

@@ -16,10 +16,10 @@ TEST(VoxelBudget, BoundsWhatTheSamplerAllocates) {
     EXPECT_TRUE(estimate.exact);
     vdb::FrameSampler sampler({h});
     const auto stats = sampler.sampleFull(s);
-    EXPECT_GE(estimate.densityVoxels, sampler.grids().density->tree().leafCount() * 512) << name;
+    EXPECT_GE(estimate.densityVoxels, sampler.frame().density->tree().leafCount() * 512) << name;
     EXPECT_GE(estimate.densityVoxels, stats.activeVoxels);
     // Leaf-box rounding aside, the estimate is not wildly pessimistic.
-    EXPECT_LE(estimate.densityVoxels, 4 * sampler.grids().density->tree().leafCount() * 512);
+    EXPECT_LE(estimate.densityVoxels, 4 * sampler.frame().density->tree().leafCount() * 512);
   }
 }
 

@@ -31,18 +31,18 @@ TEST(SliceView, ContactLinePointsLieWhereTheTwoFieldsAreEqual) {
       for (const auto& s : segments) {
         const Vec3 p = plane.point(s[0].x(), s[0].y());
         double fa = 0, fb = 0;
-        for (const ComponentValue& v : field.componentValues(p)) {
-          if (v.component == a) fa = v.value;
-          if (v.component == b) fb = v.value;
+        for (const ComponentTerm& v : field.componentValues(p)) {
+          if (v.component == a) fa = v.f;
+          if (v.component == b) fb = v.f;
         }
         // Within a pixel: |F_a - F_b| at most the difference's change over one pixel.
         const double h = r.window.pixel;
         double slope = 0;
         for (const Vec3& d : {plane.u, plane.v}) {
           double ga = 0, gb = 0;
-          for (const ComponentValue& v : field.componentValues(p + h * d)) {
-            if (v.component == a) ga = v.value;
-            if (v.component == b) gb = v.value;
+          for (const ComponentTerm& v : field.componentValues(p + h * d)) {
+            if (v.component == a) ga = v.f;
+            if (v.component == b) gb = v.f;
           }
           slope = std::max(slope, std::abs((ga - gb) - (fa - fb)));
         }
@@ -62,7 +62,7 @@ TEST(SliceView, PictureFillsEachBallInItsColour) {
   const SlicePlane plane = axisPlane(2, 0);
   const vdb::SliceRaster r = vdb::sliceScene(
       scene, {}, plane, vdb::fitWindow(scene.influenceBounds(), plane, plot[0], plot[1]));
-  const vdb::RenderedImage image = renderSlice(r, style);
+  const render::RenderedImage image = renderSlice(r, style);
   ASSERT_EQ(image.width, 500);
   ASSERT_EQ(image.height, 400);
   // The image pixel of a world point: the plot starts 80 px from the left, 40 from the top.

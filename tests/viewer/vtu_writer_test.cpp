@@ -17,8 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Two tets sharing a face, with coordinates that float32 would round.
-vdb::TetMesh twoTets() {
-  vdb::TetMesh m;
+tet::TetMesh twoTets() {
+  tet::TetMesh m;
   m.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.1, 0.2, 1.0 / 3.0),
               Vec3(0.1, 0.2, -1.0 / 3.0)};
   m.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}};
@@ -33,7 +33,7 @@ fs::path scratchDir(const std::string& name) {
 
 TEST(VtuWriter, RoundTripIsExactAndKeepsCellData) {
   const fs::path dir = scratchDir("clay-vtu");
-  vdb::TetMesh mesh = twoTets();
+  tet::TetMesh mesh = twoTets();
   mesh.tetRegion = {3, -1};
   const TetCellData data = {{"quality", {0.5, 1.0 / 7.0}}, {"component", {2, 5}}};
   const std::string path = (dir / "m.vtu").string();
@@ -49,7 +49,7 @@ TEST(VtuWriter, RoundTripIsExactAndKeepsCellData) {
   EXPECT_NE(text.find("Float64"), std::string::npos);
 
   TetCellData back;
-  const vdb::TetMesh read = readVtu(path, &back);
+  const tet::TetMesh read = readVtu(path, &back);
   EXPECT_EQ(read.points, mesh.points);  // doubles, bit for bit
   EXPECT_EQ(read.tets, mesh.tets);
   EXPECT_EQ(read.tetRegion, mesh.tetRegion);
@@ -84,7 +84,7 @@ TEST(VtuWriter, BadInputIsAModelError) {
   const fs::path dir = scratchDir("clay-vtu-bad");
   const std::string path = (dir / "m.vtu").string();
   EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), ModelError);
-  vdb::TetMesh broken = twoTets();
+  tet::TetMesh broken = twoTets();
   broken.tets[1][3] = 99;
   EXPECT_THROW(writeVtu(path, broken), ModelError);
   EXPECT_TRUE(fs::is_empty(dir));

@@ -1,0 +1,84 @@
+#include "render/exact_render.h"
+#include "render/pixel_loop.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace clay::render {
+
+namespace {
+
+class Shader {
+ public:
+  Shader(const ExactSurface& surface, const RenderOptions& options)
+      : surface_(surface), options_(options) {
+    lightDirs_ = lightDirections(options);
+    // Hits are exact to double rounding, so shadow rays may start much closer to the
+    // surface than the mesh renderer's 1e-4 (float hits), which darkens less at grazing
+    // light.
+    shadowOffset_ = 1e-7 * sceneExtent(surface.bounds());
+  }
+
+  Shaded shade(const Ray& ray, const SurfaceHit& hit, std::uint64_t& shadowRays) const {
+    const Vec3 view = -ray.direction.normalized();
+    Vec3 n = hit.normal.squaredNorm() > 0 ? hit.normal : view;
+    if (n.dot(view) < 0) n = -n;  // seen from inside: light the side facing the camera
+    const Vec3 colour = lightPoint(options_, lightDirs_, n, view, hit.colour, [&](const Vec3& l) {
+      Ray shadow;
+      shadow.origin = hit.point + shadowOffset_ * n;
+      shadow.direction = l;
+      ++shadowRays;
+      return surface_.occluded(shadow, std::numeric_limits<double>::infinity());
+    });
+    return {colour, n, hit.component};
+  }
+
+ private:
+  const ExactSurface& surface_;
+  const RenderOptions& options_;
+  std::vector<Vec3> lightDirs_;
+  double shadowOffset_ = 0;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+RenderedImage renderExact(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+  validateRenderOptions(options);  // before building the surface
+  const auto start = std::chrono::steady_clock::now();
+  const ExactSurface surface(scene);
+  const double build = secondsSince(start);
+  RenderedImage image = renderExact(surface, options, stats);
+  if (stats) stats->buildSeconds = build;
+  return image;
+}
+
+RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& options,
+                          RenderStats* stats) {
+  validateRenderOptions(options);
+  const auto start = std::chrono::steady_clock::now();
+  const Shader shader(surface, options);
+  return renderPixels(
+      options,
+      [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
+        const SurfaceHit hit = surface.intersect(ray);
+        if (!hit.hit) return std::nullopt;
+        const Shaded shaded = shader.shade(ray, hit, shadowRays);
+        return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
+      },
+      stats, start);
+}
+
+}  // namespace clay::render

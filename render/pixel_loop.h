@@ -1,0 +1,138 @@
+// The pixel loop both renderers share (mesh and exact): every pixel's samples at the same
+// sub-pixel positions, averaged colour and coverage, the nearest sample's depth, normal and
+// component, rows in parallel. Every pixel depends only on its own samples, so any split of
+// the rows gives the same bits; integer counters sum the same in any order.
+#pragma once
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "render/render.h"
+#include "render/sample_pattern.h"
+
+namespace clay::render {
+
+/// The scale shadow-ray offsets are relative to: the box's diagonal or its largest
+/// coordinate, whichever is larger (float rounding of hits grows with the coordinates); 1
+/// for an empty box.
+inline double sceneExtent(const Aabb& box) {
+  if (box.empty()) return 1.0;
+  return std::max((box.max - box.min).norm(),
+                  std::max(box.max.cwiseAbs().maxCoeff(), box.min.cwiseAbs().maxCoeff()));
+}
+
+/// The unit directions towards options.lights, in order.
+inline std::vector<Vec3> lightDirections(const RenderOptions& options) {
+  std::vector<Vec3> dirs;
+  for (const Light& light : options.lights) dirs.push_back(light.direction.normalized());
+  return dirs;
+}
+
+/// Ambient plus, for each light whose direction l (from lightDirections) faces the unit
+/// normal n and for which `occluded(l)` is false, Lambert and Blinn-Phong as seen along
+/// `view` (unit, towards the eye), on the linear base colour. `occluded` is called only
+/// when options.shadows is on, and only for lights facing n (each call is a shadow ray).
+template <class Occluded>
+Vec3 lightPoint(const RenderOptions& options, const std::vector<Vec3>& lightDirs, const Vec3& n,
+                const Vec3& view, const Vec3& base, Occluded&& occluded) {
+  Vec3 colour = options.ambient.cwiseProduct(base);
+  for (std::size_t i = 0; i < lightDirs.size(); ++i) {
+    const Vec3& l = lightDirs[i];
+    const double lambert = n.dot(l);
+    if (lambert <= 0) continue;
+    if (options.shadows && occluded(l)) continue;
+    const Vec3 h = (l + view).normalized();
+    const double spec = options.specular * std::pow(std::max(0.0, n.dot(h)), options.shininess);
+    colour += options.lights[i].colour.cwiseProduct(lambert * base + Vec3::Constant(spec));
+  }
+  return colour;
+}
+
+/// A hit's shading: linear colour, the normal facing the camera, the component.
+struct Shaded {
+  Vec3 colour;
+  Vec3 normal;
+  std::int32_t component;
+};
+
+/// What one sample of a pixel saw: the hit's distance along the (unit) primary ray and its
+/// shading.
+struct PixelSample {
+  double t = 0.0;
+  Vec3 colour = Vec3::Zero();  ///< Linear RGB.
+  Vec3 normal = Vec3::Zero();  ///< World unit normal facing the camera.
+  std::int32_t component = -1;
+};
+
+/// Renders options.camera's image: `trace(ray, shadowRays)` returns the sample of one
+/// primary ray (nullopt for a miss) and adds the shadow rays it cast to `shadowRays`. Fills
+/// `stats` (primary and shadow rays, trace time since `start`) when given. Preconditions:
+/// the camera and options are valid (the caller checked them).
+template <class Trace>
+RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderStats* stats,
+                           std::chrono::steady_clock::time_point start) {
+  const Camera& camera = options.camera;
+  const int width = camera.width, height = camera.height;
+  const auto pixels = std::size_t(width) * std::size_t(height);
+  RenderedImage image;
+  image.width = width;
+  image.height = height;
+  image.rgba.assign(4 * pixels, 0.0f);
+  image.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  image.normal.assign(3 * pixels, 0.0f);
+  image.component.assign(pixels, -1);
+  for (int a = 0; a < 3; ++a) image.background[std::size_t(a)] = float(options.background[a]);
+  const auto spp = std::uint32_t(options.spp);
+  std::atomic<std::uint64_t> shadowRays{0};
+  const CameraBasis frame = camera.basis();
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    std::uint64_t localShadowRays = 0;
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      for (int x = 0; x < width; ++x) {
+        const std::uint32_t pattern = pixelPattern(x, y);
+        Vec3 sum = Vec3::Zero();
+        std::uint32_t hits = 0;
+        PixelSample nearest;
+        nearest.t = std::numeric_limits<double>::infinity();
+        for (std::uint32_t s = 0; s < spp; ++s) {
+          const Eigen::Vector2d o = subPixel(s, spp, pattern);
+          const Ray ray = camera.primaryRay(frame, double(x) + o.x(), double(y) + o.y());
+          const std::optional<PixelSample> sample = trace(ray, localShadowRays);
+          if (!sample) continue;
+          sum += sample->colour;
+          ++hits;
+          if (sample->t < nearest.t) nearest = *sample;
+        }
+        if (hits == 0) continue;
+        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+        for (int a = 0; a < 3; ++a) {
+          image.rgba[4 * i + std::size_t(a)] = float(sum[a] / double(spp));
+          image.normal[3 * i + std::size_t(a)] = float(nearest.normal[a]);
+        }
+        image.rgba[4 * i + 3] = float(double(hits) / double(spp));
+        image.depth[i] = float(nearest.t);
+        image.component[i] = nearest.component;
+      }
+    }
+    shadowRays += localShadowRays;
+  });
+  if (stats) {
+    *stats = RenderStats{};
+    stats->primaryRays = std::uint64_t(pixels) * spp;
+    stats->shadowRays = shadowRays.load();
+    stats->traceSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return image;
+}
+
+}  // namespace clay::render

@@ -1,0 +1,267 @@
+// The animation engine (core/animation.h): determinism, frame order independence, the
+// motion cache round trip, and the thesis examples' invariants.
+#include "anim/animation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "anim/anim_parser.h"
+#include "core/error.h"
+#include "core/field.h"
+#include "anim/motion_cache.h"
+#include "anim/motion_cache_writer.h"
+#include "tests/core/test_support.h"
+
+namespace clay::anim {
+namespace {
+
+using test::loadExample;
+using test::sourcePath;
+
+AnimScript script(const Scene& model, const std::string& anim,
+                  const std::vector<std::string>& sets = {}) {
+  std::vector<SourceText> overrides;
+  for (const auto& s : sets) overrides.emplace_back("--set", s);
+  return loadAnimation(sourcePath("examples/" + anim), model, overrides);
+}
+
+void expectSamePrimitives(const Scene& a, const Scene& b, int frame) {
+  ASSERT_EQ(a.primitives.size(), b.primitives.size()) << "frame " << frame;
+  ASSERT_EQ(a.components.size(), b.components.size());
+  for (size_t i = 0; i < a.primitives.size(); ++i) {
+    const Primitive& p = a.primitives[i];
+    const Primitive& q = b.primitives[i];
+    ASSERT_EQ(p.center, q.center) << "frame " << frame << " primitive " << i;
+    ASSERT_EQ(p.end, q.end);
+    ASSERT_EQ(p.radius(), q.radius());
+    ASSERT_EQ(p.strength(), q.strength());
+    ASSERT_EQ(p.potential.kind(), q.potential.kind());
+  }
+  for (size_t c = 0; c < a.components.size(); ++c) {
+    ASSERT_EQ(a.components[c].name, b.components[c].name);
+    ASSERT_EQ(a.components[c].firstPrimitive, b.components[c].firstPrimitive);
+  }
+  ASSERT_TRUE(a.blending == b.blending);
+}
+
+TEST(Animation, SameInputsGiveBitwiseEqualFrames) {
+  const Scene model = loadExample("stickleg.model");
+  AnimationSource a(model, script(model, "stickleg-samba.anim"));
+  AnimationSource b(model, script(model, "stickleg-samba.anim"));
+  for (int f = a.frames().first; f <= a.frames().last; ++f) {
+    expectSamePrimitives(a.sceneAt(f), b.sceneAt(f), f);
+  }
+}
+
+TEST(Animation, FramesInAnyOrderEqualFramesInSequence) {
+  const Scene model = loadExample("stickleg.model");
+  AnimationSource seq(model, script(model, "stickleg-jump.anim"));
+  std::vector<Scene> frames;
+  for (int f = seq.frames().first; f <= seq.frames().last; ++f) frames.push_back(seq.sceneAt(f));
+  AnimationSource any(model, script(model, "stickleg-jump.anim"));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(seq.frames().first, seq.frames().last);
+  for (int k = 0; k < 12; ++k) {
+    const int f = pick(rng);
+    expectSamePrimitives(any.sceneAt(f), frames[static_cast<size_t>(f - seq.frames().first)], f);
+  }
+}
+
+TEST(Animation, MotionCacheRoundTripIsExact) {
+  const Scene model = loadExample("dancer.model");
+  AnimationSource source(model, script(model, "dancer-lean-hair.anim"));
+  const std::string path = ::testing::TempDir() + "clay-animation-roundtrip.jsonl";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << motionCacheHeader("dancer.model", source.iso(), source.connections()) << '\n';
+    for (int f = source.frames().first; f <= source.frames().last; ++f) {
+      const Scene s = source.sceneAt(f);
+      out << motionCacheFrame(f, s, source.lastReport().changed) << '\n';
+    }
+  }
+  MotionCache cache(model, path);
+  EXPECT_EQ(cache.frames().first, source.frames().first);
+  EXPECT_EQ(cache.frames().last, source.frames().last);
+  EXPECT_EQ(cache.connections().size(), source.connections().size());
+  EXPECT_GT(cache.derivedComponentCount(), 0);
+  AnimationSource again(model, script(model, "dancer-lean-hair.anim"));
+  for (int f = source.frames().first; f <= source.frames().last; ++f) {
+    expectSamePrimitives(cache.sceneAt(f), again.sceneAt(f), f);
+  }
+  std::remove(path.c_str());
+}
+
+TEST(Animation, ChangedListsExactlyThePrimitivesThatMoved) {
+  const Scene model = loadExample("dancer.model");
+  AnimationSource source(model, script(model, "dancer-jump.anim"));
+  Scene previous = source.sceneAt(0);
+  EXPECT_TRUE(source.lastReport().changed.empty());
+  for (int f = 1; f <= source.frames().last; ++f) {
+    const Scene s = source.sceneAt(f);
+    size_t moved = 0;
+    for (size_t i = 0; i < s.primitives.size(); ++i)
+      moved += s.primitives[i].center != previous.primitives[i].center;
+    EXPECT_EQ(source.lastReport().changed.size(), moved) << "frame " << f;
+    previous = s;
+  }
+}
+
+TEST(Animation, TranslateMovesTheAnchorByItsFraction) {
+  const Scene model = loadExample("dancer.model");
+  AnimationSource source(model, script(model, "dancer-jump-hair.anim"));
+  // times 4 9 translate waist (0,10,0) and times 1 3 translate waist (0,-1,0): at frame 6
+  // 3/6 of the rise and all of the crouch.
+  const Scene s = source.sceneAt(6);
+  const int waist = model.findComponent("Dancer/waist");
+  const Vec3 rest =
+      model.primitives[model.components[static_cast<size_t>(waist)].firstPrimitive].center;
+  const Vec3 now = s.primitives[s.components[static_cast<size_t>(waist)].firstPrimitive].center;
+  EXPECT_NEAR(now.y() - rest.y(), -1.0 + 5.0, 1e-12);
+  EXPECT_NEAR(now.x(), rest.x(), 1e-12);
+}
+
+TEST(Animation, TripodStaysAboveTheFloorAndKeepsItsDeformation) {
+  const Scene model = loadExample("tripod.model");
+  AnimationSource source(model, script(model, "tripod.anim"));
+  EXPECT_EQ(source.frames().first, 0);
+  EXPECT_EQ(source.frames().last, 75);
+  const int trunk = model.findComponent("Tripod/trunkhead");
+  const auto head = model.components[static_cast<size_t>(trunk)].firstPrimitive;
+  double top = -1e9;
+  for (int f = 0; f <= 75; ++f) {
+    const Scene s = source.sceneAt(f);
+    for (const Primitive& p : s.primitives) {
+      const double riso = *p.potential.isoRadius(s.iso);
+      EXPECT_GE(p.center.z(), riso - 1e-9) << "frame " << f;
+    }
+    if (f == 40) top = s.primitives[head].center.z();
+  }
+  // The jump: the trunkhead is highest around frame 40, well above its rest height.
+  EXPECT_GT(top, model.primitives[head].center.z() + 1.0);
+  // Plastic (3.5): the last frame is not the rest pose.
+  const Scene last = source.sceneAt(75);
+  double moved = 0.0;
+  for (size_t i = 0; i < last.primitives.size(); ++i)
+    moved = std::max(moved, (last.primitives[i].center - model.primitives[i].center).norm());
+  EXPECT_GT(moved, 0.5);
+}
+
+TEST(Animation, TripodConnectionsFollowTheTraversal) {
+  const Scene model = loadExample("tripod.model");
+  // Without the floor (which lifts generators after propagation) the network, a tree,
+  // holds every connection after every frame.
+  AnimationSource source(model, script(model, "tripod.anim", {"floor off"}));
+  // Within each leg and from each leg's knee to the trunkhead: 3 + 3 connections.
+  ASSERT_EQ(source.connections().size(), 6u);
+  for (const MotionConnection& c : source.connections()) EXPECT_LE(c.rMin, c.rMax);
+  int moved = 0;
+  for (int f = 0; f <= 75; ++f) {
+    source.sceneAt(f);
+    EXPECT_EQ(source.lastReport().breached, 0) << "frame " << f;
+    moved += source.lastReport().coherenceMoved;
+  }
+  EXPECT_GT(moved, 75);  // the moves drag others along
+}
+
+TEST(Animation, SticklegHasACoatOfAboutTwoHundredPrimitives) {
+  const Scene model = loadExample("stickleg.model");
+  AnimationSource source(model, script(model, "stickleg-jump.anim"));
+  EXPECT_GE(source.fleshCount(), 150);
+  EXPECT_LE(source.fleshCount(), 260);
+  const Scene s = source.sceneAt(0);
+  EXPECT_GE(s.findComponent("Stickleg/stick/flesh"), 0);
+  EXPECT_GE(s.findComponent("Stickleg/leg/flesh"), 0);
+}
+
+TEST(Animation, DancerHairIsEightStrands) {
+  const Scene model = loadExample("dancer.model");
+  AnimationSource source(model, script(model, "dancer-jump-hair.anim"));
+  const Scene s = source.sceneAt(0);
+  for (int k = 1; k <= 8; ++k) {
+    EXPECT_GE(s.findComponent("Dancer/head/strand#" + std::to_string(k)), 0) << k;
+  }
+  EXPECT_TRUE(source.warnings().empty()) << source.warnings().front();
+}
+
+TEST(Animation, FleshSettlesAfterTheComponentsStop) {
+  const Scene model = loadExample("stickleg.model");
+  AnimationSource source(model, script(model, "stickleg-samba.anim", {"frames 0 60"}));
+  double peak = 0.0;
+  for (int f = 0; f <= 16; ++f)
+    peak = std::max(peak, (source.sceneAt(f), source.lastReport().kineticEnergy));
+  double late = 0.0;
+  for (int f = 50; f <= 60; ++f)
+    late = std::max(late, (source.sceneAt(f), source.lastReport().kineticEnergy));
+  EXPECT_LT(late, 0.1 * peak);
+}
+
+// How many of the chunk's primitives have moved, and how far the others went in total.
+std::pair<int, double> chunkMotion(const std::string& anim, int frame,
+                                   const std::vector<std::string>& sets = {}) {
+  const Scene model = loadExample("clay-chunk.model");
+  AnimationSource source(model, script(model, anim, sets));
+  const Scene s = source.sceneAt(frame);
+  int moved = 0;
+  double others = 0.0;
+  for (size_t i = 0; i < s.primitives.size(); ++i) {
+    const double d = (s.primitives[i].center - model.primitives[i].center).norm();
+    moved += d > 0.0;
+    if (i > 0) others += d;
+  }
+  return {moved, others};
+}
+
+TEST(Animation, MoreConnectionsFromTheMovedPrimitiveMakeTheMotionMoreImmediate) {
+  // Figs 3.26-3.28: primitive 0 has 1, 3 and 5 connections.
+  const int chain = chunkMotion("chunk-pull-chain.anim", 3).first;
+  const int star = chunkMotion("chunk-pull-star.anim", 3).first;
+  const int neighbours = chunkMotion("chunk-pull-neighbours.anim", 3).first;
+  EXPECT_LT(chain, star);
+  EXPECT_LE(star, neighbours);
+  EXPECT_EQ(neighbours, 9);
+}
+
+TEST(Animation, AFirmChunkDragsMoreOfItselfAlongThanALooseOne) {
+  // Figs 3.29-3.30: the same pull; with f_max = 0.9 the others follow sooner and further.
+  for (int frame : {3, 6, 10}) {
+    EXPECT_GT(chunkMotion("chunk-pull-firm.anim", frame).second,
+              chunkMotion("chunk-pull-loose.anim", frame).second)
+        << "frame " << frame;
+  }
+}
+
+TEST(Animation, CyclesStayBreachedUnlessIterated) {
+  // Fig 3.31: the thesis's traversal leaves connections of a cyclic network breached;
+  // the relaxation sweeps repair them.
+  const Scene model = loadExample("clay-chunk.model");
+  AnimationSource thesis(model, script(model, "chunk-three-pulls.anim"));
+  AnimationSource iterated(model, script(model, "chunk-three-pulls.anim", {"iterate 200"}));
+  int thesisBreaches = 0;
+  for (int f = 1; f <= 24; ++f) {
+    thesis.sceneAt(f);
+    iterated.sceneAt(f);
+    thesisBreaches += thesis.lastReport().breached;
+    EXPECT_EQ(iterated.lastReport().breached, 0) << "frame " << f;
+  }
+  EXPECT_GT(thesisBreaches, 0);
+}
+
+TEST(Animation, RefusesAFleshLayerTooLargeToAnimateBeforeBuildingIt) {
+  const Scene model = loadExample("dancer.model");
+  // 1 degree steps on every primitive of the torso and pelvis: 64,981 samples each.
+  EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim",
+                                             {"coat torso steps 1 1", "coat pelvis steps 1 1"})),
+               LimitError);
+}
+
+TEST(Animation, RefusesFramesBeforeZero) {
+  const Scene model = loadExample("dancer.model");
+  EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim"), FrameRange{-2, 3}),
+               ModelError);
+}
+
+}  // namespace
+}  // namespace clay::anim
