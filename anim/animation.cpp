@@ -175,7 +175,7 @@ void AnimationSource::simulateFrame(int frame) {
     for (const SceneComponent& c : scene.components) {
       const Mat4 toLocal = c.world.inverse();
       for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
-        const Vec3 delta = positions[k] - referencePoint(scene.primitives[k]);
+        const Vec3 delta = positions[k] - scene.primitives[k].referencePoint();
         if (delta == Vec3::Zero()) continue;
         Primitive& w = scene.primitives[k];
         w.center += delta;

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace clay::anim {
@@ -72,21 +73,16 @@ std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-Vec3 referencePoint(const Primitive& p) {
-  if (p.generator == GeneratorKind::Segment) return 0.5 * (p.center + p.end);
-  return p.center;
-}
-
 std::vector<Vec3> referencePoints(const std::vector<Primitive>& prims) {
   std::vector<Vec3> out;
   out.reserve(prims.size());
-  for (const auto& p : prims) out.push_back(referencePoint(p));
+  for (const auto& p : prims) out.push_back(p.referencePoint());
   return out;
 }
 
 void moveToReferencePoints(std::vector<Primitive>& prims, const std::vector<Vec3>& positions) {
   for (std::size_t i = 0; i < prims.size(); ++i) {
-    const Vec3 shift = positions[i] - referencePoint(prims[i]);
+    const Vec3 shift = positions[i] - prims[i].referencePoint();
     prims[i].center += shift;
     prims[i].end += shift;
   }
@@ -99,144 +95,176 @@ std::vector<double> isoRadii(const std::vector<Primitive>& prims, double iso) {
   return out;
 }
 
-CoherenceNetwork::CoherenceNetwork(const Scene& scene, const AnimParameters& params,
-                                   const std::vector<ConnectDef>& connects)
-    : adjacency_(scene.primitives.size()), iterations_(std::max(0, params.iterations)) {
-  const std::vector<Vec3> rest = referencePoints(scene.primitives);
-  DMaxCache dmax(scene.iso);
-  std::map<std::uint64_t, std::size_t> index;  // unordered pair -> connection
-  const int nComp = static_cast<int>(scene.components.size());
+namespace {
 
-  std::vector<Firmness> compFirmness(scene.components.size());
-  for (int c = 0; c < nComp; ++c)
-    compFirmness[static_cast<std::size_t>(c)] =
-        lastSetting(params.componentFirmness, c, params.firmness);
-  auto firmnessFor = [&](std::uint32_t a, std::uint32_t b) {
-    const Firmness fa = compFirmness[static_cast<std::size_t>(scene.componentOfPrimitive(a))];
-    const Firmness fb = compFirmness[static_cast<std::size_t>(scene.componentOfPrimitive(b))];
-    if (fa == fb) return fa;
-    return Firmness{0.5 * (fa.fMin + fb.fMin), 0.5 * (fa.fMax + fb.fMax)};
-  };
-  auto dMaxOf = [&](std::uint32_t a, std::uint32_t b) {
-    return dmax.get(scene.primitives[a].potential, scene.primitives[b].potential);
-  };
-  auto add = [&](std::uint32_t a, std::uint32_t b, double dMax, const Firmness& f) {
-    if (a == b || index.count(pairKey(a, b))) return false;
-    Connection c;
-    c.a = a;
-    c.b = b;
-    c.dInit = (rest[a] - rest[b]).norm();
-    c.dMax = dMax;
-    c.firmness = f;
-    c.range = firmnessRange(c.dInit, c.dMax, f);
-    c.betweenComponents = scene.componentOfPrimitive(a) != scene.componentOfPrimitive(b);
-    index.emplace(pairKey(a, b), connections_.size());
-    connections_.push_back(c);
-    return true;
-  };
-  auto primName = [&](std::uint32_t i) {
-    const int c = scene.componentOfPrimitive(i);
-    const SceneComponent& sc = scene.components[static_cast<std::size_t>(c)];
-    return fmt::format("{} primitive {}", sc.name, i - sc.firstPrimitive);
-  };
-
-  // 1. Automatic networks within components.
-  for (int c = 0; c < nComp; ++c) {
-    const SceneComponent& sc = scene.components[static_cast<std::size_t>(c)];
-    const std::uint32_t first = sc.firstPrimitive, n = sc.primitiveCount;
-    const NetworkKind kind = lastSetting(params.componentNetwork, c, params.network);
-    const Firmness f = compFirmness[static_cast<std::size_t>(c)];
-    bool chain = kind == NetworkKind::Chain;
-    if (kind == NetworkKind::Neighbours) {
-      Components groups(n);
-      for (std::uint32_t i = 0; i < n; ++i)
-        for (std::uint32_t j = i + 1; j < n; ++j) {
-          const double d = dMaxOf(first + i, first + j);
-          if ((rest[first + i] - rest[first + j]).norm() <= d) {
-            add(first + i, first + j, d, f);
-            groups.join(i, j);
-          }
-        }
-      chain = n > 1 && groups.groups() > 1;
+// Builds a network's connections in the documented order (coherence.h): one method a step.
+class NetworkBuilder {
+ public:
+  NetworkBuilder(const Scene& scene, const AnimParameters& params,
+                 std::vector<Connection>& connections)
+      : scene_(scene),
+        params_(params),
+        rest_(referencePoints(scene.primitives)),
+        dmax_(scene.iso),
+        connections_(connections) {
+    for (size_t c = 0; c < scene.components.size(); ++c) {
+      firmness_.push_back(lastSetting(params.componentFirmness, static_cast<int>(c), params.firmness));
     }
-    if (chain)
-      for (std::uint32_t k = 0; k + 1 < n; ++k)
-        add(first + k, first + k + 1, dMaxOf(first + k, first + k + 1), f);
   }
 
-  // 2. Explicit connects. Remember which component pairs they join for step 3.
-  std::set<std::uint64_t> explicitlyJoined;
-  auto globalIndex = [&](int comp, int k, const ConnectDef& def) {
-    if (comp < 0 || comp >= nComp)
-      throw ModelError(fmt::format("{}: connect names component {} of a scene with {}",
-                                   def.location.str(), comp, nComp));
-    const SceneComponent& sc = scene.components[static_cast<std::size_t>(comp)];
-    if (k < 0 || static_cast<std::uint32_t>(k) >= sc.primitiveCount)
-      throw ModelError(fmt::format("{}: {} has no primitive {} (it has {}, counted from 0)",
-                                   def.location.str(), sc.name, k, sc.primitiveCount));
-    return sc.firstPrimitive + static_cast<std::uint32_t>(k);
-  };
-  for (const ConnectDef& def : connects) {
-    const std::uint32_t a = globalIndex(def.a, def.aIndex, def);
-    const std::uint32_t b = globalIndex(def.b, def.bIndex, def);
-    if (a == b) continue;
-    const Firmness f = def.firmness ? *def.firmness : firmnessFor(a, b);
-    auto it = index.find(pairKey(a, b));
-    if (it != index.end()) {
-      if (def.firmness) {
-        Connection& c = connections_[it->second];
-        c.firmness = f;
-        c.range = firmnessRange(c.dInit, c.dMax, f);
+  // 1. Automatic networks within components.
+  void addComponentNetworks() {
+    for (size_t c = 0; c < scene_.components.size(); ++c) {
+      const SceneComponent& sc = scene_.components[c];
+      const std::uint32_t first = sc.firstPrimitive, n = sc.primitiveCount;
+      const NetworkKind kind = lastSetting(params_.componentNetwork, static_cast<int>(c), params_.network);
+      bool chain = kind == NetworkKind::Chain;
+      if (kind == NetworkKind::Neighbours) {
+        Components groups(n);
+        for (std::uint32_t i = 0; i < n; ++i)
+          for (std::uint32_t j = i + 1; j < n; ++j) {
+            const double d = dMax(first + i, first + j);
+            if ((rest_[first + i] - rest_[first + j]).norm() <= d) {
+              add(first + i, first + j, d, firmness_[c]);
+              groups.join(i, j);
+            }
+          }
+        chain = n > 1 && groups.groups() > 1;
       }
-    } else {
-      add(a, b, dMaxOf(a, b), f);
+      if (chain)
+        for (std::uint32_t k = 0; k + 1 < n; ++k)
+          add(first + k, first + k + 1, dMax(first + k, first + k + 1), firmness_[c]);
     }
-    if (def.a != def.b)
-      explicitlyJoined.insert(
-          pairKey(static_cast<std::uint32_t>(def.a), static_cast<std::uint32_t>(def.b)));
+  }
+
+  // 2. Explicit connects; remembers which component pairs they join for step 3.
+  void addConnects(const std::vector<ConnectDef>& connects) {
+    for (const ConnectDef& def : connects) {
+      const std::uint32_t a = primitiveOf(def.a, def.aIndex, def);
+      const std::uint32_t b = primitiveOf(def.b, def.bIndex, def);
+      if (a == b) continue;
+      const Firmness f = def.firmness ? *def.firmness : firmnessFor(a, b);
+      auto it = index_.find(pairKey(a, b));
+      if (it != index_.end()) {
+        if (def.firmness) {
+          Connection& c = connections_[it->second];
+          c.firmness = f;
+          c.range = firmnessRange(c.dInit, c.dMax, f);
+        }
+      } else {
+        add(a, b, dMax(a, b), f);
+      }
+      if (def.a != def.b) {
+        joined_.insert(pairKey(static_cast<std::uint32_t>(def.a), static_cast<std::uint32_t>(def.b)));
+      }
+    }
   }
 
   // 3. The closest pair of each appearance-graph edge (3.4.4).
-  if (params.connectAdjacent) {
-    for (const SceneObject& obj : scene.objects)
+  void addAdjacentPairs() {
+    for (const SceneObject& obj : scene_.objects) {
       for (const AppearanceEdge& e : obj.edges) {
-        if (e.joint == e.link ||
-            explicitlyJoined.count(
-                pairKey(static_cast<std::uint32_t>(e.joint), static_cast<std::uint32_t>(e.link))))
-          continue;
-        const SceneComponent& cj = scene.components[static_cast<std::size_t>(e.joint)];
-        const SceneComponent& cl = scene.components[static_cast<std::size_t>(e.link)];
+        const auto key = pairKey(static_cast<std::uint32_t>(e.joint), static_cast<std::uint32_t>(e.link));
+        if (e.joint == e.link || joined_.count(key)) continue;
+        const SceneComponent& cj = scene_.components[e.joint];
+        const SceneComponent& cl = scene_.components[e.link];
         double best = -1.0;
         std::uint32_t ba = 0, bb = 0;
         for (std::uint32_t i = cj.firstPrimitive; i < cj.firstPrimitive + cj.primitiveCount; ++i)
-          for (std::uint32_t j = cl.firstPrimitive; j < cl.firstPrimitive + cl.primitiveCount;
-               ++j) {
-            const double d = (rest[i] - rest[j]).squaredNorm();
+          for (std::uint32_t j = cl.firstPrimitive; j < cl.firstPrimitive + cl.primitiveCount; ++j) {
+            const double d = (rest_[i] - rest_[j]).squaredNorm();
             if (best < 0.0 || d < best) {
               best = d;
               ba = i;
               bb = j;
             }
           }
-        if (best >= 0.0) add(ba, bb, dMaxOf(ba, bb), firmnessFor(ba, bb));
+        if (best >= 0.0) add(ba, bb, dMax(ba, bb), firmnessFor(ba, bb));
       }
+    }
   }
 
+ private:
+  // A connection's firmness between components: the mean of the two components' bounds.
+  Firmness firmnessFor(std::uint32_t a, std::uint32_t b) const {
+    const Firmness fa = firmness_[scene_.componentOfPrimitive(a)];
+    const Firmness fb = firmness_[scene_.componentOfPrimitive(b)];
+    if (fa == fb) return fa;
+    return Firmness{0.5 * (fa.fMin + fb.fMin), 0.5 * (fa.fMax + fb.fMax)};
+  }
+  double dMax(std::uint32_t a, std::uint32_t b) {
+    return dmax_.get(scene_.primitives[a].potential, scene_.primitives[b].potential);
+  }
+  // Adds (a, b) unless it is a self pair or already connected.
+  void add(std::uint32_t a, std::uint32_t b, double dMax, const Firmness& f) {
+    if (a == b || index_.count(pairKey(a, b))) return;
+    Connection c;
+    c.a = a;
+    c.b = b;
+    c.dInit = (rest_[a] - rest_[b]).norm();
+    c.dMax = dMax;
+    c.firmness = f;
+    c.range = firmnessRange(c.dInit, c.dMax, f);
+    c.betweenComponents = scene_.componentOfPrimitive(a) != scene_.componentOfPrimitive(b);
+    index_.emplace(pairKey(a, b), connections_.size());
+    connections_.push_back(c);
+  }
+  // The scene primitive a connect names; ModelError when it does not exist.
+  std::uint32_t primitiveOf(int comp, int k, const ConnectDef& def) const {
+    const int nComp = static_cast<int>(scene_.components.size());
+    if (comp < 0 || comp >= nComp)
+      throw ModelError(fmt::format("{}: connect names component {} of a scene with {}",
+                                   def.location.str(), comp, nComp));
+    const SceneComponent& sc = scene_.components[comp];
+    if (k < 0 || static_cast<std::uint32_t>(k) >= sc.primitiveCount)
+      throw ModelError(fmt::format("{}: {} has no primitive {} (it has {}, counted from 0)",
+                                   def.location.str(), sc.name, k, sc.primitiveCount));
+    return sc.firstPrimitive + static_cast<std::uint32_t>(k);
+  }
+
+  const Scene& scene_;
+  const AnimParameters& params_;
+  const std::vector<Vec3> rest_;
+  DMaxCache dmax_;
+  std::vector<Connection>& connections_;
+  std::vector<Firmness> firmness_;               // per component
+  std::map<std::uint64_t, std::size_t> index_;  // unordered pair -> connection
+  std::set<std::uint64_t> joined_;               // component pairs joined by connects
+};
+
+}  // namespace
+
+CoherenceNetwork::CoherenceNetwork(const Scene& scene, const AnimParameters& params,
+                                   const std::vector<ConnectDef>& connects)
+    : adjacency_(scene.primitives.size()), iterations_(std::max(0, params.iterations)) {
+  NetworkBuilder builder(scene, params, connections_);
+  builder.addComponentNetworks();
+  builder.addConnects(connects);
+  if (params.connectAdjacent) builder.addAdjacentPairs();
   for (std::uint32_t k = 0; k < connections_.size(); ++k) {
-    const Connection& c = connections_[k];
-    adjacency_[c.a].push_back({c.b, k});
-    adjacency_[c.b].push_back({c.a, k});
+    adjacency_[connections_[k].a].push_back({connections_[k].b, k});
+    adjacency_[connections_[k].b].push_back({connections_[k].a, k});
+  }
+  warnRestPose(scene);
+}
+
+void CoherenceNetwork::warnRestPose(const Scene& scene) {
+  auto primName = [&](std::uint32_t i) {
+    const SceneComponent& sc = scene.components[scene.componentOfPrimitive(i)];
+    return fmt::format("{} primitive {}", sc.name, i - sc.firstPrimitive);
+  };
+  for (const Connection& c : connections_) {
     if (c.dInit > c.dMax)
       warnings_.push_back(
           fmt::format("{} - {}: rest distance {:.4g} exceeds the maximum coherence distance {:.4g}",
                       primName(c.a), primName(c.b), c.dInit, c.dMax));
   }
-  for (int comp = 0; comp < nComp; ++comp) {
-    const SceneComponent& sc = scene.components[static_cast<std::size_t>(comp)];
+  for (size_t comp = 0; comp < scene.components.size(); ++comp) {
+    const SceneComponent& sc = scene.components[comp];
     if (sc.primitiveCount < 2) continue;
     Components groups(sc.primitiveCount);
     for (const Connection& c : connections_)
-      if (!c.betweenComponents && scene.componentOfPrimitive(c.a) == comp)
+      if (!c.betweenComponents && scene.componentOfPrimitive(c.a) == static_cast<int>(comp))
         groups.join(c.a - sc.firstPrimitive, c.b - sc.firstPrimitive);
     const std::uint32_t g = groups.groups();
     if (g > 1)
@@ -257,9 +285,9 @@ int CoherenceNetwork::breachedCount(const std::vector<Vec3>& positions) const {
 PropagationReport CoherenceNetwork::propagate(std::vector<Vec3>& positions, std::uint32_t moved,
                                               const Vec3& delta) const {
   const std::size_t n = adjacency_.size();
-  if (positions.size() != n || moved >= n)
-    throw ModelError(fmt::format("coherence: {} positions and primitive {} for a network of {}",
-                                 positions.size(), moved, n));
+  CLAY_CHECK_MSG(positions.size() == n && moved < n,
+                 fmt::format("{} positions and primitive {} for a network of {}", positions.size(),
+                             moved, n));
   std::vector<int> depth(n, -1);
   std::vector<Vec3> old(positions);  // positions before this propagation
   std::vector<std::uint32_t> queue;

@@ -18,12 +18,9 @@
 
 namespace clay::anim {
 
-/// The point a connection measures from: the centre of a point generator, the midpoint of
-/// a segment. A segment follows its reference point by translation, so its length and
-/// direction never change under coherence.
-Vec3 referencePoint(const Primitive& p);
-
-/// referencePoint of every primitive, in order.
+/// The points connections measure from: each primitive's Primitive::referencePoint, in
+/// order. A segment follows its reference point by translation, so its length and direction
+/// never change under coherence.
 std::vector<Vec3> referencePoints(const std::vector<Primitive>& prims);
 
 /// Translates every primitive so that its reference point becomes positions[i] (world
@@ -109,6 +106,8 @@ class CoherenceNetwork {
   // Sweeps over the breached connections, projecting each back into its range (both
   // endpoints move, the driven primitive does not; see the .cpp). Returns sweeps run.
   int relax(std::vector<Vec3>& positions, std::uint32_t moved, const std::vector<int>& depth) const;
+  // The rest pose's problems (see warnings()).
+  void warnRestPose(const Scene& scene);
 
   std::vector<Connection> connections_;
   // Per primitive: (neighbour, connection index), in build order.

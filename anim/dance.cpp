@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/positioning.h"
 
@@ -62,10 +63,7 @@ Pose poseAt(const Scene& scene, const std::vector<MotionElement>& elements, int 
   for (const MotionElement& e : elements) {
     const double f = elementFraction(frame, e.first, e.last);
     for (const Movement& m : e.movements) {
-      if (m.component < 0 || static_cast<size_t>(m.component) >= n) {
-        throw ModelError("movement of component " + std::to_string(m.component) +
-                         ": the scene has " + std::to_string(n) + " components");
-      }
+      CLAY_CHECK(m.component >= 0 && static_cast<size_t>(m.component) < n);
       // An element that has not started contributes exactly nothing.
       if (f == 0.0) continue;
       const auto c = static_cast<size_t>(m.component);
@@ -81,11 +79,7 @@ Pose poseAt(const Scene& scene, const std::vector<MotionElement>& elements, int 
 
 void positionPosed(Scene& scene, const Pose& pose) {
   const size_t n = scene.components.size();
-  if (pose.movement.size() != n || pose.translation.size() != n) {
-    throw ModelError("pose of " + std::to_string(pose.movement.size()) + " movements and " +
-                     std::to_string(pose.translation.size()) + " translations for a scene of " +
-                     std::to_string(n) + " components");
-  }
+  CLAY_CHECK(pose.movement.size() == n && pose.translation.size() == n);
   for (const SceneObject& obj : scene.objects) {
     for (size_t k = 0; k < obj.order.size(); ++k) {
       const auto ci = static_cast<size_t>(obj.order[k]);

@@ -22,10 +22,6 @@ Vec3 rotateVector(const Vec3& v, const Mat4& m) {
   return transformPoint(v, m) - transformPoint(Vec3::Zero(), m);
 }
 
-Vec3 referencePoint(const Primitive& p) {
-  return p.generator == GeneratorKind::Segment ? Vec3(0.5 * (p.center + p.end)) : p.center;
-}
-
 // Bisects the segment from `out` (field < iso) to `in` (field >= iso) down to the
 // isosurface crossing; returns the midpoint of the last bracket.
 Vec3 bisect(const SceneField& field, Vec3 out, Vec3 in, double iso) {
@@ -155,7 +151,7 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
       warned = true;
       continue;
     }
-    const Vec3 g = referencePoint(parent);
+    const Vec3 g = parent.referencePoint();
     const double r = parent.radius();
     const double h = r / kSearchSteps;
     for (const Vec3& u : dirs) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "anim/distance_constraint.h"
+#include "core/check.h"
 #include "core/error.h"
 
 namespace clay::anim {
@@ -87,11 +88,7 @@ Vec3 lerp(const Vec3& a, const Vec3& b, double w) {
 }
 
 const Primitive& parentIn(const std::vector<Primitive>& prims, int index) {
-  if (index < 0 || static_cast<size_t>(index) >= prims.size()) {
-    throw ModelError("flesh parent primitive " + std::to_string(index) +
-                     " is not in the component layer (" + std::to_string(prims.size()) +
-                     " primitives)");
-  }
+  CLAY_CHECK(index >= 0 && static_cast<size_t>(index) < prims.size());
   return prims[static_cast<size_t>(index)];
 }
 

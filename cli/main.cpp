@@ -9,6 +9,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "render/libraries.h"
 #include "tet/libraries.h"
@@ -77,6 +78,10 @@ int main(int argc, char** argv) {
   } catch (const clay::Error& e) {
     std::cerr << "clay: " << e.what() << "\n";
     return kExitInputError;
+  } catch (const clay::InternalError& e) {
+    // A broken precondition: a bug in clay, whatever the input.
+    std::cerr << "clay: internal error: " << e.what() << "\n";
+    return kExitInternal;
   } catch (const std::bad_alloc&) {
     std::cerr << "clay: out of memory\n";
     return kExitResourceLimit;

@@ -64,7 +64,8 @@ struct BlendableDef {
 };
 
 /// `skin radius R cover C1 C2 ... end` (Fig 4.21): a coat of flesh of radius R over the
-/// listed components. Kept for the flesh layer; the foundation only checks the names.
+/// listed components. The model only checks the names; the flesh layer (anim/flesh.h)
+/// makes the coat.
 struct SkinDef {
   SourceLocation location;
   double radius = 0.0;

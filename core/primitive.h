@@ -33,6 +33,11 @@ struct Primitive {
   /// The parameter t in [0, 1] of the generator point closest to p: center + t (end -
   /// center); 0 for points.
   double closestParameter(const Vec3& p) const;
+  /// The point that stands for the primitive where it is moved as a whole (coherence,
+  /// flesh): the point generator, or the segment's midpoint.
+  Vec3 referencePoint() const {
+    return generator == GeneratorKind::Segment ? Vec3(0.5 * (center + end)) : center;
+  }
   /// The point of the generator closest to p.
   Vec3 closestPoint(const Vec3& p) const;
   /// Squared Euclidean distance from p to the generator (world units²).

@@ -143,7 +143,23 @@ class SceneBuilder {
     return {inst[static_cast<size_t>(instance - 1)]};
   }
 
+  // An object's component instances, appearance-graph edges, anchor and positioning
+  // order, checked step by step against its script.
   void buildObject(int o) {
+    indexDefinitions(o);
+    const Placements placements = countPlacements(o);
+    SceneObject sceneObj;
+    sceneObj.name = def(o).name;
+    addInstances(o, placements, sceneObj);
+    const std::vector<SourceLocation> edgeLocations = addEdges(o, placements, sceneObj);
+    chooseAnchor(o, sceneObj);
+    orderFromAnchor(o, edgeLocations, sceneObj);
+    addSkins(o);
+    scene_.objects.push_back(std::move(sceneObj));
+  }
+
+  // Component names, unique within the object, and which of them are joints.
+  void indexDefinitions(int o) {
     const ObjectDef& obj = def(o);
     ObjectState& st = objects_[static_cast<size_t>(o)];
     const size_t n = obj.components.size();
@@ -162,9 +178,17 @@ class SceneBuilder {
     for (const auto& j : obj.singleJoints) markJoint(o, j);
     for (const auto& a : obj.articulations) markJoint(o, a.joint);
     for (const auto& a : obj.attachments) markJoint(o, a.joint);
+  }
 
-    std::vector<int> betweenCount(n, 0);
+  // How many `between` lines place each joint, and which placement each line is.
+  struct Placements {
+    std::vector<int> betweenCount;    // per component definition
     std::vector<int> betweenOrdinal;  // per articulation: which instance of its joint
+  };
+  Placements countPlacements(int o) const {
+    const ObjectDef& obj = def(o);
+    Placements p;
+    p.betweenCount.assign(obj.components.size(), 0);
     for (const auto& a : obj.articulations) {
       const int la = requireLink(o, a.linkA, "`between`");
       const int lb = requireLink(o, a.linkB, "`between`");
@@ -174,24 +198,28 @@ class SceneBuilder {
                          "links",
                          a.joint.name, a.linkA.name));
       }
-      betweenOrdinal.push_back(betweenCount[static_cast<size_t>(lookupDef(o, a.joint))]++);
+      p.betweenOrdinal.push_back(p.betweenCount[static_cast<size_t>(lookupDef(o, a.joint))]++);
     }
     for (const auto& a : obj.attachments) {
       requireLink(o, a.link, "`attachedto`");
       const int j = lookupDef(o, a.joint);
-      if (betweenCount[static_cast<size_t>(j)] > 1) {
+      if (p.betweenCount[static_cast<size_t>(j)] > 1) {
         fail(a.location,
              fmt::format("joint '{}' is placed by {} `between` lines, so `attachedto` cannot "
                          "tell which placement to attach to; attach to a joint placed once",
-                         a.joint.name, betweenCount[static_cast<size_t>(j)]));
+                         a.joint.name, p.betweenCount[static_cast<size_t>(j)]));
       }
     }
+    return p;
+  }
 
-    SceneObject sceneObj;
-    sceneObj.name = obj.name;
-    for (size_t d = 0; d < n; ++d) {
+  // One scene component per link, and per placement of a joint (Object/joint#k).
+  void addInstances(int o, const Placements& placements, SceneObject& sceneObj) {
+    const ObjectDef& obj = def(o);
+    ObjectState& st = objects_[static_cast<size_t>(o)];
+    for (size_t d = 0; d < obj.components.size(); ++d) {
       const ComponentDef& c = obj.components[d];
-      const int count = st.isJoint[d] ? std::max(1, betweenCount[d]) : 1;
+      const int count = st.isJoint[d] ? std::max(1, placements.betweenCount[d]) : 1;
       for (int k = 0; k < count; ++k) {
         SceneComponent sc;
         sc.name = count == 1 ? fmt::format("{}/{}", obj.name, c.name)
@@ -207,14 +235,20 @@ class SceneBuilder {
         sceneObj.components.push_back(index);
       }
     }
+  }
 
+  // The appearance graph's edges; returns where each was written.
+  std::vector<SourceLocation> addEdges(int o, const Placements& placements,
+                                       SceneObject& sceneObj) const {
+    const ObjectDef& obj = def(o);
+    const ObjectState& st = objects_[static_cast<size_t>(o)];
     std::vector<SourceLocation> edgeLocations;
     auto instanceOf = [&](const NameRef& ref, int ordinal) {
       return st.instances[static_cast<size_t>(lookupDef(o, ref))][static_cast<size_t>(ordinal)];
     };
     for (size_t i = 0; i < obj.articulations.size(); ++i) {
       const auto& a = obj.articulations[i];
-      const int j = instanceOf(a.joint, betweenOrdinal[i]);
+      const int j = instanceOf(a.joint, placements.betweenOrdinal[i]);
       sceneObj.edges.push_back({j, instanceOf(a.linkA, 0), a.tA});
       sceneObj.edges.push_back({j, instanceOf(a.linkB, 0), a.tB});
       edgeLocations.push_back(a.linkA.location);
@@ -224,7 +258,12 @@ class SceneBuilder {
       sceneObj.edges.push_back({instanceOf(a.joint, 0), instanceOf(a.link, 0), a.t});
       edgeLocations.push_back(a.link.location);
     }
+    return edgeLocations;
+  }
 
+  // The anchor: the `anchor` line's component, or the only component.
+  void chooseAnchor(int o, SceneObject& sceneObj) const {
+    const ObjectDef& obj = def(o);
     if (obj.anchor) {
       const auto inst = resolveInstances(o, obj.anchor->component, false);
       if (inst.size() != 1) {
@@ -243,7 +282,13 @@ class SceneBuilder {
                                      "`anchor COMPONENT (x,y,z)` before its `end`",
                                      obj.name, sceneObj.components.size()));
     }
+  }
 
+  // The positioning order (3.2.3): the graph must be a tree reaching every component.
+  void orderFromAnchor(int o, const std::vector<SourceLocation>& edgeLocations,
+                       SceneObject& sceneObj) const {
+    const ObjectDef& obj = def(o);
+    const ObjectState& st = objects_[static_cast<size_t>(o)];
     const Traversal tr = traverseFromAnchor(sceneObj);
     if (!tr.cycleEdges.empty()) {
       const int e = tr.cycleEdges.front();
@@ -256,7 +301,7 @@ class SceneBuilder {
     }
     std::vector<bool> reached(scene_.components.size(), false);
     for (int c : tr.order) reached[static_cast<size_t>(c)] = true;
-    for (size_t d = 0; d < n; ++d) {
+    for (size_t d = 0; d < obj.components.size(); ++d) {
       for (int c : st.instances[d]) {
         if (!reached[static_cast<size_t>(c)]) {
           fail(obj.components[d].location,
@@ -270,8 +315,10 @@ class SceneBuilder {
     sceneObj.order = tr.order;
     sceneObj.parent = tr.parent;
     sceneObj.parentEdge = tr.parentEdge;
+  }
 
-    for (const auto& skin : obj.skins) {
+  void addSkins(int o) {
+    for (const auto& skin : def(o).skins) {
       SceneSkin s;
       s.object = o;
       s.radius = skin.radius;
@@ -280,7 +327,6 @@ class SceneBuilder {
       }
       scene_.skins.push_back(s);
     }
-    scene_.objects.push_back(std::move(sceneObj));
   }
 
   void addBlending(int o) {

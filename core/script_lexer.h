@@ -1,5 +1,5 @@
-// Tokens of Clay's script languages (the thesis's modelling language, and the animation
-// language later): words, numbers, parentheses and commas. Newlines are not significant;
+// Tokens of Clay's script languages (the thesis's modelling language and the animation
+// language of anim/): words, numbers, parentheses and commas. Newlines are not significant;
 // `#` at the start of a word begins a comment to the end of the line (so instance names
 // such as `groin#2` stay one word).
 #pragma once

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 
@@ -67,9 +68,7 @@ void writeAtomically(const std::string& path, Body&& body) {
 void checkMesh(const TriangleMesh& mesh) {
   const size_t n = mesh.points.size();
   auto check = [n](size_t size, const char* what) {
-    if (size != 0 && size != n) {
-      throw ModelError(fmt::format("mesh has {} {} for {} points", size, what, n));
-    }
+    CLAY_CHECK_MSG(size == 0 || size == n, fmt::format("mesh has {} {} for {} points", size, what, n));
   };
   check(mesh.normals.size(), "normals");
   check(mesh.colours.size(), "colours");
@@ -77,7 +76,7 @@ void checkMesh(const TriangleMesh& mesh) {
   if (n > 0xffffffffu) throw ModelError(fmt::format("mesh has too many points ({})", n));
   for (const auto& t : mesh.triangles) {
     for (std::uint32_t v : t) {
-      if (v >= n) throw ModelError(fmt::format("mesh triangle index {} >= {} points", v, n));
+      CLAY_CHECK_MSG(v < n, fmt::format("triangle index {} of a mesh of {} points", v, n));
     }
   }
 }

@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "render/embree_mesh.h"
 #include "render/pixel_loop.h"
@@ -86,10 +87,8 @@ void validate(const TriangleMesh& mesh, const RenderOptions& options) {
   validateRenderOptions(options);
   const std::size_t n = mesh.points.size();
   auto checkCount = [n](std::size_t count, const char* what) {
-    if (count != 0 && count != n) {
-      throw ModelError(std::string("render: the mesh has ") + std::to_string(count) + " " + what +
-                       " for " + std::to_string(n) + " points");
-    }
+    CLAY_CHECK_MSG(count == 0 || count == n,
+                   std::to_string(count) + " " + what + " for " + std::to_string(n) + " points");
   };
   checkCount(mesh.normals.size(), "normals");
   checkCount(mesh.colours.size(), "colours");
@@ -140,9 +139,8 @@ RenderedImage renderMesh(const TriangleMesh& mesh, const RenderOptions& options,
 RenderedImage renderMesh(const EmbreeMesh& scene, const TriangleMesh& mesh,
                          const RenderOptions& options, RenderStats* stats) {
   validate(mesh, options);
-  if (scene.triangleCount() != mesh.triangles.size()) {
-    throw ModelError("render: the ray tracing scene was built from another mesh");
-  }
+  CLAY_CHECK_MSG(scene.triangleCount() == mesh.triangles.size(),
+                 "the ray tracing scene was built from this mesh");
   const auto start = std::chrono::steady_clock::now();
   const Shader shader(scene, mesh, options);
   return renderPixels(

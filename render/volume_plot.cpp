@@ -69,8 +69,6 @@ double niceStep(double span, int ticks) {
   return 10.0 * p;
 }
 
-}  // namespace
-
 RenderedImage volumePlot(const std::vector<int>& frames, const std::vector<PlotSeries>& series,
                          int width, int height) {
   Canvas c(width, height);
@@ -102,11 +100,13 @@ RenderedImage volumePlot(const std::vector<int>& frames, const std::vector<PlotS
   return std::move(c).image();
 }
 
+}  // namespace
+
 void writeVolumePlot(const std::string& path, const std::vector<int>& frames,
                      const std::vector<PlotSeries>& series) {
   ImageWriteOptions options;
   options.opaque = true;
-  writeImage(path, volumePlot(frames, series), options);
+  writeImage(path, volumePlot(frames, series, 800, 450), options);
 }
 
 std::string plotColourName(size_t i) {

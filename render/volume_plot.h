@@ -14,14 +14,11 @@ struct PlotSeries {
   std::vector<double> values;  ///< One per frame of the plot.
 };
 
-/// The plot: one polyline per series over `frames` (x) against value (y), on axes with a
-/// tick per frame (up to 20) and grid lines at round values; the y range starts at 0 so
-/// that relative drifts read true. No text: the caller prints the legend
-/// (plotColourName). Precondition: every series has frames.size() values.
-RenderedImage volumePlot(const std::vector<int>& frames, const std::vector<PlotSeries>& series,
-                         int width = 800, int height = 450);
-
-/// volumePlot written to `path` (writeImage). Throws IoError.
+/// Writes the plot to `path` (writeImage), 800x450: one polyline per series over `frames`
+/// (x) against value (y), on axes with a tick per frame (up to 20) and grid lines at round
+/// values; the y range starts at 0 so that relative drifts read true. No text: the caller
+/// prints the legend (plotColourName). Precondition: every series has frames.size() values.
+/// Throws IoError.
 void writeVolumePlot(const std::string& path, const std::vector<int>& frames,
                      const std::vector<PlotSeries>& series);
 

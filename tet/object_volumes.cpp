@@ -9,9 +9,14 @@
 
 namespace clay::tet {
 
+namespace {
+
+// "Dancer" from "Dancer/l_thigh" (the text before the first '/').
 std::string objectOf(const std::string& componentName) {
   return componentName.substr(0, componentName.find('/'));
 }
+
+}  // namespace
 
 std::vector<ObjectVolume> objectVolumes(const openvdb::FloatGrid& density,
                                         const openvdb::Int32Grid& component,

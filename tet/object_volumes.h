@@ -31,7 +31,4 @@ std::vector<ObjectVolume> objectVolumes(const openvdb::FloatGrid& density,
                                         const std::vector<std::string>& componentNames, double iso,
                                         const TetOptions& tetOptions);
 
-/// "Dancer" from "Dancer/l_thigh" (the text before the first '/').
-std::string objectOf(const std::string& componentName);
-
 }  // namespace clay::tet

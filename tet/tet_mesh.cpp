@@ -16,6 +16,7 @@
 #include <system_error>
 #include <utility>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "tet/tetgen_process.h"
@@ -303,10 +304,7 @@ TetStats tetStats(const TetMesh& mesh) {
 }
 
 void writeTetGenFiles(const std::string& basePath, const TetMesh& mesh) {
-  if (!mesh.tetRegion.empty() && mesh.tetRegion.size() != mesh.tets.size()) {
-    throw ModelError(fmt::format("tet mesh has {} region entries for {} tets",
-                                 mesh.tetRegion.size(), mesh.tets.size()));
-  }
+  CLAY_CHECK(mesh.tetRegion.empty() || mesh.tetRegion.size() == mesh.tets.size());
   // Both files are written whole before either replaces its old version.
   io::AtomicFile nodes(basePath + ".node"), elements(basePath + ".ele");
   writeNodes(nodes, mesh);

@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/check.h"
 #include "core/colour.h"
 #include "core/error.h"
 
@@ -296,9 +297,147 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
   return props;
 }
 
-void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyle& style) {
-  for (const auto& p : sliceProps(r, style)) renderer->AddViewProp(p);
+namespace {
+
+// The plane-coordinate box the plot shows: [aMin, aMax] x [bMin, bMax] (world units).
+struct PlotBox {
+  double aMin, aMax, bMin, bMax, px;
+  explicit PlotBox(const vdb::SliceWindow& w)
+      : aMin(w.aMin),
+        aMax(w.aMin + w.width * w.pixel),
+        bMin(w.bMax - w.height * w.pixel),
+        bMax(w.bMax),
+        px(w.pixel) {}
+};
+
+// A parallel camera mapping plane coordinates onto the image so that the raster covers the
+// plot rectangle pixel for pixel.
+void placeCamera(vtkRenderer* renderer, const PlotBox& b, const SliceStyle& style) {
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  const double cx = b.aMin - kLeft * b.px + 0.5 * style.width * b.px;
+  const double cy = b.bMin - kBottom * b.px + 0.5 * style.height * b.px;
+  camera->SetFocalPoint(cx, cy, 0);
+  camera->SetPosition(cx, cy, 10);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(0.5 * style.height * b.px);
+  camera->SetClippingRange(1, 100);
 }
+
+// An axis from the first to the last "nice" tick inside [lo, hi], so that every label
+// stands where its value is (VTK's label adjustment would relabel the same line).
+void addAxis(vtkRenderer* renderer, const PlotBox& b, bool horizontal, double lo, double hi,
+             const std::string& title) {
+  const double step = niceLength(hi - lo);
+  const double first = std::ceil(lo / step - 1e-9) * step;
+  const double last = std::floor(hi / step + 1e-9) * step;
+  const int labels = int(std::lround((last - first) / step)) + 1;
+  vtkNew<vtkAxisActor2D> a;
+  a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  a->GetPosition2Coordinate()->SetCoordinateSystemToWorld();
+  if (horizontal) {
+    a->GetPositionCoordinate()->SetValue(first, b.bMin, 0);
+    a->GetPosition2Coordinate()->SetValue(last, b.bMin, 0);
+    a->SetRange(first, last);
+  } else {  // downwards, so that the ticks face outwards
+    a->GetPositionCoordinate()->SetValue(b.aMin, last, 0);
+    a->GetPosition2Coordinate()->SetValue(b.aMin, first, 0);
+    a->SetRange(last, first);
+  }
+  a->SetTitle(title.c_str());
+  a->SetNumberOfLabels(std::max(2, labels));
+  a->AdjustLabelsOff();
+  a->SetLabelFormat("%g");
+  a->SetFontFactor(0.9);
+  a->GetProperty()->SetColor(0, 0, 0);
+  a->GetLabelTextProperty()->SetColor(0, 0, 0);
+  a->GetTitleTextProperty()->SetColor(0, 0, 0);
+  a->GetLabelTextProperty()->ShadowOff();
+  a->GetTitleTextProperty()->ShadowOff();
+  renderer->AddViewProp(a);
+}
+
+// Both axes, a thin frame round the plot and a scale bar in its lower right corner.
+void addAxes(vtkRenderer* renderer, const PlotBox& b, const SliceStyle& style) {
+  addAxis(renderer, b, true, b.aMin, b.aMax, style.horizontalLabel);
+  addAxis(renderer, b, false, b.bMin, b.bMax, style.verticalLabel);
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    const double c[5][2] = {
+        {b.aMin, b.bMin}, {b.aMax, b.bMin}, {b.aMax, b.bMax}, {b.aMin, b.bMax}, {b.aMin, b.bMin}};
+    vtkIdType ids[5];
+    for (int k = 0; k < 5; ++k) ids[k] = points->InsertNextPoint(c[k][0], c[k][1], 0);
+    cells->InsertNextCell(5, ids);
+    vtkNew<vtkPolyData> frame;
+    frame->SetPoints(points);
+    frame->SetLines(cells);
+    renderer->AddActor(lineActor(frame, Vec3(0.55, 0.55, 0.55), 1, 0.04));
+  }
+  const double px = b.px;
+  const double len = niceLength(b.aMax - b.aMin);
+  const double x1 = b.aMax - 12 * px, x0 = x1 - len, y = b.bMin + 14 * px;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType bar[2] = {points->InsertNextPoint(x0, y, 0), points->InsertNextPoint(x1, y, 0)};
+  cells->InsertNextCell(2, bar);
+  for (const double x : {x0, x1}) {
+    const vtkIdType tick[2] = {points->InsertNextPoint(x, y - 4 * px, 0),
+                               points->InsertNextPoint(x, y + 4 * px, 0)};
+    cells->InsertNextCell(2, tick);
+  }
+  vtkNew<vtkPolyData> lines;
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  renderer->AddActor(lineActor(lines, Vec3(0, 0, 0), 2, 0.05));
+  renderer->AddViewProp(text(fmt::format("{:g}", len), 14, 0.5 * (x0 + x1), y + 6 * px, true, 1));
+}
+
+// Swatches and names of the components present in the slice, in component order, in display
+// coordinates down the right margin (vtkLegendBoxActor writes each name in its swatch's
+// colour, unreadable for light components). At most 24 lines.
+void addLegend(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyle& style) {
+  std::vector<int> present;
+  for (std::size_t c = 0; c < r.names.size(); ++c) {
+    if (std::find(r.winner.begin(), r.winner.end(), int(c)) != r.winner.end()) {
+      present.push_back(int(c));
+    }
+  }
+  const int shown = std::min<int>(int(present.size()), 24);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  const int x0 = style.width - rightMargin(style) + 12;
+  for (int e = 0; e < shown; ++e) {
+    const int y = style.height - kTop - 20 * (e + 1);
+    const Vec3& lin = r.colours[std::size_t(present[std::size_t(e)])];
+    vtkIdType ids[4];
+    const int corners[4][2] = {{0, 0}, {14, 0}, {14, 14}, {0, 14}};
+    for (int c = 0; c < 4; ++c) {
+      ids[c] = points->InsertNextPoint(x0 + corners[c][0], y + corners[c][1], 0);
+    }
+    quads->InsertNextCell(4, ids);
+    colours->InsertNextTuple3(byte(linearToSrgb(lin.x())), byte(linearToSrgb(lin.y())),
+                              byte(linearToSrgb(lin.z())));
+    const std::string name = e == 23 && present.size() > 24
+                                 ? fmt::format("... {} more", present.size() - 23)
+                                 : r.names[std::size_t(present[std::size_t(e)])];
+    renderer->AddViewProp(text(name, 14, x0 + 22, y, false));
+  }
+  vtkNew<vtkPolyData> swatches;
+  swatches->SetPoints(points);
+  swatches->SetPolys(quads);
+  swatches->GetCellData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(swatches);
+  mapper->SetScalarModeToUseCellData();
+  vtkNew<vtkActor2D> legend;
+  legend->SetMapper(mapper);
+  renderer->AddViewProp(legend);
+}
+
+}  // namespace
 
 void requireDisplay(const char* what) {
   const char* d = std::getenv("DISPLAY");
@@ -312,137 +451,18 @@ void requireDisplay(const char* what) {
 render::RenderedImage renderSlice(const vdb::SliceRaster& r, const SliceStyle& style) {
   requireDisplay("slice");
   const auto plot = plotSize(style);
-  if (r.window.width != plot[0] || r.window.height != plot[1]) {
-    throw ModelError("slice: the raster does not have the style's plot size");
-  }
-  const auto& w = r.window;
-  const double px = w.pixel, aMax = w.aMin + w.width * px, bMin = w.bMax - w.height * px;
+  CLAY_CHECK_MSG(r.window.width == plot[0] && r.window.height == plot[1],
+                 "the raster has the style's plot size");
+  const PlotBox box(r.window);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
-  addSliceActors(renderer, r, style);
-  // The camera maps plane coordinates onto the image so that the raster covers the plot
-  // rectangle pixel for pixel.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  const double cx = w.aMin - kLeft * px + 0.5 * style.width * px;
-  const double cy = bMin - kBottom * px + 0.5 * style.height * px;
-  camera->SetFocalPoint(cx, cy, 0);
-  camera->SetPosition(cx, cy, 10);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(0.5 * style.height * px);
-  camera->SetClippingRange(1, 100);
-  if (style.axes) {
-    // Axes from the first to the last "nice" tick inside the plot, so that every label
-    // stands where its value is (VTK's label adjustment would relabel the same line).
-    auto axis = [&](bool horizontal, double lo, double hi, const std::string& title) {
-      const double step = niceLength(hi - lo);
-      const double first = std::ceil(lo / step - 1e-9) * step;
-      const double last = std::floor(hi / step + 1e-9) * step;
-      const int labels = int(std::lround((last - first) / step)) + 1;
-      vtkNew<vtkAxisActor2D> a;
-      a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-      a->GetPosition2Coordinate()->SetCoordinateSystemToWorld();
-      if (horizontal) {
-        a->GetPositionCoordinate()->SetValue(first, bMin, 0);
-        a->GetPosition2Coordinate()->SetValue(last, bMin, 0);
-        a->SetRange(first, last);
-      } else {  // downwards, so that the ticks face outwards
-        a->GetPositionCoordinate()->SetValue(w.aMin, last, 0);
-        a->GetPosition2Coordinate()->SetValue(w.aMin, first, 0);
-        a->SetRange(last, first);
-      }
-      a->SetTitle(title.c_str());
-      a->SetNumberOfLabels(std::max(2, labels));
-      a->AdjustLabelsOff();
-      a->SetLabelFormat("%g");
-      a->SetFontFactor(0.9);
-      a->GetProperty()->SetColor(0, 0, 0);
-      a->GetLabelTextProperty()->SetColor(0, 0, 0);
-      a->GetTitleTextProperty()->SetColor(0, 0, 0);
-      a->GetLabelTextProperty()->ShadowOff();
-      a->GetTitleTextProperty()->ShadowOff();
-      renderer->AddViewProp(a);
-    };
-    axis(true, w.aMin, aMax, style.horizontalLabel);
-    axis(false, bMin, w.bMax, style.verticalLabel);
-    {
-      // A thin frame round the plot.
-      vtkNew<vtkPoints> points;
-      vtkNew<vtkCellArray> cells;
-      const double c[5][2] = {
-          {w.aMin, bMin}, {aMax, bMin}, {aMax, w.bMax}, {w.aMin, w.bMax}, {w.aMin, bMin}};
-      vtkIdType ids[5];
-      for (int k = 0; k < 5; ++k) ids[k] = points->InsertNextPoint(c[k][0], c[k][1], 0);
-      cells->InsertNextCell(5, ids);
-      vtkNew<vtkPolyData> frame;
-      frame->SetPoints(points);
-      frame->SetLines(cells);
-      renderer->AddActor(lineActor(frame, Vec3(0.55, 0.55, 0.55), 1, 0.04));
-    }
-    // Scale bar in the plot's lower right corner.
-    const double len = niceLength(aMax - w.aMin);
-    const double x1 = aMax - 12 * px, x0 = x1 - len, y = bMin + 14 * px;
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> cells;
-    const vtkIdType bar[2] = {points->InsertNextPoint(x0, y, 0), points->InsertNextPoint(x1, y, 0)};
-    cells->InsertNextCell(2, bar);
-    for (const double x : {x0, x1}) {
-      const vtkIdType tick[2] = {points->InsertNextPoint(x, y - 4 * px, 0),
-                                 points->InsertNextPoint(x, y + 4 * px, 0)};
-      cells->InsertNextCell(2, tick);
-    }
-    vtkNew<vtkPolyData> lines;
-    lines->SetPoints(points);
-    lines->SetLines(cells);
-    renderer->AddActor(lineActor(lines, Vec3(0, 0, 0), 2, 0.05));
-    renderer->AddViewProp(text(fmt::format("{:g}", len), 14, 0.5 * (x0 + x1), y + 6 * px, true, 1));
-  }
+  for (const auto& p : sliceProps(r, style)) renderer->AddViewProp(p);
+  placeCamera(renderer, box, style);
+  if (style.axes) addAxes(renderer, box, style);
   if (!style.title.empty()) {
     renderer->AddViewProp(text(style.title, 18, kLeft, style.height - kTop + 10, false));
   }
-  if (style.legend) {
-    // Components present in the slice, in component order.
-    std::vector<int> present;
-    for (std::size_t c = 0; c < r.names.size(); ++c) {
-      if (std::find(r.winner.begin(), r.winner.end(), int(c)) != r.winner.end()) {
-        present.push_back(int(c));
-      }
-    }
-    const int shown = std::min<int>(int(present.size()), 24);
-    // Swatches and names in display coordinates down the right margin (vtkLegendBoxActor
-    // writes each name in its swatch's colour, unreadable for light components).
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> quads;
-    vtkNew<vtkUnsignedCharArray> colours;
-    colours->SetNumberOfComponents(3);
-    const int x0 = style.width - rightMargin(style) + 12;
-    for (int e = 0; e < shown; ++e) {
-      const int y = style.height - kTop - 20 * (e + 1);
-      const Vec3& lin = r.colours[std::size_t(present[std::size_t(e)])];
-      vtkIdType ids[4];
-      const int corners[4][2] = {{0, 0}, {14, 0}, {14, 14}, {0, 14}};
-      for (int c = 0; c < 4; ++c) {
-        ids[c] = points->InsertNextPoint(x0 + corners[c][0], y + corners[c][1], 0);
-      }
-      quads->InsertNextCell(4, ids);
-      colours->InsertNextTuple3(byte(linearToSrgb(lin.x())), byte(linearToSrgb(lin.y())),
-                                byte(linearToSrgb(lin.z())));
-      const std::string name = e == 23 && present.size() > 24
-                                   ? fmt::format("... {} more", present.size() - 23)
-                                   : r.names[std::size_t(present[std::size_t(e)])];
-      renderer->AddViewProp(text(name, 14, x0 + 22, y, false));
-    }
-    vtkNew<vtkPolyData> swatches;
-    swatches->SetPoints(points);
-    swatches->SetPolys(quads);
-    swatches->GetCellData()->SetScalars(colours);
-    vtkNew<vtkPolyDataMapper2D> mapper;
-    mapper->SetInputData(swatches);
-    mapper->SetScalarModeToUseCellData();
-    vtkNew<vtkActor2D> legend;
-    legend->SetMapper(mapper);
-    renderer->AddViewProp(legend);
-  }
+  if (style.legend) addLegend(renderer, r, style);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);

@@ -15,7 +15,6 @@
 #include "render/render.h"
 #include "vdb/slice_raster.h"
 
-class vtkRenderer;
 
 namespace clay::viewer {
 
@@ -38,10 +37,6 @@ std::array<int, 2> plotSize(const SliceStyle& style);
 /// contact field, kept where both components' inside regions are within a pixel.
 std::vector<std::array<Eigen::Vector2d, 2>> contactSegments(const vdb::SliceRaster& raster,
                                                             std::size_t pair);
-
-/// Adds the slice's actors (fills or field map, contours, contacts, outlines) to
-/// `renderer`, drawn in plane coordinates on z = 0 (use a parallel camera looking down -z).
-void addSliceActors(vtkRenderer* renderer, const vdb::SliceRaster& raster, const SliceStyle& style);
 
 /// Renders the whole picture off screen: style.width x style.height, row 0 at the top,
 /// linear RGB with alpha 1 (for render::writeImage). Precondition: the raster's window has

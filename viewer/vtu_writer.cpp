@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 
@@ -85,9 +86,7 @@ vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& 
     offsets->SetValue(t, 4 * t);
     for (int k = 0; k < 4; ++k) {
       const std::uint32_t v = mesh.tets[size_t(t)][size_t(k)];
-      if (v >= mesh.points.size()) {
-        throw ModelError(fmt::format("tet {} refers to point {} of {}", t, v, mesh.points.size()));
-      }
+      CLAY_CHECK(v < mesh.points.size());
       connectivity->SetValue(4 * t + k, vtkIdType(v));
     }
   }
@@ -97,10 +96,7 @@ vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& 
   grid->SetCells(VTK_TETRA, cells);
 
   for (const auto& [name, values] : cellData) {
-    if (values.size() != mesh.tets.size()) {
-      throw ModelError(fmt::format("cell array \"{}\" has {} values for {} tets", name,
-                                   values.size(), mesh.tets.size()));
-    }
+    CLAY_CHECK_MSG(values.size() == mesh.tets.size(), "cell array " + name + " has a value per tet");
     vtkNew<vtkDoubleArray> array;
     array->SetName(name.c_str());
     array->SetNumberOfValues(tetCount);
@@ -108,10 +104,7 @@ vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& 
     grid->GetCellData()->AddArray(array);
   }
   if (!mesh.tetRegion.empty()) {
-    if (mesh.tetRegion.size() != mesh.tets.size()) {
-      throw ModelError(fmt::format("tet mesh has {} region entries for {} tets",
-                                   mesh.tetRegion.size(), mesh.tets.size()));
-    }
+    CLAY_CHECK(mesh.tetRegion.size() == mesh.tets.size());
     vtkNew<vtkIntArray> region;
     region->SetName(kRegionArray);
     region->SetNumberOfValues(tetCount);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/field.h"
 #include "tests/core/test_support.h"
@@ -225,7 +226,7 @@ TEST(Coherence, FarMoveDragsTheChainAndKeepsItBlended) {
   EXPECT_EQ(r.breached, 0);
   EXPECT_EQ(r.iterations, 0);
   EXPECT_EQ(pos[0], Vec3(-10, 3, 0));
-  EXPECT_THROW(net.propagate(pos, 6, Vec3::Zero()), ModelError);
+  EXPECT_THROW(net.propagate(pos, 6, Vec3::Zero()), InternalError);
   moveToReferencePoints(s.primitives, pos);
   const SceneField field(s);
   for (const Connection& c : net.connections()) {
@@ -387,7 +388,7 @@ TEST(Coherence, SegmentsMeasureFromTheirMidpoint) {
   const Potential p(PotentialKind::Pov, 1.0, 1.0);
   std::vector<Primitive> prims = {Primitive::segment(Vec3(0, 0, 0), Vec3(2, 0, 0), p),
                                   Primitive::point(Vec3(1, 1, 1), p)};
-  EXPECT_EQ(referencePoint(prims[0]), Vec3(1, 0, 0));
+  EXPECT_EQ(prims[0].referencePoint(), Vec3(1, 0, 0));
   moveToReferencePoints(prims, {Vec3(1, 5, 0), Vec3(0, 0, 0)});
   EXPECT_EQ(prims[0].center, Vec3(0, 5, 0));
   EXPECT_EQ(prims[0].end, Vec3(2, 5, 0));

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/positioning.h"
 #include "tests/core/test_support.h"
@@ -309,10 +310,10 @@ end)");
              Vec3(0, -6, 0));
 }
 
-TEST_F(DanceOnDancer, RejectsBadInput) {
-  EXPECT_THROW(positionPosed(scene_, neutralPose(3)), ModelError);
+TEST_F(DanceOnDancer, BrokenPreconditionsAndBadTimesAreRefused) {
+  EXPECT_THROW(positionPosed(scene_, neutralPose(3)), InternalError);
   EXPECT_THROW(poseAt(scene_, {element(1, 2, {movement(MovementKind::Rotatory, 1000, {10})})}, 1),
-               ModelError);
+               InternalError);
   EXPECT_THROW(poseAt(scene_, {element(3, 2, {})}, 1), ModelError);
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "anim/flesh.h"
 #include "tests/anim/flesh_test_support.h"
@@ -363,7 +364,7 @@ TEST(FleshMotion, BadParametersThrow) {
   p.ljN = 2;
   EXPECT_THROW(FleshSimulator(FleshLayer{}, p, FleshMotion::Physical), ModelError);
   FleshSimulator sim(singleFlesh(Vec3(3, 0, 0), {1, 4}), {}, FleshMotion::Geometric);
-  EXPECT_THROW(sim.step({}, {}), ModelError);
+  EXPECT_THROW(sim.step({}, {}), InternalError);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
@@ -177,14 +178,14 @@ TEST_F(MeshIo, ReplacesAnExistingFileWhole) {
   EXPECT_EQ(entries(dir), std::vector<std::string>{"a.ply"});
 }
 
-TEST_F(MeshIo, InconsistentMeshesAreRejectedBeforeWriting) {
+TEST_F(MeshIo, InconsistentMeshesAreInternalErrorsBeforeWriting) {
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 3}};
-  EXPECT_THROW(io::writePly(file("a.ply"), mesh), ModelError);
+  EXPECT_THROW(io::writePly(file("a.ply"), mesh), InternalError);
   mesh.triangles = {{0, 1, 2}};
   mesh.normals = {{0, 0, 1}};
-  EXPECT_THROW(io::writeObj(file("a.obj"), mesh), ModelError);
+  EXPECT_THROW(io::writeObj(file("a.obj"), mesh), InternalError);
   EXPECT_TRUE(entries(dir).empty());
 }
 

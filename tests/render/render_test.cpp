@@ -9,6 +9,7 @@
 #include <cstring>
 #include <map>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "render/embree_mesh.h"
 
@@ -315,7 +316,7 @@ TEST(RenderMesh, InvalidInputsAreRejected) {
   EXPECT_THROW(renderMesh(mesh, o), ModelError);
   o = sphereView(10);
   mesh.colours.assign(3, Vec3(1, 0, 0));
-  EXPECT_THROW(renderMesh(mesh, o), ModelError);
+  EXPECT_THROW(renderMesh(mesh, o), InternalError);
   mesh.colours.clear();
   o.camera.width = 1 << 14;
   o.camera.height = 1 << 14;

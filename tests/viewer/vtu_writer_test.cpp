@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace clay::viewer {
@@ -80,13 +81,13 @@ TEST(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(VtuWriter, BadInputIsAModelError) {
+TEST(VtuWriter, InconsistentMeshIsAnInternalError) {
   const fs::path dir = scratchDir("clay-vtu-bad");
   const std::string path = (dir / "m.vtu").string();
-  EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), ModelError);
+  EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), InternalError);
   tet::TetMesh broken = twoTets();
   broken.tets[1][3] = 99;
-  EXPECT_THROW(writeVtu(path, broken), ModelError);
+  EXPECT_THROW(writeVtu(path, broken), InternalError);
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
 }
