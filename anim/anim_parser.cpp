@@ -336,7 +336,7 @@ void AnimParser::strandStatement(const Token& kw) {
     if (!seen[i]) {
       ts_.fail(ts_.peek(),
                fmt::format("expected `{}` to complete the `strand` on '{}', found {}", kRequired[i],
-                           scene_.components[static_cast<size_t>(d.component)].name,
+                           scene_.components[d.component].name,
                            describe(ts_.peek())));
     }
   }

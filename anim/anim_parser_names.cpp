@@ -32,8 +32,8 @@ Words AnimParser::objectNames() const {
 
 Words AnimParser::componentCandidates(int o) const {
   Words names;
-  for (int c : scene_.objects[static_cast<size_t>(o)].components) {
-    const SceneComponent& sc = scene_.components[static_cast<size_t>(c)];
+  for (int c : scene_.objects[o].components) {
+    const SceneComponent& sc = scene_.components[c];
     const std::string base = baseName(sc);
     if (!contains(names, base)) names.push_back(base);
     if (sc.name.find('#') != std::string::npos)
@@ -83,10 +83,10 @@ std::vector<int> AnimParser::components(std::string_view what, bool single) {
     instance = std::stoul(digits);
     name = name.substr(0, hash);
   }
-  const SceneObject& obj = scene_.objects[static_cast<size_t>(object)];
+  const SceneObject& obj = scene_.objects[object];
   std::vector<int> found;
   for (int c : obj.components) {
-    if (baseName(scene_.components[static_cast<size_t>(c)]) == name) found.push_back(c);
+    if (baseName(scene_.components[c]) == name) found.push_back(c);
   }
   if (found.empty()) {
     if (slash == std::string::npos && hash == std::string::npos && isStatementWord(name)) {
@@ -109,7 +109,7 @@ std::vector<int> AnimParser::components(std::string_view what, bool single) {
 }
 
 int AnimParser::primitiveIndex(int component) {
-  const SceneComponent& c = scene_.components[static_cast<size_t>(component)];
+  const SceneComponent& c = scene_.components[component];
   const auto count = static_cast<double>(c.primitiveCount);
   const Token t = number(fmt::format("the index of a primitive of '{}'", c.name));
   if (t.number != std::floor(t.number)) {

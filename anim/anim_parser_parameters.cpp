@@ -11,7 +11,7 @@
 namespace clay::anim::detail {
 namespace {
 
-// The same names as core/knobs.h, kept here so the parser does not depend on the module
+// The same names as anim/knobs.h, kept here so the parser does not depend on the module
 // that applies the knobs. Knob's enumerators are in this order.
 std::optional<Knob> knobFromName(std::string_view name) {
   for (size_t i = 0; i < kKnobNames.size(); ++i) {

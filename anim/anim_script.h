@@ -1,7 +1,7 @@
 // An animation script (thesis 4.8, with Clay's extensions; docs/animation-language.md):
 // motion elements of dance-notation movements and primitive-level moves, plus the
 // parameters of coherence (3.4), flesh (4.5, 4.9) and the knobs (4.10). Names are already
-// resolved against the model scene by the parser (core/anim_parser.h): every component here
+// resolved against the model scene by the parser (anim/anim_parser.h): every component here
 // is an index into that Scene's components.
 #pragma once
 

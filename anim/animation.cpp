@@ -72,7 +72,7 @@ void checkFleshBudget(const Scene& rest, const std::vector<CoatDef>& coats,
   std::int64_t most = 0;
   for (const CoatDef& c : coats) {
     most += std::int64_t{coatSampleCount(c.dPhi, c.dPsi)} *
-            rest.components[static_cast<size_t>(c.component)].primitiveCount;
+            rest.components[c.component].primitiveCount;
   }
   for (const StrandDef& s : strands) most += s.count;
   if (most > kMaxFleshPrimitives) {
@@ -159,7 +159,7 @@ void AnimationSource::simulateFrame(int frame) {
         positions = referencePoints(scene.primitives);
         moved = true;
       }
-      const auto g = scene.components[static_cast<size_t>(m.component)].firstPrimitive +
+      const auto g = scene.components[m.component].firstPrimitive +
                      static_cast<std::uint32_t>(m.index);
       const PropagationReport r = s.network->propagate(positions, g, m.perFrame);
       report_.coherenceMoved += r.moved;
@@ -255,8 +255,8 @@ std::vector<MotionConnection> AnimationSource::connections() const {
   std::vector<MotionConnection> out;
   auto name = [&](std::uint32_t prim, std::string& comp, int& index) {
     const int c = rest_.componentOfPrimitive(prim);
-    comp = rest_.components[static_cast<size_t>(c)].name;
-    index = static_cast<int>(prim - rest_.components[static_cast<size_t>(c)].firstPrimitive);
+    comp = rest_.components[c].name;
+    index = static_cast<int>(prim - rest_.components[c].firstPrimitive);
   };
   if (state_->network) {
     for (const Connection& c : state_->network->connections()) {
@@ -280,9 +280,9 @@ std::vector<MotionConnection> AnimationSource::connections() const {
       const FleshPrimitive& f = layer.primitives[i];
       MotionConnection mc;
       if (f.parentFlesh >= 0) {
-        const auto& p = layer.primitives[static_cast<size_t>(f.parentFlesh)];
+        const auto& p = layer.primitives[f.parentFlesh];
         mc.a = base_.components[modelCount + static_cast<size_t>(p.group)].name;
-        mc.aIndex = rank[static_cast<size_t>(f.parentFlesh)];
+        mc.aIndex = rank[f.parentFlesh];
       } else {
         name(static_cast<std::uint32_t>(f.parent), mc.a, mc.aIndex);
       }

@@ -1,11 +1,11 @@
 // The animation engine: a FrameSource that animates a model by an animation script. Each
 // frame, in this order:
-//   1. the dance-notation pose of the frame (4.8, core/dance.h) places the components by
+//   1. the dance-notation pose of the frame (4.8, anim/dance.h) places the components by
 //      forward kinematics, over the components' current (possibly deformed) local shapes;
 //   2. each `move` of the frame's elements, in script order, translates one primitive and
-//      coherence propagates it (3.4, core/coherence.h), then the floor lifts generators
+//      coherence propagates it (3.4, anim/coherence.h), then the floor lifts generators
 //      (3.5); the result is kept as the components' new local shapes (plastic, 3.5);
-//   3. the flesh layer follows (4.9, core/flesh_motion.h).
+//   3. the flesh layer follows (4.9, anim/flesh_motion.h).
 // Frame 0 is the rest pose unless an element covers it. State carries from frame to frame,
 // so asking for frame t simulates every frame up to t (once: frames asked in increasing
 // order cost one step each; an earlier frame restarts from the rest pose). The same model,

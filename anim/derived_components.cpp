@@ -14,7 +14,7 @@ Scene frameBaseScene(const Scene& model) {
 }
 
 int addDerivedComponent(Scene& scene, int parent, const std::string& suffix) {
-  const SceneComponent& from = scene.components[static_cast<size_t>(parent)];
+  const SceneComponent& from = scene.components[parent];
   SceneComponent derived;
   derived.name = from.name + "/" + suffix;
   derived.definition = suffix;

@@ -1,6 +1,6 @@
 // Distance constraints between two primitives (thesis 3.4.2): the maximum coherence
 // distance d_max, firmness and the push-pull action. Shared by the coherence network
-// (core/coherence.h) and the flesh layer (core/flesh_motion.h). Distances are world units.
+// (anim/coherence.h) and the flesh layer (anim/flesh_motion.h). Distances are world units.
 #pragma once
 
 #include "core/math.h"

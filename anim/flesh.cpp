@@ -93,7 +93,7 @@ FleshPrimitive makeFlesh(Context& ctx, const Vec3& position, const Potential& po
 }
 
 void attachToComponent(Context& ctx, FleshPrimitive& f, int parentIndex) {
-  const Primitive& parent = ctx.scene.primitives[static_cast<size_t>(parentIndex)];
+  const Primitive& parent = ctx.scene.primitives[parentIndex];
   f.parent = parentIndex;
   f.anchor = parent.closestParameter(f.restPosition);
   const double dInit = (f.restPosition - parentAnchor(parent, f.anchor)).norm();
@@ -105,12 +105,12 @@ const SceneComponent& componentAt(const Scene& scene, int c, const std::string& 
   if (c < 0 || static_cast<size_t>(c) >= scene.components.size()) {
     throw ModelError(what + ": component index " + std::to_string(c) + " out of range");
   }
-  return scene.components[static_cast<size_t>(c)];
+  return scene.components[c];
 }
 
 void generateCoat(Context& ctx, const CoatDef& coat) {
   const std::string what = "coat of " + componentAt(ctx.scene, coat.component, "coat").name;
-  const SceneComponent& comp = ctx.scene.components[static_cast<size_t>(coat.component)];
+  const SceneComponent& comp = ctx.scene.components[coat.component];
   if (!(coat.dPhi > 0.0) || !(coat.dPsi > 0.0) || !std::isfinite(coat.dPhi) ||
       !std::isfinite(coat.dPsi)) {
     throw ModelError(what + ": sampling steps must be positive");
@@ -139,7 +139,7 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
   bool warned = false;
   for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
     const int pi = static_cast<int>(comp.firstPrimitive + k);
-    const Primitive& parent = ctx.scene.primitives[static_cast<size_t>(pi)];
+    const Primitive& parent = ctx.scene.primitives[pi];
     const Potential pot = fleshPotential(parent, coat.radius, coat.strength, what);
     const std::optional<double> rIso = pot.isoRadius(iso);
     if (!rIso) {
@@ -229,7 +229,7 @@ void generateStrand(Context& ctx, const StrandDef& def, int number) {
   }
   if (def.count < 1) throw ModelError(what + ": count must be at least 1");
   const int parentIndex = static_cast<int>(comp.firstPrimitive) + def.index;
-  const Primitive& parent = ctx.scene.primitives[static_cast<size_t>(parentIndex)];
+  const Primitive& parent = ctx.scene.primitives[parentIndex];
   const double iso = ctx.scene.iso;
   const Potential pot = fleshPotential(parent, def.radius, def.strength, what);
   const std::optional<double> r0 = pot.isoRadius(iso);
@@ -336,7 +336,7 @@ FleshLayer generateFlesh(const Scene& rest, const std::vector<CoatDef>& coats,
   std::vector<int> perComponent(rest.components.size(), 0);
   for (const StrandDef& s : strands) {
     componentAt(rest, s.component, "strand");
-    generateStrand(ctx, s, ++perComponent[static_cast<size_t>(s.component)]);
+    generateStrand(ctx, s, ++perComponent[s.component]);
   }
   return layer;
 }

@@ -1,7 +1,7 @@
 // Generation of the flesh layer (thesis 4.4, 4.5): coats of flesh sampled around a
 // component's primitives and migrated onto its isosurface, and strands of flesh grown from
 // an attachment point. Each flesh primitive remembers its parent and the distance range
-// (3.4.2) its connection to that parent keeps; core/flesh_motion.h animates them.
+// (3.4.2) its connection to that parent keeps; anim/flesh_motion.h animates them.
 // Everything is in world coordinates (world units) of the component layer at rest.
 #pragma once
 

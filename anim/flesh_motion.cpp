@@ -89,7 +89,7 @@ Vec3 lerp(const Vec3& a, const Vec3& b, double w) {
 
 const Primitive& parentIn(const std::vector<Primitive>& prims, int index) {
   CLAY_CHECK(index >= 0 && static_cast<size_t>(index) < prims.size());
-  return prims[static_cast<size_t>(index)];
+  return prims[index];
 }
 
 }  // namespace
@@ -186,8 +186,8 @@ void FleshSimulator::geometricStep(const std::vector<Primitive>& before,
     FleshPrimitive& f = prims[i];
     Vec3 pm0, pm1;
     if (f.parentFlesh >= 0) {
-      pm0 = old[static_cast<size_t>(f.parentFlesh)];
-      pm1 = prims[static_cast<size_t>(f.parentFlesh)].primitive.center;
+      pm0 = old[f.parentFlesh];
+      pm1 = prims[f.parentFlesh].primitive.center;
     } else {
       pm0 = parentAnchor(parentIn(before, f.parent), f.anchor);
       pm1 = parentAnchor(parentIn(after, f.parent), f.anchor);
@@ -212,7 +212,7 @@ void FleshSimulator::physicalStep(const std::vector<Primitive>& before,
     f.velocity *= keep;
     Vec3 centre;
     if (f.parentFlesh >= 0) {
-      centre = prims[static_cast<size_t>(f.parentFlesh)].primitive.center;
+      centre = prims[f.parentFlesh].primitive.center;
     } else {
       centre = lerp(parentAnchor(parentIn(before, f.parent), f.anchor),
                     parentAnchor(parentIn(after, f.parent), f.anchor), fraction);

@@ -60,7 +60,7 @@ MotionCache::MotionCache(const Scene& model, const std::string& path)
       modelBlending_(model.blending),
       iso_(model.iso) {
   for (int c = 0; c < modelComponentCount_; ++c) {
-    const SceneComponent& comp = model.components[static_cast<size_t>(c)];
+    const SceneComponent& comp = model.components[c];
     modelPrimitives_.emplace_back(
         model.primitives.begin() + comp.firstPrimitive,
         model.primitives.begin() + comp.firstPrimitive + comp.primitiveCount);
@@ -199,9 +199,9 @@ MotionCache::ParsedFrame MotionCache::parseFrame(const std::string& text, int li
     // Defaults come from the model's primitive at the same (component, index), if any.
     const Primitive* model = nullptr;
     if (prim.component < modelComponentCount_) {
-      const auto& own = modelPrimitives_[static_cast<size_t>(prim.component)];
+      const auto& own = modelPrimitives_[prim.component];
       if (static_cast<size_t>(prim.index) < own.size())
-        model = &own[static_cast<size_t>(prim.index)];
+        model = &own[prim.index];
     }
     PotentialKind kind = model ? model->potential.kind() : PotentialKind::Pov;
     double blobbiness = model ? model->potential.blobbiness() : kDefaultBlinnBlobbiness;
@@ -251,7 +251,7 @@ MotionCache::ParsedFrame MotionCache::parseFrame(const std::string& text, int li
       check.fail(
           fields.at("primitives") + atItem(b.position) + atKey("index"),
           fmt::format("duplicate index {} for component '{}' (also in primitives[{}])", b.index,
-                      base_.components[static_cast<size_t>(b.component)].name, a.position));
+                      base_.components[b.component].name, a.position));
     }
   }
   if (!fields.has("changed")) return out;

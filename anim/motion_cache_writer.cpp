@@ -56,7 +56,7 @@ std::string motionCacheFrame(int frame, const Scene& scene,
   line["primitives"] = std::move(prims);
   Json ch = Json::array();
   for (const auto& [component, index] : changed) {
-    ch.push_back(Json::array({scene.components[static_cast<size_t>(component)].name, index}));
+    ch.push_back(Json::array({scene.components[component].name, index}));
   }
   line["changed"] = std::move(ch);
   return line.dump();

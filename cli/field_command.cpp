@@ -52,7 +52,7 @@ int runField(const FieldCommandOptions& opt) {
   for (const auto& p : points) {
     const FieldSample s = field.sample(p);
     const std::string comp =
-        s.component >= 0 ? scene.components[static_cast<size_t>(s.component)].name : "-";
+        s.component >= 0 ? scene.components[s.component].name : "-";
     std::cout << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g}\n", p.x(),
                              p.y(), p.z(), s.value, comp, s.gradient.x(), s.gradient.y(),
                              s.gradient.z());

@@ -45,16 +45,16 @@ void printText(const Scene& scene, const std::string& file) {
       file, scene.iso, scene.objects.size(), scene.objects.size() == 1 ? "" : "s",
       scene.components.size(), scene.components.size() - joints, joints, scene.primitives.size());
   for (const auto& obj : scene.objects) {
-    const auto& anchor = scene.components[static_cast<size_t>(obj.anchor)];
+    const auto& anchor = scene.components[obj.anchor];
     std::cout << fmt::format("\nobject {}: {} components, anchor {} at {}\n", obj.name,
                              obj.components.size(), anchor.name, vec(obj.anchorTranslation));
     size_t width = 0;
     for (int ci : obj.components) {
-      width = std::max(width, scene.components[static_cast<size_t>(ci)].name.size());
+      width = std::max(width, scene.components[ci].name.size());
     }
     std::cout << "  components (world origin, primitives):\n";
     for (int ci : obj.components) {
-      const SceneComponent& c = scene.components[static_cast<size_t>(ci)];
+      const SceneComponent& c = scene.components[ci];
       const Vec3 origin(c.world(3, 0), c.world(3, 1), c.world(3, 2));
       std::cout << fmt::format("    {:<{}}  {:<5}  origin {:<22}  {}\n", c.name, width,
                                c.joint ? "joint" : "link", vec(origin), potentialSummary(scene, c));
@@ -62,22 +62,22 @@ void printText(const Scene& scene, const std::string& file) {
     std::cout << "  appearance graph (joint -- link, joint origin in the link's coordinates):\n";
     for (const auto& e : obj.edges) {
       std::cout << fmt::format(
-          "    {} -- {}  at {}\n", scene.components[static_cast<size_t>(e.joint)].name,
-          scene.components[static_cast<size_t>(e.link)].name, vec(e.displacement));
+          "    {} -- {}  at {}\n", scene.components[e.joint].name,
+          scene.components[e.link].name, vec(e.displacement));
     }
   }
   const auto pairs = scene.blending.pairs();
   std::cout << fmt::format("\nblendable pairs ({}; every other pair is unblendable):\n",
                            pairs.size());
   for (auto [a, b] : pairs) {
-    std::cout << fmt::format("    {} ~ {}\n", scene.components[static_cast<size_t>(a)].name,
-                             scene.components[static_cast<size_t>(b)].name);
+    std::cout << fmt::format("    {} ~ {}\n", scene.components[a].name,
+                             scene.components[b].name);
   }
   if (!scene.skins.empty()) {
     std::cout << "\nskins (coats of flesh):\n";
     for (const auto& s : scene.skins) {
       std::string cover;
-      for (int c : s.components) cover += " " + scene.components[static_cast<size_t>(c)].name;
+      for (int c : s.components) cover += " " + scene.components[c].name;
       std::cout << fmt::format("    radius {:g} over{}\n", s.radius, cover);
     }
   }

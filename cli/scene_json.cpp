@@ -27,7 +27,7 @@ json sceneJson(const Scene& scene) {
   for (const auto& obj : scene.objects) {
     json comps = json::array();
     for (int ci : obj.components) {
-      const SceneComponent& c = scene.components[static_cast<size_t>(ci)];
+      const SceneComponent& c = scene.components[ci];
       json prims = json::array();
       for (std::uint32_t k = 0; k < c.primitiveCount; ++k) {
         prims.push_back(primitiveJson(scene.primitives[c.firstPrimitive + k]));
@@ -41,8 +41,8 @@ json sceneJson(const Scene& scene) {
   }
   json pairs = json::array();
   for (auto [a, b] : scene.blending.pairs()) {
-    pairs.push_back({scene.components[static_cast<size_t>(a)].name,
-                     scene.components[static_cast<size_t>(b)].name});
+    pairs.push_back({scene.components[a].name,
+                     scene.components[b].name});
   }
   const Aabb box = scene.influenceBounds();
   return {{"iso", scene.iso},
@@ -53,7 +53,7 @@ json sceneJson(const Scene& scene) {
 
 json sampleJson(const Scene& scene, const Vec3& p, const FieldSample& s) {
   json comp = nullptr;
-  if (s.component >= 0) comp = scene.components[static_cast<size_t>(s.component)].name;
+  if (s.component >= 0) comp = scene.components[s.component].name;
   return {{"p", vecJson(p)},
           {"value", s.value},
           {"component", comp},

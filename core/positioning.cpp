@@ -20,23 +20,23 @@ Traversal traverseFromAnchor(const SceneObject& object) {
   }
   std::vector<bool> seen(n, false), edgeUsed(object.edges.size(), false);
   std::deque<int> queue{object.anchor};
-  seen[static_cast<size_t>(object.anchor)] = true;
+  seen[object.anchor] = true;
   tr.order.push_back(object.anchor);
   tr.parent.push_back(-1);
   tr.parentEdge.push_back(-1);
   while (!queue.empty()) {
     const int c = queue.front();
     queue.pop_front();
-    for (int e : incident[static_cast<size_t>(c)]) {
-      if (edgeUsed[static_cast<size_t>(e)]) continue;
-      edgeUsed[static_cast<size_t>(e)] = true;
-      const AppearanceEdge& edge = object.edges[static_cast<size_t>(e)];
+    for (int e : incident[c]) {
+      if (edgeUsed[e]) continue;
+      edgeUsed[e] = true;
+      const AppearanceEdge& edge = object.edges[e];
       const int other = edge.joint == c ? edge.link : edge.joint;
-      if (seen[static_cast<size_t>(other)]) {
+      if (seen[other]) {
         tr.cycleEdges.push_back(e);
         continue;
       }
-      seen[static_cast<size_t>(other)] = true;
+      seen[other] = true;
       tr.order.push_back(other);
       tr.parent.push_back(c);
       tr.parentEdge.push_back(e);

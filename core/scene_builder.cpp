@@ -49,7 +49,7 @@ class SceneBuilder {
     throw ScriptError(loc, message, source_ ? source_->lineText(loc.line) : std::string());
   }
 
-  const ObjectDef& def(int o) const { return model_.objects[static_cast<size_t>(o)]; }
+  const ObjectDef& def(int o) const { return model_.objects[o]; }
 
   // Placement can push finite local positions out of range (1e308 + 1e308): report that at
   // the primitive, not as an unlocated model error later.
@@ -70,7 +70,7 @@ class SceneBuilder {
   }
 
   int lookupDef(int o, const NameRef& ref) const {
-    const ObjectState& st = objects_[static_cast<size_t>(o)];
+    const ObjectState& st = objects_[o];
     auto it = st.defIndex.find(ref.name);
     if (it != st.defIndex.end()) return it->second;
     std::vector<std::string> names;
@@ -81,21 +81,21 @@ class SceneBuilder {
 
   int requireLink(int o, const NameRef& ref, std::string_view role) const {
     const int d = lookupDef(o, ref);
-    const ObjectState& st = objects_[static_cast<size_t>(o)];
-    if (st.isJoint[static_cast<size_t>(d)]) {
+    const ObjectState& st = objects_[o];
+    if (st.isJoint[d]) {
       fail(ref.location,
            fmt::format("'{}' is a joint (declared at line {}); {} takes links", ref.name,
-                       st.jointDeclared[static_cast<size_t>(d)].line, role));
+                       st.jointDeclared[d].line, role));
     }
     return d;
   }
 
   void markJoint(int o, const NameRef& ref) {
     const int d = lookupDef(o, ref);
-    ObjectState& st = objects_[static_cast<size_t>(o)];
-    if (!st.isJoint[static_cast<size_t>(d)]) {
-      st.isJoint[static_cast<size_t>(d)] = true;
-      st.jointDeclared[static_cast<size_t>(d)] = ref.location;
+    ObjectState& st = objects_[o];
+    if (!st.isJoint[d]) {
+      st.isJoint[d] = true;
+      st.jointDeclared[d] = ref.location;
     }
   }
 
@@ -134,7 +134,7 @@ class SceneBuilder {
       name = name.substr(0, hash);
     }
     const int d = lookupDef(object, NameRef{name, ref.location});
-    const auto& inst = objects_[static_cast<size_t>(object)].instances[static_cast<size_t>(d)];
+    const auto& inst = objects_[object].instances[d];
     if (instance == 0) return inst;
     if (static_cast<size_t>(instance) > inst.size()) {
       fail(ref.location, fmt::format("'{}' has {} instance{}, so '#{}' does not exist", name,
@@ -161,7 +161,7 @@ class SceneBuilder {
   // Component names, unique within the object, and which of them are joints.
   void indexDefinitions(int o) {
     const ObjectDef& obj = def(o);
-    ObjectState& st = objects_[static_cast<size_t>(o)];
+    ObjectState& st = objects_[o];
     const size_t n = obj.components.size();
     st.isJoint.assign(n, false);
     st.jointDeclared.assign(n, SourceLocation{});
@@ -203,11 +203,11 @@ class SceneBuilder {
     for (const auto& a : obj.attachments) {
       requireLink(o, a.link, "`attachedto`");
       const int j = lookupDef(o, a.joint);
-      if (p.betweenCount[static_cast<size_t>(j)] > 1) {
+      if (p.betweenCount[j] > 1) {
         fail(a.location,
              fmt::format("joint '{}' is placed by {} `between` lines, so `attachedto` cannot "
                          "tell which placement to attach to; attach to a joint placed once",
-                         a.joint.name, p.betweenCount[static_cast<size_t>(j)]));
+                         a.joint.name, p.betweenCount[j]));
       }
     }
     return p;
@@ -216,7 +216,7 @@ class SceneBuilder {
   // One scene component per link, and per placement of a joint (Object/joint#k).
   void addInstances(int o, const Placements& placements, SceneObject& sceneObj) {
     const ObjectDef& obj = def(o);
-    ObjectState& st = objects_[static_cast<size_t>(o)];
+    ObjectState& st = objects_[o];
     for (size_t d = 0; d < obj.components.size(); ++d) {
       const ComponentDef& c = obj.components[d];
       const int count = st.isJoint[d] ? std::max(1, placements.betweenCount[d]) : 1;
@@ -241,10 +241,10 @@ class SceneBuilder {
   std::vector<SourceLocation> addEdges(int o, const Placements& placements,
                                        SceneObject& sceneObj) const {
     const ObjectDef& obj = def(o);
-    const ObjectState& st = objects_[static_cast<size_t>(o)];
+    const ObjectState& st = objects_[o];
     std::vector<SourceLocation> edgeLocations;
     auto instanceOf = [&](const NameRef& ref, int ordinal) {
-      return st.instances[static_cast<size_t>(lookupDef(o, ref))][static_cast<size_t>(ordinal)];
+      return st.instances[static_cast<size_t>(lookupDef(o, ref))][ordinal];
     };
     for (size_t i = 0; i < obj.articulations.size(); ++i) {
       const auto& a = obj.articulations[i];
@@ -288,27 +288,27 @@ class SceneBuilder {
   void orderFromAnchor(int o, const std::vector<SourceLocation>& edgeLocations,
                        SceneObject& sceneObj) const {
     const ObjectDef& obj = def(o);
-    const ObjectState& st = objects_[static_cast<size_t>(o)];
+    const ObjectState& st = objects_[o];
     const Traversal tr = traverseFromAnchor(sceneObj);
     if (!tr.cycleEdges.empty()) {
       const int e = tr.cycleEdges.front();
-      const AppearanceEdge& edge = sceneObj.edges[static_cast<size_t>(e)];
-      fail(edgeLocations[static_cast<size_t>(e)],
+      const AppearanceEdge& edge = sceneObj.edges[e];
+      fail(edgeLocations[e],
            fmt::format("this line closes a cycle in the appearance graph: '{}' and '{}' are "
                        "already connected; an appearance graph must be a tree",
-                       scene_.components[static_cast<size_t>(edge.joint)].name,
-                       scene_.components[static_cast<size_t>(edge.link)].name));
+                       scene_.components[edge.joint].name,
+                       scene_.components[edge.link].name));
     }
     std::vector<bool> reached(scene_.components.size(), false);
-    for (int c : tr.order) reached[static_cast<size_t>(c)] = true;
+    for (int c : tr.order) reached[c] = true;
     for (size_t d = 0; d < obj.components.size(); ++d) {
       for (int c : st.instances[d]) {
-        if (!reached[static_cast<size_t>(c)]) {
+        if (!reached[c]) {
           fail(obj.components[d].location,
                fmt::format("component '{}' is not connected to the anchor '{}': add a `joint` "
                            "line that links it",
-                           scene_.components[static_cast<size_t>(c)].name,
-                           scene_.components[static_cast<size_t>(sceneObj.anchor)].name));
+                           scene_.components[c].name,
+                           scene_.components[sceneObj.anchor].name));
         }
       }
     }
@@ -331,7 +331,7 @@ class SceneBuilder {
 
   void addBlending(int o) {
     const ObjectDef& obj = def(o);
-    const SceneObject& sceneObj = scene_.objects[static_cast<size_t>(o)];
+    const SceneObject& sceneObj = scene_.objects[o];
     for (const auto& e : sceneObj.edges) scene_.blending.addPair(e.joint, e.link);
     if (obj.blendAll) {
       for (int a : sceneObj.components) {

@@ -45,7 +45,7 @@ int registerTemporary(const std::string& path) {
 }
 
 void unregisterTemporary(int slot) {
-  if (slot >= 0) gSlots[static_cast<size_t>(slot)].state.store(kFree, std::memory_order_release);
+  if (slot >= 0) gSlots[slot].state.store(kFree, std::memory_order_release);
 }
 
 // Files are created as open(2) with mode 0666 would make them; mkstemp makes them 0600.

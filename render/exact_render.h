@@ -1,6 +1,6 @@
 // Ray-traced images of the ABC isosurface itself (the `exact` method of `clay render`,
 // thesis Appendix A): the shading, shadows, sampling, AOVs and determinism of renderMesh
-// (vdb/render.h), with hits, normals, colours and components from vdb/exact_surface.h.
+// (render/render.h), with hits, normals, colours and components from render/exact_surface.h.
 #pragma once
 
 #include "core/scene.h"

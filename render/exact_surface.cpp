@@ -259,7 +259,7 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, dou
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
 
   auto coefficient = [](const Polynomial& q, int i) {
-    return i <= kMaxPolynomialDegree ? q.c[static_cast<size_t>(i)] : 0.0;
+    return i <= kMaxPolynomialDegree ? q.c[i] : 0.0;
   };
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double u0 = cuts[k], u1 = cuts[k + 1], um = 0.5 * (u0 + u1);

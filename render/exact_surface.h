@@ -17,7 +17,7 @@
 //     changes of F_A - F_B, F_C - iso and F_C; on each sub-piece the scene field is one
 //     polynomial (its coefficients are obtained by running combineTerms itself on the
 //     coefficients, carried in the gradient slots, so the rule lives in one place), whose
-//     first sign change of F - iso is found exactly (vdb/polynomial.h).
+//     first sign change of F - iso is found exactly (render/polynomial.h).
 //     Nishimura and Blinn fields are not polynomial: pieces where such a primitive acts are
 //     searched by sampling SceneField::value (step R_min / 64) and bisection.
 // A hit is the first t where the state "F >= iso" changes from its state at the ray's

@@ -7,8 +7,8 @@
 namespace clay::render {
 
 double Polynomial::operator()(double x) const {
-  double v = c[static_cast<size_t>(degree)];
-  for (int i = degree - 1; i >= 0; --i) v = v * x + c[static_cast<size_t>(i)];
+  double v = c[degree];
+  for (int i = degree - 1; i >= 0; --i) v = v * x + c[i];
   return v;
 }
 
@@ -17,13 +17,13 @@ Polynomial Polynomial::derivative() const {
   if (degree == 0) return d;
   d.degree = degree - 1;
   for (int i = 1; i <= degree; ++i) {
-    d.c[static_cast<size_t>(i - 1)] = double(i) * c[static_cast<size_t>(i)];
+    d.c[static_cast<size_t>(i - 1)] = double(i) * c[i];
   }
   return d;
 }
 
 void Polynomial::addScaled(const Polynomial& q, double k) {
-  for (int i = 0; i <= q.degree; ++i) c[static_cast<size_t>(i)] += k * q.c[static_cast<size_t>(i)];
+  for (int i = 0; i <= q.degree; ++i) c[i] += k * q.c[i];
   degree = std::max(degree, q.degree);
 }
 
@@ -32,7 +32,7 @@ Polynomial Polynomial::times(const Polynomial& q) const {
   r.degree = degree + q.degree;
   for (int i = 0; i <= degree; ++i) {
     for (int j = 0; j <= q.degree; ++j) {
-      r.c[static_cast<size_t>(i + j)] += c[static_cast<size_t>(i)] * q.c[static_cast<size_t>(j)];
+      r.c[static_cast<size_t>(i + j)] += c[i] * q.c[j];
     }
   }
   return r;
@@ -76,7 +76,7 @@ bool provablySignConstant(const Polynomial& p, double a, double b) {
   double q[kMaxPolynomialDegree + 1];
   double scale = 0, m = std::max(std::abs(a), std::abs(b)), power = 1;
   for (int i = 0; i <= n; ++i) {
-    q[i] = p.c[static_cast<size_t>(i)];
+    q[i] = p.c[i];
     scale += std::abs(q[i]) * power;
     power *= m;
   }

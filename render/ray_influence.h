@@ -1,5 +1,5 @@
 // A primitive's area of influence and field along a ray, for the exact ray tracer
-// (vdb/exact_surface.h): where the ray is inside the area (a ball or a capsule), the field
+// (render/exact_surface.h): where the ray is inside the area (a ball or a capsule), the field
 // there as a polynomial in the ray parameter, and an upper bound of it used to skip the
 // pieces of a ray that cannot hold the surface. World units throughout; ray directions
 // need not be unit length.

@@ -1,7 +1,7 @@
 // Ray-traced images of a TriangleMesh (the `mesh` method of `clay render`): Lambert +
 // Blinn-Phong shading under directional lights with shadow rays, per-vertex colours and
 // normals, and per-pixel AOVs (depth, normal, component) for compositing. Embree finds
-// the hits (vdb/embree_mesh.h); images are written by vdb/image_plugin.h.
+// the hits (render/embree_mesh.h); images are written by render/image_plugin.h.
 #pragma once
 
 #include <array>

@@ -52,7 +52,7 @@ std::vector<ObjectVolume> objectVolumes(const openvdb::FloatGrid& density,
                           "components",
                           w, objectOfComponent.size()));
         }
-        mine = objectOfComponent[static_cast<size_t>(w)] == static_cast<int>(o);
+        mine = objectOfComponent[w] == static_cast<int>(o);
       }
       if (!mine) {
         it.setValue(0.0f);

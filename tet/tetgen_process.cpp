@@ -1,4 +1,4 @@
-// TetGen in a child process (see vdb/tetgen_process.h for why).
+// TetGen in a child process (see tet/tetgen_process.h for why).
 #include "tet/tetgen_process.h"
 
 #include <fcntl.h>

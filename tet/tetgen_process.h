@@ -2,7 +2,7 @@
 // reports an error (terminatetetgen frees it, then the unwinding destructor again), so an
 // error (self-intersection, nearly touching facets, out of memory) would crash clay instead
 // of throwing the documented int; in a child, a crash becomes a ModelError. The child also
-// keeps TetGen's unconditional printf off clay's stdout. Private to vdb/tet_mesh.cpp.
+// keeps TetGen's unconditional printf off clay's stdout. Private to tet/tet_mesh.cpp.
 #pragma once
 
 #include <tetgen.h>

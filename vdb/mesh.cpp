@@ -255,7 +255,7 @@ MeshStats meshStats(const TriangleMesh& mesh) {
     for (size_t t = r.begin(); t != r.end(); ++t) {
       const auto& tri = mesh.triangles[t];
       for (int e = 0; e < 3; ++e) {
-        const std::uint64_t a = tri[static_cast<size_t>(e)];
+        const std::uint64_t a = tri[e];
         const std::uint64_t b = tri[static_cast<size_t>((e + 1) % 3)];
         directed[3 * t + static_cast<size_t>(e)] = a << 32 | b;
         undirected[3 * t + static_cast<size_t>(e)] = std::min(a, b) << 32 | std::max(a, b);
@@ -294,7 +294,7 @@ MeshStats meshStats(const TriangleMesh& mesh) {
     for (std::uint32_t v : t) used[v] = 1;
     const std::uint32_t a = findRoot(parent, t[0]);
     for (int k = 1; k < 3; ++k) {
-      const std::uint32_t b = findRoot(parent, t[static_cast<size_t>(k)]);
+      const std::uint32_t b = findRoot(parent, t[k]);
       if (a != b) parent[b] = a;
     }
   }

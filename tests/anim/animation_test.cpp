@@ -1,4 +1,4 @@
-// The animation engine (core/animation.h): determinism, frame order independence, the
+// The animation engine (anim/animation.h): determinism, frame order independence, the
 // motion cache round trip, and the thesis examples' invariants.
 #include "anim/animation.h"
 

@@ -1,4 +1,4 @@
-// Motion caches (core/motion_cache.h, docs/motion-cache.md): round trips on the Dancer,
+// Motion caches (anim/motion_cache.h, docs/motion-cache.md): round trips on the Dancer,
 // complete-state frames, derived flesh components, random access, and the diagnostics of
 // malformed caches.
 #include "anim/motion_cache.h"

@@ -3,17 +3,12 @@
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
 import filecmp
-import json
-import math
 import os
 import signal
-import subprocess
-import tempfile
 import unittest
 
-CLAY = os.environ.get("CLAY", "clay")
-SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-EXAMPLES = os.path.join(SRC, "examples")
+from clay_support import EXAMPLES, Case, interrupt, parse_cache, read_cache
+
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 JUMP = os.path.join(EXAMPLES, "dancer-jump.anim")
 # The project's transcription of Fig 4.11, copied from the thesis material into examples/
@@ -24,40 +19,12 @@ TRIPOD_ANIM = os.path.join(EXAMPLES, "tripod.anim")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 
 
-def clay(*args, timeout=600):
-    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout)
-
-
-def read_cache(path):
-    with open(path) as f:
-        lines = [json.loads(line) for line in f if line.strip()]
-    return lines[0], lines[1:]
-
-
-class AnimateTestCase(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="clay-animate-")
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class Animate(Case):
     def animate(self, *args):
-        r = clay("animate", *args)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        return r
-
-    def assertFails(self, code, *args):
-        r = clay(*args)
-        self.assertEqual(r.returncode, code, r.stderr)
-        self.assertEqual(r.stdout, "")
-        return r
+        return self.ok("animate", *args)
 
 
-class DancerJump(AnimateTestCase):
+class DancerJump(Animate):
     def test_writes_the_documented_format(self):
         out = self.path("jump.jsonl")
         self.animate(DANCER, JUMP, "-o", out, "-q")
@@ -79,7 +46,7 @@ class DancerJump(AnimateTestCase):
 
     def test_the_thesis_transcription_runs(self):
         r = self.animate(DANCER, THESIS_JUMP, "-q")
-        header, = [json.loads(r.stdout.splitlines()[0])]
+        header, _ = parse_cache(r.stdout)
         self.assertEqual(header["model"], DANCER)
         self.assertEqual(len(r.stdout.splitlines()), 1 + 8)
 
@@ -108,7 +75,7 @@ class DancerJump(AnimateTestCase):
         self.assertTrue(r.stdout.startswith('{"model"'))
 
 
-class Overrides(AnimateTestCase):
+class Overrides(Animate):
     def test_set_and_knob_change_the_cache(self):
         anim = os.path.join(EXAMPLES, "stickleg-jump.anim")
         base = self.animate(STICKLEG, anim, "-q").stdout
@@ -118,7 +85,7 @@ class Overrides(AnimateTestCase):
         self.assertNotEqual(base, looser)
         # follow_through lowers flesh firmness: the flesh connections' ranges widen.
         def widths(text):
-            header = json.loads(text.splitlines()[0])
+            header, _ = parse_cache(text)
             return [c["r_max"] - c["r_min"] for c in header["connections"]
                     if "/flesh" in c["b"][0]]
         self.assertTrue(all(l >= b - 1e-12 for l, b in zip(widths(looser), widths(base))))
@@ -132,17 +99,11 @@ class Overrides(AnimateTestCase):
         self.assertEqual(after, before)
 
 
-class BadInput(AnimateTestCase):
-    def write(self, name, text):
-        p = self.path(name)
-        with open(p, "w") as f:
-            f.write(text)
-        return p
-
+class BadInput(Animate):
     def test_unknown_limb_is_located_with_a_suggestion(self):
         anim = self.write("bad.anim", "object Dancer\ntimes 1 2\n  plane l_thihg (10,0)\nend\n")
         out = self.path("out.jsonl")
-        r = self.assertFails(1, "animate", DANCER, anim, "-o", out)
+        r = self.fails(1, "animate", DANCER, anim, "-o", out, no_stdout=True)
         self.assertIn("bad.anim:3:9:", r.stderr)
         self.assertIn("did you mean 'l_thigh'", r.stderr)
         self.assertIn("^", r.stderr)
@@ -150,53 +111,43 @@ class BadInput(AnimateTestCase):
         self.assertEqual(os.listdir(self.dir), ["bad.anim"])
 
     def test_bad_override_is_located_on_the_command_line(self):
-        r = self.assertFails(1, "animate", DANCER, JUMP, "--set", "damping x")
+        r = self.fails(1, "animate", DANCER, JUMP, "--set", "damping x", no_stdout=True)
         self.assertIn("--set:1:", r.stderr)
 
     def test_malformed_knob_is_a_usage_error(self):
-        r = self.assertFails(2, "animate", DANCER, JUMP, "--knob", "follow_through")
+        r = self.fails(2, "animate", DANCER, JUMP, "--knob", "follow_through", no_stdout=True)
         self.assertIn("NAME=K", r.stderr)
 
     def test_missing_script_is_an_io_error(self):
-        self.assertFails(3, "animate", DANCER, self.path("missing.anim"))
+        self.fails(3, "animate", DANCER, self.path("missing.anim"), no_stdout=True)
 
     def test_bad_frames_is_a_usage_error(self):
-        self.assertFails(2, "animate", DANCER, JUMP, "--frames", "5-2")
+        self.fails(2, "animate", DANCER, JUMP, "--frames", "5-2", no_stdout=True)
 
     def test_interrupted_run_leaves_no_file(self):
         out = self.path("long.jsonl")
         anim = os.path.join(EXAMPLES, "stickleg-samba.anim")
-        proc = subprocess.Popen([CLAY, "animate", STICKLEG, anim, "--frames", "0-100000",
-                                 "-o", out], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True)
-        # Wait until it is writing (a few frames reported), then interrupt it.
-        seen = 0
-        for line in proc.stderr:
-            seen += line.startswith("frame ")
-            if seen >= 5:
-                break
-        proc.send_signal(signal.SIGINT)
-        proc.communicate(timeout=60)
-        self.assertEqual(proc.returncode, 128 + signal.SIGINT)
+        # Interrupted once it is writing (a few frames reported).
+        code, err = interrupt("animate", STICKLEG, anim, "--frames", "0-100000", "-o", out,
+                              ready=lambda lines: sum(l.startswith("frame ") for l in lines) >= 5)
+        self.assertEqual(code, 128 + signal.SIGINT, err)
+        self.assertEqual(self.leftovers(), [])  # the atomic writer's hidden temporary
         self.assertEqual(os.listdir(self.dir), [])
 
     def test_help_explains_every_option(self):
-        r = clay("animate", "--help")
-        self.assertEqual(r.returncode, 0)
+        r = self.ok("animate", "--help")
         for opt in ("--frames", "--output", "--set", "--knob", "--quiet"):
             self.assertIn(opt, r.stdout)
 
 
-class BakeAnim(AnimateTestCase):
+class BakeAnim(Animate):
     def test_bake_anim_equals_baking_the_cache(self):
         cache = self.path("tripod.jsonl")
         self.animate(TRIPOD, TRIPOD_ANIM, "--frames", "0-3", "-o", cache, "-q")
-        r1 = clay("bake", TRIPOD, "--anim", TRIPOD_ANIM, "--frames", "2-3", "--voxel", "0.1",
-                  "-o", self.path("a/tripod.####.vdb"), "-q")
-        self.assertEqual(r1.returncode, 0, r1.stderr)
-        r2 = clay("bake", TRIPOD, "--motion", cache, "--frames", "2-3", "--voxel", "0.1",
-                  "-o", self.path("b/tripod.####.vdb"), "-q")
-        self.assertEqual(r2.returncode, 0, r2.stderr)
+        self.ok("bake", TRIPOD, "--anim", TRIPOD_ANIM, "--frames", "2-3", "--voxel", "0.1",
+                "-o", self.path("a/tripod.####.vdb"), "-q")
+        self.ok("bake", TRIPOD, "--motion", cache, "--frames", "2-3", "--voxel", "0.1",
+                "-o", self.path("b/tripod.####.vdb"), "-q")
         import pyopenvdb as vdb
         for frame in (2, 3):
             a = self.path(f"a/tripod.{frame:04d}.vdb")
@@ -212,8 +163,8 @@ class BakeAnim(AnimateTestCase):
                         self.assertEqual(item.value, acc.getValue(item.min), (name, item.min))
 
     def test_set_without_anim_is_a_usage_error(self):
-        r = clay("bake", DANCER, "--voxel", "0.5", "-o", self.path("x.vdb"), "--set", "iterate 2")
-        self.assertEqual(r.returncode, 2, r.stderr)
+        self.fails(2, "bake", DANCER, "--voxel", "0.5", "-o", self.path("x.vdb"), "--set",
+                   "iterate 2")
 
 
 if __name__ == "__main__":

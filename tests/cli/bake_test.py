@@ -5,66 +5,32 @@ Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
 import glob
 import json
-import math
 import os
 import random
 import signal
-import subprocess
-import tempfile
-import time
 import unittest
 
 import pyopenvdb as vdb
 
-CLAY = os.environ.get("CLAY", "clay")
-SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-EXAMPLES = os.path.join(SRC, "examples")
+from clay_support import EXAMPLES, Case, clay, interrupt, run
+
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 COLLISION = os.path.join(EXAMPLES, "collision-two.model")
 SWAY = os.path.join(EXAMPLES, "dancer-sway.motion.jsonl")
 
 
-def run(*args, timeout=300):
-    return subprocess.run(list(args), capture_output=True, text=True, timeout=timeout)
-
-
-def clay(*args, timeout=300):
-    return run(CLAY, *args, timeout=timeout)
-
-
-class BakeTestCase(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="clay-bake-")
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class Bake(Case):
     def bake(self, *args):
-        r = clay("bake", *args)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        return r
-
-    def leftovers(self):
-        # The atomic writer's temporaries are hidden: ".NAME.clay-PID-XXXXXX".
-        return [f for f in os.listdir(self.dir) if f.startswith(".")]
+        return self.ok("bake", *args)
 
 
-class StaticFrame(BakeTestCase):
+class StaticFrame(Bake):
     @classmethod
     def setUpClass(cls):
-        cls.tmpc = tempfile.TemporaryDirectory(prefix="clay-bake-static-")
-        cls.file = os.path.join(cls.tmpc.name, "collision.vdb")
+        cls.file = os.path.join(cls.class_dir(), "collision.vdb")
         r = clay("bake", COLLISION, "--voxel", "0.1", "-o", cls.file)
         assert r.returncode == 0, r.stderr
         cls.stderr = r.stderr
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmpc.cleanup()
 
     def test_vdb_print_lists_the_four_grids(self):
         r = run("vdb_print", "-l", self.file)
@@ -103,8 +69,7 @@ class StaticFrame(BakeTestCase):
             for v in voxels:
                 i, j, k = v["min"]
                 f.write(f"{i * 0.1!r} {j * 0.1!r} {k * 0.1!r}\n")
-        r = clay("field", COLLISION, "--points", pts, "--json")
-        self.assertEqual(r.returncode, 0, r.stderr)
+        r = self.ok("field", COLLISION, "--points", pts, "--json")
         samples = json.loads(r.stdout)
         self.assertEqual(len(samples), len(voxels))
         for v, s in zip(voxels, samples):
@@ -128,8 +93,7 @@ class StaticFrame(BakeTestCase):
         self.assertAlmostEqual(max(ys), 2.165, delta=0.1)
 
     def test_info_lists_grids_classes_voxel_size_and_metadata(self):
-        r = clay("info", self.file, "--json")
-        self.assertEqual(r.returncode, 0, r.stderr)
+        r = self.ok("info", self.file, "--json")
         info = json.loads(r.stdout)
         grids = {g["name"]: g for g in info["grids"]}
         self.assertEqual(set(grids), {"density", "surface", "component", "Cd"})
@@ -142,8 +106,7 @@ class StaticFrame(BakeTestCase):
                          vdb.read(self.file, "density").activeVoxelCount())
         self.assertEqual(json.loads(grids["component"]["metadata"]["clay_components"]),
                          ["Left/ball", "Right/ball"])
-        text = clay("info", self.file)
-        self.assertEqual(text.returncode, 0)
+        text = self.ok("info", self.file)
         self.assertIn("grid density: float fog volume, voxel size 0.1", text.stdout)
 
     def test_statistics_go_to_stderr(self):
@@ -152,7 +115,7 @@ class StaticFrame(BakeTestCase):
         self.assertIn("baked 1 frame", self.stderr)
 
 
-class Sequence(BakeTestCase):
+class Sequence(Bake):
     def test_motion_cache_frames_are_named_by_pattern_and_incremental(self):
         r = self.bake(DANCER, "--motion", SWAY, "--voxel", "0.5",
                       "-o", self.path("sway.####.vdb"))
@@ -207,7 +170,7 @@ class Sequence(BakeTestCase):
         self.bake(DANCER, "--voxel", "0.25", "--grids", "density", "-o", self.path("d.vdb"))
         self.bake(DANCER, "--voxel", "0.25", "--grids", "density", "--half",
                   "-o", self.path("h.vdb"))
-        info = json.loads(clay("info", self.path("h.vdb"), "--json").stdout)
+        info = json.loads(self.ok("info", self.path("h.vdb"), "--json").stdout)
         self.assertEqual([g["name"] for g in info["grids"]], ["density"])
         self.assertTrue(info["grids"][0]["half"])
         self.assertLess(os.path.getsize(self.path("h.vdb")), os.path.getsize(self.path("d.vdb")))
@@ -217,18 +180,16 @@ class Sequence(BakeTestCase):
         self.assertTrue(os.path.exists(self.path("a/b/c.vdb")))
 
 
-class Refusals(BakeTestCase):
+class Refusals(Bake):
     def test_over_max_voxels_refuses_before_writing_and_says_what_fits(self):
-        r = clay("bake", DANCER, "--voxel", "0.05", "--max-voxels", "1000000",
-                 "-o", self.path("big.vdb"))
-        self.assertEqual(r.returncode, 4, r.stderr)
+        r = self.fails(4, "bake", DANCER, "--voxel", "0.05", "--max-voxels", "1000000",
+                       "-o", self.path("big.vdb"))
         self.assertIn("--max-voxels 1000000", r.stderr)
         self.assertIn("a voxel size of", r.stderr)
         self.assertEqual(os.listdir(self.dir), [])
         size = float(r.stderr.split("a voxel size of ")[1].split()[0])
-        r2 = clay("bake", DANCER, "--voxel", str(size), "--max-voxels", "1000000",
+        self.bake(DANCER, "--voxel", str(size), "--max-voxels", "1000000",
                   "--grids", "density", "-o", self.path("fits.vdb"))
-        self.assertEqual(r2.returncode, 0, r2.stderr)
 
     def test_bad_values_are_usage_errors(self):
         cases = [
@@ -242,47 +203,41 @@ class Refusals(BakeTestCase):
             ("--voxel", "0.5", "--motion", SWAY, "--frames", "1-9", "-o", "x.#.vdb"),
         ]
         for args in cases:
-            r = clay("bake", DANCER, *[a if not a.startswith("x.") else self.path(a)
-                                       for a in args])
-            self.assertEqual(r.returncode, 2, f"{args}: {r.stderr}")
-            self.assertTrue(r.stderr.strip(), args)
-            self.assertEqual(r.stdout, "", args)
+            with self.subTest(args=args):
+                r = self.fails(2, "bake", DANCER, *[a if not a.startswith("x.") else self.path(a)
+                                                    for a in args], no_stdout=True)
+                self.assertTrue(r.stderr.strip(), args)
         self.assertEqual(os.listdir(self.dir), [])
 
     def test_unreadable_inputs_are_io_errors_and_script_errors_input_errors(self):
-        r = clay("bake", self.path("missing.model"), "--voxel", "1", "-o", self.path("x.vdb"))
-        self.assertEqual(r.returncode, 3, r.stderr)
+        self.fails(3, "bake", self.path("missing.model"), "--voxel", "1", "-o",
+                   self.path("x.vdb"))
         bad = self.path("bad.jsonl")
         with open(bad, "w") as f:
             f.write('{"model": "dancer"}\n{"frame": 1, "primitives": [{"component": '
                     '"Dancer/haed", "index": 0, "center": [0,0,0], "radius": 1, '
                     '"strength": 1}]}\n')
-        r = clay("bake", DANCER, "--motion", bad, "--voxel", "1", "-o", self.path("x.#.vdb"))
-        self.assertEqual(r.returncode, 1, r.stderr)
+        r = self.fails(1, "bake", DANCER, "--motion", bad, "--voxel", "1", "-o",
+                       self.path("x.#.vdb"))
         self.assertIn("bad.jsonl:2:", r.stderr)
         self.assertIn("Dancer/head", r.stderr)
         self.assertFalse(glob.glob(self.path("x.*")))
 
     def test_interrupted_bake_leaves_only_complete_frames(self):
         out = self.path("int.####.vdb")
-        p = subprocess.Popen([CLAY, "bake", DANCER, "--motion", SWAY, "--voxel", "0.2", "--full",
-                              "-o", out], stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-        deadline = time.time() + 120
-        while not glob.glob(self.path("int.*.vdb")) and time.time() < deadline:
-            time.sleep(0.05)
-        time.sleep(0.3)
-        p.send_signal(signal.SIGINT)
-        code = p.wait(timeout=60)
-        self.assertIn(code, (0, 130), code)
+        # Interrupted 0.3 s after the first frame is written, most likely inside the next.
+        code, err = interrupt("bake", DANCER, "--motion", SWAY, "--voxel", "0.2", "--full",
+                              "-o", out, ready=lambda _: glob.glob(self.path("int.*.vdb")),
+                              after=0.3)
+        self.assertIn(code, (0, 128 + signal.SIGINT), err)
         self.assertEqual(self.leftovers(), [])
         for f in glob.glob(self.path("int.*.vdb")):
             self.assertGreater(vdb.read(f, "density").activeVoxelCount(), 0)
 
 
-class Help(unittest.TestCase):
+class Help(Case):
     def test_bake_help_explains_every_option(self):
-        r = clay("bake", "--help")
-        self.assertEqual(r.returncode, 0)
+        r = self.ok("bake", "--help")
         for word in ("MODEL", "--anim", "--motion", "--frames", "--voxel", "--output", "--grids",
                      "--half", "--full", "--skip-existing", "--max-voxels", "--half-width"):
             self.assertIn(word, r.stdout)

@@ -1,9 +1,14 @@
-"""Helpers shared by the command-line tests: running clay, reading PNGs, a temporary
-directory per test. Not a test module itself (CTest runs only *_test.py)."""
+"""Helpers shared by the command-line tests: running clay (in the foreground, or in the
+background until it is interrupted), reading PNGs and motion caches, a temporary directory
+per test or per test class. Not a test module itself (CTest runs only *_test.py)."""
+import json
 import os
+import signal
 import struct
 import subprocess
 import tempfile
+import threading
+import time
 import unittest
 import zlib
 
@@ -12,9 +17,54 @@ SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), 
 EXAMPLES = os.path.join(SRC, "examples")
 
 
-def clay(*args, env=None, timeout=600):
-    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout,
+def run(*command, env=None, timeout=600):
+    """Runs a program (vdb_print, a script, ...) to its end; its output is captured as text."""
+    return subprocess.run(list(command), capture_output=True, text=True, timeout=timeout,
                           env=env)
+
+
+def clay(*args, env=None, timeout=600):
+    return run(CLAY, *args, env=env, timeout=timeout)
+
+
+def interrupt(*args, ready, after=0.0, timeout=120):
+    """Starts clay ARGS in the background, waits until ready(lines) is true (lines: what it
+    has written on stderr so far) or it has ended or TIMEOUT seconds have passed, then AFTER
+    seconds more, sends it SIGINT and waits for it to end. Returns (exit status, stderr)."""
+    proc = subprocess.Popen([CLAY, *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    lines = []
+
+    def read():
+        for line in proc.stderr:
+            lines.append(line)
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    try:
+        deadline = time.time() + timeout
+        while not ready(list(lines)) and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.02)
+        time.sleep(after)
+        proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    reader.join(timeout=10)
+    return code, "".join(lines)
+
+
+def parse_cache(text):
+    """(header, frames) of a motion cache's text: one JSON document a line."""
+    lines = [json.loads(line) for line in text.splitlines() if line.strip()]
+    return lines[0], lines[1:]
+
+
+def read_cache(path):
+    with open(path) as f:
+        return parse_cache(f.read())
 
 
 def png_size(path):
@@ -75,15 +125,39 @@ class Case(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
+    @classmethod
+    def class_dir(cls):
+        """A temporary directory for the tests of this class (from setUpClass), removed after
+        the last of them."""
+        tmp = tempfile.TemporaryDirectory(prefix="clay-test-")
+        cls.addClassCleanup(tmp.cleanup)
+        return tmp.name
+
     def path(self, name):
         return os.path.join(self.dir, name)
 
-    def ok(self, *args):
-        r = clay(*args)
+    def write(self, name, text):
+        """Writes TEXT into the file NAME of the test's directory; returns its path."""
+        p = self.path(name)
+        with open(p, "w") as f:
+            f.write(text)
+        return p
+
+    def leftovers(self, directory=None):
+        """Hidden files in DIRECTORY (the test's own by default): the atomic writer's
+        temporaries are ".NAME.clay-PID-XXXXXX" beside the file they become."""
+        return sorted(f for f in os.listdir(directory or self.dir) if f.startswith("."))
+
+    def ok(self, *args, env=None, timeout=600):
+        r = clay(*args, env=env, timeout=timeout)
         self.assertEqual(r.returncode, 0, r.stderr)
         return r
 
-    def fails(self, code, *args, env=None):
-        r = clay(*args, env=env)
+    def fails(self, code, *args, env=None, timeout=600, no_stdout=False):
+        """Runs clay, checks it exits with CODE and, with no_stdout, that it wrote nothing on
+        stdout (data goes there, never a diagnostic)."""
+        r = clay(*args, env=env, timeout=timeout)
         self.assertEqual(r.returncode, code, r.stderr)
+        if no_stdout:
+            self.assertEqual(r.stdout, "", args)
         return r

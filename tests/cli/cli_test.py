@@ -4,24 +4,17 @@ Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
 import json
 import os
-import subprocess
-import tempfile
 import unittest
 
-CLAY = os.environ.get("CLAY", "clay")
-SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-DANCER = os.path.join(SRC, "examples", "dancer.model")
-SEGMENTS = os.path.join(SRC, "examples", "segments.model")
+from clay_support import EXAMPLES, Case, clay
+
+DANCER = os.path.join(EXAMPLES, "dancer.model")
+SEGMENTS = os.path.join(EXAMPLES, "segments.model")
 
 
-def clay(*args):
-    return subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=60)
-
-
-class Help(unittest.TestCase):
+class Help(Case):
     def test_help_lists_subcommands_and_exit_status(self):
-        r = clay("--help")
-        self.assertEqual(r.returncode, 0)
+        r = self.ok("--help")
         for word in ("info", "field", "Exit status"):
             self.assertIn(word, r.stdout)
 
@@ -29,28 +22,23 @@ class Help(unittest.TestCase):
         expected = {"info": ["FILE", "--json"], "field": ["FILE", "--at", "--points", "--json",
                                                           "--blending"]}
         for cmd, words in expected.items():
-            r = clay(cmd, "--help")
-            self.assertEqual(r.returncode, 0, cmd)
+            r = self.ok(cmd, "--help")
             for w in words:
                 self.assertIn(w, r.stdout, f"{cmd} --help lacks {w}")
 
     def test_version_names_the_libraries(self):
-        r = clay("--version")
-        self.assertEqual(r.returncode, 0)
+        r = self.ok("--version")
         for lib in ("clay ", "OpenVDB", "Embree", "TetGen", "VTK"):
             self.assertIn(lib, r.stdout)
 
     def test_no_subcommand_is_a_usage_error(self):
-        r = clay()
-        self.assertEqual(r.returncode, 2)
-        self.assertEqual(r.stdout, "")
+        self.fails(2, no_stdout=True)
 
     def test_unknown_option_is_a_usage_error(self):
-        r = clay("info", DANCER, "--jsno")
-        self.assertEqual(r.returncode, 2)
+        self.fails(2, "info", DANCER, "--jsno")
 
 
-class InfoJson(unittest.TestCase):
+class InfoJson(Case):
     @classmethod
     def setUpClass(cls):
         r = clay("info", DANCER, "--json")
@@ -90,8 +78,7 @@ class InfoJson(unittest.TestCase):
             self.assertNotEqual(comps[a]["joint"], comps[b]["joint"])
 
     def test_segments_have_an_end(self):
-        r = clay("info", SEGMENTS, "--json")
-        self.assertEqual(r.returncode, 0, r.stderr)
+        r = self.ok("info", SEGMENTS, "--json")
         prims = [p for o in json.loads(r.stdout)["objects"] for c in o["components"]
                  for p in c["primitives"]]
         kinds = {p["potential"] for p in prims}
@@ -102,18 +89,16 @@ class InfoJson(unittest.TestCase):
         self.assertEqual(segs[0]["segment_end"], [6.0, 8.0, 0.0])
 
     def test_text_summary(self):
-        r = clay("info", DANCER)
-        self.assertEqual(r.returncode, 0)
+        r = self.ok("info", DANCER)
         for s in ("31 components", "71 primitives", "Dancer/low_neck#2", "anchor Dancer/waist",
                   "blendable pairs (30", "bounds"):
             self.assertIn(s, r.stdout)
         self.assertEqual(r.stderr, "")
 
 
-class Field(unittest.TestCase):
+class Field(Case):
     def test_json_at_points(self):
-        r = clay("field", DANCER, "--at", "0,0,0", "--at", "30,0,0", "--json")
-        self.assertEqual(r.returncode, 0, r.stderr)
+        r = self.ok("field", DANCER, "--at", "0,0,0", "--at", "30,0,0", "--json")
         out = json.loads(r.stdout)
         self.assertEqual(len(out), 2)
         self.assertEqual(out[0]["p"], [0.0, 0.0, 0.0])
@@ -124,68 +109,52 @@ class Field(unittest.TestCase):
         self.assertEqual(out[1]["value"], 0.0)
 
     def test_points_file_agrees_with_at_and_text_has_full_precision(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".pts", delete=False) as f:
-            f.write("# probe\n-3 -20 0\n\n0.5, 17.25, 0.125  # with commas\n")
-        try:
-            a = json.loads(clay("field", DANCER, "--points", f.name, "--json").stdout)
-            b = json.loads(clay("field", DANCER, "--at", "-3,-20,0", "--at", "0.5,17.25,0.125",
-                                "--json").stdout)
-            self.assertEqual(a, b)
-            text = clay("field", DANCER, "--points", f.name).stdout.splitlines()
-            self.assertTrue(text[0].startswith("#"))
-            values = [float(line.split()[3]) for line in text[1:]]
-            self.assertEqual(values, [p["value"] for p in a])  # %.17g round-trips
-        finally:
-            os.unlink(f.name)
+        pts = self.write("probe.pts", "# probe\n-3 -20 0\n\n0.5, 17.25, 0.125  # with commas\n")
+        a = json.loads(self.ok("field", DANCER, "--points", pts, "--json").stdout)
+        b = json.loads(self.ok("field", DANCER, "--at", "-3,-20,0", "--at", "0.5,17.25,0.125",
+                               "--json").stdout)
+        self.assertEqual(a, b)
+        text = self.ok("field", DANCER, "--points", pts).stdout.splitlines()
+        self.assertTrue(text[0].startswith("#"))
+        values = [float(line.split()[3]) for line in text[1:]]
+        self.assertEqual(values, [p["value"] for p in a])  # %.17g round-trips
 
     def test_naive_blending_differs_only_where_blendables_collide(self):
-        sc = os.path.join(SRC, "examples", "self-collision.model")
+        sc = os.path.join(EXAMPLES, "self-collision.model")
         at = ["--at", "0,0.5,0"]
-        cond = json.loads(clay("field", sc, *at, "--json").stdout)[0]["value"]
-        naive = json.loads(clay("field", sc, *at, "--json", "--blending", "naive").stdout)[0]
+        cond = json.loads(self.ok("field", sc, *at, "--json").stdout)[0]["value"]
+        naive = json.loads(self.ok("field", sc, *at, "--json", "--blending", "naive").stdout)[0]
         self.assertGreater(naive["value"], cond)
 
     def test_bad_point_is_a_usage_error(self):
         for bad in ("1,2", "1,2,x", "1,2,nan", ""):
-            r = clay("field", DANCER, "--at", bad)
-            self.assertEqual(r.returncode, 2, bad)
-            self.assertEqual(r.stdout, "")
+            with self.subTest(point=bad):
+                self.fails(2, "field", DANCER, "--at", bad, no_stdout=True)
 
     def test_no_point_is_a_usage_error(self):
-        self.assertEqual(clay("field", DANCER).returncode, 2)
+        self.fails(2, "field", DANCER)
 
     def test_bad_points_file_names_line_and_column(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".pts", delete=False) as f:
-            f.write("1 2 3\n4 five 6\n")
-        try:
-            r = clay("field", DANCER, "--points", f.name)
-            self.assertEqual(r.returncode, 1)
-            self.assertTrue(r.stderr.startswith(f"{f.name}:2:3: expected a number"), r.stderr)
-            self.assertEqual(r.stdout, "")
-        finally:
-            os.unlink(f.name)
+        pts = self.write("bad.pts", "1 2 3\n4 five 6\n")
+        r = self.fails(1, "field", DANCER, "--points", pts, no_stdout=True)
+        self.assertTrue(r.stderr.startswith(f"{pts}:2:3: expected a number"), r.stderr)
 
 
-class Errors(unittest.TestCase):
+class Errors(Case):
     def test_script_error_exit_1_with_location_caret_and_nothing_on_stdout(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".model", delete=False) as f:
-            f.write("iso 0.5\nobject O\n  component a\n    pont (0,0,0) POV 1 1\nend\n")
-        try:
-            for cmd in (["info", f.name], ["field", f.name, "--at", "0,0,0"]):
-                r = clay(*cmd)
-                self.assertEqual(r.returncode, 1)
-                self.assertEqual(r.stdout, "")
+        model = self.write("bad.model",
+                           "iso 0.5\nobject O\n  component a\n    pont (0,0,0) POV 1 1\nend\n")
+        for cmd in (["info", model], ["field", model, "--at", "0,0,0"]):
+            with self.subTest(cmd=cmd[0]):
+                r = self.fails(1, *cmd, no_stdout=True)
                 lines = r.stderr.splitlines()
-                self.assertTrue(lines[0].startswith(f"{f.name}:4:5: "), lines[0])
+                self.assertTrue(lines[0].startswith(f"{model}:4:5: "), lines[0])
                 self.assertIn("did you mean 'point'?", lines[0])
                 self.assertEqual(lines[1].strip(), "pont (0,0,0) POV 1 1")
                 self.assertEqual(lines[2].index("^"), lines[1].index("pont"))
-        finally:
-            os.unlink(f.name)
 
     def test_missing_file_is_an_io_error(self):
-        r = clay("info", "/nonexistent/x.model")
-        self.assertEqual(r.returncode, 3)
+        r = self.fails(3, "info", "/nonexistent/x.model")
         self.assertIn("/nonexistent/x.model", r.stderr)
 
 

@@ -1,32 +1,181 @@
 """examples/figures/make-all.sh makes every figure docs/figures.md shows, with Clay's own
-commands (small panels here, to keep the suite quick).
+commands (small panels here, to keep the suite quick), and the pictures show something:
+each figure is its panels side by side, no panel is blank, the frames of a strip differ,
+and panels or figures that show different things differ.
 
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
+import collections
+import itertools
 import os
 import re
-import subprocess
-import tempfile
 import unittest
 
-CLAY = os.environ.get("CLAY", "clay")
-SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+from clay_support import CLAY, SRC, Case, png_pixels, run
+
+W, H = 240, 180  # SIZE, the size of a panel
+
+# What each script of examples/figures/ puts in its figure (see lib.sh there): a field map
+# of `clay slice` is one W x H panel; `still` puts the exact 3D render beside the 2D
+# cross-section, two W x H panels (oiiotool --mosaic 2x1); `strip` puts the frames of an
+# animation side by side, W/2 x H/2 each. Each figure: (panel size, what its panels show).
+FULL, HALF = (W, H), (W // 2, H // 2)
+STILL = ("3D", "cross-section")
 
 
-class Figures(unittest.TestCase):
+def frames(*numbers):
+    return tuple(f"frame {n}" for n in numbers)
+
+
+FIGURES = {
+    "fig-2.3": (FULL, ("Blinn",)),
+    "fig-2.4": (FULL, ("Nishimura",)),
+    "fig-2.5": (FULL, ("Wyvill",)),
+    "fig-3.08-top": (FULL, STILL),
+    "fig-3.08-bottom": (FULL, STILL),
+    "fig-3.11": (FULL, STILL),
+    "fig-3.13": (FULL, STILL),
+    "fig-3.15": (FULL, STILL),
+    "fig-3.16": (FULL, STILL),
+    "fig-3.19": (FULL, ("naive blending", "conditional blending")),
+    "fig-3.20-left": (FULL, STILL),
+    "fig-3.20": (FULL, STILL),
+    "fig-3.21-top": (FULL, STILL),
+    "fig-3.21-bottom": (FULL, STILL),
+    "fig-3.2x-chain": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.2x-star": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.2x-neighbours": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.29": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.30": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.31": (HALF, frames(0, 4, 8, 12, 16, 20, 24)),
+    "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
+    "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
+    "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
+    "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 15, 17, 19)),
+    "fig-4.19a": (HALF, frames(0, 6, 12, 18, 24, 30)),
+    "fig-4.19b": (HALF, frames(0, 6, 12, 18, 24, 30)),
+    "fig-4.19c": (HALF, frames(0, 6, 12, 18, 24, 30)),
+    "fig-4.19d": (HALF, frames(0, 6, 12, 18, 24, 30)),
+}
+
+# Frames of a strip that show the same picture, rightly: in Fig 4.14a the motion of
+# stickleg-jump.anim ends at frame 14 and geometrically restricted flesh has no inertia,
+# so Stickleg stands still from there (with Lennard-Jones forces, Fig 4.14b, it jiggles on).
+SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
+
+# Figures of one thesis figure, or of one model under different settings: each pair differs
+# in every panel but a strip's first frame, the rest pose the runs may share.
+VARIANTS = [
+    ("fig-2.3", "fig-2.4", "fig-2.5"),
+    ("fig-3.08-top", "fig-3.08-bottom"),
+    ("fig-3.20-left", "fig-3.20"),
+    ("fig-3.21-top", "fig-3.21-bottom"),
+    ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
+    ("fig-3.29", "fig-3.30"),
+    ("fig-4.14a", "fig-4.14b"),
+    ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
+]
+
+# A panel shows something: more than this fraction of it is not its dominant (background)
+# colour, in more than this many colours. The emptiest panels at 240x180 cover about 9 %
+# in some 180 colours.
+MIN_COVERED = 0.03
+MIN_COLOURS = 10
+
+
+def differing(a, b):
+    """How many pixels of two panels of one size differ."""
+    return sum(p != q for ra, rb in zip(a, b) for p, q in zip(ra, rb))
+
+
+def documented_figures():
+    with open(os.path.join(SRC, "docs", "figures.md")) as f:
+        return sorted(set(re.findall(r"figures/(fig-[0-9a-z.\-]+\.png)", f.read())))
+
+
+class Figures(Case):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = cls.class_dir()
+        env = dict(os.environ, CLAY=CLAY, SIZE=f"{W}x{H}")
+        cls.made = run(os.path.join(SRC, "examples", "figures", "make-all.sh"), cls.out,
+                       env=env, timeout=1200)
+        cls.pictures = {}  # name -> (width, height, rows), decoded once for all tests
+
+    def picture(self, name):
+        self.assertEqual(self.made.returncode, 0, self.made.stderr[-3000:])
+        if name not in self.pictures:
+            self.pictures[name] = png_pixels(os.path.join(self.out, name + ".png"))
+        return self.pictures[name]
+
+    def panels(self, name):
+        """{label: rows} of the figure's panels, cut out of the picture left to right."""
+        (pw, ph), labels = FIGURES[name]
+        width, height, rows = self.picture(name)
+        self.assertEqual((width, height), (pw * len(labels), ph), name)
+        return {label: [row[i * pw:(i + 1) * pw] for row in rows]
+                for i, label in enumerate(labels)}
+
     def test_make_all_writes_every_figure_of_the_docs(self):
-        with open(os.path.join(SRC, "docs", "figures.md")) as f:
-            wanted = sorted(set(re.findall(r"figures/(fig-[0-9a-z.\-]+\.png)", f.read())))
+        wanted = documented_figures()
         self.assertGreater(len(wanted), 20)
-        with tempfile.TemporaryDirectory(prefix="clay-figures-") as out:
-            env = dict(os.environ, CLAY=CLAY, SIZE="240x180")
-            r = subprocess.run([os.path.join(SRC, "examples", "figures", "make-all.sh"), out],
-                               capture_output=True, text=True, env=env, timeout=1200)
-            self.assertEqual(r.returncode, 0, r.stderr[-3000:])
-            made = sorted(n for n in os.listdir(out) if n.endswith(".png"))
-            self.assertEqual(made, wanted)
-            for name in made:
-                self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
+        self.assertEqual(self.made.returncode, 0, self.made.stderr[-3000:])
+        made = sorted(n for n in os.listdir(self.out) if n.endswith(".png"))
+        self.assertEqual(made, wanted)
+        for name in made:
+            self.assertGreater(os.path.getsize(os.path.join(self.out, name)), 1000, name)
+
+    def test_each_figure_is_its_panels_side_by_side(self):
+        self.assertEqual(sorted(n + ".png" for n in FIGURES), documented_figures())
+        for name in FIGURES:
+            with self.subTest(figure=name):
+                self.panels(name)  # checks the picture's size
+
+    def test_no_panel_is_blank(self):
+        for name in FIGURES:
+            for label, rows in self.panels(name).items():
+                with self.subTest(figure=name, panel=label):
+                    counts = collections.Counter(p for row in rows for p in row)
+                    background, n = counts.most_common(1)[0]
+                    covered = 1 - n / sum(counts.values())
+                    self.assertGreater(covered, MIN_COVERED, f"only {covered:.1%} is not "
+                                       f"the background {background}")
+                    self.assertGreater(len(counts), MIN_COLOURS)
+
+    def test_the_frames_of_a_strip_differ(self):
+        for name in [name for name, (size, _) in FIGURES.items() if size == HALF]:
+            panels = list(self.panels(name).items())
+            for (a, pa), (b, pb) in zip(panels, panels[1:]):
+                if (a, b) in SAME_FRAMES.get(name, ()):
+                    continue
+                with self.subTest(figure=name, frames=(a, b)):
+                    self.assertGreater(differing(pa, pb), 0, f"{a} and {b} are one picture")
+            (a, pa), (b, pb) = panels[0], panels[-1]
+            with self.subTest(figure=name, frames=(a, b)):
+                self.assertGreater(differing(pa, pb), 0, f"{a} and {b} are one picture")
+
+    def test_the_panels_of_a_figure_show_different_things(self):
+        # The 3D view beside its cross-section; naive beside conditional blending (3.19).
+        for name, (size, labels) in FIGURES.items():
+            if size == HALF or len(labels) < 2:
+                continue
+            panels = self.panels(name)
+            for a, b in itertools.combinations(labels, 2):
+                with self.subTest(figure=name, panels=(a, b)):
+                    self.assertGreater(differing(panels[a], panels[b]), 0,
+                                       f"the {a} and {b} panels are one picture")
+
+    def test_variants_of_a_figure_differ(self):
+        for group in VARIANTS:
+            for x, y in itertools.combinations(group, 2):
+                px, py = list(self.panels(x).items()), list(self.panels(y).items())
+                self.assertEqual(len(px), len(py), (x, y))
+                for i, ((label, a), (_, b)) in enumerate(zip(px, py)):
+                    if i == 0 and FIGURES[x][0] == HALF:
+                        continue
+                    with self.subTest(figures=(x, y), panel=label):
+                        self.assertGreater(differing(a, b), 0,
+                                           f"{x} and {y} show the same {label}")
 
 
 if __name__ == "__main__":

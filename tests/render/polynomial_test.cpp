@@ -1,4 +1,4 @@
-// The exact renderer's root finder (vdb/polynomial.h): every sign change of low-degree
+// The exact renderer's root finder (render/polynomial.h): every sign change of low-degree
 // polynomials, including close pairs that a Bernstein exclusion with too little margin
 // would hide, checked against closed forms and against dense sampling.
 #include "render/polynomial.h"

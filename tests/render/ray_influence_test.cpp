@@ -1,4 +1,4 @@
-// A primitive along a ray (vdb/ray_influence.h): the influence interval against the
+// A primitive along a ray (render/ray_influence.h): the influence interval against the
 // distance to the generator, the field polynomial against the potential, and the field
 // bound never below the field it bounds.
 #include "render/ray_influence.h"
