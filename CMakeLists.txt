@@ -19,9 +19,6 @@ add_library(clay_warnings INTERFACE)
 target_compile_options(clay_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wconversion -Wno-sign-conversion -Wdouble-promotion -Wformat=2)
-# __FILE__ relative to the source root: CLAY_CHECK's messages name core/field.cpp, not the
-# checkout's path.
-target_compile_options(clay_warnings INTERFACE "-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=")
 if(CLAY_WERROR)
   target_compile_options(clay_warnings INTERFACE -Werror)
 endif()

@@ -9,7 +9,12 @@ build="${CLAY_BUILD_DIR:-$root/build}"
 "$root/scripts/install-deps.sh"
 
 if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$root" -B "$build" -G Ninja \
+  launcher=()
+  # A compiler cache, where one is installed, makes rebuilds of other checkouts cheap.
+  if command -v ccache >/dev/null; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S "$root" -B "$build" -G Ninja "${launcher[@]}" \
     -DCMAKE_BUILD_TYPE="${CLAY_BUILD_TYPE:-Release}" -DCLAY_WERROR=ON >&2
 fi
 cmake --build "$build" --parallel "$(nproc)" >&2
