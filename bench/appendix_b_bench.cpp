@@ -77,7 +77,7 @@ StaticResult runStatic(const Options& opt, Mode mode, int count, double radius) 
       res.stats = sampler->sampleFull(scene);
       fullMs.push_back(fullClock.elapsed());
       if (r == 0 && opt.naive) {
-        const auto [worst, over] = compareDense(dense, *sampler->frame().density, 1e-5);
+        const auto [worst, over] = compareDense(dense, *sampler->frame().field, 1e-5);
         res.maxDiff = worst;
         res.overTol = over;
       }
@@ -177,7 +177,9 @@ AnimResult runAnimation(const Options& opt, Mode mode, int count, double radius,
                  radius, moved);
     return res;
   }
-  const clay::vdb::SamplerOptions so{kVoxelSize, clay::BlendingRule::Conditional};
+  // The update itself is what is measured: no switch to a full resample.
+  clay::vdb::SamplerOptions so{kVoxelSize, clay::BlendingRule::Conditional};
+  so.policy = clay::vdb::UpdatePolicy::Incremental;
   // The cost of a frame hardly depends on which frame it is: when a configuration is slow,
   // each method is averaged over its first frames only (at least kMinFrames), once it has
   // used its share of the budget (naive and full a quarter each, incremental half).
@@ -247,7 +249,7 @@ AnimResult runAnimation(const Options& opt, Mode mode, int count, double radius,
     if (r == 0) {
       // The incremental sampler is at frame `done`: its grids must be a full resample's.
       if (res.fullFrames != done) full.sampleFull(frames[static_cast<size_t>(done)]);
-      res.active = double(full.frame().density->activeVoxelCount());
+      res.active = double(full.frame().field->activeVoxelCount());
       if (auto d = frameDifference(inc.frame(), full.frame())) {
         std::fprintf(stderr,
                      "error: %s N=%d R=%g moved=%d: incremental grids differ from a full "

@@ -300,9 +300,22 @@ std::optional<std::string> gridDifference(const GridT& a, const GridT& b) {
 
 std::optional<std::string> frameDifference(const clay::vdb::Frame& a,
                                            const clay::vdb::Frame& b) {
-  if (auto d = gridDifference(*a.density, *b.density)) return *d + " (density)";
-  if (auto d = gridDifference(*a.component, *b.component)) return *d + " (component)";
-  if (auto d = gridDifference(*a.colour, *b.colour)) return *d + " (Cd)";
+  if (auto d = gridDifference(*a.field, *b.field)) return *d + " (field)";
+  if (a.density && b.density) {
+    if (auto d = gridDifference(*a.density, *b.density)) return *d + " (density)";
+  }
+  if (a.surface && b.surface) {
+    if (auto d = gridDifference(*a.surface, *b.surface)) return *d + " (surface)";
+  }
+  if (a.velocity && b.velocity) {
+    if (auto d = gridDifference(*a.velocity, *b.velocity)) return *d + " (vel)";
+  }
+  if (a.component && b.component) {
+    if (auto d = gridDifference(*a.component, *b.component)) return *d + " (component)";
+  }
+  if (a.colour && b.colour) {
+    if (auto d = gridDifference(*a.colour, *b.colour)) return *d + " (Cd)";
+  }
   return std::nullopt;
 }
 

@@ -105,9 +105,9 @@ Row measure(const std::string& name, const Scene& scene, double voxel, int w, in
   clay::vdb::FrameSampler sampler(so);
   sampler.sampleFull(scene);
   const auto& g = sampler.frame();
-  r.activeVoxels = static_cast<double>(g.density->activeVoxelCount());
+  r.activeVoxels = static_cast<double>(g.field->activeVoxelCount());
   const auto t0 = std::chrono::steady_clock::now();
-  const clay::TriangleMesh mesh = clay::vdb::meshFromDensity(*g.density, scene.iso, 0.0);
+  const clay::TriangleMesh mesh = clay::vdb::meshFromDensity(*g.field, scene.iso, 0.0);
   r.meshSeconds = since(t0);
   r.triangles = mesh.triangles.size();
   clay::Aabb bounds;
@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
       so.voxelSize = 0.1;
       clay::vdb::FrameSampler sampler(so);
       sampler.sampleFull(dancer);
-      auto surface = clay::vdb::surfaceFromDensity(*sampler.frame().density, dancer.iso, 3.0);
+      auto surface = clay::vdb::surfaceFromDensity(*sampler.frame().field, dancer.iso, 3.0);
       surface->setName("surface");
       openvdb::io::File((dir / "clay-bench-surface.vdb").string()).write({surface});
       auto t0 = std::chrono::steady_clock::now();
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
       so.voxelSize = 0.08;
       clay::vdb::FrameSampler sampler(so);
       sampler.sampleFull(blob);
-      const auto mesh = clay::vdb::meshFromDensity(*sampler.frame().density, blob.iso, 0.0);
+      const auto mesh = clay::vdb::meshFromDensity(*sampler.frame().field, blob.iso, 0.0);
       clay::Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
       const auto cam = clay::render::framing(bounds, w, h, 40.0);

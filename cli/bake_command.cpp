@@ -38,29 +38,33 @@ struct BakeOptions {
   std::uint64_t maxVoxels = vdb::defaultMaxVoxels();
   double halfWidth = 3.0;
   std::string blending = "conditional";
+  double fps = 24.0;
+  int frameOffset = 0;
+  int threads = 0;
   bool quiet = false;
 };
 
-struct GridChoice {
-  bool density = false, surface = false, component = false, colour = false;
-};
-
-GridChoice parseGrids(const std::vector<std::string>& names) {
-  GridChoice g;
-  if (names.empty()) return {true, true, true, true};
+vdb::GridSet parseGrids(const std::vector<std::string>& names) {
+  if (names.empty()) return {};
+  vdb::GridSet g{false, false, false, false, false, false};
   for (const auto& n : names) {
     if (n == "density")
       g.density = true;
     else if (n == "surface")
       g.surface = true;
+    else if (n == "vel" || n == "velocity")
+      g.velocity = true;
     else if (n == "component")
       g.component = true;
     else if (n == "Cd" || n == "cd" || n == "colour" || n == "color")
       g.colour = true;
+    else if (n == "field")
+      g.field = true;
     else if (n == "all")
-      g = {true, true, true, true};
+      g = {};
     else
-      throw Error(fmt::format("--grids: unknown grid '{}' (density, surface, component, Cd)", n));
+      throw Error(fmt::format(
+          "--grids: unknown grid '{}' (density, vel, surface, Cd, component, field, all)", n));
   }
   return g;
 }
@@ -80,7 +84,8 @@ int bake(const BakeOptions& opt) {
     throw UsageError(
         fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
   }
-  const GridChoice grids = asUsage([&] { return parseGrids(opt.grids); });
+  const vdb::GridSet grids = asUsage([&] { return parseGrids(opt.grids); });
+  const ThreadLimit threads(opt.threads);
   if (isVdbInput(opt.model)) {
     throw UsageError(fmt::format("{}: bake takes a modelling script (.model), not .vdb frames",
                                  opt.model));
@@ -100,9 +105,11 @@ int bake(const BakeOptions& opt) {
   in.voxel = opt.voxel;
   in.maxVoxels = opt.maxVoxels;
   in.sampler.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
-  in.sampler.surface = grids.surface;
+  in.sampler.grids = grids;
   in.sampler.halfWidth = opt.halfWidth;
-  in.full = opt.full;
+  in.sampler.policy = opt.full ? vdb::UpdatePolicy::Full : vdb::UpdatePolicy::Auto;
+  in.fps = opt.fps;
+  in.frameOffset = opt.frameOffset;
   FrameInputs inputs(in);
   for (const std::string& w : inputs.warnings()) {
     std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
@@ -120,11 +127,12 @@ int bake(const BakeOptions& opt) {
   std::uintmax_t bytes = 0;
   std::uint64_t evaluations = 0, fullEvaluations = 0;
   for (int frame = range.first; frame <= range.last; ++frame) {
-    const std::string path = pattern.path(frame);
+    const int number = frame + opt.frameOffset;
+    const std::string path = pattern.path(number);
     const int step = frame - range.first + 1;
     if (opt.skipExisting && std::filesystem::exists(path)) {
       ++skipped;
-      progress.step(step, fmt::format("frame {}: {} exists, skipped", frame, path));
+      progress.step(step, fmt::format("frame {}: {} exists, skipped", number, path));
       continue;
     }
     const auto t0 = progress.elapsed();
@@ -134,9 +142,7 @@ int bake(const BakeOptions& opt) {
     if (stats.full) fullEvaluations += stats.evaluations;
 
     vdb::Frame& out = input.grids;
-    if (!grids.density) out.density = nullptr;
-    if (!grids.component) out.component = nullptr;
-    if (!grids.colour) out.colour = nullptr;
+    if (!grids.field) out.field = nullptr;
     createParentDirectories(path);
     bytes += vdb::writeFrame(path, out, wo);
     ++written;
@@ -144,7 +150,7 @@ int bake(const BakeOptions& opt) {
         step,
         fmt::format("frame {}: {} in {:.2f} s; {} active voxels, {} ({} primitive{} changed; {} "
                     "voxels re-evaluated, {} contributions)",
-                    frame, path, progress.elapsed() - t0, count(stats.activeVoxels),
+                    number, path, progress.elapsed() - t0, count(stats.activeVoxels),
                     stats.full ? "full sample, " + stats.fullReason : "incremental",
                     stats.changedPrimitives, stats.changedPrimitives == 1 ? "" : "s",
                     count(stats.combinedVoxels), count(stats.evaluations)));
@@ -165,9 +171,12 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
   CLI::App* cmd = app.add_subcommand(
       "bake",
       "Sample the ABC field of each frame into sparse OpenVDB grids and write a .vdb "
-      "sequence (Houdini, Blender and OpenVDB's tools read it). Each frame re-evaluates only "
-      "the voxels where primitives changed since the previous one; the result equals a full "
-      "resample bit for bit. Progress and per-frame statistics go to stderr.");
+      "sequence that Houdini, Blender, Karma and OpenVDB's tools use as it is: a fog "
+      "`density`, `vel` for motion blur, a level set `surface`, `Cd`, `component` and the raw "
+      "ABC `field` (docs/baking.md). Each frame re-evaluates only the voxels where "
+      "primitives changed since the previous one, or resamples it all when that is less "
+      "work; the result equals a full resample bit for bit. Progress and per-frame "
+      "statistics go to stderr.");
   cmd->add_option("MODEL", opt->model, "Modelling script (.model)")->required();
   auto* anim = cmd->add_option("--anim", opt->anim,
                                "Animation script (.anim) to run while baking, frames from 0 "
@@ -187,12 +196,27 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
                   "frame may be a plain name. Missing directories are created")
       ->required();
   cmd->add_option("--grids", opt->grids,
-                  "Grids to write, comma-separated: density (fog volume of the field), "
-                  "surface (narrow-band level set of the isosurface), component (winning "
-                  "component index, names in metadata), Cd (colour); default all")
+                  "Grids to write, comma-separated: density (fog volume of the objects' union, "
+                  "0 outside, 1 inside), vel (velocity, world units per second), surface "
+                  "(narrow-band level set of the union), Cd (colour), component (winning "
+                  "component index, names in metadata), field (the raw ABC field, with its "
+                  "isovalue); default all (every frame command then works on the frames)")
       ->delimiter(',');
+  cmd->add_option("--fps", opt->fps,
+                  "Frames per second: the unit of `vel` (world units per second), written as "
+                  "`fps` metadata on every grid")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 1e6));
+  cmd->add_option("--frame-offset", opt->frameOffset,
+                  "Write animation frame t as file number t + K with `frame` metadata t + K "
+                  "(1001 is the studio convention); the animation's own frame is kept as "
+                  "clay_animation_frame")
+      ->capture_default_str();
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");
-  cmd->add_flag("--full", opt->full, "Resample every frame from scratch (for comparison)");
+  cmd->add_flag("--full", opt->full,
+                "Resample every frame from scratch (for comparison: the default updates each "
+                "frame, or resamples it when that is estimated to be less work)");
   cmd->add_flag("--skip-existing", opt->skipExisting,
                 "Leave frames whose file exists alone (resumes an interrupted bake)");
   cmd->add_option("--max-voxels", opt->maxVoxels,

@@ -34,6 +34,23 @@ FrameRange FrameSelection::within(const FrameRange& available) const {
   return *range_;
 }
 
+void addThreadsOption(CLI::App* cmd, int& threads) {
+  cmd->add_option("--threads", threads,
+                  "Use at most N worker threads (default 0: every core; for shared farm nodes)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+ThreadLimit::ThreadLimit(int threads) {
+  if (threads < 0) throw UsageError(fmt::format("--threads {}: expected 0 or more", threads));
+  if (threads > 0) {
+    control_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                     static_cast<size_t>(threads));
+  }
+}
+
+ThreadLimit::~ThreadLimit() = default;
+
 void createParentDirectories(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   std::error_code ec;

@@ -1,7 +1,11 @@
 // Pieces shared by clay's subcommands: frame ranges on the command line and usage errors.
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -40,6 +44,22 @@ class FrameSelection {
 /// Parses a `--size` value "WxH" (pixels), each in [minimum, 8192]. Throws UsageError
 /// naming `option` otherwise.
 std::array<int, 2> parseImageSize(const std::string& text, const char* option, int minimum);
+
+/// Registers --threads N: the most worker threads a command uses (0: all cores).
+void addThreadsOption(CLI::App* cmd, int& threads);
+
+/// Caps TBB's worker threads at `threads` while it lives (0: no cap). Throws UsageError
+/// for a negative count.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads);
+  ~ThreadLimit();
+  ThreadLimit(const ThreadLimit&) = delete;
+  ThreadLimit& operator=(const ThreadLimit&) = delete;
+
+ private:
+  std::unique_ptr<tbb::global_control> control_;
+};
 
 /// Creates the directories an output file will go in (nothing for a bare name); a failure
 /// shows when the file itself is written.

@@ -32,6 +32,15 @@ void addFrameInputOptions(CLI::App* cmd, FrameInputOptions& o) {
   cmd->add_option("--max-voxels", o.maxVoxels,
                   "Refuse a model frame needing more voxels than this (default: half the "
                   "memory at 48 bytes a voxel)");
+  cmd->add_option("--frame-offset", o.frameOffset,
+                  "Number model frame t as t + K in outputs and their metadata (e.g. 1001 for "
+                  "the studio convention of sequences starting at 1001); the animation's own "
+                  "frame is kept as clay_animation_frame")
+      ->capture_default_str();
+  cmd->add_option("--fps", o.fps, "Frames per second of the sequence: velocities are in world "
+                                  "units per second, and every grid says its fps")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 1e6));
 }
 
 FrameInputs::FrameInputs(const FrameInputOptions& options)
@@ -43,6 +52,9 @@ FrameInputs::FrameInputs(const FrameInputOptions& options)
     if (options.voxel > 0.0) throw UsageError("--voxel goes with a model: .vdb frames have theirs");
     pattern_ = std::make_unique<io::FramePattern>(
         asUsage([&] { return io::FramePattern(options.input, true); }));
+    if (options.frameOffset != 0) {
+      throw UsageError("--frame-offset goes with a model: .vdb frames keep their numbers");
+    }
     if (!pattern_->hasFrameToken()) {
       range_ = selection_.given() ? selection_.within(anim::kAnyFrames) : FrameRange{1, 1};
       return;
@@ -77,9 +89,9 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
                                                    std::vector<std::string>* warnings) {
   if (!motion.empty()) return std::make_unique<anim::MotionCache>(model, motion);
   if (!anim.empty()) {
-    std::optional<FrameRange> range;
-    if (frames.given()) range = frames.within(anim::kAnimationFrames);
-    auto animation = openAnimation(model, anim, animInputs, range);
+    // The script's own frames: --frames past them is an error (FrameSelection::within).
+    if (frames.given()) frames.within(anim::kAnimationFrames);
+    auto animation = openAnimation(model, anim, animInputs, std::nullopt);
     if (warnings) *warnings = animation->warnings();
     return animation;
   }
@@ -88,31 +100,66 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
   return std::make_unique<anim::StaticFrameSource>(model, range);
 }
 
-TriangleMesh frameMesh(const InputFrame& frame, double adaptivity, MeshSource from,
-                       bool attributes) {
+std::optional<vdb::MeshSource> parseMeshSource(const std::string& text) {
+  if (text == "surface") return vdb::MeshSource::Surface;
+  if (text == "density") return vdb::MeshSource::Density;
+  if (text == "field") return vdb::MeshSource::Field;
+  return std::nullopt;
+}
+
+vdb::MeshSource meshSourceOf(const InputFrame& frame, std::optional<vdb::MeshSource> from) {
   const vdb::Frame& g = frame.grids;
-  const bool useSurface =
-      from == MeshSource::Surface || (from == MeshSource::Auto && !(g.density && g.meta.iso > 0.0));
-  TriangleMesh m;
-  if (useSurface) {
-    if (!g.surface) {
-      throw IoError(
-          fmt::format("{}: frame {} has no level set 'surface'", frame.source, frame.number));
-    }
-    m = vdb::meshFromLevelSet(*g.surface, adaptivity);
-  } else {
-    if (!g.density) {
-      throw IoError(fmt::format("{}: frame {} has no 'density' grid", frame.source, frame.number));
-    }
-    m = vdb::meshFromDensity(*g.density, g.meta.iso, adaptivity);
+  const bool field = g.field && g.meta.iso > 0.0;
+  if (!from) {
+    if (g.surface) return vdb::MeshSource::Surface;
+    if (g.density) return vdb::MeshSource::Density;
+    if (field) return vdb::MeshSource::Field;
+    throw IoError(fmt::format("{}: frame {} has no 'surface', 'density' or 'field' to mesh",
+                              frame.source, frame.number));
   }
+  const bool has = *from == vdb::MeshSource::Surface   ? bool(g.surface)
+                   : *from == vdb::MeshSource::Density ? bool(g.density)
+                                                       : field;
+  if (!has) {
+    const char* name = *from == vdb::MeshSource::Surface   ? "level set 'surface'"
+                       : *from == vdb::MeshSource::Density ? "fog 'density'"
+                                                           : "'field' with an isovalue";
+    throw IoError(fmt::format("{}: frame {} has no {}", frame.source, frame.number, name));
+  }
+  return *from;
+}
+
+TriangleMesh frameMesh(const InputFrame& frame, double adaptivity,
+                       std::optional<vdb::MeshSource> from, bool attributes) {
+  const vdb::MeshSource source = meshSourceOf(frame, from);
+  TriangleMesh m = vdb::meshFromFrame(frame.grids, source, adaptivity);
   if (!attributes) return m;
   if (frame.scene) {
     vdb::addFieldAttributes(m, SceneField(*frame.scene), *frame.scene);
+    if (frame.grids.velocity) vdb::addVelocities(m, *frame.grids.velocity);
   } else {
-    vdb::addGridAttributes(m, g, useSurface);
+    vdb::addGridAttributes(m, frame.grids, source);
   }
   return m;
+}
+
+std::shared_ptr<const Scene> FrameInputs::sceneAt(int f) {
+  auto it = scenes_.find(f);
+  if (it == scenes_.end()) it = scenes_.emplace(f, std::make_shared<Scene>(source_->sceneAt(f))).first;
+  // Keep the neighbours of the frames asked next (frames go up): nothing before f - 1.
+  scenes_.erase(scenes_.begin(), scenes_.lower_bound(f - 1));
+  return it->second;
+}
+
+SceneMotion FrameInputs::motionAt(int f, const Scene& scene) {
+  const bool still = dynamic_cast<const anim::StaticFrameSource*>(source_.get()) != nullptr;
+  if (!sampler_ || !options_.sampler.grids.velocity || still) return stillMotion(scene);
+  // The whole input's neighbours, whatever range was asked: a chunk's first and last frames
+  // then have the velocities they have in the whole sequence.
+  const FrameRange all = source_->frames();
+  const std::shared_ptr<const Scene> before = all.contains(f - 1) ? sceneAt(f - 1) : nullptr;
+  const std::shared_ptr<const Scene> after = all.contains(f + 1) ? sceneAt(f + 1) : nullptr;
+  return estimateMotion(before.get(), scene, after.get(), options_.fps);
 }
 
 InputFrame FrameInputs::frame(int f) {
@@ -121,24 +168,34 @@ InputFrame FrameInputs::frame(int f) {
   if (pattern_) {
     out.source = pattern_->path(f);
     out.grids = vdb::readFrame(out.source);
+    // A lone file is numbered by what it says it is.
+    if (!pattern_->hasFrameToken()) out.number = out.grids.meta.frame;
     return out;
   }
-  auto scene = std::make_shared<Scene>(source_->sceneAt(f));
+  // Animations simulate forwards: the previous frame, if velocities need it, is asked first.
+  if (sampler_ && options_.sampler.grids.velocity && source_->frames().contains(f - 1)) {
+    sceneAt(f - 1);
+  }
+  const std::shared_ptr<const Scene> scene = sceneAt(f);
+  out.number = f + options_.frameOffset;
   out.source = options_.input;
-  out.grids.meta.frame = f;
-  out.grids.meta.iso = scene->iso;
-  out.grids.meta.model = options_.input;
-  out.grids.meta.components = scene->componentNames();
-  out.grids.meta.blendable = scene->blending.pairs();
+  vdb::FrameMetadata meta;
+  meta.frame = out.number;
+  if (options_.frameOffset != 0) meta.animationFrame = f;
+  meta.fps = options_.fps;
+  meta.iso = scene->iso;
+  meta.model = options_.input;
+  meta.components = scene->componentNames();
+  meta.blendable = scene->blending.pairs();
   if (sampler_) {
     const std::uint64_t limit = options_.maxVoxels ? options_.maxVoxels : vdb::defaultMaxVoxels();
     vdb::checkVoxelBudget(*scene, options_.voxel, limit, f);
-    stats_ = options_.full ? sampler_->sampleFull(*scene) : sampler_->update(*scene);
-    const vdb::FrameMetadata meta = out.grids.meta;
+    const SceneMotion motion = motionAt(f, *scene);
+    stats_ = sampler_->update(*scene, &motion);
     out.grids = sampler_->frame();
-    out.grids.meta = meta;
   }
-  out.scene = std::move(scene);
+  out.grids.meta = meta;
+  out.scene = scene;
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <openvdb/openvdb.h>
 #include <CLI/CLI.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,10 +15,12 @@
 #include "cli/anim_inputs.h"
 #include "anim/frame_source.h"
 #include "core/scene.h"
+#include "core/scene_motion.h"
 #include "core/triangle_mesh.h"
 #include "io/frame_pattern.h"
 #include "cli/cli_support.h"
 #include "vdb/frame_sampler.h"
+#include "vdb/mesh.h"
 
 namespace clay::cli {
 
@@ -32,19 +35,26 @@ struct FrameInputOptions {
   /// False when the command only needs a model frame's scene (the exact renderer): --voxel
   /// is then not required, and frames carry no grids.
   bool sampleGrids = true;
-  /// How a model's frames are sampled (the voxel size comes from `voxel`).
+  /// How a model's frames are sampled (the voxel size comes from `voxel`); its grids say
+  /// which grids a command needs.
   vdb::SamplerOptions sampler;
-  /// Resample every model frame from scratch instead of updating it (`clay bake --full`).
-  bool full = false;
+  /// Frames per second: the unit of velocities (world units per second).
+  double fps = 24.0;
+  /// Model inputs: animation frame t is numbered t + frameOffset in outputs and metadata.
+  int frameOffset = 0;
 };
 
-/// Registers INPUT, --anim, --motion, --set, --knob, --frames, --voxel, --max-voxels.
+/// Registers INPUT, --anim, --motion, --set, --knob, --frames, --voxel, --max-voxels,
+/// --frame-offset, --fps.
 void addFrameInputOptions(CLI::App* cmd, FrameInputOptions& options);
 
 /// One frame of the input: its grids and metadata, and its scene when the input is a model
 /// (so analytic normals and colours are at hand).
 struct InputFrame {
-  int number = 0;  ///< The frame's number in the sequence asked for (names outputs).
+  /// The frame's number: names outputs and labels progress lines. A .vdb file's own `frame`
+  /// metadata when it has one, else its number in the pattern; a model frame's number plus
+  /// the frame offset.
+  int number = 0;
   /// The grids (none for a model when sampleGrids is false) and metadata: from the file for
   /// .vdb frames, else the sampler's with `frame` = number and `model` = the script's path.
   vdb::Frame grids;
@@ -63,9 +73,11 @@ class FrameInputs {
   bool fromModel() const { return static_cast<bool>(source_); }
   /// Warnings of setting up (an animation's), for the caller to print.
   const std::vector<std::string>& warnings() const { return warnings_; }
-  /// The frame's grids (none for a model when sampleGrids is false). Frames asked in
-  /// increasing order are sampled incrementally. Throws LimitError when a model frame would
-  /// exceed --max-voxels.
+  /// The frame's grids (none for a model when sampleGrids is false). `frame` is a number of
+  /// frames(). Frames asked in increasing order are sampled incrementally, their
+  /// velocities from the neighbouring frames of the whole input (so a chunk of frames gets
+  /// the same as the whole sequence). Throws LimitError when a model frame would exceed
+  /// --max-voxels.
   InputFrame frame(int frame);
   /// What sampling the last model frame did (zero for .vdb inputs).
   const vdb::SampleStats& lastStats() const { return stats_; }
@@ -79,6 +91,10 @@ class FrameInputs {
   std::unique_ptr<vdb::FrameSampler> sampler_;
   std::unique_ptr<io::FramePattern> pattern_;  // .vdb inputs
   std::vector<std::string> warnings_;
+  std::map<int, std::shared_ptr<const Scene>> scenes_;  // frames t - 1 to t + 1 at most
+  std::shared_ptr<const Scene> sceneAt(int frame);
+  /// The motion at `frame` (still when the sampler makes no velocities).
+  SceneMotion motionAt(int frame, const Scene& scene);
 };
 
 /// The frames of `model`: those of the motion cache if `motion` is given, of the animation
@@ -91,15 +107,19 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
                                                    const FrameSelection& frames,
                                                    std::vector<std::string>* warnings);
 
-/// Which grid a frame's mesh comes from: the density at the isovalue, the level set, or
-/// the density when the frame has one with an isovalue (else the level set).
-enum class MeshSource { Auto, Density, Surface };
+/// `--from` of the commands that mesh frames: a grid, or "auto": the union's surface, else
+/// the fog, else the field (the first the frame has).
+std::optional<vdb::MeshSource> parseMeshSource(const std::string& text);
+/// The grid a frame is meshed from: `from`, or for nullopt (auto) the first of surface,
+/// density, field the frame has. Throws IoError naming the frame when it has none of them,
+/// or not the one asked for.
+vdb::MeshSource meshSourceOf(const InputFrame& frame, std::optional<vdb::MeshSource> from);
 
-/// The frame's isosurface mesh (vdb::meshFromDensity / meshFromLevelSet), with normals,
-/// colours and components when `attributes`: from the ABC field for model inputs, from the
-/// grids for .vdb frames. Throws IoError when the grid it needs is missing.
-TriangleMesh frameMesh(const InputFrame& frame, double adaptivity, MeshSource from,
-                       bool attributes);
+/// The frame's isosurface mesh (vdb::meshFromFrame), with normals, colours, components and
+/// velocities when `attributes`: normals, colours and components from the ABC field for
+/// model inputs, from the grids for .vdb frames; velocities from the `vel` grid.
+TriangleMesh frameMesh(const InputFrame& frame, double adaptivity,
+                       std::optional<vdb::MeshSource> from, bool attributes);
 
 /// True if `path` names .vdb frames rather than a modelling script.
 bool isVdbInput(const std::string& path);

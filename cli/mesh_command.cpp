@@ -22,11 +22,19 @@ struct MeshOptions {
   std::string output;
   double adaptivity = 0.0;
   std::string from = "auto";
+  int threads = 0;
   bool quiet = false;
 };
 
 int mesh(const MeshOptions& opt) {
-  FrameInputs inputs(opt.input);
+  const ThreadLimit threads(opt.threads);
+  const std::optional<vdb::MeshSource> from = parseMeshSource(opt.from);
+  FrameInputOptions in = opt.input;
+  // A model's frames: the grid meshed and the velocities; normals, colours and components
+  // come from the analytic field.
+  in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, true, false, false, true};
+  in.sampler.grids.density = from == vdb::MeshSource::Density;
+  FrameInputs inputs(in);
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
@@ -37,11 +45,8 @@ int mesh(const MeshOptions& opt) {
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    const MeshSource from = opt.from == "surface"   ? MeshSource::Surface
-                            : opt.from == "density" ? MeshSource::Density
-                                                    : MeshSource::Auto;
     const TriangleMesh m = frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
-    const std::string path = pattern.path(f);
+    const std::string path = pattern.path(frame.number);
     createParentDirectories(path);
     if (io::meshFormatFor(path) == "obj")
       io::writeObj(path, m);
@@ -53,7 +58,7 @@ int mesh(const MeshOptions& opt) {
         fmt::format(
             "frame {}: {}: {} vertices, {} triangles, {} piece{}, {}, Euler "
             "characteristic {}, area {:.6g}, volume {:.6g} ({:.2f} s)",
-            f, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
+            frame.number, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
             s.closed && s.consistentlyOriented ? "closed and oriented" : "NOT closed/oriented",
             s.eulerCharacteristic, s.area, s.enclosedVolume, progress.elapsed() - t0));
   }
@@ -68,10 +73,12 @@ void addMeshCommand(CLI::App& app, CommandRun& run) {
   auto opt = std::make_shared<MeshOptions>();
   CLI::App* cmd = app.add_subcommand(
       "mesh",
-      "Extract the isosurface of each frame as a closed triangle mesh (OpenVDB volumeToMesh) "
-      "and write it as OBJ or binary PLY. From a model the normals are the ABC field's "
-      "analytic gradient and the colours field-weighted component colours; from .vdb frames "
-      "they come from the grids. Statistics per frame go to stderr.");
+      "Extract the surface of each frame as a closed triangle mesh (OpenVDB volumeToMesh) "
+      "and write it as OBJ or binary PLY (colours sRGB-encoded as Blender and MeshLab read "
+      "them; PLY also per-vertex velocity vx vy vz in world units per second). From a model "
+      "the normals are the ABC field's analytic gradient and the colours component colours "
+      "weighted over the blending components; from .vdb frames they come from the grids. "
+      "Statistics per frame go to stderr.");
   addFrameInputOptions(cmd, opt->input);
   cmd->add_option("-o,--output", opt->output,
                   "Output file or pattern: out.####.ply or out.####.obj (#### as in bake)")
@@ -82,10 +89,13 @@ void addMeshCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--from", opt->from,
-                  "Grid to mesh: density (at the isovalue), surface (the level set at 0), or "
-                  "auto (density when present)")
+                  "Grid to mesh: surface (the union's level set at 0), density (the union's fog "
+                  "at 0.5), field (the raw ABC field at its isovalue: contact surfaces become "
+                  "internal walls), or auto (the first of surface, density, field the frame "
+                  "has)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "density", "surface"}));
+      ->check(CLI::IsMember({"auto", "surface", "density", "field"}));
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
   cmd->callback([opt, &run] { run = [opt] { return mesh(*opt); }; });
 }

@@ -34,6 +34,7 @@ struct RenderCommandOptions {
   int width = 640, height = 480, spp = 1;
   bool noShadows = false;
   double adaptivity = 0.0;
+  int threads = 0;
   bool quiet = false;
 };
 
@@ -74,7 +75,9 @@ int render(const RenderCommandOptions& opt) {
         "--method exact traces the implicit surface of a model: give a .model (with --anim or "
         "--motion), or use --method mesh for .vdb frames");
   }
+  const ThreadLimit threads(opt.threads);
   FrameInputOptions inputOptions = opt.input;
+  inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
   // The exact method traces the model's own field: no grid to sample.
   const bool exactMethod = opt.method == "exact";
   std::vector<std::string> notes;
@@ -108,7 +111,7 @@ int render(const RenderCommandOptions& opt) {
     const InputFrame frame = inputs.frame(f);
     const bool exact = exactMethod;
     const TriangleMesh mesh =
-        exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, MeshSource::Auto, true);
+        exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, std::nullopt, true);
     if (!camera) {
       Aabb bounds;
       for (const Vec3& p : mesh.points) bounds.extend(p);
@@ -146,12 +149,12 @@ int render(const RenderCommandOptions& opt) {
     total.primaryRays += stats.primaryRays;
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
-    const std::string path = pattern.path(f);
+    const std::string path = pattern.path(frame.number);
     createParentDirectories(path);
     render::writeImage(path, image);
     progress.step(
         f - range.first + 1,
-        fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", f, path,
+        fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", frame.number, path,
                     exact ? fmt::format("{} primitives, exact", frame.scene->primitives.size())
                           : fmt::format("{} triangles", mesh.triangles.size()),
                     stats.rays(), stats.raysPerSecond() / 1e6, progress.elapsed() - t0));
@@ -212,6 +215,7 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("--adaptivity", opt->adaptivity, "Mesh adaptivity, as in clay mesh")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
   cmd->callback([opt, &run] { run = [opt] { return render(*opt); }; });
 }

@@ -33,10 +33,12 @@ struct SliceCommandOptions {
   std::vector<double> contours;
   bool noPrimitives = false, noLegend = false;
   std::string blending = "conditional";
+  int threads = 0;
   bool quiet = false;
 };
 
 int slice(const SliceCommandOptions& opt) {
+  const ThreadLimit threads(opt.threads);
   if (opt.axis.empty() == opt.plane.empty()) {
     throw UsageError(
         "give the plane either as --axis x|y|z with --at W, or as --plane "
@@ -96,9 +98,8 @@ int slice(const SliceCommandOptions& opt) {
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
-    if (!frame.scene && !frame.grids.density) {
-      throw IoError(
-          fmt::format("{}: no density grid to slice (a `surface`-only file)", frame.source));
+    if (!frame.scene && !frame.grids.field && !frame.grids.density) {
+      throw IoError(fmt::format("{}: no 'field' or fog 'density' grid to slice", frame.source));
     }
     if (!window) {
       if (!opt.region.empty()) {
@@ -111,7 +112,7 @@ int slice(const SliceCommandOptions& opt) {
         w.bMax = 0.5 * (opt.region[2] + opt.region[3]) + 0.5 * w.pixel * plot[1];
         window = w;
       } else {
-        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(*frame.grids.density);
+        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(frame.grids.field ? *frame.grids.field : *frame.grids.density);
         if (box.empty()) box.extend(Vec3::Zero());
         window = vdb::fitWindow(box, plane, plot[0], plot[1]);
       }
@@ -123,9 +124,11 @@ int slice(const SliceCommandOptions& opt) {
                        : fmt::format("plane through ({:g}, {:g}, {:g}), normal ({:g}, {:g}, {:g})",
                                      opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],
                                      opt.plane[4], opt.plane[5]);
-    if (range.count() > 1 || !inputs.fromModel()) style.title += fmt::format("   frame {}", f);
+    if (range.count() > 1 || !inputs.fromModel()) {
+      style.title += fmt::format("   frame {}", frame.number);
+    }
     const render::RenderedImage image = viewer::renderSlice(raster, style);
-    const std::string path = pattern.path(f);
+    const std::string path = pattern.path(frame.number);
     createParentDirectories(path);
     render::ImageWriteOptions wo;
     wo.opaque = true;
@@ -136,7 +139,8 @@ int slice(const SliceCommandOptions& opt) {
     }
     progress.step(f - range.first + 1,
                   fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
-                              f, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
+                              frame.number, path, contacts, contacts == 1 ? "" : "s",
+                              raster.sections.size(),
                               raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
   }
   return kExitOk;
@@ -187,6 +191,7 @@ void addSliceCommand(CLI::App& app, CommandRun& run) {
                   "naive (its C0-discontinuous first form)")
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No per-frame progress lines");
   cmd->callback([opt, &run] { run = [opt] { return slice(*opt); }; });
 }

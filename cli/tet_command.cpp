@@ -13,6 +13,8 @@
 #include "cli/progress.h"
 #include "vdb/mesh.h"
 #include "io/mesh_io.h"
+#include "core/field.h"
+#include "tet/object_volumes.h"
 #include "tet/tet_mesh.h"
 #include "viewer/vtu_writer.h"
 
@@ -26,23 +28,49 @@ struct TetCommandOptions {
   double quality = 2.0;
   double maxVolume = 0.0;
   double adaptivity = 0.0;
+  std::string from = "auto";
+  int threads = 0;
   bool quiet = false;
 };
 
-// The closed surface of a frame: a .ply mesh as given, else the frame's isosurface.
-TriangleMesh surfaceOf(FrameInputs* inputs, const std::string& plyPath, int frame,
-                       double adaptivity) {
-  if (!plyPath.empty()) return io::readPly(plyPath);
-  return frameMesh(inputs->frame(frame), adaptivity, MeshSource::Auto, /*attributes=*/false);
+// Each tet's winning component at its centroid (from the analytic field for a model frame,
+// the nearest voxel of `component` for a .vdb one) and that component's object, as cell
+// arrays; none when the frame cannot tell.
+viewer::TetCellData componentArrays(const tet::TetMesh& tets, const InputFrame& frame) {
+  const vdb::Frame& g = frame.grids;
+  if (!frame.scene && !g.component) return {};
+  std::unique_ptr<SceneField> field;
+  if (frame.scene) field = std::make_unique<SceneField>(*frame.scene);
+  const std::vector<int> objects = tet::componentObjects(g.meta.components);
+  std::vector<double> component(tets.tets.size(), -1.0), object(tets.tets.size(), -1.0);
+  for (size_t t = 0; t < tets.tets.size(); ++t) {
+    Vec3 c = Vec3::Zero();
+    for (std::uint32_t v : tets.tets[t]) c += 0.25 * tets.points[v];
+    int w = -1;
+    if (field) {
+      w = field->sample(c).component;
+    } else {
+      w = g.component->getConstAccessor().getValue(
+          openvdb::Coord::round(g.component->worldToIndex(openvdb::Vec3d(c.x(), c.y(), c.z()))));
+    }
+    component[t] = w;
+    if (w >= 0 && static_cast<size_t>(w) < objects.size()) object[t] = objects[w];
+  }
+  return {{"component", std::move(component)}, {"object", std::move(object)}};
 }
 
 int tet(const TetCommandOptions& opt) {
   const bool plyInput = opt.input.input.size() > 4 &&
                         opt.input.input.compare(opt.input.input.size() - 4, 4, ".ply") == 0;
+  const ThreadLimit threads(opt.threads);
+  const std::optional<vdb::MeshSource> from = parseMeshSource(opt.from);
   std::unique_ptr<FrameInputs> inputs;
   FrameRange range{1, 1};
   if (!plyInput) {
-    inputs = std::make_unique<FrameInputs>(opt.input);
+    FrameInputOptions in = opt.input;
+    in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, false, false, false, true};
+    in.sampler.grids.density = from == vdb::MeshSource::Density;
+    inputs = std::make_unique<FrameInputs>(in);
     range = inputs->frames();
   }
   const io::FramePattern pattern =
@@ -57,13 +85,16 @@ int tet(const TetCommandOptions& opt) {
   installInterruptHandlers();
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    const TriangleMesh surface =
-        surfaceOf(inputs.get(), plyInput ? opt.input.input : "", f, opt.adaptivity);
+    std::optional<InputFrame> frame;
+    if (inputs) frame = inputs->frame(f);
+    const int number = frame ? frame->number : f;
+    const TriangleMesh surface = plyInput ? io::readPly(opt.input.input)
+                                          : frameMesh(*frame, opt.adaptivity, from, false);
     const tet::TetMesh tets = tet::tetrahedralize(surface, to);
     const tet::TetStats s = tet::tetStats(tets);
-    const std::string path = pattern.path(f);
+    const std::string path = pattern.path(number);
     createParentDirectories(path);
-    viewer::writeVtu(path, tets);
+    viewer::writeVtu(path, tets, frame ? componentArrays(tets, *frame) : viewer::TetCellData{});
     if (opt.tetgenFiles) tet::writeTetGenFiles(path.substr(0, path.size() - 4), tets);
     const vdb::MeshStats ms = vdb::meshStats(surface);
     progress.step(
@@ -71,7 +102,7 @@ int tet(const TetCommandOptions& opt) {
         fmt::format("frame {}: {}: {} tets, {} points; volume {:.6g} (surface mesh {:.6g}); "
                     "dihedral angles {:.1f}-{:.1f} deg, radius-edge ratio max {:.2f} mean "
                     "{:.2f} ({:.2f} s)",
-                    f, path, s.tets, s.points, s.volume, ms.enclosedVolume, s.minDihedralDeg,
+                    number, path, s.tets, s.points, s.volume, ms.enclosedVolume, s.minDihedralDeg,
                     s.maxDihedralDeg, s.maxRadiusEdgeRatio, s.meanRadiusEdgeRatio,
                     progress.elapsed() - t0));
   }
@@ -91,6 +122,12 @@ void addTetCommand(CLI::App& app, CommandRun& run) {
       ".node/.ele. Reports the tet count, the volume and quality figures on stderr.");
   addFrameInputOptions(cmd, opt->input);
   cmd->add_option("-o,--output", opt->output, "Output file or pattern: out.####.vtu")->required();
+  cmd->add_option("--from", opt->from,
+                  "Grid whose surface is tetrahedralised, as in clay mesh: surface, density, "
+                  "field (its contact walls make slivers) or auto (the first the frame has)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "surface", "density", "field"}));
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("--tetgen-files", opt->tetgenFiles,
                 "Also write TetGen's .node and .ele beside each .vtu");
   cmd->add_option("--quality", opt->quality,

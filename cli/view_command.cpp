@@ -32,6 +32,7 @@ int view(const ViewCommandOptions& opt) {
     return io::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   });
   FrameInputOptions inputOptions = opt.input;
+  inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
   if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
     // A voxel a 128th of the model's largest extent: a smooth surface in about a second.
     const Aabb box = loadScene(inputOptions.input).influenceBounds();
@@ -56,7 +57,7 @@ int view(const ViewCommandOptions& opt) {
       [&](int f) {
         const InputFrame frame = inputs.frame(f);
         viewer::ViewFrame out;
-        out.mesh = frameMesh(frame, 0.0, MeshSource::Auto, true);
+        out.mesh = frameMesh(frame, 0.0, std::nullopt, true);
         out.scene = frame.scene;
         out.grids = frame.grids;
         return out;

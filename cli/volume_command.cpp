@@ -28,11 +28,15 @@ struct VolumeOptions {
   std::string output = "-";
   std::string plot;
   double quality = 2.0;
+  int threads = 0;
   bool quiet = false;
 };
 
 int volume(const VolumeOptions& opt) {
-  FrameInputs inputs(opt.input);
+  const ThreadLimit threads(opt.threads);
+  FrameInputOptions in = opt.input;
+  in.sampler.grids = {false, false, false, false, true, true};  // field and component
+  FrameInputs inputs(in);
   const FrameRange range = inputs.frames();
   if (!opt.plot.empty()) {
     const std::string ext = std::filesystem::path(opt.plot).extension().string();
@@ -52,21 +56,21 @@ int volume(const VolumeOptions& opt) {
     const auto t0 = progress.elapsed();
     const InputFrame frame = inputs.frame(f);
     const vdb::Frame& g = frame.grids;
-    if (!g.density || !g.component || !(g.meta.iso > 0.0)) {
+    if (!g.field || !g.component || !(g.meta.iso > 0.0)) {
       throw IoError(
-          fmt::format("{}: frame {} needs the density and component grids and an "
-                      "isovalue (bake with --grids density,component or all)",
-                      frame.source, f));
+          fmt::format("{}: frame {} needs the field and component grids and an isovalue (bake "
+                      "with --grids field,component or all)",
+                      frame.source, frame.number));
     }
     const auto volumes =
-        tet::objectVolumes(*g.density, *g.component, g.meta.components, g.meta.iso, to);
-    frames.push_back(f);
-    std::string line = fmt::format("frame {}:", f);
+        tet::objectVolumes(*g.field, *g.component, g.meta.components, g.meta.iso, to);
+    frames.push_back(frame.number);
+    std::string line = fmt::format("frame {}:", frame.number);
     for (const tet::ObjectVolume& v : volumes) {
       auto [it, added] = first.emplace(v.object, std::make_pair(v.voxelVolume, v.tetVolume));
       const double dv = it->second.first > 0 ? v.voxelVolume / it->second.first - 1.0 : 0.0;
       const double dt = it->second.second > 0 ? v.tetVolume / it->second.second - 1.0 : 0.0;
-      csv += fmt::format("{},{},{},{:.9g},{:.9g},{},{:.6g},{:.6g}\n", f, v.object, v.voxels,
+      csv += fmt::format("{},{},{},{:.9g},{:.9g},{},{:.6g},{:.6g}\n", frame.number, v.object, v.voxels,
                          v.voxelVolume, v.tetVolume, v.tets, dv, dt);
       line += fmt::format(" {} {:.6g} (voxels) {:.6g} (tets), {:+.2f}%", v.object, v.voxelVolume,
                           v.tetVolume, 100.0 * dt);
@@ -110,6 +114,7 @@ void addVolumeCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("--quality", opt->quality, "TetGen radius-edge bound, as in clay tet")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 100.0));
+  addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
   cmd->callback([opt, &run] { run = [opt] { return volume(*opt); }; });
 }

@@ -14,6 +14,7 @@ add_library(clay_core STATIC
   primitive.cpp
   scene.cpp
   scene_builder.cpp
+  scene_motion.cpp
   script_lexer.cpp
   source.cpp
   spatial_index.cpp

@@ -25,6 +25,11 @@ inline double linearToSrgb(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
 }
 
+/// The inverse of linearToSrgb: an sRGB-encoded value in [0, 1] as a linear one.
+inline double srgbToLinear(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
 /// Every POV-Ray colour name known, as colors.inc spells them.
 const std::vector<std::string>& povColourNames();
 

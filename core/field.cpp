@@ -41,8 +41,12 @@ inline bool beats(const ComponentTerm& a, const ComponentTerm& b) {
 
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
-                         double iso, BlendingRule rule) {
+                         double iso, BlendingRule rule, TermGroup* group) {
   FieldSample out;
+  if (group) {
+    group->unionValue = 0.0;
+    if (group->members) std::fill(group->members, group->members + n, std::uint8_t{0});
+  }
   if (n == 0) return out;
   size_t w = 0;
   for (size_t k = 1; k < n; ++k) {
@@ -50,6 +54,7 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   }
   const ComponentTerm& win = terms[w];
   if (!(win.f > 0.0)) return out;
+  if (group && group->members) group->members[w] = 1;
   const int wc = win.component;
   out.component = wc;
   out.value = win.f;
@@ -77,8 +82,10 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
     if (counts) {
       out.value += terms[b].f;
       if constexpr (WithGradient) out.gradient += terms[b].g;
+      if (group && group->members) group->members[b] = 1;
     }
   }
+  if (group) group->unionValue = out.value;
   if (collides && win.f >= iso) {
     out.value += iso - collisionTerm;
     if constexpr (WithGradient) out.gradient -= collisionGradient;
@@ -87,17 +94,18 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
 }
 
 template FieldSample combineTerms<false>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                         BlendingRule);
+                                         BlendingRule, TermGroup*);
 template FieldSample combineTerms<true>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                        BlendingRule);
+                                        BlendingRule, TermGroup*);
 
-std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours) {
+std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours,
+                                 const std::uint8_t* members) {
   double weight = 0.0;
   Vec3 mix = Vec3::Zero();
   int positive = 0;
   const ComponentTerm* last = nullptr;
   for (const ComponentTerm* t = terms; t != terms + n; ++t) {
-    if (!(t->f > 0.0)) continue;
+    if (!(t->f > 0.0) || (members && !members[t - terms])) continue;
     weight += t->f;
     mix += t->f * colours[t->component];
     ++positive;
@@ -166,6 +174,20 @@ std::vector<ComponentTerm> SceneField::componentValues(const Vec3& p) const {
     out.back().f += q.potential.valueSquared(r2);
   });
   return out;
+}
+
+std::vector<ComponentTerm> SceneField::winnerGroup(const Vec3& p) const {
+  std::vector<ComponentTerm> terms = componentValues(p);
+  std::vector<std::uint8_t> members(terms.size());
+  TermGroup group;
+  group.members = members.data();
+  combineTerms<false>(terms.data(), terms.size(), blending_, iso_, options_.rule, &group);
+  size_t kept = 0;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    if (members[k]) terms[kept++] = terms[k];
+  }
+  terms.resize(kept);
+  return terms;
 }
 
 }  // namespace clay

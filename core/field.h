@@ -55,19 +55,35 @@ struct ComponentTerm {
   Vec3 g = Vec3::Zero();  ///< Read only when the gradient is wanted.
 };
 
+/// What combineTerms finds besides the scene field, for what is derived from it.
+struct TermGroup {
+  /// F_W plus the blending term, without the collision term: the field of the union of the
+  /// objects. Its isosurface is the model's outer surface, without the contact surfaces
+  /// inside it or the cavities where three or more objects meet (docs/decisions.md 43);
+  /// 0 where no component wins.
+  double unionValue = 0.0;
+  /// Caller-provided, one entry per term (may be null): set to 1 for the terms that make
+  /// the winner's value — the winner and the blendable components its blending term
+  /// counts — and 0 for the others. Colours and velocities are weighted over these only,
+  /// so they change crisply across a contact surface.
+  std::uint8_t* members = nullptr;
+};
+
 /// The ABC combination above, from the undeformed fields of the n components that influence
 /// a point, in increasing component order (n may be 0). The one place the rule lives: the
 /// SceneField and the grid sampler (which sums F_C its own way) both call it. The gradient
-/// is filled only when WithGradient. Precondition: component indices < blending.size().
+/// is filled only when WithGradient; `group`, when given, receives the union value and the
+/// winner's members. Precondition: component indices < blending.size().
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
-                         double iso, BlendingRule rule);
+                         double iso, BlendingRule rule, TermGroup* group = nullptr);
 
-/// The colour at a point with these terms (as combineTerms takes them): the mean of the
-/// colours of the components whose F_C > 0, weighted by F_C; a lone such component's own
-/// colour exactly. nullopt where no F_C is positive. `colours[c]` is component c's linear
-/// RGB. The one colour rule of the Cd grid, meshes and renders.
-std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours);
+/// The colour at a point with these terms: the mean of the colours of the terms with
+/// F_C > 0 (and, with `members`, members[k] set), weighted by F_C; a lone such component's
+/// own colour exactly. nullopt where no term qualifies. `colours[c]` is component c's
+/// linear RGB. The one colour rule of the Cd grid, meshes and renders.
+std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours,
+                                 const std::uint8_t* members = nullptr);
 
 /// Evaluates a scene's ABC field. Keeps its own copy of what it needs, so the scene may
 /// change or go away afterwards. Thread-safe for concurrent queries.
@@ -82,6 +98,9 @@ class SceneField {
   FieldSample sample(const Vec3& p) const;
   /// F_C(p) of every component influencing p, in component order (gradients left zero).
   std::vector<ComponentTerm> componentValues(const Vec3& p) const;
+  /// The terms of the components that make the winner's value at p (TermGroup::members),
+  /// in component order; empty where no component wins. What colours are weighted over.
+  std::vector<ComponentTerm> winnerGroup(const Vec3& p) const;
   FieldOptions options() const { return options_; }
 
   double iso() const { return iso_; }

@@ -3,6 +3,7 @@
 // g(0) = 1 and is zero from the radius of influence R outwards.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,5 +79,53 @@ class Potential {
   double blobbiness_ = kDefaultBlinnBlobbiness;
   double invR2_ = 1.0;  // 1 / R², cached: every evaluation needs it.
 };
+
+inline void Potential::evaluateSquared(double r2, double& f, double& slope) const {
+  const double x = r2 * invR2_;  // (r/R)²
+  if (x >= 1.0) {
+    f = 0.0;
+    slope = 0.0;
+    return;
+  }
+  const double s = strength_;
+  switch (kind_) {
+    case PotentialKind::Pov: {
+      const double t = 1.0 - x;
+      f = s * t * t;
+      slope = -4.0 * s * invR2_ * t;
+      return;
+    }
+    case PotentialKind::Wyvill: {
+      f = s * (1.0 + x * (-22.0 / 9.0 + x * (17.0 / 9.0 - x * (4.0 / 9.0))));
+      slope = s * invR2_ * (-44.0 / 9.0 + x * (68.0 / 9.0 - x * (24.0 / 9.0)));
+      return;
+    }
+    case PotentialKind::Nishimura: {
+      if (x <= 1.0 / 9.0) {
+        f = s * (1.0 - 3.0 * x);
+        slope = -6.0 * s * invR2_;
+      } else {
+        const double a = std::sqrt(x);
+        const double t = 1.0 - a;
+        f = 1.5 * s * t * t;
+        slope = -3.0 * s * invR2_ * t / a;
+      }
+      return;
+    }
+    case PotentialKind::Blinn: {
+      f = s * std::exp(-blobbiness_ * x);
+      slope = -2.0 * blobbiness_ * invR2_ * f;
+      return;
+    }
+  }
+  f = slope = 0.0;
+}
+
+// Inline: the field and the grid sampler evaluate it once per primitive and point.
+inline double Potential::valueSquared(double r2) const {
+  double f, slope;
+  evaluateSquared(r2, f, slope);
+  return f;
+}
 
 }  // namespace clay

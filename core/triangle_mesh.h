@@ -16,10 +16,12 @@ struct TriangleMesh {
   std::vector<Vec3> points;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   /// Optional, one per point when present (else empty): unit outward normals, colours
-  /// (linear RGB in [0, 1]) and the winning component index (-1 for none).
+  /// (linear RGB in [0, 1]), the winning component index (-1 for none) and the velocity
+  /// (world units per second).
   std::vector<Vec3> normals;
   std::vector<Vec3> colours;
   std::vector<std::int32_t> components;
+  std::vector<Vec3> velocities;
 
   bool empty() const { return triangles.empty(); }
 };

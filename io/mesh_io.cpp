@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "core/check.h"
+#include "core/colour.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 
@@ -73,6 +74,7 @@ void checkMesh(const TriangleMesh& mesh) {
   check(mesh.normals.size(), "normals");
   check(mesh.colours.size(), "colours");
   check(mesh.components.size(), "components");
+  check(mesh.velocities.size(), "velocities");
   if (n > 0xffffffffu) throw ModelError(fmt::format("mesh has too many points ({})", n));
   for (const auto& t : mesh.triangles) {
     for (std::uint32_t v : t) {
@@ -81,8 +83,10 @@ void checkMesh(const TriangleMesh& mesh) {
   }
 }
 
-std::uint8_t toByte(double c) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
+// A linear colour channel as the 8-bit sRGB code mesh readers (Blender, MeshLab, Houdini)
+// take vertex colours to be.
+std::uint8_t toSrgbByte(double c) {
+  return static_cast<std::uint8_t>(std::lround(linearToSrgb(std::clamp(c, 0.0, 1.0)) * 255.0));
 }
 
 // A little-endian cursor over a whole file's bytes; running off the end is an IoError.
@@ -225,13 +229,15 @@ void writeObj(const std::string& path, const TriangleMesh& mesh) {
   writeAtomically(path, [&](Sink& sink) {
     auto out = std::back_inserter(sink.buffer());
     fmt::format_to(out, "# clay mesh: {} vertices, {} triangles{}\n", mesh.points.size(),
-                   mesh.triangles.size(), colours ? "; v x y z r g b, linear RGB" : "");
+                   mesh.triangles.size(), colours ? "; v x y z r g b, sRGB-encoded in [0, 1]" : "");
     for (size_t i = 0; i < mesh.points.size(); ++i) {
       const Vec3& p = mesh.points[i];
       fmt::format_to(out, "v {} {} {}", float(p.x()), float(p.y()), float(p.z()));
       if (colours) {
         const Vec3& c = mesh.colours[i];
-        fmt::format_to(out, " {} {} {}", float(c.x()), float(c.y()), float(c.z()));
+        fmt::format_to(out, " {} {} {}", float(linearToSrgb(std::clamp(c.x(), 0.0, 1.0))),
+                       float(linearToSrgb(std::clamp(c.y(), 0.0, 1.0))),
+                       float(linearToSrgb(std::clamp(c.z(), 0.0, 1.0))));
       }
       fmt::format_to(out, "\n");
       sink.maybeFlush();
@@ -256,7 +262,7 @@ void writeObj(const std::string& path, const TriangleMesh& mesh) {
 void writePly(const std::string& path, const TriangleMesh& mesh) {
   checkMesh(mesh);
   const bool normals = !mesh.normals.empty(), colours = !mesh.colours.empty(),
-             components = !mesh.components.empty();
+             components = !mesh.components.empty(), velocities = !mesh.velocities.empty();
   writeAtomically(path, [&](Sink& sink) {
     auto out = std::back_inserter(sink.buffer());
     fmt::format_to(out, "ply\nformat binary_little_endian 1.0\ncomment written by clay\n");
@@ -267,6 +273,7 @@ void writePly(const std::string& path, const TriangleMesh& mesh) {
       fmt::format_to(out, "property uchar red\nproperty uchar green\nproperty uchar blue\n");
     }
     if (components) fmt::format_to(out, "property int component\n");
+    if (velocities) fmt::format_to(out, "property float vx\nproperty float vy\nproperty float vz\n");
     fmt::format_to(out, "element face {}\n", mesh.triangles.size());
     fmt::format_to(out, "property list uchar int vertex_indices\nend_header\n");
     for (size_t i = 0; i < mesh.points.size(); ++i) {
@@ -275,9 +282,12 @@ void writePly(const std::string& path, const TriangleMesh& mesh) {
         for (int a = 0; a < 3; ++a) sink.putFloat(mesh.normals[i][a]);
       }
       if (colours) {
-        for (int a = 0; a < 3; ++a) sink.putByte(toByte(mesh.colours[i][a]));
+        for (int a = 0; a < 3; ++a) sink.putByte(toSrgbByte(mesh.colours[i][a]));
       }
       if (components) sink.putU32(static_cast<std::uint32_t>(mesh.components[i]));
+      if (velocities) {
+        for (int a = 0; a < 3; ++a) sink.putFloat(mesh.velocities[i][a]);
+      }
       sink.maybeFlush();
     }
     for (const auto& t : mesh.triangles) {
@@ -304,14 +314,17 @@ TriangleMesh readPly(const std::string& path) {
     if (!e.properties.empty() && e.count > data.size() - bodyStart) {
       throw IoError(fmt::format("{}: truncated PLY file ({} {} announced)", path, e.count, e.name));
     }
-    // Where each vertex property goes: 0-2 point, 3-5 normal, 6-8 colour, 9 component.
+    // Where each vertex property goes: 0-2 point, 3-5 normal, 6-8 colour, 9 component,
+    // 12-14 velocity.
     std::vector<int> slot(e.properties.size(), -1);
-    bool has[4] = {false, false, false, false};
+    bool has[5] = {false, false, false, false, false};
     bool byteColour = false;
     if (vertices) {
-      const char* names[] = {"x", "y", "z", "nx", "ny", "nz", "red", "green", "blue", "component"};
+      const char* names[] = {"x",   "y",    "z",         "nx", "ny", "nz", "red", "green",
+                             "blue", "component", "", "", "vx", "vy", "vz"};
       for (size_t p = 0; p < e.properties.size(); ++p) {
-        for (int s = 0; s < 10; ++s) {
+        for (int s = 0; s < 15; ++s) {
+          if (!*names[s]) continue;
           if (e.properties[p].name == names[s] && !e.properties[p].list) {
             slot[p] = s;
             has[s / 3] = true;
@@ -325,6 +338,7 @@ TriangleMesh readPly(const std::string& path) {
       if (has[1]) mesh.normals.assign(e.count, Vec3::Zero());
       if (has[2]) mesh.colours.assign(e.count, Vec3::Zero());
       if (has[3]) mesh.components.assign(e.count, -1);
+      if (has[4]) mesh.velocities.assign(e.count, Vec3::Zero());
     }
     std::vector<std::uint32_t> polygon;
     for (std::uint64_t i = 0; i < e.count; ++i) {
@@ -357,9 +371,11 @@ TriangleMesh readPly(const std::string& path) {
         else if (s < 6)
           mesh.normals[i][s - 3] = v;
         else if (s < 9)
-          mesh.colours[i][s - 6] = byteColour ? v / 255.0 : v;
-        else
+          mesh.colours[i][s - 6] = srgbToLinear(byteColour ? v / 255.0 : v);
+        else if (s == 9)
           mesh.components[i] = static_cast<std::int32_t>(v);
+        else
+          mesh.velocities[i][s - 12] = v;
       }
     }
   }

@@ -18,19 +18,26 @@ std::string objectOf(const std::string& componentName) {
 
 }  // namespace
 
-std::vector<ObjectVolume> objectVolumes(const openvdb::FloatGrid& density,
-                                        const openvdb::Int32Grid& component,
-                                        const std::vector<std::string>& componentNames, double iso,
-                                        const TetOptions& tetOptions) {
-  // Each component's object index, objects in order of first appearance.
+std::vector<int> componentObjects(const std::vector<std::string>& componentNames,
+                                  std::vector<std::string>* objectNames) {
   std::vector<std::string> objects;
-  std::vector<int> objectOfComponent;
+  std::vector<int> out;
   for (const std::string& name : componentNames) {
     const std::string o = objectOf(name);
     auto it = std::find(objects.begin(), objects.end(), o);
     if (it == objects.end()) it = objects.insert(objects.end(), o);
-    objectOfComponent.push_back(static_cast<int>(it - objects.begin()));
+    out.push_back(static_cast<int>(it - objects.begin()));
   }
+  if (objectNames) *objectNames = std::move(objects);
+  return out;
+}
+
+std::vector<ObjectVolume> objectVolumes(const openvdb::FloatGrid& density,
+                                        const openvdb::Int32Grid& component,
+                                        const std::vector<std::string>& componentNames, double iso,
+                                        const TetOptions& tetOptions) {
+  std::vector<std::string> objects;
+  const std::vector<int> objectOfComponent = componentObjects(componentNames, &objects);
   const double voxel = density.voxelSize()[0];
   const double voxelCube = voxel * voxel * voxel;
   std::vector<ObjectVolume> out;

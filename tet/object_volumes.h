@@ -22,6 +22,11 @@ struct ObjectVolume {
   std::size_t tets = 0;
 };
 
+/// Each component's object index, objects numbered in order of first appearance, from the
+/// component names ("Object/component"); the objects' names go to `objectNames`.
+std::vector<int> componentObjects(const std::vector<std::string>& componentNames,
+                                  std::vector<std::string>* objectNames = nullptr);
+
 /// The objects of `componentNames` ("Object/component", in component-index order) and
 /// their volumes in one frame. `component` holds each voxel's winning component index.
 /// Preconditions: iso > 0; the grids share a transform. Throws ModelError for a winner

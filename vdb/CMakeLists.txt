@@ -10,7 +10,9 @@ add_library(clay_vdb STATIC
   slice_raster.cpp
   surface.cpp
   vdb_info.cpp
+  union_band.cpp
   voxel_budget.cpp
+  voxel_combine.cpp
 )
 target_link_libraries(clay_vdb
   PUBLIC clay_core clay_io OpenVDB::openvdb TBB::tbb

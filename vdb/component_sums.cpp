@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/error.h"
@@ -19,42 +20,71 @@ using openvdb::CoordBBox;
 
 constexpr std::int64_t kCountUnit = std::int64_t{1} << kCountBits;
 
-// Adds sign * (contribution, 1) of p to every voxel of `leaf` that p influences and marks
-// them in `dirty`; returns the number of voxels evaluated.
-std::uint64_t accumulate(SumLeaf& leaf, SumLeaf::NodeMaskType& dirty, const Primitive& p,
-                         std::int64_t sign, double voxelSize, double scale) {
-  CoordBBox box = voxelBounds(p, voxelSize);
+// x rounded to the nearest integer, ties to even: what llrint gives in the default rounding
+// mode, without a library call. Exact for |x| < 2^51: adding 1.5 * 2^52 leaves the integer
+// in the low bits of the mantissa.
+inline std::int64_t roundToInt(double x) {
+  constexpr double kMagic = 6755399441055744.0;  // 1.5 * 2^52
+  constexpr std::int64_t kMagicBits = 0x4338000000000000;
+  const double y = x + kMagic;
+  std::int64_t bits;
+  std::memcpy(&bits, &y, sizeof bits);
+  return bits - kMagicBits;
+}
+
+// One primitive entering (sign +1) or leaving (-1) one leaf's sums.
+struct Contribution {
+  const Primitive& p;
+  Vec3 motion;   // w, world units per second; zero: no velocity sums to touch
+  std::int64_t sign;
+  double scale;  // 2^fractionBits
+  double velocityScale;
+};
+
+// Adds sign * (contribution, 1) of c.p to every voxel of `leaf` it influences (and, when it
+// moves, sign * f w to the velocity sums) and marks them in `dirty`; returns the number of
+// voxels evaluated.
+std::uint64_t accumulate(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMaskType& dirty,
+                         const Contribution& c, double voxelSize) {
+  CoordBBox box = voxelBounds(c.p, voxelSize);
   box.intersect(leaf.getNodeBoundingBox());
   if (box.empty()) return 0;
   // SceneField's distance arithmetic, so the voxels counted as influenced are exactly those
   // where the field sees the primitive.
-  const PackedPrimitive g(p, 0);
+  const PackedPrimitive g(c.p, 0);
+  const Potential& potential = c.p.potential;
   const bool point = g.isPoint();
+  const bool moving = velocity && !c.motion.isZero(0.0);
+  const Vec3 motion = c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed))
+                         .cwiseMin(Vec3::Constant(kMaxSpeed)) * c.velocityScale;
   std::int64_t* data = leaf.buffer().data();
   std::uint64_t evaluated = 0;
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
+    const double dx = x * voxelSize - g.a.x();
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
+      const double dy = y * voxelSize - g.a.y();
       int zMin = box.min().z(), zMax = box.max().z();
       if (point) {
         // The row's chord of the ball, widened by a voxel: the exact test below decides.
-        const double dx = x * voxelSize - g.a.x(), dy = y * voxelSize - g.a.y();
         const double rest = g.radius2 - dx * dx - dy * dy;
         if (!(rest > 0.0)) continue;
         const double half = std::sqrt(rest) / voxelSize, mid = g.a.z() / voxelSize;
         zMin = std::max(zMin, static_cast<int>(std::floor(mid - half)) - 1);
         zMax = std::min(zMax, static_cast<int>(std::ceil(mid + half)) + 1);
       }
+      const openvdb::Index row = SumLeaf::coordToOffset(Coord(x, y, 0)) & ~openvdb::Index(7);
       for (int z = zMin; z <= zMax; ++z) {
-        const Vec3 centre(x * voxelSize, y * voxelSize, z * voxelSize);
-        const double r2 = g.distance2(centre);
+        const double r2 = g.distance2(Vec3(x * voxelSize, y * voxelSize, z * voxelSize));
         if (!(r2 < g.radius2)) continue;
-        // llrint rounds in the default mode, the same on every run (a libm call unless
-        // built with -fno-math-errno).
-        const auto q = static_cast<std::int64_t>(std::llrint(p.potential.valueSquared(r2) * scale));
-        const openvdb::Index n = SumLeaf::coordToOffset(Coord(x, y, z));
-        data[n] += sign * (q * kCountUnit + 1);
+        const double f = potential.valueSquared(r2);
+        const std::int64_t q = roundToInt(f * c.scale);
+        const openvdb::Index n = row | openvdb::Index(z & 7);
+        data[n] += c.sign * (q * kCountUnit + 1);
         dirty.setOn(n);
         ++evaluated;
+        if (moving) {
+          for (int a = 0; a < 3; ++a) velocity->v[a][n] += c.sign * roundToInt(f * motion[a]);
+        }
       }
     }
   }
@@ -93,9 +123,21 @@ CoordBBox voxelBounds(const Primitive& p, double voxelSize) {
 }
 
 ComponentSums::ComponentSums(double voxelSize, int fractionBits, size_t componentCount)
-    : voxelSize_(voxelSize), fractionBits_(fractionBits), unit_(std::ldexp(1.0, -fractionBits)) {
+    : voxelSize_(voxelSize),
+      fractionBits_(fractionBits),
+      unit_(std::ldexp(1.0, -fractionBits)),
+      velocityBits_(velocityBitsFor(fractionBits)),
+      velocityUnit_(std::ldexp(1.0, -velocityBits_)),
+      velocity_(componentCount) {
   trees_.reserve(componentCount);
   for (size_t c = 0; c < componentCount; ++c) trees_.push_back(std::make_shared<SumTree>(0));
+}
+
+const VelocityLeaf* ComponentSums::velocityLeaf(size_t c, const Coord& origin) const {
+  const auto& leaves = velocity_[c];
+  if (leaves.empty()) return nullptr;
+  const auto it = leaves.find(origin);
+  return it == leaves.end() ? nullptr : it->second.get();
 }
 
 int ComponentSums::fractionBitsFor(const std::vector<double>& strengthSums,
@@ -157,6 +199,7 @@ std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& 
   struct Task {
     int component;
     SumLeaf* leaf;
+    VelocityLeaf* velocity;
     size_t begin, end;
     SumLeaf::NodeMaskType dirty;
   };
@@ -168,11 +211,26 @@ std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& 
       ++e;
     }
     SumLeaf* leaf = trees_[entries[k].component]->touchLeaf(entries[k].origin);
-    tasks.push_back({entries[k].component, leaf, k, e, {}});
+    VelocityLeaf* velocity = nullptr;
+    for (size_t m = k; m < e; ++m) {
+      const PrimitiveChange& ch = changes[entries[m].change];
+      if (!ch.motionBefore.isZero(0.0) || !ch.motionAfter.isZero(0.0)) {
+        auto& slot = velocity_[entries[k].component][entries[k].origin];
+        if (!slot) slot = std::make_unique<VelocityLeaf>();
+        velocity = slot.get();
+        break;
+      }
+    }
+    if (!velocity) {  // a leaf a moving primitive reached before keeps its sums up to date
+      auto& leaves = velocity_[entries[k].component];
+      if (const auto it = leaves.find(entries[k].origin); it != leaves.end()) velocity = it->second.get();
+    }
+    tasks.push_back({entries[k].component, leaf, velocity, k, e, {}});
     k = e;
   }
 
   const double scale = std::ldexp(1.0, fractionBits_);
+  const double velocityScale = std::ldexp(1.0, velocityBits_);
   std::atomic<std::uint64_t> evaluations{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size()), [&](const auto& r) {
     std::uint64_t local = 0;
@@ -181,8 +239,15 @@ std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& 
       for (size_t k = tasks[t].begin; k < tasks[t].end; ++k) {
         const auto& ch = changes[entries[k].change];
         auto& dirty = tasks[t].dirty;
-        if (ch.before) local += accumulate(leaf, dirty, *ch.before, -1, voxelSize_, scale);
-        if (ch.after) local += accumulate(leaf, dirty, *ch.after, +1, voxelSize_, scale);
+        VelocityLeaf* v = tasks[t].velocity;
+        if (ch.before) {
+          local += accumulate(leaf, v, dirty, {*ch.before, ch.motionBefore, -1, scale, velocityScale},
+                              voxelSize_);
+        }
+        if (ch.after) {
+          local += accumulate(leaf, v, dirty, {*ch.after, ch.motionAfter, +1, scale, velocityScale},
+                              voxelSize_);
+        }
       }
       const std::int64_t* data = leaf.buffer().data();
       for (openvdb::Index n = 0; n < SumLeaf::SIZE; ++n) {
@@ -197,8 +262,10 @@ std::vector<DirtyLeaf> ComponentSums::apply(const std::vector<PrimitiveChange>& 
   dirty.reserve(tasks.size());
   for (const auto& t : tasks) dirty.push_back({t.leaf->origin(), t.dirty});
   for (const auto& t : tasks) {
-    if (t.leaf->isEmpty())
+    if (t.leaf->isEmpty()) {
+      velocity_[t.component].erase(t.leaf->origin());
       delete trees_[t.component]->stealNode<SumLeaf>(t.leaf->origin(), 0, false);
+    }
   }
   // Several components may share a leaf: one entry per origin, with the union of voxels.
   std::sort(dirty.begin(), dirty.end(),

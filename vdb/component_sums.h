@@ -8,19 +8,30 @@
 // sum from scratch gives, whatever the order: that is what makes the incremental update
 // bitwise equal to a full resample. A voxel is active iff its count is non-zero, i.e. iff
 // some primitive of C influences it.
+//
+// Components with moving primitives also carry, per voxel, the fixed-point sums of
+// f_i w_i (three integers, VelocityLeaf): the field-weighted velocity offsets from which the
+// `vel` grid is made (core/scene_motion.h), exact under the same subtract-and-add update.
 #pragma once
 
 #include <openvdb/openvdb.h>
 
 #include <cstdint>
+#include <memory>
+#include <unordered_map>
 #include <vector>
 
+#include "core/math.h"
 #include "core/primitive.h"
 
 namespace clay::vdb {
 
 using SumTree = openvdb::Int64Tree;
 using SumLeaf = SumTree::LeafNodeType;
+
+/// The largest speed the velocity sums carry, per axis (world units per second); faster
+/// velocity offsets saturate there.
+inline constexpr double kMaxSpeed = 1048576.0;  // 2^20
 
 /// Bits of the accumulator that count contributing primitives: a component may have at
 /// most kMaxPrimitivesPerComponent primitives.
@@ -43,6 +54,15 @@ struct PrimitiveChange {
   int component = 0;
   const Primitive* before = nullptr;
   const Primitive* after = nullptr;
+  /// The primitive's velocity offset w (SceneMotion::offset, world units per second) on
+  /// each side.
+  Vec3 motionBefore = Vec3::Zero();
+  Vec3 motionAfter = Vec3::Zero();
+};
+
+/// The velocity sums of one component in one leaf: v[axis][voxel], fixed point.
+struct VelocityLeaf {
+  std::int64_t v[3][SumLeaf::SIZE] = {};
 };
 
 /// Where sums may have changed: the voxels of one 8³ leaf that some changed primitive
@@ -56,7 +76,7 @@ class ComponentSums {
  public:
   /// `voxelSize` in world units (> 0); voxel (i,j,k) has its centre at (i,j,k) * voxelSize.
   /// `fractionBits`: the fixed-point scale 2^fractionBits of a contribution (see
-  /// fractionBitsFor).
+  /// fractionBitsFor); velocity contributions are scaled by 2^velocityBitsFor(fractionBits).
   ComponentSums(double voxelSize, int fractionBits, size_t componentCount);
 
   /// Applies the changes: every voxel within the old or new area of influence of a changed
@@ -66,6 +86,12 @@ class ComponentSums {
 
   /// The accumulator tree of component c (never null).
   const SumTree& tree(size_t c) const { return *trees_[c]; }
+  /// Component c's velocity sums in the leaf at `origin`, or null where no moving primitive
+  /// of c has reached.
+  const VelocityLeaf* velocityLeaf(size_t c, const openvdb::Coord& origin) const;
+  /// Converts a fixed-point velocity sum to f w (field units times world units per second).
+  double toVelocity(std::int64_t sum) const { return static_cast<double>(sum) * velocityUnit_; }
+  int velocityBits() const { return velocityBits_; }
   size_t componentCount() const { return trees_.size(); }
   int fractionBits() const { return fractionBits_; }
   double voxelSize() const { return voxelSize_; }
@@ -84,11 +110,21 @@ class ComponentSums {
   static int fractionBitsFor(const std::vector<double>& strengthSums,
                              const std::vector<std::uint32_t>& primitiveCounts);
 
+  /// The fixed-point scale of velocity sums for a field scale of `fractionBits`: fixed,
+  /// so that it never changes with the speeds (sum |s| |w| 2^bits stays below 2^51 for
+  /// speeds up to kMaxSpeed).
+  static int velocityBitsFor(int fractionBits) { return fractionBits - 15; }
+
  private:
+  using VelocityLeaves = std::unordered_map<openvdb::Coord, std::unique_ptr<VelocityLeaf>>;
+
   double voxelSize_;
   int fractionBits_;
   double unit_;
+  int velocityBits_;
+  double velocityUnit_;
   std::vector<SumTree::Ptr> trees_;
+  std::vector<VelocityLeaves> velocity_;  // per component
   std::uint64_t lastEvaluations_ = 0;
 };
 

@@ -13,7 +13,11 @@ namespace clay::vdb {
 
 /// What a frame's grids describe; written as metadata on the file and on every grid.
 struct FrameMetadata {
-  int frame = 1;
+  int frame = 1;                        ///< The frame's number in its sequence (file number).
+  /// The animation's own frame number when a --frame-offset renumbered the files (frame =
+  /// animationFrame + offset); nullopt when they agree.
+  std::optional<int> animationFrame;
+  double fps = 24.0;                    ///< Frames per second: `vel` is in world units per second.
   double iso = 0.0;                     ///< The ABC field's isovalue; 0 when unknown.
   std::string model;                    ///< The model script's path as given.
   std::vector<std::string> components;  ///< Component names by index ("Obj/comp").
@@ -23,15 +27,29 @@ struct FrameMetadata {
   std::optional<std::vector<std::pair<int, int>>> blendable;
 };
 
-/// The grids of one frame; any may be null. Grids a sampler makes share one transform
-/// (voxel (i,j,k) centred at (i,j,k)·h, world units) and the density's active topology.
+/// The grids of one frame (docs/baking.md); any may be null. Grids a sampler makes share
+/// one transform: voxel (i,j,k) centred at (i,j,k)·h, world units, +Y up.
 struct Frame {
-  openvdb::FloatGrid::Ptr density;    ///< "density": F_Wdef at voxel centres; background 0.
-  openvdb::FloatGrid::Ptr surface;    ///< "surface": level set, negative inside.
+  /// "field": the ABC scene field F_Wdef at voxel centres, active over every area of
+  /// influence; background 0. Inside where >= meta.iso.
+  openvdb::FloatGrid::Ptr field;
+  /// "density": a fog volume of the objects' union in [0, 1]: 1 inside, 0 outside, a ramp
+  /// of two voxels with 0.5 on the surface; background 0.
+  openvdb::FloatGrid::Ptr density;
+  /// "surface": a narrow-band level set of the union, negative inside, world units.
+  openvdb::FloatGrid::Ptr surface;
+  /// "vel": velocity, world units per second, active over density's and surface's voxels.
+  openvdb::Vec3SGrid::Ptr velocity;
   openvdb::Int32Grid::Ptr component;  ///< "component": winning component; background -1.
   openvdb::Vec3SGrid::Ptr colour;     ///< "Cd": field-weighted linear RGB; background 0.
   FrameMetadata meta;
+  /// True when `density` is an old file's raw field (no "field" grid, density carrying the
+  /// field's isovalue): readers then take it as the field.
+  bool legacyDensity = false;
 };
+
+/// The isovalue of the fog `density`: its surface is where it crosses one half.
+inline constexpr double kFogIso = 0.5;
 
 /// The metadata keys Clay writes (documented for pipeline scripts in docs/baking.md).
 inline constexpr const char* kMetaFrame = "frame";
@@ -39,5 +57,9 @@ inline constexpr const char* kMetaIso = "isovalue";
 inline constexpr const char* kMetaModel = "clay_model";
 inline constexpr const char* kMetaComponents = "clay_components";  ///< JSON array of names
 inline constexpr const char* kMetaBlendable = "clay_blendable";    ///< JSON array of [a, b]
+inline constexpr const char* kMetaFps = "fps";
+inline constexpr const char* kMetaAnimationFrame = "clay_animation_frame";
+/// On `surface` (whose `isovalue` is its own 0): the ABC field's isovalue it was made at.
+inline constexpr const char* kMetaFieldIso = "clay_field_isovalue";
 
 }  // namespace clay::vdb

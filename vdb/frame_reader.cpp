@@ -33,14 +33,23 @@ Frame readFrame(const std::string& path) {
   try {
     openvdb::io::File file(path);
     file.open();
+    out.field = gridOf<openvdb::FloatGrid>(file, "field", path);
     out.density = gridOf<openvdb::FloatGrid>(file, "density", path);
     out.surface = gridOf<openvdb::FloatGrid>(file, "surface", path);
+    out.velocity = gridOf<openvdb::Vec3SGrid>(file, "vel", path);
     out.component = gridOf<openvdb::Int32Grid>(file, "component", path);
     out.colour = gridOf<openvdb::Vec3SGrid>(file, "Cd", path);
     const openvdb::MetaMap::Ptr fileMeta = file.getMetadata();
     if (auto iso = fileMeta->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) meta.iso = iso->value();
     if (auto frame = fileMeta->getMetadata<openvdb::Int32Metadata>(kMetaFrame)) {
       meta.frame = frame->value();
+    }
+    if (auto f = fileMeta->getMetadata<openvdb::Int32Metadata>(kMetaAnimationFrame)) {
+      meta.animationFrame = f->value();
+    }
+    if (auto fps = fileMeta->getMetadata<openvdb::DoubleMetadata>(kMetaFps)) meta.fps = fps->value();
+    if (auto model = fileMeta->getMetadata<openvdb::StringMetadata>(kMetaModel)) {
+      meta.model = model->value();
     }
     if (auto pairs = fileMeta->getMetadata<openvdb::StringMetadata>(kMetaBlendable)) {
       const auto json = nlohmann::json::parse(pairs->value(), nullptr, false);
@@ -67,15 +76,23 @@ Frame readFrame(const std::string& path) {
   } catch (const openvdb::Exception& e) {
     throw IoError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
   }
-  if (out.density && meta.iso <= 0.0) {
+  // Frames from before Clay wrote a fog: their `density` is the raw field, with the field's
+  // isovalue and without `fps`.
+  if (!out.field && out.density && !out.density->getMetadata<openvdb::DoubleMetadata>(kMetaFps)) {
     if (auto iso = out.density->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) {
-      meta.iso = iso->value();
+      if (meta.iso <= 0.0) meta.iso = iso->value();
+      out.field = std::move(out.density);
+      out.density = nullptr;
+      out.legacyDensity = true;
     }
   }
-  if (!(out.density && meta.iso > 0.0) && !out.surface) {
+  if (out.field && meta.iso <= 0.0) {
+    if (auto iso = out.field->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) meta.iso = iso->value();
+  }
+  if (!(out.field && meta.iso > 0.0) && !out.density && !out.surface) {
     throw IoError(fmt::format(
-        "{}: no float grid 'density' with an 'isovalue' and no level set 'surface' (write "
-        "frames with clay bake)",
+        "{}: no float grid 'field' with an 'isovalue', fog 'density' or level set 'surface' "
+        "(write frames with clay bake)",
         path));
   }
   return out;

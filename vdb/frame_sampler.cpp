@@ -1,19 +1,26 @@
 #include "vdb/frame_sampler.h"
 
-#include <fmt/format.h>
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/Prune.h>
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 
-#include "core/spatial_index.h"
-#include "vdb/surface.h"
+#include "core/check.h"
+#include "vdb/union_band.h"
+#include "vdb/voxel_combine.h"
 
 namespace clay::vdb {
 namespace {
 
 using openvdb::Coord;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 bool samePrimitive(const Primitive& a, const Primitive& b) {
   return a.generator == b.generator && a.center == b.center && a.end == b.end &&
@@ -26,266 +33,311 @@ void removeLeaf(TreeT& tree, const Coord& origin) {
   delete tree.template stealNode<typename TreeT::LeafNodeType>(origin, tree.background(), false);
 }
 
-// The fixed-point scale of a scene's component sums (see ComponentSums::fractionBitsFor).
-int fractionBitsOf(const Scene& scene) {
+std::vector<double> strengthSums(const Scene& scene) {
   std::vector<double> sums(scene.components.size(), 0.0);
-  std::vector<std::uint32_t> counts(scene.components.size(), 0);
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
-    counts[c] = comp.primitiveCount;
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       sums[c] += std::abs(scene.primitives[comp.firstPrimitive + k].strength());
     }
   }
-  return ComponentSums::fractionBitsFor(sums, counts);
+  return sums;
+}
+
+// The fixed-point scale of a scene's component sums (see ComponentSums::fractionBitsFor).
+int fractionBitsOf(const Scene& scene) {
+  std::vector<std::uint32_t> counts;
+  for (const auto& comp : scene.components) counts.push_back(comp.primitiveCount);
+  return ComponentSums::fractionBitsFor(strengthSums(scene), counts);
+}
+
+// Voxels of a primitive's area of influence, estimated from its box: the work of one full
+// evaluation of it.
+std::uint64_t estimatedVoxels(const Primitive& p, double h) {
+  const Aabb b = p.bounds();
+  const Vec3 e = (b.max - b.min) / h;
+  // A ball fills pi/6 of its box; a capsule more.
+  return static_cast<std::uint64_t>(0.6 * (e.x() + 1) * (e.y() + 1) * (e.z() + 1));
+}
+
+// The voxels to recompute: those whose sums may have changed, dilated by one voxel (stage 3
+// reads the six neighbours), by leaf.
+std::vector<DirtyLeaf> dilated(const std::vector<DirtyLeaf>& dirty) {
+  openvdb::MaskTree mask(false);
+  for (const DirtyLeaf& d : dirty) {
+    auto* leaf = mask.touchLeaf(d.origin);
+    auto voxels = leaf->getValueMask();
+    voxels |= d.voxels;
+    leaf->setValueMask(voxels);
+  }
+  openvdb::tools::dilateActiveValues(mask, 1, openvdb::tools::NN_FACE,
+                                     openvdb::tools::IGNORE_TILES);
+  std::vector<DirtyLeaf> out;
+  out.reserve(mask.leafCount());
+  for (auto it = mask.cbeginLeaf(); it; ++it) out.push_back({it->origin(), it->getValueMask()});
+  return out;
 }
 
 }  // namespace
 
-FrameSampler::FrameSampler(SamplerOptions options) : options_(options) {}
+// What the previous frame was made of.
+struct FrameSampler::Previous {
+  double iso = 0.0;
+  BlendingGraph blending;
+  std::vector<std::string> names;
+  std::vector<openvdb::Vec3s> colours;
+  std::vector<Vec3> colourValues;                   // colours in double, for blendColours
+  std::vector<std::vector<Primitive>> primitives;   // per component, in rank order
+  std::vector<std::vector<Vec3>> motions;           // their velocity offsets
+  SceneMotion motion;
+  UniformGrid componentIndex;                       // components' influence boxes
+};
+
+FrameSampler::FrameSampler(SamplerOptions options) : options_(options) {
+  CLAY_CHECK(options.voxelSize > 0.0 && std::isfinite(options.voxelSize));
+  CLAY_CHECK(options.halfWidth >= 1.0);
+}
+
+FrameSampler::~FrameSampler() = default;
 
 openvdb::math::Transform::Ptr FrameSampler::transform() const {
   return openvdb::math::Transform::createLinearTransform(options_.voxelSize);
 }
 
-SampleStats FrameSampler::sampleFull(const Scene& scene) {
-  return resample(scene, "full resample requested");
+SampleStats FrameSampler::sampleFull(const Scene& scene, const SceneMotion* motion) {
+  return resample(scene, motion ? *motion : stillMotion(scene), "full resample requested");
 }
 
 std::optional<std::string> FrameSampler::structuralChange(const Scene& scene) const {
-  if (!sampled_) return "first frame";
-  if (scene.iso != iso_) return "the isovalue changed";
-  if (scene.components.size() != names_.size()) return "the component list changed";
-  for (size_t c = 0; c < names_.size(); ++c) {
-    if (scene.components[c].name != names_[c]) return "the component list changed";
+  const Previous* p = previous_.get();
+  if (!p) return "first frame";
+  if (scene.iso != p->iso) return "the isovalue changed";
+  if (scene.components.size() != p->names.size()) return "the component list changed";
+  for (size_t c = 0; c < p->names.size(); ++c) {
+    if (scene.components[c].name != p->names[c]) return "the component list changed";
     const Colour& k = scene.components[c].colour;
-    if (openvdb::Vec3s(float(k.r), float(k.g), float(k.b)) != colours_[c]) {
+    if (openvdb::Vec3s(float(k.r), float(k.g), float(k.b)) != p->colours[c]) {
       return "a component's colour changed";
     }
   }
-  if (!(scene.blending == blending_)) return "the blending graph changed";
+  if (!(scene.blending == p->blending)) return "the blending graph changed";
   if (fractionBitsOf(scene) != sums_->fractionBits()) {
     return "strengths changed the fixed-point scale";
   }
   return std::nullopt;
 }
 
-void FrameSampler::remember(const Scene& scene) {
-  sampled_ = true;
-  iso_ = scene.iso;
-  blending_ = scene.blending;
-  names_ = scene.componentNames();
-  colours_.clear();
-  colourValues_.clear();
-  primitives_.assign(scene.components.size(), {});
+void FrameSampler::remember(const Scene& scene, const SceneMotion& motion) {
+  auto p = std::make_unique<Previous>();
+  p->iso = scene.iso;
+  p->blending = scene.blending;
+  p->names = scene.componentNames();
+  p->primitives.assign(scene.components.size(), {});
+  p->motions.assign(scene.components.size(), {});
+  p->motion = motion;
   std::vector<Aabb> boxes(scene.components.size());
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
-    colours_.emplace_back(float(comp.colour.r), float(comp.colour.g), float(comp.colour.b));
-    colourValues_.emplace_back(colours_.back()[0], colours_.back()[1], colours_.back()[2]);
+    p->colours.emplace_back(float(comp.colour.r), float(comp.colour.g), float(comp.colour.b));
+    p->colourValues.emplace_back(p->colours.back()[0], p->colours.back()[1], p->colours.back()[2]);
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
-      const Primitive& p = scene.primitives[comp.firstPrimitive + k];
-      primitives_[c].push_back(p);
-      boxes[c].extend(p.bounds());
+      const Primitive& prim = scene.primitives[comp.firstPrimitive + k];
+      p->primitives[c].push_back(prim);
+      p->motions[c].push_back(motion.offset[comp.firstPrimitive + k]);
+      boxes[c].extend(prim.bounds());
     }
   }
-  componentIndex_.build(boxes);
+  p->componentIndex.build(boxes);
+  previous_ = std::move(p);
   frame_.meta.iso = scene.iso;
-  frame_.meta.components = names_;
+  frame_.meta.components = previous_->names;
   frame_.meta.blendable = scene.blending.pairs();
 }
 
-void FrameSampler::rebuildSurface() {
-  if (options_.surface) frame_.surface = surfaceFromDensity(*frame_.density, iso_, options_.halfWidth);
+void FrameSampler::resetGrids() {
+  const auto make = [&](auto grid) {
+    grid->setTransform(transform());
+    return grid;
+  };
+  const GridSet& g = options_.grids;
+  const float w = static_cast<float>(options_.halfWidth * options_.voxelSize);
+  frame_.field = make(openvdb::FloatGrid::create(0.0f));
+  union_ = g.band() ? make(openvdb::FloatGrid::create(0.0f)) : nullptr;
+  frame_.component = g.component ? make(openvdb::Int32Grid::create(-1)) : nullptr;
+  frame_.colour = g.colour ? make(openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f))) : nullptr;
+  frame_.velocity = g.velocity ? make(openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f))) : nullptr;
+  frame_.surface = g.surface ? make(openvdb::FloatGrid::create(w)) : nullptr;
+  frame_.density = g.density ? make(openvdb::FloatGrid::create(0.0f)) : nullptr;
+  if (frame_.velocity) frame_.velocity->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
+  if (frame_.surface) frame_.surface->setGridClass(openvdb::GRID_LEVEL_SET);
+  if (frame_.density) frame_.density->setGridClass(openvdb::GRID_FOG_VOLUME);
 }
 
-SampleStats FrameSampler::resample(const Scene& scene, std::string reason) {
+SampleStats FrameSampler::resample(const Scene& scene, const SceneMotion& motion,
+                                   std::string reason) {
+  CLAY_CHECK(motion.offset.size() == scene.primitives.size() &&
+             motion.linear.size() == scene.components.size());
+  const auto t0 = Clock::now();
   std::vector<PrimitiveChange> changes;
   changes.reserve(scene.primitives.size());
+  SampleStats stats;
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       const Primitive& p = scene.primitives[comp.firstPrimitive + k];
-      changes.push_back({static_cast<int>(c), nullptr, &p});
+      const Vec3 w = options_.grids.velocity ? motion.offset[comp.firstPrimitive + k] : Vec3::Zero();
+      changes.push_back({static_cast<int>(c), nullptr, &p, Vec3::Zero(), w});
+      stats.fullEstimate += estimatedVoxels(p, options_.voxelSize);
     }
   }
   sums_ = std::make_unique<ComponentSums>(options_.voxelSize, fractionBitsOf(scene),
                                           scene.components.size());
   const auto dirty = sums_->apply(changes);
-  frame_.density = openvdb::FloatGrid::create(0.0f);
-  frame_.component = openvdb::Int32Grid::create(-1);
-  frame_.colour = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-  frame_.density->setTransform(transform());
-  frame_.component->setTransform(transform());
-  frame_.colour->setTransform(transform());
-  remember(scene);
-
-  SampleStats stats;
+  resetGrids();
+  remember(scene, motion);
   stats.full = true;
   stats.fullReason = std::move(reason);
   stats.changedPrimitives = changes.size();
   stats.evaluations = sums_->lastEvaluations();
-  stats.combinedVoxels = combine(dirty);
-  stats.activeVoxels = frame_.density->activeVoxelCount();
-  rebuildSurface();
+  stats.sumsSeconds = secondsSince(t0);
+  refresh(dirty, stats);
   return stats;
 }
 
-SampleStats FrameSampler::update(const Scene& scene) {
-  if (auto reason = structuralChange(scene)) return resample(scene, *reason);
-
-  // Why this is exact: the value, winner and colour at a voxel are a function of the
-  // component sums at that voxel (and of the blending graph, isovalue and colours, which
-  // are unchanged here). A component's sum at a voxel is the sum of the contributions of
-  // the primitives whose area of influence holds the voxel centre. A primitive that did not
-  // change contributes the same everywhere, and a changed one contributes only inside its
-  // old and new areas of influence. So outside the union of those areas no sum changes and
-  // nothing needs evaluating; inside it the integer sums are updated exactly (see
-  // component_sums.h) and every voxel of the touched leaves is recombined.
+std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene, const SceneMotion& motion,
+                                                       SampleStats& stats) const {
+  const Previous& prev = *previous_;
+  const bool velocity = options_.grids.velocity;
   std::vector<PrimitiveChange> changes;
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
-    const auto& old = primitives_[c];
+    const auto& old = prev.primitives[c];
+    // A component whose rigid motion changed changes the velocity of all its voxels.
+    const bool turned = velocity && (motion.linear[c] != prev.motion.linear[c] ||
+                                     motion.centre[c] != prev.motion.centre[c]);
     const size_t n = std::max<size_t>(old.size(), comp.primitiveCount);
     for (size_t k = 0; k < n; ++k) {
       const Primitive* before = k < old.size() ? &old[k] : nullptr;
       const Primitive* after =
           k < comp.primitiveCount ? &scene.primitives[comp.firstPrimitive + k] : nullptr;
-      if (before && after && samePrimitive(*before, *after)) continue;
-      changes.push_back({static_cast<int>(c), before, after});
+      const Vec3 wBefore = before && velocity ? prev.motions[c][k] : Vec3::Zero();
+      const Vec3 wAfter =
+          after && velocity ? motion.offset[comp.firstPrimitive + k] : Vec3::Zero();
+      if (before && after && !turned && wBefore == wAfter && samePrimitive(*before, *after)) {
+        continue;
+      }
+      changes.push_back({static_cast<int>(c), before, after, wBefore, wAfter});
+      if (before) stats.updateEstimate += estimatedVoxels(*before, options_.voxelSize);
+      if (after) stats.updateEstimate += estimatedVoxels(*after, options_.voxelSize);
+    }
+    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
+      stats.fullEstimate += estimatedVoxels(scene.primitives[comp.firstPrimitive + k],
+                                            options_.voxelSize);
     }
   }
+  return changes;
+}
+
+SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn) {
+  const SceneMotion still = motionIn ? SceneMotion{} : stillMotion(scene);
+  const SceneMotion& motion = motionIn ? *motionIn : still;
+  if (options_.policy == UpdatePolicy::Full) {
+    return resample(scene, motion, "full resample requested");
+  }
+  if (auto reason = structuralChange(scene)) return resample(scene, motion, *reason);
+
+  // Why this is exact: every value of a voxel is a function of the component sums at that
+  // voxel and at its six neighbours (and of the blending graph, isovalue, colours and the
+  // components' rigid motions, which are compared above or in changesFrom). A component's
+  // sums at a voxel add the contributions of the primitives whose area of influence holds
+  // the voxel centre. A primitive that did not change contributes the same everywhere, and a
+  // changed one contributes only inside its old and new areas of influence. So outside the
+  // union of those areas, dilated by one voxel, nothing changes; inside it the integer sums
+  // are updated exactly (component_sums.h) and every value is recomputed.
   SampleStats stats;
+  const auto changes = changesFrom(scene, motion, stats);
   stats.changedPrimitives = changes.size();
   if (changes.empty()) {
-    stats.activeVoxels = frame_.density->activeVoxelCount();
+    stats.activeVoxels = frame_.field->activeVoxelCount();
     return stats;
   }
+  if (options_.policy == UpdatePolicy::Auto && stats.updateEstimate >= stats.fullEstimate) {
+    SampleStats full = resample(scene, motion, "cheaper than an update");
+    full.updateEstimate = stats.updateEstimate;
+    return full;
+  }
+  const auto t0 = Clock::now();
   const auto dirty = sums_->apply(changes);  // reads the old primitives: before remember
-  remember(scene);
+  remember(scene, motion);
   stats.evaluations = sums_->lastEvaluations();
-  stats.combinedVoxels = combine(dirty);
-  stats.activeVoxels = frame_.density->activeVoxelCount();
-  rebuildSurface();
+  stats.sumsSeconds = secondsSince(t0);
+  refresh(dirty, stats);
   return stats;
 }
 
-struct FrameSampler::LeafTargets {
-  openvdb::FloatTree::LeafNodeType* density;
-  openvdb::Int32Tree::LeafNodeType* component;
-  openvdb::Vec3STree::LeafNodeType* colour;
-};
-
-// A thread's buffers for combineLeaf, kept between leaves.
-struct FrameSampler::CombineScratch {
-  std::vector<const SumLeaf*> sums;
-  std::vector<int> owners;
-  std::vector<ComponentTerm> terms;
-  std::vector<std::uint32_t> start = std::vector<std::uint32_t>(SumLeaf::SIZE + 1);
-};
-
-std::uint64_t FrameSampler::combine(const std::vector<DirtyLeaf>& dirty) {
-  auto& densityTree = frame_.density->tree();
-  auto& componentTree = frame_.component->tree();
-  auto& colourTree = frame_.colour->tree();
-  // Tree topology changes only outside the parallel loop.
-  std::vector<LeafTargets> targets;
-  targets.reserve(dirty.size());
-  for (const DirtyLeaf& d : dirty) {
-    targets.push_back({densityTree.touchLeaf(d.origin), componentTree.touchLeaf(d.origin),
-                       colourTree.touchLeaf(d.origin)});
+void FrameSampler::refresh(const std::vector<DirtyLeaf>& sumsDirty, SampleStats& stats) {
+  const std::vector<DirtyLeaf> dirty = dilated(sumsDirty);
+  const GridSet& g = options_.grids;
+  // Tree topology changes only outside the parallel loops.
+  std::vector<CombineLeaves> combine(dirty.size());
+  std::vector<BandLeaves> band(dirty.size());
+  for (size_t t = 0; t < dirty.size(); ++t) {
+    const Coord& o = dirty[t].origin;
+    combine[t].field = frame_.field->tree().touchLeaf(o);
+    if (union_) combine[t].unionField = union_->tree().touchLeaf(o);
+    if (frame_.component) combine[t].component = frame_.component->tree().touchLeaf(o);
+    if (frame_.colour) combine[t].colour = frame_.colour->tree().touchLeaf(o);
+    if (frame_.velocity) combine[t].velocity = band[t].velocity = frame_.velocity->tree().touchLeaf(o);
+    if (frame_.surface) band[t].surface = frame_.surface->tree().touchLeaf(o);
+    if (frame_.density) band[t].density = frame_.density->tree().touchLeaf(o);
   }
+  const Previous& prev = *previous_;
+  const CombineContext context{*sums_,         prev.componentIndex, prev.blending,
+                               prev.iso,       options_.rule,       options_.voxelSize,
+                               prev.colourValues, g.velocity ? &prev.motion : nullptr};
+  auto t0 = Clock::now();
   std::atomic<std::uint64_t> combined{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
     CombineScratch scratch;
     std::uint64_t local = 0;
-    for (size_t t = r.begin(); t != r.end(); ++t) local += combineLeaf(dirty[t], targets[t], scratch);
+    for (size_t t = r.begin(); t != r.end(); ++t) {
+      local += combineLeaf(context, dirty[t].origin, dirty[t].voxels, combine[t], scratch);
+    }
     combined += local;
   });
+  stats.combinedVoxels = combined;
+  stats.combineSeconds = secondsSince(t0);
+  t0 = Clock::now();
+  if (g.band()) {
+    const BandContext bandContext{union_->tree(), prev.iso, options_.voxelSize, options_.halfWidth};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
+      for (size_t t = r.begin(); t != r.end(); ++t) {
+        bandLeaf(bandContext, dirty[t].origin, dirty[t].voxels, band[t]);
+      }
+    });
+  }
+  // Leaves left without active voxels go, and internal nodes left without leaves become
+  // background tiles, as in a fresh sample; constant ones become tiles.
   for (size_t t = 0; t < dirty.size(); ++t) {
-    if (targets[t].density->isEmpty()) {
-      removeLeaf(densityTree, dirty[t].origin);
-      removeLeaf(componentTree, dirty[t].origin);
-      removeLeaf(colourTree, dirty[t].origin);
-    }
+    if (!combine[t].field->isEmpty()) continue;
+    const Coord& o = dirty[t].origin;
+    removeLeaf(frame_.field->tree(), o);
+    if (union_) removeLeaf(union_->tree(), o);
+    if (frame_.component) removeLeaf(frame_.component->tree(), o);
+    if (frame_.colour) removeLeaf(frame_.colour->tree(), o);
   }
-  // Internal nodes left without leaves become background tiles, as in a fresh sample.
-  openvdb::tools::pruneInactive(densityTree);
-  openvdb::tools::pruneInactive(componentTree);
-  openvdb::tools::pruneInactive(colourTree);
-  return combined;
-}
-
-std::uint64_t FrameSampler::combineLeaf(const DirtyLeaf& dirty, const LeafTargets& target,
-                                        CombineScratch& scratch) const {
-  using Mask = SumLeaf::NodeMaskType;
-  const double h = options_.voxelSize;
-  const Coord& o = dirty.origin;
-  // 1. The components with sums here: each has a primitive box holding a voxel centre here.
-  Aabb box;
-  box.extend(Vec3((o.x() - 1) * h, (o.y() - 1) * h, (o.z() - 1) * h));
-  box.extend(Vec3((o.x() + 8) * h, (o.y() + 8) * h, (o.z() + 8) * h));
-  scratch.sums.clear();
-  scratch.owners.clear();
-  Mask influenced;
-  for (std::uint32_t c : componentIndex_.query(box)) {
-    if (const SumLeaf* leaf = sums_->tree(c).probeConstLeaf(o)) {
-      scratch.sums.push_back(leaf);
-      scratch.owners.push_back(static_cast<int>(c));
-      influenced |= leaf->getValueMask();
-    }
+  openvdb::tools::pruneInactive(frame_.field->tree());
+  if (union_) openvdb::tools::pruneInactive(union_->tree());
+  if (frame_.component) openvdb::tools::pruneInactive(frame_.component->tree());
+  if (frame_.colour) openvdb::tools::pruneInactive(frame_.colour->tree());
+  if (frame_.velocity) openvdb::tools::pruneInactive(frame_.velocity->tree());
+  if (frame_.surface) openvdb::tools::pruneLevelSet(frame_.surface->tree());
+  if (frame_.density) {
+    openvdb::tools::pruneInactive(frame_.density->tree());
+    openvdb::tools::prune(frame_.density->tree());
   }
-  // 2. Outside the dirty voxels nothing changed, values nor activity; dirty voxels no
-  // component influences any more go back to the background.
-  Mask todo = influenced, gone = dirty.voxels;
-  todo &= dirty.voxels;
-  gone -= influenced;
-  float* density = target.density->buffer().data();
-  std::int32_t* component = target.component->buffer().data();
-  openvdb::Vec3s* colour = target.colour->buffer().data();
-  for (auto it = gone.beginOn(); it; ++it) {
-    density[it.pos()] = 0.0f;
-    component[it.pos()] = -1;
-    colour[it.pos()] = openvdb::Vec3s(0.0f);
-  }
-  // 3. Each voxel's terms, in component order, gathered leaf by leaf over the voxels each
-  // component influences (a voxel sees few of the components whose leaves are here).
-  auto& start = scratch.start;
-  std::fill(start.begin(), start.end(), 0u);
-  for (const SumLeaf* leaf : scratch.sums) {
-    Mask mine = leaf->getValueMask();
-    mine &= todo;
-    for (auto it = mine.beginOn(); it; ++it) ++start[it.pos() + 1];
-  }
-  for (size_t n = 0; n < SumLeaf::SIZE; ++n) start[n + 1] += start[n];
-  scratch.terms.resize(start[SumLeaf::SIZE]);
-  for (size_t k = 0; k < scratch.sums.size(); ++k) {
-    Mask mine = scratch.sums[k]->getValueMask();
-    mine &= todo;
-    const std::int64_t* acc = scratch.sums[k]->buffer().data();
-    for (auto it = mine.beginOn(); it; ++it) {
-      ComponentTerm& term = scratch.terms[start[it.pos()]++];
-      term.component = scratch.owners[k];
-      term.f = sums_->toField(fixedSum(acc[it.pos()]));
-    }
-  }
-  // 4. The ABC value, winner and colour of each voxel; start[n] now ends voxel n's terms,
-  // which begin where voxel n - 1's end.
-  for (auto it = todo.beginOn(); it; ++it) {
-    const openvdb::Index n = it.pos();
-    const ComponentTerm* first = scratch.terms.data() + (n == 0 ? 0 : start[n - 1]);
-    const size_t count = start[n] - (n == 0 ? 0 : start[n - 1]);
-    const FieldSample s = combineTerms<false>(first, count, blending_, iso_, options_.rule);
-    density[n] = static_cast<float>(s.value);
-    component[n] = s.component;
-    const auto mix = blendColours(first, count, colourValues_.data());
-    colour[n] = mix ? openvdb::Vec3s(float(mix->x()), float(mix->y()), float(mix->z()))
-                    : openvdb::Vec3s(0.0f);
-  }
-  target.density->setValueMask(influenced);
-  target.component->setValueMask(influenced);
-  target.colour->setValueMask(influenced);
-  return todo.countOn();
+  stats.bandSeconds = secondsSince(t0);
+  stats.activeVoxels = frame_.field->activeVoxelCount();
 }
 
 }  // namespace clay::vdb

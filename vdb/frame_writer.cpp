@@ -4,6 +4,7 @@
 #include <openvdb/io/Archive.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <type_traits>
 
 #include "core/error.h"
@@ -18,10 +19,14 @@ std::string jsonText(const nlohmann::json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-// The component table goes on the file and on the grid whose values index it.
+// What every grid and the file carry; the component table goes on the file and on the grid
+// whose values index it.
 void describe(openvdb::MetaMap& m, const FrameMetadata& meta, bool withComponents) {
   m.insertMeta(kMetaFrame, openvdb::Int32Metadata(meta.frame));
-  m.insertMeta(kMetaIso, openvdb::DoubleMetadata(meta.iso));
+  if (meta.animationFrame) {
+    m.insertMeta(kMetaAnimationFrame, openvdb::Int32Metadata(*meta.animationFrame));
+  }
+  m.insertMeta(kMetaFps, openvdb::DoubleMetadata(meta.fps));
   m.insertMeta(kMetaModel, openvdb::StringMetadata(meta.model));
   if (withComponents) {
     m.insertMeta(kMetaComponents, openvdb::StringMetadata(jsonText(meta.components)));
@@ -33,9 +38,12 @@ void describe(openvdb::MetaMap& m, const FrameMetadata& meta, bool withComponent
   }
 }
 
+// `iso`: the grid's own isovalue where it has one (its surface is where it crosses it);
+// grids other than the field also say the field's isovalue under their own name.
 template <class GridT>
 void add(openvdb::GridCPtrVec& out, const typename GridT::Ptr& grid, const char* name,
-         openvdb::GridClass cls, const FrameMetadata& meta, const WriteOptions& options) {
+         openvdb::GridClass cls, std::optional<double> iso, const FrameMetadata& meta,
+         const WriteOptions& options) {
   if (!grid) return;
   // A shallow copy shares the voxels but has its own name and metadata.
   auto copy = openvdb::GridBase::grid<GridT>(grid->copyGrid());
@@ -44,6 +52,12 @@ void add(openvdb::GridCPtrVec& out, const typename GridT::Ptr& grid, const char*
   copy->setCreator(std::string("clay ") + CLAY_VERSION);
   copy->setSaveFloatAsHalf(options.half && !std::is_same_v<GridT, openvdb::Int32Grid>);
   describe(*copy, meta, std::is_same_v<GridT, openvdb::Int32Grid>);
+  // Velocities are displacements per second: renderers blur them, transforms rotate them.
+  if constexpr (std::is_same_v<GridT, openvdb::Vec3SGrid>) {
+    if (std::string(name) == "vel") copy->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
+  }
+  if (iso) copy->insertMeta(kMetaIso, openvdb::DoubleMetadata(*iso));
+  if (!iso || *iso != meta.iso) copy->insertMeta(kMetaFieldIso, openvdb::DoubleMetadata(meta.iso));
   out.push_back(copy);
 }
 
@@ -63,13 +77,18 @@ std::uintmax_t writeFrame(const std::string& path, const Frame& frame, const Wri
   openvdb::initialize();
   const FrameMetadata& meta = frame.meta;
   openvdb::GridCPtrVec out;
-  add<openvdb::FloatGrid>(out, frame.density, "density", openvdb::GRID_FOG_VOLUME, meta, options);
-  add<openvdb::FloatGrid>(out, frame.surface, "surface", openvdb::GRID_LEVEL_SET, meta, options);
-  add<openvdb::Int32Grid>(out, frame.component, "component", openvdb::GRID_UNKNOWN, meta, options);
-  add<openvdb::Vec3SGrid>(out, frame.colour, "Cd", openvdb::GRID_UNKNOWN, meta, options);
+  using openvdb::FloatGrid, openvdb::Int32Grid, openvdb::Vec3SGrid;
+  add<FloatGrid>(out, frame.density, "density", openvdb::GRID_FOG_VOLUME, kFogIso, meta, options);
+  add<Vec3SGrid>(out, frame.velocity, "vel", openvdb::GRID_UNKNOWN, std::nullopt, meta, options);
+  add<FloatGrid>(out, frame.surface, "surface", openvdb::GRID_LEVEL_SET, 0.0, meta, options);
+  add<Vec3SGrid>(out, frame.colour, "Cd", openvdb::GRID_UNKNOWN, std::nullopt, meta, options);
+  add<Int32Grid>(out, frame.component, "component", openvdb::GRID_UNKNOWN, std::nullopt, meta,
+                 options);
+  add<FloatGrid>(out, frame.field, "field", openvdb::GRID_UNKNOWN, meta.iso, meta, options);
 
   openvdb::MetaMap fileMeta;
   describe(fileMeta, meta, true);
+  fileMeta.insertMeta(kMetaIso, openvdb::DoubleMetadata(meta.iso));
   fileMeta.insertMeta("creator", openvdb::StringMetadata(std::string("clay ") + CLAY_VERSION));
   io::AtomicFile file(path);
   try {

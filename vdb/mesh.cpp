@@ -121,9 +121,10 @@ Vec3 gradientAt(const AccessorT& acc, const openvdb::math::Transform& transform,
   return toVec3(transform.baseMap()->applyIJT(g, ip));
 }
 
-// Trilinear colour from the active voxels of the cell around `ip`, renormalised over them.
+// Trilinear vector (colour, velocity) from the active voxels of the cell around `ip`,
+// renormalised over them; `fallback` where none is active.
 template <class AccessorT>
-Vec3 colourAt(const AccessorT& acc, const Vec3d& ip) {
+Vec3 activeMeanAt(const AccessorT& acc, const Vec3d& ip, const Vec3& fallback) {
   const openvdb::Coord base = openvdb::Coord::floor(ip);
   const Vec3d f = ip - base.asVec3d();
   Vec3 sum = Vec3::Zero();
@@ -137,7 +138,7 @@ Vec3 colourAt(const AccessorT& acc, const Vec3d& ip) {
     sum += w * Vec3(double(value[0]), double(value[1]), double(value[2]));
     weight += w;
   }
-  return weight > 0.0 ? Vec3(sum / weight) : kGrey;
+  return weight > 0.0 ? Vec3(sum / weight) : fallback;
 }
 
 // Union-find root with path halving.
@@ -183,18 +184,21 @@ void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene
         missing = true;
       }
       mesh.components[i] = s.component;
-      const auto terms = field.componentValues(p);
-      if (auto c = blendColours(terms.data(), terms.size(), colours.data())) mesh.colours[i] = *c;
+      // Weighted over the winner's members: colours change crisply across a contact.
+      const auto group = field.winnerGroup(p);
+      if (auto c = blendColours(group.data(), group.size(), colours.data())) mesh.colours[i] = *c;
     }
   });
   fillMissingNormals(mesh, missing);
 }
 
-void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface) {
+void addGridAttributes(TriangleMesh& mesh, const Frame& grids, MeshSource from) {
   const size_t n = mesh.points.size();
-  const openvdb::FloatGrid* scalar = fromSurface ? grids.surface.get() : grids.density.get();
-  // A level set grows outwards, a density inwards.
-  const double sign = fromSurface ? 1.0 : -1.0;
+  const openvdb::FloatGrid* scalar = from == MeshSource::Surface   ? grids.surface.get()
+                                     : from == MeshSource::Density ? grids.density.get()
+                                                                   : grids.field.get();
+  // A level set grows outwards, a fog or a field inwards.
+  const double sign = from == MeshSource::Surface ? 1.0 : -1.0;
   if (scalar) mesh.normals.assign(n, Vec3::Zero());
   if (grids.colour) mesh.colours.assign(n, kGrey);
   if (grids.component) mesh.components.assign(n, -1);
@@ -220,7 +224,8 @@ void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface)
       const auto acc = grids.colour->getConstAccessor();
       for (size_t i = r.begin(); i != r.end(); ++i) {
         const Vec3& p = mesh.points[i];
-        mesh.colours[i] = colourAt(acc, grids.colour->worldToIndex(Vec3d(p[0], p[1], p[2])));
+        mesh.colours[i] =
+            activeMeanAt(acc, grids.colour->worldToIndex(Vec3d(p[0], p[1], p[2])), kGrey);
       }
     }
     if (grids.component) {
@@ -232,11 +237,39 @@ void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface)
       }
     }
   });
+  if (grids.velocity) addVelocities(mesh, *grids.velocity);
   if (!scalar) {
     addFaceNormals(mesh);
   } else {
     fillMissingNormals(mesh, missing);
   }
+}
+
+void addVelocities(TriangleMesh& mesh, const openvdb::Vec3SGrid& velocity) {
+  mesh.velocities.assign(mesh.points.size(), Vec3::Zero());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.points.size()), [&](const auto& r) {
+    const auto acc = velocity.getConstAccessor();
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const Vec3& p = mesh.points[i];
+      mesh.velocities[i] =
+          activeMeanAt(acc, velocity.worldToIndex(Vec3d(p[0], p[1], p[2])), Vec3::Zero());
+    }
+  });
+}
+
+TriangleMesh meshFromFrame(const Frame& frame, MeshSource from, double adaptivity) {
+  switch (from) {
+    case MeshSource::Surface:
+      CLAY_CHECK(frame.surface);
+      return meshFromLevelSet(*frame.surface, adaptivity);
+    case MeshSource::Density:
+      CLAY_CHECK(frame.density);
+      return meshFromDensity(*frame.density, kFogIso, adaptivity);
+    case MeshSource::Field:
+      CLAY_CHECK(frame.field);
+      return meshFromDensity(*frame.field, frame.meta.iso, adaptivity);
+  }
+  return {};
 }
 
 void addFaceNormals(TriangleMesh& mesh) {

@@ -6,6 +6,7 @@
 #include <openvdb/openvdb.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/field.h"
 #include "core/scene.h"
@@ -34,21 +35,36 @@ TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivi
 /// normal = -grad F / |grad F| (the field decreases outwards), colour = the mean of the
 /// colours of the components influencing the point weighted by their undeformed fields
 /// F_C > 0 (blendColours, as the Cd grid), grey (0.5, 0.5, 0.5) where none does,
-/// component = the winner (-1 for none). Where the gradient vanishes the normal is the
+/// component = the winner (-1 for none); colours weighted over the winner's members only
+/// (SceneField::winnerGroup), so they change crisply across a contact surface. Where the gradient vanishes the normal is the
 /// area-weighted mean of the adjacent triangles' normals. Preconditions: `field` was made
 /// from `scene`; points in world coordinates. Parallel over vertices.
 void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene);
 
+/// Which of a frame's grids a mesh is extracted from: the level set `surface` at 0, the fog
+/// `density` at one half (both the union, without contact walls or cavities), or the raw
+/// ABC `field` at its isovalue (with the contact surfaces as internal walls).
+enum class MeshSource : std::uint8_t { Surface, Density, Field };
+
+/// The isosurface of the frame's `from` grid (meshFromLevelSet or meshFromDensity), no
+/// attributes. Precondition: that grid is not null.
+TriangleMesh meshFromFrame(const Frame& frame, MeshSource from, double adaptivity);
+
 /// Fills attributes from a frame's grids (any may be null), sampling at the vertices (world
 /// coordinates, mapped by each grid's own transform):
-///  - normals from the level set's gradient if `fromSurface`, else from minus the
-///    density's gradient, by central differences of trilinear samples one voxel apart;
+///  - normals from the gradient of the `from` grid (outwards: the level set's, minus the
+///    fog's or field's), by central differences of trilinear samples one voxel apart;
 ///    where that gradient vanishes, or without that grid, from the adjacent triangles;
 ///  - colours (if `colour`) trilinearly from the active voxels around the point (inactive
 ///    ones carry no colour), grey where none is active;
-///  - components (if `component`) from the nearest voxel.
+///  - components (if `component`) from the nearest voxel;
+///  - velocities (if `vel`) as addVelocities.
 /// Attributes whose grid is missing are left as they are. Parallel over vertices.
-void addGridAttributes(TriangleMesh& mesh, const Frame& grids, bool fromSurface);
+void addGridAttributes(TriangleMesh& mesh, const Frame& grids, MeshSource from);
+
+/// Sets every vertex's velocity (world units per second) trilinearly from the active voxels
+/// of `velocity` around it; zero where none is active. Parallel over vertices.
+void addVelocities(TriangleMesh& mesh, const openvdb::Vec3SGrid& velocity);
 
 /// Sets every vertex normal to the normalised area-weighted sum of the normals of the
 /// triangles using it ((0, 0, 0) for a vertex of degenerate triangles only).

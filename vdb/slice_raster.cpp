@@ -141,11 +141,12 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
 }
 
 SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window) {
-  CLAY_CHECK(frame.density);
-  const openvdb::FloatGrid& density = *frame.density;
+  CLAY_CHECK(frame.field || frame.density);
+  // The raw field where the frame has it (contact surfaces show), else the union's fog.
+  const openvdb::FloatGrid& density = frame.field ? *frame.field : *frame.density;
   const openvdb::Int32Grid* component = frame.component.get();
   const openvdb::Vec3SGrid* colour = frame.colour.get();
-  const double iso = frame.meta.iso;
+  const double iso = frame.field ? frame.meta.iso : kFogIso;
   const std::vector<std::string>& names = frame.meta.components;
   const std::vector<std::pair<int, int>>* blendable =
       frame.meta.blendable ? &*frame.meta.blendable : nullptr;

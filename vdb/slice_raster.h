@@ -70,12 +70,13 @@ struct SliceRaster {
 SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const SlicePlane& plane,
                        const SliceWindow& window);
 
-/// Samples a baked frame: its `density` (trilinear) against the isovalue, the `component`
+/// Samples a baked frame: its `field` (trilinear) against the isovalue (else its fog `density`
+/// against one half), the `component`
 /// labels (nearest voxel; may be null: one region) and `Cd` (may be null) for each
 /// component's fill, the mean over its pixels. The component names label the regions
 /// (missing names become "component k"). Touching labels are contacts unless the frame's
 /// blendable pairs (when it records them) list them. Same limit as sliceScene.
-/// Precondition: frame.density is not null.
+/// Precondition: frame.field or frame.density is not null.
 SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window);
 
 /// The box where a grid's active voxels lie (world), for fitWindow.

@@ -260,7 +260,7 @@ void View::updateSlice(int pixels) {
   vdb::SliceRaster raster;
   if (frame_.scene) {
     raster = vdb::sliceScene(*frame_.scene, o_.field, plane, w);
-  } else if (frame_.grids.density) {
+  } else if (frame_.grids.field || frame_.grids.density) {
     raster = vdb::sliceGrids(frame_.grids, plane, w);
   } else {
     return;

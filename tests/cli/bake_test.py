@@ -45,23 +45,38 @@ class StaticFrame(Bake):
         density = vdb.read(self.file, "density")
         surface = vdb.read(self.file, "surface")
         colour = vdb.read(self.file, "Cd")
+        field = vdb.read(self.file, "field")
+        vel = vdb.read(self.file, "vel")
         self.assertEqual(density.gridClass, "fog volume")
         self.assertEqual(surface.gridClass, "level set")
         self.assertEqual(density.background, 0.0)
         self.assertAlmostEqual(surface.background, 3 * 0.1, places=6)
-        for g in (density, surface, colour):
+        self.assertEqual(vel.vectorType, "contravariant relative")
+        for g in (density, surface, colour, field, vel):
             self.assertEqual(g.transform.voxelSize(), (0.1, 0.1, 0.1))
             self.assertEqual(g.metadata["frame"], 1)
-            self.assertEqual(g.metadata["isovalue"], 0.5)
+            self.assertEqual(g.metadata["fps"], 24.0)
             self.assertTrue(g.metadata["creator"].startswith("clay "))
             self.assertTrue(g.metadata["clay_model"].endswith("collision-two.model"))
-        self.assertEqual(density.activeVoxelCount(), colour.activeVoxelCount())
+        # Each grid's own isovalue: the fog's surface is at one half, the level set's at 0,
+        # the field's at the model's; the others say the field's under its own name.
+        self.assertEqual(field.metadata["isovalue"], 0.5)
+        self.assertEqual(density.metadata["isovalue"], 0.5)
+        self.assertEqual(surface.metadata["isovalue"], 0.0)
+        self.assertEqual(surface.metadata["clay_field_isovalue"], 0.5)
+        self.assertEqual(colour.metadata["clay_field_isovalue"], 0.5)
+        self.assertEqual(field.activeVoxelCount(), colour.activeVoxelCount())
+        # A static model: still.
+        self.assertTrue(all(v["value"] == (0.0, 0.0, 0.0) for v in vel.iterOnValues()))
+        # The fog is in [0, 1], 1 deep inside.
+        values = [v["value"] for v in density.iterOnValues()]
+        self.assertEqual((min(values) >= 0.0, max(values)), (True, 1.0))
         meta = vdb.readMetadata(self.file)
         self.assertEqual(json.loads(meta["clay_components"]), ["Left/ball", "Right/ball"])
 
     def test_voxel_values_are_the_field_at_voxel_centres(self):
-        density = vdb.read(self.file, "density")
-        voxels = [v for v in density.iterOnValues() if v["count"] == 1]
+        field = vdb.read(self.file, "field")
+        voxels = [v for v in field.iterOnValues() if v["count"] == 1]
         random.Random(3).shuffle(voxels)
         voxels = voxels[:300]
         pts = self.path("pts.txt")
@@ -77,7 +92,7 @@ class StaticFrame(Bake):
 
     def test_vdb_tool_meshes_the_surface_level_set(self):
         obj = self.path("surface.obj")
-        r = run("vdb_tool", "-read", self.file, "-ls2mesh", "-write", obj)
+        r = run("vdb_tool", "-read", self.file, "grids=surface", "-ls2mesh", "-write", obj)
         self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
         with open(obj) as f:
             lines = f.read().splitlines()
@@ -96,7 +111,7 @@ class StaticFrame(Bake):
         r = self.ok("info", self.file, "--json")
         info = json.loads(r.stdout)
         grids = {g["name"]: g for g in info["grids"]}
-        self.assertEqual(set(grids), {"density", "surface", "component", "Cd"})
+        self.assertEqual(set(grids), {"density", "vel", "surface", "Cd", "component", "field"})
         self.assertEqual(grids["density"]["class"], "fog volume")
         self.assertEqual(grids["surface"]["class"], "level set")
         self.assertEqual(grids["component"]["type"], "int32")

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/colour.h"
 #include "core/error.h"
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
@@ -39,9 +40,9 @@ class MeshIo : public ::testing::Test {
 TriangleMesh sphereWithAttributes() {
   const Scene scene =
       test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 1, 1})}});
-  vdb::FrameSampler sampler({0.1});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.1)};
   sampler.sampleFull(scene);
-  TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().density, 0.5, 0.0);
+  TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().field, 0.5, 0.0);
   vdb::addFaceNormals(mesh);
   mesh.colours.resize(mesh.points.size());
   mesh.components.resize(mesh.points.size());
@@ -78,7 +79,10 @@ TEST_F(MeshIo, PlyRoundTripIsExactToFloatPrecision) {
     for (int a = 0; a < 3; ++a) {
       ASSERT_EQ(back.points[i][a], double(float(mesh.points[i][a])));
       ASSERT_EQ(back.normals[i][a], double(float(mesh.normals[i][a])));
-      ASSERT_EQ(back.colours[i][a], mesh.colours[i][a]);
+      // Colours are stored as 8-bit sRGB codes (what Blender and MeshLab read).
+      const double code = std::round(linearToSrgb(mesh.colours[i][a]) * 255.0);
+      ASSERT_NEAR(back.colours[i][a], srgbToLinear(code / 255.0), 1e-15);
+      ASSERT_NEAR(linearToSrgb(back.colours[i][a]), linearToSrgb(mesh.colours[i][a]), 0.5 / 255 + 1e-9);
     }
     ASSERT_EQ(back.components[i], mesh.components[i]);
   }

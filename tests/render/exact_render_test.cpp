@@ -173,9 +173,9 @@ double silhouetteAgreement(const Scene& scene, double voxelsAcross) {
   options.camera = framing(box, 160, 120, 40);
   options.shadows = false;
   const double voxel = (box.max - box.min).maxCoeff() / voxelsAcross;
-  vdb::FrameSampler sampler({voxel});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(voxel)};
   sampler.sampleFull(scene);
-  const TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().density, scene.iso, 0.0);
+  const TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().field, scene.iso, 0.0);
   const RenderedImage a = renderExact(scene, options), b = renderMesh(mesh, options);
   int same = 0;
   const int n = a.width * a.height;

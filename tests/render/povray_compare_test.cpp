@@ -133,9 +133,9 @@ TEST(PovrayCompare, BlendAllArmMatchesExactAndMeshMethods) {
   const double exact = agreement(reference, renderExact(scene, options));
   EXPECT_GE(exact, 0.99);
 
-  vdb::FrameSampler sampler({(box.max - box.min).maxCoeff() / 200});
+  vdb::FrameSampler sampler(vdb::SamplerOptions((box.max - box.min).maxCoeff() / 200));
   sampler.sampleFull(scene);
-  const TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().density, scene.iso, 0.0);
+  const TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().field, scene.iso, 0.0);
   const double meshed = agreement(reference, renderMesh(mesh, options));
   EXPECT_GE(meshed, 0.99);
   RecordProperty("exact_agreement", std::to_string(exact));

@@ -37,14 +37,14 @@ class SamplerOnExample : public ::testing::TestWithParam<const char*> {};
 TEST_P(SamplerOnExample, VoxelsHoldTheSceneFieldAtTheirCentres) {
   const Scene scene = test::loadExample(GetParam());
   const double h = voxelSizeFor(scene, 48);
-  vdb::FrameSampler sampler({h});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
   const auto stats = sampler.sampleFull(scene);
   const auto& g = sampler.frame();
   ASSERT_GT(stats.activeVoxels, 0u);
   const SceneField field(scene);
   auto comp = g.component->getConstAccessor();
   size_t checked = 0;
-  for (auto it = g.density->cbeginValueOn(); it; ++it, ++checked) {
+  for (auto it = g.field->cbeginValueOn(); it; ++it, ++checked) {
     const Vec3 p = centre(it.getCoord(), h);
     const FieldSample want = field.sample(p);
     // Fixed-point sums differ from double sums by < 1e-9; the grid stores floats.
@@ -67,12 +67,12 @@ TEST_P(SamplerOnExample, VoxelsHoldTheSceneFieldAtTheirCentres) {
 TEST_P(SamplerOnExample, ActiveExactlyWhereSomePrimitiveInfluences) {
   const Scene scene = test::loadExample(GetParam());
   const double h = voxelSizeFor(scene, 40);
-  vdb::FrameSampler sampler({h});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
   sampler.sampleFull(scene);
   const SceneField field(scene);
   const Aabb b = scene.influenceBounds();
   std::mt19937 rng(7);
-  auto acc = sampler.frame().density->getConstAccessor();
+  auto acc = sampler.frame().field->getConstAccessor();
   int inside = 0;
   for (int i = 0; i < 20000; ++i) {
     Coord c;
@@ -95,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, SamplerOnExample, ::testing::ValuesIn(kExampl
 
 TEST(FrameSampler, ColourOfALoneComponentIsItsColour) {
   const Scene s = test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 2, 1})}});
-  vdb::FrameSampler sampler({0.25});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.25)};
   sampler.sampleFull(s);
   const auto& k = s.components[0].colour;
   for (auto it = sampler.frame().colour->cbeginValueOn(); it; ++it) {
@@ -109,7 +109,7 @@ TEST(FrameSampler, ColourOfALoneComponentIsItsColour) {
   for (int x = -8; x <= 8; ++x)
     for (int y = -8; y <= 8; ++y)
       for (int z = -8; z <= 8; ++z) want += x * x + y * y + z * z < 64;
-  EXPECT_EQ(sampler.frame().density->activeVoxelCount(), want);
+  EXPECT_EQ(sampler.frame().field->activeVoxelCount(), want);
 }
 
 TEST(FrameSampler, ColourBlendsByFieldValue) {
@@ -117,7 +117,7 @@ TEST(FrameSampler, ColourBlendsByFieldValue) {
   const Potential pot(PotentialKind::Pov, 2, 1);
   const Scene s = test::assembleScene(
       {{Primitive::point({-1, 0, 0}, pot)}, {Primitive::point({1, 0, 0}, pot)}}, {{0, 1}});
-  vdb::FrameSampler sampler({0.25});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.25)};
   sampler.sampleFull(s);
   const openvdb::Vec3s got = sampler.frame().colour->getConstAccessor().getValue(Coord(0));
   const auto& a = s.components[0].colour;
@@ -128,7 +128,7 @@ TEST(FrameSampler, ColourBlendsByFieldValue) {
 
 TEST(FrameSampler, UnchangedSceneReevaluatesNothing) {
   const Scene scene = test::loadExample("dancer.model");
-  vdb::FrameSampler sampler({voxelSizeFor(scene, 40)});
+  vdb::FrameSampler sampler(vdb::SamplerOptions(voxelSizeFor(scene, 40)));
   EXPECT_TRUE(sampler.update(scene).full);
   const auto stats = sampler.update(scene);
   EXPECT_FALSE(stats.full);
@@ -141,7 +141,7 @@ TEST(FrameSampler, StructuralChangesResampleEverything) {
   const Potential pot(PotentialKind::Pov, 2, 1);
   const std::vector<std::vector<Primitive>> prims = {{Primitive::point({-1, 0, 0}, pot)},
                                                      {Primitive::point({1, 0, 0}, pot)}};
-  vdb::FrameSampler sampler({0.25});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.25)};
   EXPECT_EQ(sampler.update(test::assembleScene(prims)).fullReason, "first frame");
   EXPECT_EQ(sampler.update(test::assembleScene(prims, {}, 0.6)).fullReason, "the isovalue changed");
   EXPECT_EQ(sampler.update(test::assembleScene(prims, {{0, 1}}, 0.6)).fullReason,

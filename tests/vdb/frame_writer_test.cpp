@@ -24,7 +24,6 @@ struct Written {
     const Scene s = test::loadExample("collision-two.model");
     sampler.sampleFull(s);
     grids = sampler.frame();
-    grids.surface = vdb::surfaceFromDensity(*sampler.frame().density, s.iso);
     meta.frame = 7;
     meta.model = "examples/collision-two.model";
   }
@@ -44,25 +43,32 @@ TEST(FrameWriter, WritesNamedGridsWithClassesAndMetadata) {
   openvdb::io::File file(path);
   file.open();
   auto grids = file.getGrids();
-  ASSERT_EQ(grids->size(), 4u);
-  const char* names[] = {"density", "surface", "component", "Cd"};
-  const openvdb::GridClass classes[] = {openvdb::GRID_FOG_VOLUME, openvdb::GRID_LEVEL_SET,
-                                        openvdb::GRID_UNKNOWN, openvdb::GRID_UNKNOWN};
-  for (size_t i = 0; i < 4; ++i) {
+  ASSERT_EQ(grids->size(), 6u);
+  const char* names[] = {"density", "vel", "surface", "Cd", "component", "field"};
+  const openvdb::GridClass classes[] = {openvdb::GRID_FOG_VOLUME, openvdb::GRID_UNKNOWN,
+                                        openvdb::GRID_LEVEL_SET,  openvdb::GRID_UNKNOWN,
+                                        openvdb::GRID_UNKNOWN,    openvdb::GRID_UNKNOWN};
+  for (size_t i = 0; i < 6; ++i) {
     const auto g = file.readGrid(names[i]);
-    EXPECT_EQ(g->getGridClass(), classes[i]);
+    EXPECT_EQ(g->getGridClass(), classes[i]) << names[i];
     EXPECT_EQ(g->getCreator(), std::string("clay ") + CLAY_VERSION);
     EXPECT_EQ(g->metaValue<int>(vdb::kMetaFrame), 7);
-    EXPECT_EQ(g->metaValue<double>(vdb::kMetaIso), w.meta.iso);
+    EXPECT_EQ(g->metaValue<double>(vdb::kMetaFps), 24.0);
     EXPECT_EQ(g->metaValue<std::string>(vdb::kMetaModel), w.meta.model);
     EXPECT_DOUBLE_EQ(g->voxelSize()[0], 0.1);
   }
+  // Each grid's own isovalue where it has one; the field's under its own name elsewhere.
+  EXPECT_EQ(file.readGrid("field")->metaValue<double>(vdb::kMetaIso), w.meta.iso);
+  EXPECT_EQ(file.readGrid("density")->metaValue<double>(vdb::kMetaIso), 0.5);
+  EXPECT_EQ(file.readGrid("surface")->metaValue<double>(vdb::kMetaIso), 0.0);
+  EXPECT_EQ(file.readGrid("surface")->metaValue<double>(vdb::kMetaFieldIso), w.meta.iso);
+  EXPECT_EQ(file.readGrid("vel")->getVectorType(), openvdb::VEC_CONTRAVARIANT_RELATIVE);
   EXPECT_EQ(file.readGrid("component")->metaValue<std::string>(vdb::kMetaComponents),
             R"(["Left/ball","Right/ball"])");
   // Values survive the round trip (not saved as half by default).
-  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
-  EXPECT_EQ(density->activeVoxelCount(), w.grids.density->activeVoxelCount());
-  auto acc = w.grids.density->getConstAccessor();
+  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("field"));
+  EXPECT_EQ(density->activeVoxelCount(), w.grids.field->activeVoxelCount());
+  auto acc = w.grids.field->getConstAccessor();
   for (auto it = density->cbeginValueOn(); it; ++it) ASSERT_EQ(*it, acc.getValue(it.getCoord()));
   EXPECT_EQ(file.getMetadata()->metaValue<int>(vdb::kMetaFrame), 7);
   // No temporary left beside the frame.
@@ -84,8 +90,8 @@ TEST(FrameWriter, HalfFloatsAreSmallerAndCloseToTheFloats) {
   }
   openvdb::io::File file(dir + "/b.vdb");
   file.open();
-  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("density"));
-  auto acc = w.grids.density->getConstAccessor();
+  auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("field"));
+  auto acc = w.grids.field->getConstAccessor();
   for (auto it = density->cbeginValueOn(); it; ++it) {
     ASSERT_NEAR(*it, acc.getValue(it.getCoord()), 1e-3 * (1.0 + std::abs(double(*it))));
   }
@@ -96,7 +102,7 @@ TEST(FrameWriter, ReplacesAnExistingFileWhole) {
   const std::string path = tempDir("replace") + "/f.vdb";
   { std::ofstream(path) << "old contents"; }
   vdb::writeFrame(path, w.grids, {});
-  EXPECT_EQ(vdb::readVdbSummary(path).grids.size(), 4u);
+  EXPECT_EQ(vdb::readVdbSummary(path).grids.size(), 6u);
 }
 
 TEST(FrameWriter, UnwritableDirectoryIsAnIoErrorAndLeavesNothing) {

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/scene_motion.h"
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
 
@@ -99,23 +100,38 @@ struct RandomAnimation {
   Scene scene() const { return test::assembleScene(prims, blendable); }
 };
 
+// The sampler of the incremental tests: always updates, so that the update is what is tested.
+vdb::FrameSampler updatingSampler(double h) {
+  vdb::SamplerOptions o(h);
+  o.policy = vdb::UpdatePolicy::Incremental;
+  return vdb::FrameSampler(o);
+}
+
 class IncrementalUpdate : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBit) {
+  // Every grid, velocities included: each frame's motion from its neighbours, as a bake does.
   RandomAnimation anim(GetParam());
-  const double h = 0.1;
-  vdb::FrameSampler incremental({h});
-  ASSERT_TRUE(incremental.update(anim.scene()).full);
-  int partial = 0;
+  std::vector<Scene> scenes{anim.scene()};
   for (int frame = 0; frame < 25; ++frame) {
     anim.step();
-    const Scene scene = anim.scene();
-    const auto stats = incremental.update(scene);
+    scenes.push_back(anim.scene());
+  }
+  const double h = 0.1;
+  vdb::FrameSampler incremental = updatingSampler(h);
+  int partial = 0;
+  for (size_t f = 0; f < scenes.size(); ++f) {
+    const SceneMotion motion = estimateMotion(f > 0 ? &scenes[f - 1] : nullptr, scenes[f],
+                                              f + 1 < scenes.size() ? &scenes[f + 1] : nullptr, 24);
+    const auto stats = incremental.update(scenes[f], &motion);
+    if (f == 0) {
+      ASSERT_TRUE(stats.full);
+    }
     partial += !stats.full;
-    vdb::FrameSampler full({h});
-    full.sampleFull(scene);
+    vdb::FrameSampler full{vdb::SamplerOptions(h)};
+    full.sampleFull(scenes[f], &motion);
     ASSERT_TRUE(test::sameFrame(incremental.frame(), full.frame()))
-        << "seed " << GetParam() << " frame " << frame;
+        << "seed " << GetParam() << " frame " << f;
   }
   EXPECT_GT(partial, 20) << "most frames should be incremental";
 }
@@ -127,7 +143,7 @@ TEST(IncrementalUpdate, TouchesOnlyTheChangedPrimitivesNeighbourhood) {
   const Potential pot(PotentialKind::Pov, 1, 1);
   std::vector<std::vector<Primitive>> prims = {{Primitive::point({-10, 0, 0}, pot)},
                                                {Primitive::point({10, 0, 0}, pot)}};
-  vdb::FrameSampler sampler({0.1});
+  vdb::FrameSampler sampler = updatingSampler(0.1);
   const auto first = sampler.update(test::assembleScene(prims));
   prims[1][0].center.x() += 0.05;
   const auto second = sampler.update(test::assembleScene(prims));
@@ -138,17 +154,40 @@ TEST(IncrementalUpdate, TouchesOnlyTheChangedPrimitivesNeighbourhood) {
   EXPECT_LE(second.evaluations, first.evaluations);  // old and new sphere of one of two
 }
 
+TEST(IncrementalUpdate, AutoPolicyResamplesWhenThatIsLessWork) {
+  // Every primitive moves: an update would evaluate each twice, a resample once.
+  const Potential pot(PotentialKind::Pov, 1, 1);
+  std::vector<std::vector<Primitive>> prims = {{Primitive::point({0, 0, 0}, pot)},
+                                               {Primitive::point({1, 0, 0}, pot)}};
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.1)};
+  sampler.update(test::assembleScene(prims));
+  for (auto& c : prims) c[0].center.y() += 0.2;
+  const auto all = sampler.update(test::assembleScene(prims));
+  EXPECT_TRUE(all.full);
+  EXPECT_EQ(all.fullReason, "cheaper than an update");
+  EXPECT_GE(all.updateEstimate, all.fullEstimate);
+  // One of many moving: an update.
+  std::vector<std::vector<Primitive>> many;
+  for (int k = 0; k < 8; ++k) many.push_back({Primitive::point({3.0 * k, 0, 0}, pot)});
+  vdb::FrameSampler auto8{vdb::SamplerOptions(0.1)};
+  auto8.update(test::assembleScene(many));
+  many[3][0].center.z() += 0.1;
+  const auto one = auto8.update(test::assembleScene(many));
+  EXPECT_FALSE(one.full);
+  EXPECT_LT(one.updateEstimate, one.fullEstimate);
+}
 TEST(IncrementalUpdate, AnEmptiedComponentLeavesNoVoxelsBehind) {
   const Potential pot(PotentialKind::Pov, 1, 1);
   std::vector<std::vector<Primitive>> prims = {{Primitive::point({0, 0, 0}, pot)},
                                                {Primitive::point({3, 0, 0}, pot)}};
-  vdb::FrameSampler sampler({0.25});  // voxel centres exact in binary: the two balls match
+  // Voxel centres exact in binary: the two balls match.
+  vdb::FrameSampler sampler = updatingSampler(0.25);
   sampler.update(test::assembleScene(prims));
-  const auto both = sampler.frame().density->activeVoxelCount();
+  const auto both = sampler.frame().field->activeVoxelCount();
   prims[1].clear();
   sampler.update(test::assembleScene(prims));
-  EXPECT_EQ(sampler.frame().density->activeVoxelCount() * 2, both);
-  vdb::FrameSampler full({0.25});
+  EXPECT_EQ(sampler.frame().field->activeVoxelCount() * 2, both);
+  vdb::FrameSampler full{vdb::SamplerOptions(0.25)};
   full.sampleFull(test::assembleScene(prims));
   EXPECT_TRUE(test::sameFrame(sampler.frame(), full.frame()));
 }
@@ -156,7 +195,7 @@ TEST(IncrementalUpdate, AnEmptiedComponentLeavesNoVoxelsBehind) {
 TEST(IncrementalUpdate, StrengthsThatChangeTheFixedPointScaleResample) {
   std::vector<std::vector<Primitive>> prims = {
       {Primitive::point({0, 0, 0}, {PotentialKind::Pov, 1, 1})}};
-  vdb::FrameSampler sampler({0.1});
+  vdb::FrameSampler sampler = updatingSampler(0.1);
   sampler.update(test::assembleScene(prims));
   prims[0][0].potential = Potential(PotentialKind::Pov, 1, 1e6);
   EXPECT_EQ(sampler.update(test::assembleScene(prims)).fullReason,

@@ -23,7 +23,7 @@ double isoRadius(double R, double s, double iso) {
 }
 
 vdb::Frame sample(const Scene& scene, double voxel) {
-  vdb::FrameSampler sampler({voxel});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(voxel)};
   sampler.sampleFull(scene);
   return sampler.frame();
 }
@@ -45,7 +45,7 @@ class SphereMesh : public ::testing::Test {
 };
 
 TEST_F(SphereMesh, IsAClosedOutwardSphereOfTheRightSize) {
-  const TriangleMesh mesh = vdb::meshFromDensity(*grids.density, kIso, 0.0);
+  const TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
   EXPECT_EQ(s.eulerCharacteristic, 2);
@@ -58,7 +58,7 @@ TEST_F(SphereMesh, IsAClosedOutwardSphereOfTheRightSize) {
 }
 
 TEST_F(SphereMesh, VerticesLieOnTheIsosurface) {
-  const TriangleMesh mesh = vdb::meshFromDensity(*grids.density, kIso, 0.0);
+  const TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
   ASSERT_FALSE(mesh.empty());
   double worst = 0.0;
   for (const Vec3& p : mesh.points) worst = std::max(worst, std::abs((p - centre).norm() - r));
@@ -67,7 +67,7 @@ TEST_F(SphereMesh, VerticesLieOnTheIsosurface) {
 }
 
 TEST_F(SphereMesh, FieldAttributesPointOutwardWithTheComponentColour) {
-  TriangleMesh mesh = vdb::meshFromDensity(*grids.density, kIso, 0.0);
+  TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
   const SceneField field(scene);
   vdb::addFieldAttributes(mesh, field, scene);
   ASSERT_EQ(mesh.normals.size(), mesh.points.size());
@@ -86,14 +86,14 @@ TEST_F(SphereMesh, FieldAttributesPointOutwardWithTheComponentColour) {
 }
 
 TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
-  TriangleMesh mesh = vdb::meshFromDensity(*grids.density, kIso, 0.0);
-  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.density, kIso);
+  TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
+  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.field, kIso);
   for (int which = 0; which < 2; ++which) {
     vdb::Frame g;
-    (which == 0 ? g.density : g.surface) = which == 0 ? grids.density : surface;
+    (which == 0 ? g.field : g.surface) = which == 0 ? grids.field : surface;
     g.colour = grids.colour;
     g.component = grids.component;
-    vdb::addGridAttributes(mesh, g, /*fromSurface=*/which == 1);
+    vdb::addGridAttributes(mesh, g, which == 1 ? vdb::MeshSource::Surface : vdb::MeshSource::Field);
     const Colour& k = scene.components[0].colour;
     for (size_t i = 0; i < mesh.points.size(); ++i) {
       const Vec3 d = mesh.points[i] - centre;
@@ -105,7 +105,7 @@ TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
   }
   // With no scalar grid, the normals come from the triangles.
   mesh.normals.clear();
-  vdb::addGridAttributes(mesh, {}, false);
+  vdb::addGridAttributes(mesh, {}, vdb::MeshSource::Field);
   ASSERT_EQ(mesh.normals.size(), mesh.points.size());
   for (size_t i = 0; i < mesh.points.size(); ++i) {
     const Vec3 d = mesh.points[i] - centre;
@@ -114,9 +114,9 @@ TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
 }
 
 TEST_F(SphereMesh, AdaptivityGivesFewerTrianglesAndStaysClosed) {
-  const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.density, kIso, 0.0));
-  const vdb::MeshStats slight = vdb::meshStats(vdb::meshFromDensity(*grids.density, kIso, 0.01));
-  const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.density, kIso, 0.5));
+  const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.field, kIso, 0.0));
+  const vdb::MeshStats slight = vdb::meshStats(vdb::meshFromDensity(*grids.field, kIso, 0.01));
+  const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.field, kIso, 0.5));
   for (const vdb::MeshStats* s : {&slight, &half}) {
     EXPECT_TRUE(closedAndOriented(*s));
     EXPECT_EQ(s->eulerCharacteristic, 2);
@@ -136,8 +136,8 @@ TEST(Mesh, AdaptivityKeepsTheVolumeOfALargeSphere) {
   const Scene scene =
       test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 4, 1})}});
   const vdb::Frame grids = sample(scene, 0.05);
-  const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.0));
-  const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.5));
+  const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.0));
+  const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.5));
   EXPECT_TRUE(closedAndOriented(half));
   EXPECT_LT(half.triangles, uniform.triangles / 10);
   EXPECT_NEAR(half.enclosedVolume, uniform.enclosedVolume, 0.025 * uniform.enclosedVolume);
@@ -147,9 +147,9 @@ TEST(Mesh, AdaptivityKeepsTheVolumeOfALargeSphere) {
 }
 
 TEST_F(SphereMesh, LevelSetPathAgreesInVolume) {
-  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.density, kIso);
+  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.field, kIso);
   const vdb::MeshStats fromDensity =
-      vdb::meshStats(vdb::meshFromDensity(*grids.density, kIso, 0.0));
+      vdb::meshStats(vdb::meshFromDensity(*grids.field, kIso, 0.0));
   const vdb::MeshStats fromSurface = vdb::meshStats(vdb::meshFromLevelSet(*surface, 0.0));
   EXPECT_TRUE(closedAndOriented(fromSurface));
   EXPECT_EQ(fromSurface.eulerCharacteristic, 2);
@@ -158,12 +158,12 @@ TEST_F(SphereMesh, LevelSetPathAgreesInVolume) {
 }
 
 TEST_F(SphereMesh, RejectsBadParameters) {
-  EXPECT_THROW(vdb::meshFromDensity(*grids.density, 0.0, 0.0), ModelError);
-  EXPECT_THROW(vdb::meshFromDensity(*grids.density, -1.0, 0.0), ModelError);
-  EXPECT_THROW(vdb::meshFromDensity(*grids.density, kIso, -0.1), ModelError);
-  EXPECT_THROW(vdb::meshFromDensity(*grids.density, kIso, 1.5), ModelError);
-  EXPECT_THROW(vdb::meshFromDensity(*grids.density, kIso, std::nan("")), ModelError);
-  EXPECT_THROW(vdb::meshFromLevelSet(*grids.density, 2.0), ModelError);
+  EXPECT_THROW(vdb::meshFromDensity(*grids.field, 0.0, 0.0), ModelError);
+  EXPECT_THROW(vdb::meshFromDensity(*grids.field, -1.0, 0.0), ModelError);
+  EXPECT_THROW(vdb::meshFromDensity(*grids.field, kIso, -0.1), ModelError);
+  EXPECT_THROW(vdb::meshFromDensity(*grids.field, kIso, 1.5), ModelError);
+  EXPECT_THROW(vdb::meshFromDensity(*grids.field, kIso, std::nan("")), ModelError);
+  EXPECT_THROW(vdb::meshFromLevelSet(*grids.field, 2.0), ModelError);
 }
 
 TEST(Mesh, EmptyDensityGivesAnEmptyMesh) {
@@ -179,7 +179,7 @@ TEST(Mesh, TwoSeparatedSpheresAreTwoPieces) {
   const Scene scene = test::assembleScene(
       {{Primitive::point({-2, 0, 0}, pot)}, {Primitive::point({2, 0, 0}, pot)}});
   const vdb::Frame grids = sample(scene, 0.05);
-  const vdb::MeshStats s = vdb::meshStats(vdb::meshFromDensity(*grids.density, 0.5, 0.0));
+  const vdb::MeshStats s = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.0));
   EXPECT_TRUE(closedAndOriented(s));
   EXPECT_EQ(s.components, 2);
   EXPECT_EQ(s.eulerCharacteristic, 4);
@@ -198,7 +198,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
   }
   const Scene scene = test::assembleScene({ring});
   const vdb::Frame grids = sample(scene, 0.05);
-  const TriangleMesh mesh = vdb::meshFromDensity(*grids.density, 0.5, 0.0);
+  const TriangleMesh mesh = vdb::meshFromDensity(*grids.field, 0.5, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
   EXPECT_EQ(s.components, 1);
@@ -209,7 +209,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
 TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
   const Scene scene = test::loadExample("collision-two.model");
   const vdb::Frame grids = sample(scene, 0.05);
-  TriangleMesh mesh = vdb::meshFromDensity(*grids.density, scene.iso, 0.0);
+  TriangleMesh mesh = vdb::meshFromDensity(*grids.field, scene.iso, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
   // The deformed objects meet on the plane x = 0, where the field is exactly the
@@ -219,8 +219,8 @@ TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
   EXPECT_GT(s.enclosedVolume, 0.0);
   RecordProperty("collision_pieces", std::to_string(s.components));
   RecordProperty("collision_euler", std::to_string(s.eulerCharacteristic));
-  // Each vertex takes its side's component, and the two objects' colours (red, blue)
-  // mixed by their undeformed fields there.
+  // Each vertex takes its side's component and, the two objects being unblendable, its
+  // object's own colour: the colour changes crisply at the contact.
   const SceneField field(scene);
   vdb::addFieldAttributes(mesh, field, scene);
   const Colour& left = scene.components[0].colour;
@@ -230,13 +230,8 @@ TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
     if (std::abs(p.x()) > 0.5 * 0.05) {
       ASSERT_EQ(mesh.components[i], p.x() < 0 ? 0 : 1) << p.transpose();
     }
-    double fLeft = 0.0, fRight = 0.0;
-    for (const ComponentTerm& v : field.componentValues(p))
-      (v.component == 0 ? fLeft : fRight) = v.f;
-    const double w = fLeft / (fLeft + fRight);
-    ASSERT_NEAR(mesh.colours[i].x(), w * left.r + (1 - w) * right.r, 1e-12);
-    ASSERT_NEAR(mesh.colours[i].z(), w * left.b + (1 - w) * right.b, 1e-12);
-    ASSERT_EQ(mesh.colours[i].x() > mesh.colours[i].z(), p.x() < 0) << p.transpose();
+    const Colour& own = mesh.components[i] == 0 ? left : right;
+    ASSERT_EQ(mesh.colours[i], Vec3(own.r, own.g, own.b)) << p.transpose();
   }
 }
 

@@ -71,7 +71,7 @@ TEST(SliceRaster, SelfCollisionShowsTheJointBetweenTheLinks) {
 
 TEST(SliceRaster, BakedGridsGiveTheModelsRegions) {
   const Scene scene = test::loadExample("collision-three.model");
-  FrameSampler sampler({0.05});
+  FrameSampler sampler{SamplerOptions(0.05)};
   sampler.sampleFull(scene);
   const Frame& g = sampler.frame();
   const SlicePlane plane = axisPlane(2, 0.1);
@@ -94,10 +94,10 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   // The hinge blends with both links; only the links collide. A baked frame records the
   // blendable pairs, so its slice draws the one contact the model has.
   const Scene scene = test::loadExample("self-collision.model");
-  FrameSampler sampler({0.05});
+  FrameSampler sampler{SamplerOptions(0.05)};
   sampler.sampleFull(scene);
   Frame out;
-  out.density = sampler.frame().density;
+  out.field = sampler.frame().field;
   out.component = sampler.frame().component;
   out.meta = sampler.frame().meta;
   const auto path =

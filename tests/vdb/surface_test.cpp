@@ -15,9 +15,9 @@ TEST(Surface, IsTheSignedDistanceToALoneBlobsIsoSphere) {
   const Potential pot(PotentialKind::Pov, 2.0, 1.0);
   const Scene s = test::assembleScene({{Primitive::point({0.3, -0.2, 0.1}, pot)}}, {}, 0.5);
   const double h = 0.05;
-  vdb::FrameSampler sampler({h});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
   sampler.sampleFull(s);
-  const auto surface = vdb::surfaceFromDensity(*sampler.frame().density, s.iso, 3.0);
+  const auto surface = vdb::surfaceFromDensity(*sampler.frame().field, s.iso, 3.0);
   EXPECT_EQ(surface->getGridClass(), openvdb::GRID_LEVEL_SET);
   EXPECT_FLOAT_EQ(surface->background(), float(3.0 * h));
   EXPECT_DOUBLE_EQ(surface->voxelSize()[0], h);
@@ -38,9 +38,9 @@ TEST(Surface, IsTheSignedDistanceToALoneBlobsIsoSphere) {
 
 TEST(Surface, NegativeInsideWhereTheDensityExceedsIso) {
   const Scene s = test::loadExample("collision-two.model");
-  vdb::FrameSampler sampler({0.1});
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.1)};
   sampler.sampleFull(s);
-  const auto& density = *sampler.frame().density;
+  const auto& density = *sampler.frame().field;
   const auto surface = vdb::surfaceFromDensity(density, s.iso);
   auto acc = density.getConstAccessor();
   size_t checked = 0;

@@ -5,6 +5,7 @@
 #include <openvdb/openvdb.h>
 
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,38 +36,59 @@ inline Scene assembleScene(const std::vector<std::vector<Primitive>>& prims,
   return s;
 }
 
-/// Bitwise equality of two grids of the same type: same active voxels, same values (bit
-/// patterns, so -0 differs from +0 and NaNs compare), same background.
+/// Bitwise equality of two grids of the same type: the same tree (leaves, active tiles,
+/// every value active or not, as bit patterns, so -0 differs from +0 and NaNs compare) and
+/// the same background. Null grids are equal to null grids only.
 template <class GridT>
-::testing::AssertionResult sameGrid(const GridT& a, const GridT& b) {
+::testing::AssertionResult sameGrid(const GridT* a, const GridT* b) {
   using ValueT = typename GridT::ValueType;
-  if (a.activeVoxelCount() != b.activeVoxelCount()) {
-    return ::testing::AssertionFailure()
-           << "active voxels " << a.activeVoxelCount() << " vs " << b.activeVoxelCount();
+  if (!a || !b) {
+    return a == b ? ::testing::AssertionSuccess()
+                  : ::testing::AssertionFailure() << (a ? "second" : "first") << " grid missing";
   }
-  if (a.tree().leafCount() != b.tree().leafCount()) {
+  const auto same = [](const ValueT& x, const ValueT& y) {
+    return std::memcmp(&x, &y, sizeof(ValueT)) == 0;
+  };
+  if (!same(a->background(), b->background())) return ::testing::AssertionFailure() << "backgrounds";
+  if (a->activeVoxelCount() != b->activeVoxelCount()) {
     return ::testing::AssertionFailure()
-           << "leaves " << a.tree().leafCount() << " vs " << b.tree().leafCount();
+           << "active voxels " << a->activeVoxelCount() << " vs " << b->activeVoxelCount();
   }
-  auto acc = b.getConstAccessor();
-  for (auto it = a.cbeginValueOn(); it; ++it) {
-    ValueT other;
-    if (!acc.probeValue(it.getCoord(), other)) {
-      return ::testing::AssertionFailure() << "voxel " << it.getCoord() << " inactive in b";
-    }
-    const ValueT mine = *it;
-    if (std::memcmp(&mine, &other, sizeof(ValueT)) != 0) {
-      return ::testing::AssertionFailure()
-             << "voxel " << it.getCoord() << ": " << mine << " vs " << other;
+  if (a->tree().leafCount() != b->tree().leafCount()) {
+    return ::testing::AssertionFailure()
+           << "leaves " << a->tree().leafCount() << " vs " << b->tree().leafCount();
+  }
+  if (a->tree().activeTileCount() != b->tree().activeTileCount()) {
+    return ::testing::AssertionFailure() << "active tiles " << a->tree().activeTileCount()
+                                         << " vs " << b->tree().activeTileCount();
+  }
+  auto acc = b->getConstAccessor();
+  for (auto it = a->cbeginValueAll(); it; ++it) {
+    const openvdb::Coord c = it.getCoord();
+    if (it.isValueOn() != acc.isValueOn(c) || !same(*it, acc.getValue(c))) {
+      return ::testing::AssertionFailure() << "value at " << c << " (level " << it.getLevel()
+                                           << "): " << *it << (it.isValueOn() ? " on" : " off")
+                                           << " vs " << acc.getValue(c)
+                                           << (acc.isValueOn(c) ? " on" : " off");
     }
   }
   return ::testing::AssertionSuccess();
 }
 
+template <class GridT>
+::testing::AssertionResult sameGrid(const std::shared_ptr<GridT>& a,
+                                    const std::shared_ptr<GridT>& b) {
+  return sameGrid<GridT>(a.get(), b.get());
+}
+
+/// Every grid of two frames is the same (sameGrid).
 inline ::testing::AssertionResult sameFrame(const vdb::Frame& a, const vdb::Frame& b) {
-  if (auto r = sameGrid(*a.density, *b.density); !r) return r << " (density)";
-  if (auto r = sameGrid(*a.component, *b.component); !r) return r << " (component)";
-  if (auto r = sameGrid(*a.colour, *b.colour); !r) return r << " (Cd)";
+  if (auto r = sameGrid(a.field, b.field); !r) return r << " (field)";
+  if (auto r = sameGrid(a.density, b.density); !r) return r << " (density)";
+  if (auto r = sameGrid(a.surface, b.surface); !r) return r << " (surface)";
+  if (auto r = sameGrid(a.velocity, b.velocity); !r) return r << " (vel)";
+  if (auto r = sameGrid(a.component, b.component); !r) return r << " (component)";
+  if (auto r = sameGrid(a.colour, b.colour); !r) return r << " (Cd)";
   return ::testing::AssertionSuccess();
 }
 

@@ -14,12 +14,12 @@ TEST(VoxelBudget, BoundsWhatTheSamplerAllocates) {
     const double h = 0.2;
     const auto estimate = vdb::estimateVoxels(s, h);
     EXPECT_TRUE(estimate.exact);
-    vdb::FrameSampler sampler({h});
+    vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
     const auto stats = sampler.sampleFull(s);
-    EXPECT_GE(estimate.densityVoxels, sampler.frame().density->tree().leafCount() * 512) << name;
+    EXPECT_GE(estimate.densityVoxels, sampler.frame().field->tree().leafCount() * 512) << name;
     EXPECT_GE(estimate.densityVoxels, stats.activeVoxels);
     // Leaf-box rounding aside, the estimate is not wildly pessimistic.
-    EXPECT_LE(estimate.densityVoxels, 4 * sampler.frame().density->tree().leafCount() * 512);
+    EXPECT_LE(estimate.densityVoxels, 4 * sampler.frame().field->tree().leafCount() * 512);
   }
 }
 
