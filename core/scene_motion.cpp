@@ -50,6 +50,18 @@ Mat3 bestRotation(const std::vector<Vec3>& p, const std::vector<Vec3>& q) {
   return svd.matrixV() * d * svd.matrixU().transpose();
 }
 
+// Whether `q` is `p` moved rigidly by the rotation r (and a translation), to a millionth of
+// the largest displacement.
+bool rigid(const std::vector<Vec3>& p, const std::vector<Vec3>& q, const Mat3& r) {
+  const Vec3 p0 = centroid(p), q0 = centroid(q);
+  double residual = 0.0, displacement = 0.0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    residual = std::max(residual, (r * (p[k] - p0) + q0 - q[k]).norm());
+    displacement = std::max(displacement, (q[k] - p[k]).norm());
+  }
+  return residual <= 1e-6 * displacement + 1e-12 * (1.0 + p0.norm());
+}
+
 // The matching component of `other`, or null when it has no component of that name and
 // primitive count (its motion then cannot be differenced).
 const SceneComponent* match(const Scene* other, const std::map<std::string, int>& names,
@@ -108,9 +120,15 @@ SceneMotion estimateMotion(const Scene* before, const Scene& now, const Scene* a
     const SceneComponent& ca = a ? *a : c;
     const SceneComponent& cb = b ? *b : c;
     const std::vector<Vec3> here = frameOf(now, c);
-    const Mat3 ra = a ? bestRotation(here, frameOf(sa, ca)) : Mat3::Identity();
-    const Mat3 rb = b ? bestRotation(here, frameOf(sb, cb)) : Mat3::Identity();
-    m.linear[ci] = (ra - rb) * (framesPerSecond / span);
+    const std::vector<Vec3> there = a ? frameOf(sa, ca) : here, back = b ? frameOf(sb, cb) : here;
+    const Mat3 ra = a ? bestRotation(here, there) : Mat3::Identity();
+    const Mat3 rb = b ? bestRotation(here, back) : Mat3::Identity();
+    // Only a component that moves as one piece has a rigid part: for one whose primitives
+    // move each their own way (a blob's, a coat of flesh) the fit explains nothing, and its
+    // changes from frame to frame would make every voxel of it change.
+    if (rigid(here, there, ra) && rigid(here, back, rb)) {
+      m.linear[ci] = (ra - rb) * (framesPerSecond / span);
+    }
     m.centre[ci] = centroid(here);
     for (std::uint32_t k = 0; k < c.primitiveCount; ++k) {
       const Vec3 x = now.primitives[c.firstPrimitive + k].referencePoint();

@@ -47,8 +47,10 @@ SceneMotion stillMotion(const Scene& scene);
 /// component; a component missing from a neighbour frame, or with another primitive count,
 /// is treated as if that neighbour were absent. Each component's rigid part is the
 /// least-squares rotation and translation (Kabsch) of its primitives' reference points and
-/// segment ends; for collinear points the smallest rotation taking one direction onto the
-/// other, for a single point none.
+/// segment ends (for collinear points the smallest rotation taking one direction onto the
+/// other, for a single point none) when that motion is rigid to a millionth of the largest
+/// displacement; a component whose primitives move each their own way (a blob's, a coat of
+/// flesh) has no rigid part: its primitives' own velocities carry its motion.
 SceneMotion estimateMotion(const Scene* before, const Scene& now, const Scene* after,
                            double framesPerSecond);
 

@@ -213,8 +213,9 @@ std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene, const
     const auto& comp = scene.components[c];
     const auto& old = prev.primitives[c];
     // A component whose rigid motion changed changes the velocity of all its voxels.
-    const bool turned = velocity && (motion.linear[c] != prev.motion.linear[c] ||
-                                     motion.centre[c] != prev.motion.centre[c]);
+    const bool turned =
+        velocity && (motion.linear[c] != prev.motion.linear[c] ||
+                     (!motion.linear[c].isZero(0.0) && motion.centre[c] != prev.motion.centre[c]));
     const size_t n = std::max<size_t>(old.size(), comp.primitiveCount);
     for (size_t k = 0; k < n; ++k) {
       const Primitive* before = k < old.size() ? &old[k] : nullptr;

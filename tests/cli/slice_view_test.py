@@ -102,20 +102,37 @@ class ViewByHand(Case):
         return subprocess.run(["xdotool", *args], capture_output=True, text=True, timeout=60,
                               check=True).stdout
 
+    def window(self):
+        return self.xdotool("search", "--sync", "--name", "clay view").split()[-1]
+
+    def send(self, view, *args):
+        """xdotool `args` to the view's window; a loaded X server sometimes refuses a sent
+        event (xdotool exits 1) or VTK replaces its window, so look the window up again and
+        retry a few times while the view still runs."""
+        for attempt in range(5):
+            if view.poll() is not None:
+                return
+            try:
+                self.xdotool(args[0], "--window", self.window(), *args[1:])
+                return
+            except subprocess.CalledProcessError:
+                time.sleep(0.5 * (attempt + 1))
+        self.fail(f"xdotool {' '.join(args)} failed five times")
+
     def test_x_key_events_drive_a_running_view(self):
         shots = self.path("hand.####.png")
         view = subprocess.Popen([CLAY, "view", STICKLEG, "--anim", JUMP, "--frames", "0-2",
                                  "--size", "480x360", "--screenshot", shots],
                                 stderr=subprocess.PIPE, text=True)
         try:
-            window = self.xdotool("search", "--sync", "--name", "clay view").split()[0]
+            self.window()
             time.sleep(1)  # the first frame is meshed and drawn after the window maps
-            self.xdotool("mousemove", "--window", window, "240", "180")
-            self.xdotool("key", "--window", window, "i")
+            self.send(view, "mousemove", "240", "180")
+            self.send(view, "key", "i")
             time.sleep(0.5)
-            self.xdotool("key", "--window", window, "Right", "p", "i")
+            self.send(view, "key", "Right", "p", "i")
             time.sleep(1)
-            self.xdotool("key", "--window", window, "q")
+            self.send(view, "key", "q")
             _, err = view.communicate(timeout=60)
         finally:
             if view.poll() is None:
