@@ -1,27 +1,40 @@
-# cli/: the `clay` command (CLI11).
-add_executable(clay
+# cli/: the `clay` command (CLI11). The commands are the clay_cli library, run through
+# runClay (cli/run.h) by the `clay` executable and, in-process, by the Python module.
+add_library(clay_cli STATIC
   anim_inputs.cpp
   animate_command.cpp
   bake_command.cpp
   cli_support.cpp
+  external_command.cpp
   field_command.cpp
   frame_inputs.cpp
   info_command.cpp
   interrupt.cpp
-  main.cpp
   mesh_command.cpp
+  output_capture.cpp
   points_file.cpp
   progress.cpp
   render_command.cpp
+  run.cpp
   scene_json.cpp
   slice_command.cpp
   tet_command.cpp
+  usd_stage.cpp
   view_command.cpp
   volume_command.cpp
 )
+target_link_libraries(clay_cli
+  PUBLIC clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core CLI11::CLI11
+  nlohmann_json::nlohmann_json
+  PRIVATE clay_warnings)
+# Where `clay NAME` looks for clay-NAME besides its own directory and PATH: the source
+# tree's .venv/bin (cli/external_command.h). Only this file sees the path, so the compiler
+# cache still serves the other files to every checkout.
+set_source_files_properties(external_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS "CLAY_SOURCE_ROOT=\"${PROJECT_SOURCE_DIR}\"")
+
+add_executable(clay main.cpp)
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).
 target_link_options(clay PRIVATE -Wl,--as-needed)
-target_link_libraries(clay PRIVATE clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core
-  CLI11::CLI11
-  nlohmann_json::nlohmann_json clay_warnings)
+target_link_libraries(clay PRIVATE clay_cli clay_warnings)
 add_dependencies(clay clay_image)

@@ -10,6 +10,10 @@ namespace clay::cli {
 
 using CommandRun = std::function<int()>;
 
+/// Registers every subcommand, the --version flag and the help footer on `app`: the whole
+/// `clay` command line (cli/run.h runs it; the Python module also lists its options).
+void addClayCommands(CLI::App& app, CommandRun& run);
+
 void addInfoCommand(CLI::App& app, CommandRun& run);
 void addFieldCommand(CLI::App& app, CommandRun& run);
 void addBakeCommand(CLI::App& app, CommandRun& run);

@@ -4,6 +4,7 @@
 
 #include <csignal>
 
+#include "cli/run.h"
 #include "io/atomic_file.h"
 
 namespace clay::cli {
@@ -19,6 +20,8 @@ extern "C" void onInterrupt(int sig) {
 }  // namespace
 
 void installInterruptHandlers() {
+  // A host process (the Python module) keeps its own handlers.
+  if (!currentRunHooks().interruptHandlers) return;
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   std::signal(SIGHUP, onInterrupt);

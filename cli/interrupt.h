@@ -6,6 +6,7 @@
 namespace clay::cli {
 
 /// Installs the handlers (idempotent): remove open temporaries, then exit 128 + signal.
+/// Does nothing in a run whose hooks say so (RunHooks::interruptHandlers).
 void installInterruptHandlers();
 
 }  // namespace clay::cli

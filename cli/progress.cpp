@@ -5,13 +5,24 @@
 
 #include <cstdio>
 
+#include "cli/run.h"
+
 namespace clay::cli {
+
+void diagnostic(const std::string& line) {
+  if (const auto& hook = currentRunHooks().lines) {
+    hook(ProgressLine{line, 0, 0, false});
+    return;
+  }
+  fmt::print(stderr, "{}\n", line);
+  std::fflush(stderr);
+}
 
 Progress::Progress(std::string what, int total, bool quiet)
     : what_(std::move(what)),
       total_(total),
       quiet_(quiet),
-      terminal_(::isatty(STDERR_FILENO) == 1),
+      terminal_(!currentRunHooks().lines && ::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {
   if (terminal_ && !quiet_) drawBar();
 }
@@ -45,11 +56,19 @@ void Progress::drawBar() {
 
 void Progress::step(int done, const std::string& line) {
   done_ = done;
-  if (!quiet_) message(line);
+  if (!quiet_) emit(line, true);
   if (terminal_ && !quiet_ && done_ < total_) drawBar();
 }
 
 void Progress::message(const std::string& line) {
+  emit(line, false);
+}
+
+void Progress::emit(const std::string& line, bool step) {
+  if (const auto& hook = currentRunHooks().lines) {
+    hook(ProgressLine{line, done_, total_, step});
+    return;
+  }
   clearBar();
   fmt::print(stderr, "{}\n", line);
   std::fflush(stderr);

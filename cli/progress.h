@@ -1,11 +1,16 @@
 // Progress of long work on stderr: a redrawn bar on a terminal, plain lines otherwise (so
-// that logs of farm jobs stay readable).
+// that logs of farm jobs stay readable). A host running clay in-process (cli/run.h) gets the
+// lines through RunHooks::lines instead, and no bar.
 #pragma once
 
 #include <chrono>
 #include <string>
 
 namespace clay::cli {
+
+/// Writes a diagnostic line outside any progress (a warning) on stderr, or to the run's
+/// line hook.
+void diagnostic(const std::string& line);
 
 class Progress {
  public:
@@ -21,6 +26,7 @@ class Progress {
   double elapsed() const;
 
  private:
+  void emit(const std::string& line, bool step);
   void clearBar();
   void drawBar();
 

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/frame_inputs.h"
+#include "cli/progress.h"
 #include "core/scene_builder.h"
 #include "io/frame_pattern.h"
 #include "viewer/interactive_view.h"
@@ -40,7 +41,7 @@ int view(const ViewCommandOptions& opt) {
   FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   for (const std::string& warning : inputs.warnings()) {
-    std::fprintf(stderr, "clay view: warning: %s\n", warning.c_str());
+    diagnostic("clay view: warning: " + warning);
   }
   viewer::ViewOptions vo;
   vo.width = w;
@@ -51,7 +52,7 @@ int view(const ViewCommandOptions& opt) {
   vo.keys = opt.keys;
   vo.exitAfterKeys = opt.exitAfterKeys;
   vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
-  vo.message = [](const std::string& m) { std::fprintf(stderr, "clay view: %s\n", m.c_str()); };
+  vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
   viewer::runView(
       [&](int f) {
         const InputFrame frame = inputs.frame(f);
