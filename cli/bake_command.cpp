@@ -15,6 +15,7 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
+#include "cli/usd_stage.h"
 #include "core/error.h"
 #include "io/frame_pattern.h"
 #include "vdb/frame_writer.h"
@@ -39,6 +40,7 @@ struct BakeOptions {
   double halfWidth = 3.0;
   std::string blending = "conditional";
   bool quiet = false;
+  std::string usd;
 };
 
 struct GridChoice {
@@ -81,6 +83,7 @@ int bake(const BakeOptions& opt) {
         fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
   }
   const GridChoice grids = asUsage([&] { return parseGrids(opt.grids); });
+  checkUsdStage(opt.usd);
   if (isVdbInput(opt.model)) {
     throw UsageError(fmt::format("{}: bake takes a modelling script (.model), not .vdb frames",
                                  opt.model));
@@ -105,7 +108,7 @@ int bake(const BakeOptions& opt) {
   in.full = opt.full;
   FrameInputs inputs(in);
   for (const std::string& w : inputs.warnings()) {
-    std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
+    diagnostic("clay bake: warning: " + w);
   }
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern =
@@ -155,6 +158,7 @@ int bake(const BakeOptions& opt) {
       written, written == 1 ? "" : "s", skipped, progress.elapsed(),
       written ? progress.elapsed() / written : 0.0, double(bytes) / 1e6, count(evaluations),
       count(fullEvaluations)));
+  if (!opt.usd.empty()) writeUsdStage(opt.usd, opt.output);
   return kExitOk;
 }
 
@@ -208,6 +212,7 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines (errors still)");
+  addUsdOption(cmd, opt->usd);
   cmd->callback([opt, &run] { run = [opt] { return bake(*opt); }; });
 }
 
