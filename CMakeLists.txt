@@ -10,9 +10,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A wheel built by pip alone (scikit-build-core defines SKBUILD) needs only the module; the
+# development build (scripts/build.sh) builds everything, the module included, once.
+if(SKBUILD)
+  set(clay_default_all OFF)
+else()
+  set(clay_default_all ON)
+endif()
 option(CLAY_WERROR "Treat warnings as errors" OFF)
-option(CLAY_BUILD_TESTS "Build the test suite" ON)
-option(CLAY_BUILD_BENCH "Build the benchmarks" ON)
+option(CLAY_BUILD_TESTS "Build the test suite" ${clay_default_all})
+option(CLAY_BUILD_BENCH "Build the benchmarks" ${clay_default_all})
+option(CLAY_BUILD_PYTHON "Build the clay Python module (python/, nanobind)" OFF)
+
+# Every static library is position-independent, so that the Python module links the very
+# libraries the clay executable does (one build for both; no measurable cost on x86-64).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings apply to Clay's own targets only, never to the libraries' headers.
 add_library(clay_warnings INTERFACE)
@@ -54,6 +66,9 @@ add_subdirectory(render)
 add_subdirectory(tet)
 add_subdirectory(viewer)
 add_subdirectory(cli)
+if(CLAY_BUILD_PYTHON OR SKBUILD)
+  add_subdirectory(python)
+endif()
 
 if(CLAY_BUILD_TESTS)
   enable_testing()

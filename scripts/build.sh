@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
 # Sets Clay up on this machine and builds it: installs the Debian packages it needs (only
-# those missing), configures with CMake + Ninja (Release) and builds into build/.
-# Environment: CLAY_BUILD_DIR (default build), CLAY_BUILD_TYPE (default Release).
+# those missing) and the Python environment .venv (scripts/setup-python.sh), configures with
+# CMake + Ninja (Release), builds the clay command and the Python module into build/ in one
+# build, and installs the module into .venv (scripts/install-python-module.sh).
+# Environment: CLAY_BUILD_DIR (default build), CLAY_BUILD_TYPE (default Release), CLAY_VENV.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
 
 "$root/scripts/install-deps.sh"
+"$root/scripts/setup-python.sh"
+python="${CLAY_VENV:-$root/.venv}/bin/python"
 
-if [ ! -f "$build/build.ninja" ]; then
+# Configure when there is no build yet, or the build predates the module or another venv.
+if [ ! -f "$build/build.ninja" ] ||
+   ! grep -qx 'CLAY_BUILD_PYTHON:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null ||
+   ! grep -qx "Python_EXECUTABLE:FILEPATH=$python" "$build/CMakeCache.txt" 2>/dev/null; then
   launcher=()
   # A compiler cache, where one is installed, makes rebuilds of other checkouts cheap.
   if command -v ccache >/dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   fi
   cmake -S "$root" -B "$build" -G Ninja "${launcher[@]}" \
-    -DCMAKE_BUILD_TYPE="${CLAY_BUILD_TYPE:-Release}" -DCLAY_WERROR=ON >&2
+    -DCMAKE_BUILD_TYPE="${CLAY_BUILD_TYPE:-Release}" -DCLAY_WERROR=ON \
+    -DCLAY_BUILD_PYTHON=ON -DPython_EXECUTABLE:FILEPATH="$python" >&2
 fi
 cmake --build "$build" --parallel "$(nproc)" >&2
 echo "clay: built $build/cli/clay" >&2
+CLAY_BUILD_DIR="$build" "$root/scripts/install-python-module.sh"

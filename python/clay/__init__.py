@@ -1,0 +1,38 @@
+"""Clay for Python pipelines: skeleton-based implicit surfaces (the ABC model of Opalach,
+1996) over the same C++ libraries as the ``clay`` command line.
+
+- ``clay.load_model(path)`` -> ``clay.Scene``; ``Scene.field(points)`` evaluates the ABC
+  field over an (N, 3) NumPy array in parallel without the GIL; ``Scene.components`` and
+  ``Scene.primitives`` describe it.
+- ``clay.Animation(model, anim, sets=[...], knobs={...})`` and ``clay.MotionCache(path)``:
+  frame sources whose ``.scene(t)`` is a Scene.
+- ``clay.bake(...)``, ``clay.mesh(...)``, ... and ``clay.run(...)``: the command line's own
+  commands, in-process, with its options as keyword arguments (clay.commands).
+- ``clay.usd(...)`` / ``clay.stage.write_stage``: USD stages of baked frames (usd-core).
+- Errors are ``clay.Error`` subclasses carrying the command line's messages (clay.errors).
+
+See docs/python.md.
+"""
+
+import os as _os
+
+# clay render and clay slice load the OpenImageIO plugin installed beside this package.
+_os.environ.setdefault("CLAY_IMAGE_PLUGIN_DIR", _os.path.dirname(__file__))
+
+from . import _core  # noqa: E402
+from .errors import (Error, InputError, InternalError, IoError, RefusedError,  # noqa: E402
+                     ScriptError, UsageError)
+
+_core._register_errors({c.__name__: c for c in (Error, InputError, ScriptError, UsageError,
+                                                  IoError, RefusedError, InternalError)})
+
+from ._core import (Animation, Component, FramePattern, MotionCache, Primitives,  # noqa: E402
+                    ProgressLine, Scene, load_model)
+from .commands import *  # noqa: E402,F401,F403  (bake, mesh, info, field, ..., run, usd)
+from .commands import __all__ as _command_names  # noqa: E402
+
+__version__ = _core.__version__
+
+__all__ = ["Animation", "Component", "Error", "FramePattern", "InputError", "InternalError",
+           "IoError", "MotionCache", "Primitives", "ProgressLine", "RefusedError", "Scene",
+           "ScriptError", "UsageError", "load_model", *_command_names]

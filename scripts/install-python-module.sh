@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the `clay` Python package into .venv from the CMake build directory that
+# scripts/build.sh built (the module clay._core is built there with the clay executable, from
+# the same static libraries): pip only packages what is built, in a second or two. Also puts
+# clay-usd (what `clay usd` runs) into .venv/bin.
+# Environment: CLAY_BUILD_DIR (default build), CLAY_BUILD_TYPE (default Release), CLAY_VENV.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${CLAY_BUILD_DIR:-$root/build}"
+venv="${CLAY_VENV:-$root/.venv}"
+
+"$venv/bin/python" -m pip install -q --no-build-isolation --no-deps --force-reinstall \
+  -Cbuild-dir="$build" -Ccmake.build-type="${CLAY_BUILD_TYPE:-Release}" "$root" >&2
+echo "clay: Python module installed in $venv ($("$venv/bin/python" -c 'import clay; print(clay.__file__)'))" >&2
