@@ -1,0 +1,68 @@
+"""A PLY triangle mesh of `clay mesh` (or any PLY) as NumPy arrays for USD, read with
+plyfile: points, faces, and the per-vertex normals (nx ny nz), colours (red green blue:
+uchar as value / 255, which Clay writes linear; float as is) and velocities (vx vy vz)
+when the file has them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from plyfile import PlyData, PlyParseError
+
+from .errors import IoError
+
+
+@dataclass
+class PlyMesh:
+    points: np.ndarray                # (V, 3) float32
+    counts: np.ndarray                # (F,) int32 vertices per face
+    indices: np.ndarray               # (sum counts,) int32
+    normals: np.ndarray | None = None
+    colours: np.ndarray | None = None
+    velocities: np.ndarray | None = None
+
+    def winding(self) -> float:
+        """Positive when the faces wind counter-clockwise round the vertex normals (USD's
+        default orientation), negative when clockwise; 0 without normals or faces."""
+        if self.normals is None or not len(self.counts) or not np.all(self.counts == 3):
+            return 0.0
+        tri = self.indices.reshape(-1, 3)
+        a, b, c = (self.points[tri[:, k]].astype(np.float64) for k in range(3))
+        face = np.cross(b - a, c - a)
+        return float(np.sum(face * self.normals[tri[:, 0]]))
+
+
+def _columns(vertex: np.ndarray, names: tuple[str, str, str]) -> np.ndarray | None:
+    if not all(n in vertex.dtype.names for n in names):
+        return None
+    return np.stack([np.asarray(vertex[n], dtype=np.float32) for n in names], axis=1)
+
+
+def read_ply(path: str) -> PlyMesh:
+    try:
+        ply = PlyData.read(path)
+        vertex = ply["vertex"].data
+        faces = ply["face"].data
+    except (OSError, PlyParseError, KeyError, ValueError) as e:
+        raise IoError(f"clay usd: {path}: cannot read as a PLY mesh: {e}",
+                      message=f"{path}: cannot read as a PLY mesh: {e}") from None
+    key = "vertex_indices" if "vertex_indices" in faces.dtype.names else "vertex_index"
+    if key not in faces.dtype.names:
+        raise IoError(f"clay usd: {path}: the PLY's faces have no vertex_indices",
+                      message=f"{path}: the PLY's faces have no vertex_indices")
+    lists = faces[key]
+    counts = np.fromiter((len(f) for f in lists), dtype=np.int32, count=len(lists))
+    indices = (np.concatenate(lists).astype(np.int32) if len(lists)
+               else np.zeros(0, dtype=np.int32))
+    mesh = PlyMesh(_columns(vertex, ("x", "y", "z")), counts, indices,
+                   _columns(vertex, ("nx", "ny", "nz")), _columns(vertex, ("red", "green", "blue")),
+                   _columns(vertex, ("vx", "vy", "vz")))
+    if mesh.points is None:
+        raise IoError(f"clay usd: {path}: the PLY has no x y z", message=f"{path}: no x y z")
+    if mesh.colours is not None and vertex["red"].dtype == np.uint8:
+        mesh.colours = mesh.colours / np.float32(255)
+    if len(indices) and (indices.min() < 0 or indices.max() >= len(mesh.points)):
+        raise IoError(f"clay usd: {path}: a face index is out of range",
+                      message=f"{path}: a face index is out of range")
+    return mesh

@@ -1,0 +1,71 @@
+"""``clay-usd``, run by ``clay usd`` (an external subcommand, git-style) and by
+``clay bake --usd``: a USD stage of baked frames. See clay.stage for what it holds."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import traceback
+
+from .errors import Error
+
+DESCRIPTION = (
+    "Write a USD stage (usd-core) of the .vdb frames of PATTERN on disk: a UsdVol.Volume "
+    "whose OpenVDBAsset fields (one per grid: density, surface, field, component, Cd, vel, "
+    "...) have a filePath sampled at each frame's time code, relative to the stage, and an "
+    "extent per frame from the grids' bounds; upAxis Y. With --meshes, also a UsdGeom.Mesh "
+    "sampled per frame from `clay mesh` PLY files (points, triangles, normals, displayColor "
+    "from the colours, velocities from vx vy vz). Load it in Houdini Solaris, Blender or "
+    "usdview (docs/pipeline.md).")
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="clay usd", description=DESCRIPTION)
+    p.add_argument("pattern", metavar="PATTERN",
+                   help="The frames: a pattern such as out/dancer.####.vdb (every frame "
+                        "present is used) or one .vdb file")
+    p.add_argument("-o", "--output", metavar="STAGE", required=True,
+                   help="The stage to write: .usda (text), .usdc (binary) or .usd; written "
+                        "whole or not at all, best beside the frames")
+    p.add_argument("--fps", type=float, metavar="F",
+                   help="Frames (and time codes) per second (default: the frames' fps "
+                        "metadata, else 24)")
+    p.add_argument("--name", metavar="PRIM",
+                   help="The Volume prim's name under /World (default: the pattern's stem, "
+                        "e.g. dancer)")
+    p.add_argument("--meters-per-unit", type=float, metavar="M",
+                   help="The stage's metersPerUnit: metres in one Clay world unit "
+                        "(default 1)")
+    p.add_argument("--meshes", metavar="MESH_PATTERN",
+                   help="Also a UsdGeom.Mesh sequence from these PLY files "
+                        "(out/dancer.####.ply, from clay mesh)")
+    p.add_argument("-q", "--quiet", action="store_true", help="No summary line")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        from . import stage
+
+        summary = stage.write_stage(args.pattern, args.output, fps=args.fps, name=args.name,
+                                    meters_per_unit=args.meters_per_unit, meshes=args.meshes)
+    except Error as e:
+        text = str(e)
+        print(text if text.startswith("clay") else f"clay usd: {text}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        return 130
+    except Exception:  # a bug: say so, with where
+        print("clay usd: internal error:", file=sys.stderr)
+        traceback.print_exc()
+        return 70
+    for w in summary.warnings:
+        print(f"clay usd: warning: {w}", file=sys.stderr)
+    if not args.quiet:
+        print(f"clay usd: {summary.describe()}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
