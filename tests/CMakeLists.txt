@@ -37,3 +37,24 @@ target_link_libraries(clay_dependency_check PRIVATE OpenVDB::openvdb OpenImageIO
   embree clay_tetgen ${VTK_LIBRARIES} GTest::gtest_main)
 vtk_module_autoinit(TARGETS clay_dependency_check MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(clay_dependency_check DISCOVERY_TIMEOUT 60)
+
+# The Python module's tests (pytest, tests/python/test_*.py), run by the .venv's interpreter
+# on the module as installed there. The first fixture installs this build's module, so the
+# tests never see a stale one (pip only packages the build: a second or two).
+if(TARGET clay_python)
+  add_test(NAME pytest.install_module
+    COMMAND ${CMAKE_COMMAND} -E env CLAY_BUILD_DIR=${PROJECT_BINARY_DIR}
+            CLAY_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+            ${PROJECT_SOURCE_DIR}/scripts/install-python-module.sh)
+  set_tests_properties(pytest.install_module PROPERTIES FIXTURES_SETUP clay_module)
+  file(GLOB CLAY_PYTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test ${CLAY_PYTESTS})
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME pytest.${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(pytest.${name} PROPERTIES
+      FIXTURES_REQUIRED clay_module
+      ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

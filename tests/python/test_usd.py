@@ -1,0 +1,233 @@
+"""`clay usd` and `clay bake --usd`: the stage read back with pxr (prim types, fields and
+their names, one filePath sample per frame at its time code, relative paths that resolve to
+the frames, time metadata, extents against pyopenvdb's bounds, the mesh sequence against
+the PLY files), and pxr.UsdValidation reporting no errors."""
+
+import os
+import re
+import shutil
+
+import numpy as np
+import pytest
+from pxr import Sdf, Usd, UsdGeom, UsdValidation, UsdVol
+
+import clay
+from conftest import cli, cli_json, example
+
+MODEL = example("dancer.model")
+ANIM = example("dancer-jump.anim")
+FRAMES = range(0, 5)
+
+
+def validation_errors(stage):
+    validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
+    found = UsdValidation.ValidationContext(validators).Validate(stage)
+    return [e.GetErrorAsString() for e in found
+            if e.GetType() == UsdValidation.ValidationErrorType.Error]
+
+
+def grid_names(frame):
+    return [g["name"] for g in cli_json("info", frame, "--json")["grids"]]
+
+
+def ply_counts(path):
+    with open(path, "rb") as f:
+        header = f.read(1000).split(b"end_header")[0].decode("ascii")
+    counts = dict(re.findall(r"element (\w+) (\d+)", header))
+    return int(counts["vertex"]), int(counts["face"]), header
+
+
+def pyopenvdb_bounds(path, names):
+    """World box of the grids' active voxels, read by pyopenvdb (the independent reader)."""
+    import pyopenvdb
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for name in names:
+        try:
+            grid = pyopenvdb.read(path, name)
+        except TypeError:  # pyopenvdb 10 has no int32 grids (its topology is density's)
+            continue
+        a, b = grid.evalActiveVoxelBoundingBox()
+        for corner in ((a[0] - 0.5, a[1] - 0.5, a[2] - 0.5), (b[0] + 0.5, b[1] + 0.5, b[2] + 0.5)):
+            w = np.array(grid.transform.indexToWorld(corner))
+            lo, hi = np.minimum(lo, w), np.maximum(hi, w)
+    return lo, hi
+
+
+@pytest.fixture(scope="module")
+def baked(tmp_path_factory):
+    """Frames 0-4 of the Dancer's jump, their meshes and the stage of both by `clay usd`."""
+    d = tmp_path_factory.mktemp("usd")
+    frames = d / "frames"
+    cli("bake", MODEL, "--anim", ANIM, "--frames", "0-4", "--voxel", "0.5",
+        "-o", frames / "dancer.####.vdb", "-q")
+    cli("mesh", frames / "dancer.####.vdb", "-o", frames / "dancer.####.ply", "-q")
+    done = cli("usd", frames / "dancer.####.vdb", "-o", d / "dancer.usda",
+               "--meshes", frames / "dancer.####.ply")
+    assert "wrote" in done.stderr
+    return d
+
+
+def test_the_stage_has_its_metadata(baked):
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    assert stage.GetDefaultPrim().GetPath() == Sdf.Path("/World")
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y
+    assert UsdGeom.GetStageMetersPerUnit(stage) == 1.0
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (0, 4)
+    assert stage.GetTimeCodesPerSecond() == stage.GetFramesPerSecond() == 24
+    assert validation_errors(stage) == []
+
+
+def test_one_field_per_grid_with_a_file_path_per_frame(baked):
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    volume = UsdVol.Volume(stage.GetPrimAtPath("/World/dancer"))
+    assert volume and volume.GetPrim().GetTypeName() == "Volume"
+    first = str(baked / "frames" / "dancer.0000.vdb")
+    names = grid_names(first)
+    fields = volume.GetFieldPaths()
+    assert sorted(fields) == sorted(names)
+    expected_types = {"density": ("float", "fogVolume"), "surface": ("float", "levelSet"),
+                      "field": ("float", None), "component": ("int", None),
+                      "Cd": ("float3", None), "vel": ("float3", None)}
+    for name in names:
+        asset = UsdVol.OpenVDBAsset(stage.GetPrimAtPath(fields[name]))
+        assert asset.GetPrim().GetTypeName() == "OpenVDBAsset"
+        assert asset.GetFieldNameAttr().Get() == name
+        data_type, field_class = expected_types[name]
+        assert asset.GetFieldDataTypeAttr().Get() == data_type
+        if field_class:
+            assert asset.GetFieldClassAttr().Get() == field_class
+        role = {"Cd": "Color", "vel": "Vector"}.get(name)
+        if role:
+            assert asset.GetVectorDataRoleHintAttr().Get() == role
+        attr = asset.GetFilePathAttr()
+        assert attr.GetTimeSamples() == list(FRAMES)
+        for t in FRAMES:
+            value = attr.Get(t)
+            frame = baked / "frames" / f"dancer.{t:04d}.vdb"
+            assert not os.path.isabs(value.path) and value.path.startswith("./")
+            assert value.resolvedPath == str(frame)
+            assert name in grid_names(frame)
+
+
+def test_extent_per_frame_is_the_grids_bounds(baked):
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    extent = UsdVol.Volume(stage.GetPrimAtPath("/World/dancer")).GetExtentAttr()
+    assert extent.GetTimeSamples() == list(FRAMES)
+    boxes = []
+    for t in FRAMES:
+        frame = str(baked / "frames" / f"dancer.{t:04d}.vdb")
+        lo, hi = pyopenvdb_bounds(frame, grid_names(frame))
+        got = np.array(extent.Get(t))
+        assert np.allclose(got, [lo, hi], rtol=0, atol=1e-5), (t, got, lo, hi)
+        boxes.append(tuple(got.ravel()))
+    assert len(set(boxes)) > 1  # the dancer jumps: the extent moves
+
+
+def test_the_mesh_sequence_is_the_ply_files(baked):
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/World/dancer_mesh"))
+    assert mesh and mesh.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
+    assert mesh.GetPointsAttr().GetTimeSamples() == list(FRAMES)
+    colours = UsdGeom.PrimvarsAPI(mesh).GetPrimvar("displayColor")
+    assert colours.GetInterpolation() == UsdGeom.Tokens.vertex
+    assert mesh.GetNormalsInterpolation() == UsdGeom.Tokens.vertex
+    for t in FRAMES:
+        vertices, faces, header = ply_counts(baked / "frames" / f"dancer.{t:04d}.ply")
+        points = np.array(mesh.GetPointsAttr().Get(t))
+        assert points.shape == (vertices, 3)
+        counts = np.array(mesh.GetFaceVertexCountsAttr().Get(t))
+        indices = np.array(mesh.GetFaceVertexIndicesAttr().Get(t))
+        assert len(counts) == faces and np.all(counts == 3) and len(indices) == 3 * faces
+        assert indices.min() >= 0 and indices.max() < vertices
+        normals = np.array(mesh.GetNormalsAttr().Get(t))
+        assert np.allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-3)
+        rgb = np.array(colours.Get(t))
+        assert rgb.shape == (vertices, 3) and rgb.min() >= 0 and rgb.max() <= 1
+        ext = np.array(mesh.GetExtentAttr().Get(t))
+        assert np.allclose(ext, [points.min(0), points.max(0)])
+        # Faces wind counter-clockwise round their normals, as the orientation says.
+        tri = indices.reshape(-1, 3)
+        face = np.cross(points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]])
+        sign = np.sign(np.sum(face * normals[tri[:, 0]]))
+        left = mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded
+        assert sign == (-1 if left else 1)
+        if "property float vx" in header:
+            assert len(mesh.GetVelocitiesAttr().Get(t)) == vertices
+
+
+def test_fps_meters_and_name_options_and_binary_stages(baked, tmp_path):
+    out = baked / "other.usdc"
+    cli("usd", baked / "frames" / "dancer.####.vdb", "-o", out, "--fps", "30",
+        "--meters-per-unit", "0.1", "--name", "Hero")
+    stage = Usd.Stage.Open(str(out))
+    assert stage.GetRootLayer().GetFileFormat().formatId == "usdc"
+    assert stage.GetTimeCodesPerSecond() == stage.GetFramesPerSecond() == 30
+    assert UsdGeom.GetStageMetersPerUnit(stage) == pytest.approx(0.1)
+    assert UsdVol.Volume(stage.GetPrimAtPath("/World/Hero"))
+    assert validation_errors(stage) == []
+
+
+def test_a_moved_directory_still_resolves(baked, tmp_path):
+    moved = tmp_path / "moved"
+    shutil.copytree(baked, moved)
+    stage = Usd.Stage.Open(str(moved / "dancer.usda"))
+    density = UsdVol.OpenVDBAsset(stage.GetPrimAtPath("/World/dancer/density"))
+    assert density.GetFilePathAttr().Get(3).resolvedPath == str(moved / "frames" / "dancer.0003.vdb")
+
+
+def test_bake_usd_writes_and_updates_the_stage_of_a_chunked_bake(tmp_path):
+    pattern = tmp_path / "dancer.####.vdb"
+    stage_path = tmp_path / "dancer.usda"
+
+    def samples():
+        stage = Usd.Stage.Open(str(stage_path))
+        assert validation_errors(stage) == []
+        attr = UsdVol.OpenVDBAsset(stage.GetPrimAtPath("/World/dancer/density")).GetFilePathAttr()
+        return attr.GetTimeSamples(), (stage.GetStartTimeCode(), stage.GetEndTimeCode())
+
+    cli("bake", MODEL, "--anim", ANIM, "--frames", "0-2", "--voxel", "0.5", "-o", pattern,
+        "--grids", "density", "--usd", stage_path, "-q")
+    assert samples() == ([0, 1, 2], (0, 2))
+    clay.bake(MODEL, anim=ANIM, frames="3-5", voxel=0.5, output=pattern, grids="density",
+              usd=stage_path, quiet=True)
+    assert samples() == ([0, 1, 2, 3, 4, 5], (0, 5))
+    cli("bake", MODEL, "--anim", ANIM, "--frames", "0-5", "--voxel", "0.5", "-o", pattern,
+        "--grids", "density", "--usd", stage_path, "--skip-existing", "-q")
+    assert samples()[0] == [0, 1, 2, 3, 4, 5]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
+
+
+def test_bad_usd_arguments(tmp_path, baked):
+    frames = str(baked / "frames" / "dancer.####.vdb")
+    done = cli("bake", MODEL, "--voxel", "0.5", "-o", tmp_path / "x.vdb", "--usd",
+               tmp_path / "x.txt", check=False)
+    assert done.returncode == 2 and "--usd" in done.stderr and not os.listdir(tmp_path)
+    with pytest.raises(clay.UsageError, match="expected a .usda, .usdc or .usd"):
+        clay.usd(frames, output=tmp_path / "x.txt")
+    with pytest.raises(clay.UsageError, match="no frame files found"):
+        clay.usd(tmp_path / "none.####.vdb", output=tmp_path / "x.usda")
+    with pytest.raises(clay.UsageError, match="--fps"):
+        clay.usd(frames, output=tmp_path / "x.usda", fps=-1)
+    done = cli("usd", tmp_path / "none.####.vdb", "-o", tmp_path / "x.usda", check=False)
+    assert done.returncode == 2 and "no frame files found" in done.stderr
+    assert not os.listdir(tmp_path)
+
+
+def test_python_writes_the_same_stage(baked, tmp_path):
+    out = baked / "py.usda"
+    clay.usd(baked / "frames" / "dancer.####.vdb", output=out,
+             meshes=baked / "frames" / "dancer.####.ply")
+    assert out.read_text() == (baked / "dancer.usda").read_text()
+
+
+def test_the_validators_do_catch_a_broken_stage(baked):
+    """The check above can fail: the same validators flag a stage without upAxis and with
+    a frame path that resolves nowhere."""
+    shutil.copy(baked / "dancer.usda", baked / "broken.usda")
+    stage = Usd.Stage.Open(str(baked / "broken.usda"))
+    stage.ClearMetadata("upAxis")
+    density = UsdVol.OpenVDBAsset(stage.GetPrimAtPath("/World/dancer/density"))
+    density.GetFilePathAttr().Set(Sdf.AssetPath("./frames/missing.0000.vdb"), 0)
+    errors = validation_errors(stage)
+    assert any("upAxis" in e for e in errors), errors
+    assert any("missing.0000.vdb" in e for e in errors), errors
