@@ -17,6 +17,8 @@ ALLOWED = {
     "tet": {"core", "io", "vdb"},
     "viewer": {"core", "io", "vdb", "render", "tet"},
     "cli": {"core", "anim", "io", "vdb", "render", "tet", "viewer"},
+    # The Python module binds what the command line offers, and runs the command line.
+    "python": {"core", "anim", "io", "vdb", "render", "tet", "viewer", "cli"},
 }
 # Libraries a room may not include even indirectly through its own headers.
 FOREIGN = {
@@ -54,7 +56,7 @@ class Layout(unittest.TestCase):
         for room in ALLOWED:
             with open(os.path.join(SRC, room, "CMakeLists.txt"), encoding="utf-8") as f:
                 cmake = f.read()
-            self.assertRegex(cmake, r"add_(library|executable)\(clay", room)
+            self.assertRegex(cmake, r"(add_(library|executable)|nanobind_add_module)\(clay", room)
             namespace = "clay" if room == "core" else f"clay::{room}"
             for name, text in sources(room):
                 if name.endswith(".h") and "namespace" in text:

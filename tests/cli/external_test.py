@@ -1,0 +1,56 @@
+"""External subcommands, git-style: `clay NAME ARGS...` for a NAME that is none of clay's
+own runs clay-NAME ARGS... (found beside clay, in the source tree's .venv/bin or on PATH),
+with its exit status and output; an unknown NAME is a command-line error naming the places
+searched and the nearest subcommand."""
+import os
+import stat
+import unittest
+
+from clay_support import CLAY, Case, clay
+
+
+class ExternalSubcommands(Case):
+    def tool(self, name, body):
+        path = self.write(f"clay-{name}", "#!/bin/sh\n" + body)
+        os.chmod(path, os.stat(path).st_mode | stat.S_IXUSR)
+        return dict(os.environ, PATH=self.dir + os.pathsep + os.environ.get("PATH", ""))
+
+    def test_a_tool_on_path_runs_with_the_arguments_and_its_status(self):
+        env = self.tool("hello", 'printf "%s|" "$@"; echo "to stderr" >&2; exit 7\n')
+        r = clay("hello", "a", "b c", "--flag", env=env)
+        self.assertEqual(r.returncode, 7)
+        self.assertEqual(r.stdout, "a|b c|--flag|")
+        self.assertEqual(r.stderr, "to stderr\n")
+
+    def test_the_process_is_replaced_as_git_does(self):
+        env = self.tool("pid", 'echo "$PPID $0"\n')
+        r = clay("pid", env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        parent, program = r.stdout.split()
+        self.assertEqual(int(parent), os.getpid())  # clay's parent: clay itself became the tool
+        self.assertTrue(program.endswith("clay-pid"))
+
+    def test_an_unknown_subcommand_names_the_places_searched(self):
+        r = self.fails(2, "bkae", "x", no_stdout=True)
+        self.assertIn("clay bkae: 'bkae' is not a clay command; did you mean 'bake'?", r.stderr)
+        self.assertIn(os.path.dirname(os.path.realpath(CLAY)), r.stderr)
+        self.assertIn(os.path.join(".venv", "bin"), r.stderr)
+        self.assertIn("on PATH", r.stderr)
+        self.assertEqual(r.stderr.count("\n"), 1)
+
+    def test_options_and_own_subcommands_are_not_external(self):
+        env = self.tool("info", "echo wrong; exit 9\n")
+        r = clay("info", os.path.join(os.environ.get("CLAY_SOURCE_DIR", "."), "examples",
+                                      "dancer.model"), env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("wrong", r.stdout)
+        self.fails(2, "--no-such-flag", no_stdout=True)
+
+    def test_help_mentions_external_subcommands(self):
+        r = self.ok("--help")
+        self.assertIn("External subcommands", r.stdout)
+        self.assertIn("usd PATTERN -o STAGE", r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
