@@ -1,0 +1,64 @@
+"""The worked example of docs/python.md runs (examples/python/dancer_slice.py) and makes
+what it says: a two-panel picture that is not blank, .vdb frames and a valid USD stage. And
+the module works from the environment alone, as a fresh clone's set-up leaves it."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import clay
+from conftest import SRC
+
+
+def test_the_worked_example_runs(tmp_path):
+    script = os.path.join(SRC, "examples", "python", "dancer_slice.py")
+    done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
+                          text=True, cwd=tmp_path, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert "inside the surface" in done.stdout and "the head rises" in done.stdout
+    assert "baked 7 frames" in done.stderr and "clay usd: wrote" in done.stderr
+    import matplotlib.image
+    picture = matplotlib.image.imread(tmp_path / "dancer-field-slice.png")[..., :3]
+    height, width, _ = picture.shape
+    left, right = picture[:, : width // 2], picture[:, width // 2:]
+    for panel in (left, right):
+        assert panel.std() > 0.1  # not blank
+        assert len(np.unique(panel.reshape(-1, 3), axis=0)) > 50
+    assert sorted(os.listdir(tmp_path / "frames")) == [f"dancer.{f:04d}.vdb" for f in range(7)]
+    from pxr import Usd
+    stage = Usd.Stage.Open(str(tmp_path / "dancer.usda"))
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (0, 6)
+
+
+def test_the_module_works_from_the_environment_alone(tmp_path):
+    """From another directory, with no PYTHONPATH and nothing of the checkout on sys.path,
+    the environment's interpreter imports the installed package, with its stubs, and its
+    bin directory has clay-usd."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "CLAY"))}
+    code = ("import clay, os, sys; s = clay.load_model(sys.argv[1]); "
+            "print(os.path.dirname(clay.__file__)); print(len(s.components))")
+    done = subprocess.run([sys.executable, "-c", code, os.path.join(SRC, "examples",
+                                                                   "dancer.model")],
+                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
+    assert done.returncode == 0, done.stderr
+    package, components = done.stdout.split()
+    assert package.startswith(sys.prefix) and "site-packages" in package
+    assert int(components) == 31
+    for stub in ("_core.pyi", "commands.pyi", "py.typed"):
+        assert os.path.exists(os.path.join(package, stub)), stub
+    with open(os.path.join(package, "commands.pyi")) as f:
+        stubs = f.read()
+    assert "def bake(model:" in stubs and "max_voxels: int | None = None" in stubs
+    with open(os.path.join(package, "_core.pyi")) as f:
+        core = f.read()
+    assert "class Scene" in core and "def field(self, points" in core
+    assert os.access(os.path.join(os.path.dirname(sys.executable), "clay-usd"), os.X_OK)
+
+
+@pytest.mark.parametrize("name", ["Scene", "Animation", "MotionCache", "load_model", "bake",
+                                  "ScriptError", "Primitives"])
+def test_everything_public_has_a_docstring(name):
+    assert len(getattr(clay, name).__doc__ or "") > 40
