@@ -40,3 +40,12 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.render.runs COMMAND clay_render_bench --quick)
   set_tests_properties(bench.render.runs PROPERTIES TIMEOUT 120)
 endif()
+
+# Scene.field against `clay field` (Python: docs/benchmarks/python.md); the smoke run needs
+# the module installed in .venv (the pytest.install_module fixture).
+if(TARGET clay_python)
+  add_test(NAME bench.python_field.runs
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_field_bench.py --quick)
+  set_tests_properties(bench.python_field.runs PROPERTIES FIXTURES_REQUIRED clay_module
+    ENVIRONMENT "CLAY=$<TARGET_FILE:clay>")
+endif()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Sets Clay up, builds it and runs the main job on the bundled Dancer (thesis Fig 4.4):
-# her jump of Fig 4.11 with hair strands of flesh (Fig 4.19a) animated into a motion cache
-# (dance notation, Lennard-Jones flesh), then baked into a .vdb sequence that Houdini,
-# Blender and OpenVDB's tools read, and one frame's contents listed.
+# Sets Clay up (Debian packages, the .venv with the clay Python module), builds it and runs
+# the main job on the bundled Dancer (thesis Fig 4.4): her jump of Fig 4.11 with hair
+# strands of flesh (Fig 4.19a) animated into a motion cache (dance notation, Lennard-Jones
+# flesh), then baked into a .vdb sequence that Houdini, Blender and OpenVDB's tools read,
+# with a USD stage of it (docs/pipeline.md), and one frame's contents listed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
@@ -16,10 +17,12 @@ mkdir -p "$out"
 "$clay" animate "$root/examples/dancer.model" "$root/examples/dancer-jump-hair.anim" \
   -o "$out/dancer-jump.motion.jsonl"
 "$clay" bake "$root/examples/dancer.model" --motion "$out/dancer-jump.motion.jsonl" \
-  --voxel 0.25 -o "$out/dancer.####.vdb"
+  --voxel 0.25 -o "$out/dancer.####.vdb" --usd "$out/dancer.usda"
 echo
 "$clay" info "$out/dancer.0009.vdb" | grep -v '^  clay_components'
 echo
 echo "Frames 0-30 in $out/ — open them in Houdini (File SOP), Blender (Add > Volume >"
 echo "Import OpenVDB), mesh one (clay mesh $out/dancer.0009.vdb -o dancer.ply) or render"
-echo "the sequence (clay render '$out/dancer.####.vdb' -o dancer.####.png)."
+echo "the sequence (clay render '$out/dancer.####.vdb' -o dancer.####.png). The USD stage"
+echo "$out/dancer.usda loads in Houdini Solaris, Blender and usdview (docs/pipeline.md);"
+echo "from Python: .venv/bin/python examples/python/dancer_slice.py (docs/python.md)."

@@ -45,18 +45,19 @@ class Option:
         return self.flags[0] if self.flags else self.name
 
     def annotation(self) -> str:
+        """The stub's type for this option's value."""
         if self.flag:
             return "bool"
-        base = {"FLOAT": "float", "INT": "int", "UINT": "int"}.get(self.type_name.split(":")[0])
-        scalar = base or "str | os.PathLike[str] | float | int"
         if self.name == "knob":
             return "collections.abc.Mapping[str, float | str] | collections.abc.Sequence[str]"
-        if self.multiple:
-            return f"collections.abc.Sequence[{scalar} | collections.abc.Sequence[float]]"
-        if self.name in ("frames", "size"):
+        if self.name == "frames":
             return "str | int | tuple[int, int]"
-        if base is None:
-            return f"{scalar} | collections.abc.Sequence[float]"
+        kind = self.type_name.split(":")[0].split()[0] if self.type_name else "TEXT"
+        scalar = {"FLOAT": "float", "INT": "int", "UINT": "int"}.get(kind, "str | os.PathLike[str]")
+        if "," in kind:  # X,Y,Z: a point
+            scalar = "collections.abc.Sequence[float] | str"
+        if self.multiple:
+            return f"{scalar} | collections.abc.Sequence[{scalar}]"
         return scalar
 
 
