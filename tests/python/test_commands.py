@@ -126,3 +126,14 @@ def test_functions_have_the_clis_options_as_signature_and_docs():
 def test_unknown_subcommands_say_so():
     with pytest.raises(clay.UsageError, match="'bkae' is not a clay command; did you mean 'bake'"):
         clay.run("bkae")
+
+
+def test_runs_in_threads_keep_their_own_output():
+    """Each run's stdout is captured for its own thread (cli/output_capture.h)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    models = [MODEL, example("tripod.model"), example("stickleg.model")] * 4
+    with ThreadPoolExecutor(4) as pool:
+        outputs = list(pool.map(lambda m: clay.info(m, json=True), models))
+    expected = {m: cli("info", m, "--json").stdout for m in set(models)}
+    assert outputs == [expected[m] for m in models]
