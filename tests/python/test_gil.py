@@ -11,18 +11,17 @@ import clay
 from conftest import example
 
 
-def test_a_million_points_run_without_holding_the_gil():
-    scene = clay.load_model(example("dancer.model"))
-    lo, hi = scene.bounds
-    points = lo + (hi - lo) * np.random.default_rng(3).random((1_000_000, 3))
+def pauses_during(call):
+    """Runs call() in a worker thread while this thread ticks; returns (the call's seconds,
+    the longest pause between ticks, ticks, the call's result)."""
     result = {}
 
-    def evaluate():
+    def work():
         start = time.perf_counter()
-        result["values"] = scene.field(points)[0]
+        result["value"] = call()
         result["seconds"] = time.perf_counter() - start
 
-    worker = threading.Thread(target=evaluate)
+    worker = threading.Thread(target=work)
     ticks, gap = 0, 0.0
     worker.start()
     last = time.perf_counter()
@@ -33,10 +32,23 @@ def test_a_million_points_run_without_holding_the_gil():
         ticks += 1
         time.sleep(0.001)
     worker.join()
-    # Holding the GIL would block this loop for the whole call (measured: a 0.7 s gap in a
-    # 0.7 s call); released, it only waits for a scheduler slice now and then.
-    assert result["seconds"] > 0.05, "too quick to tell"
-    assert ticks >= 10
-    assert gap < 0.5 * result["seconds"], (gap, result["seconds"])
-    assert np.count_nonzero(result["values"]) > 0
-    assert np.array_equal(result["values"], scene.field(points)[0])
+    return result["seconds"], gap, ticks, result["value"]
+
+
+def test_a_million_points_run_without_holding_the_gil():
+    scene = clay.load_model(example("dancer.model"))
+    lo, hi = scene.bounds
+    points = lo + (hi - lo) * np.random.default_rng(3).random((1_000_000, 3))
+    # Holding the GIL would block this thread for the whole call, every time (measured: a
+    # 0.73 s pause in a 0.74 s call). Released, it only waits for the scheduler now and
+    # then; on a machine loaded by other jobs one try may be unlucky, so three are allowed.
+    tries = []
+    for _ in range(3):
+        seconds, gap, ticks, values = pauses_during(lambda: scene.field(points)[0])
+        tries.append((seconds, gap, ticks))
+        if seconds > 0.05 and ticks >= 10 and gap < 0.5 * seconds:
+            break
+    else:
+        raise AssertionError(f"the main thread was blocked: (seconds, pause, ticks) {tries}")
+    assert np.count_nonzero(values) > 0
+    assert np.array_equal(values, scene.field(points)[0])
