@@ -28,8 +28,13 @@ _core._register_errors({c.__name__: c for c in (Error, InputError, ScriptError, 
 
 from ._core import (Animation, Component, FramePattern, MotionCache, Primitives,  # noqa: E402
                     ProgressLine, Scene, load_model)
-from .commands import *  # noqa: E402,F401,F403  (bake, mesh, info, field, ..., run, usd)
-from .commands import __all__ as _command_names  # noqa: E402
+from . import commands as _commands  # noqa: E402
+from .commands import run, usd  # noqa: E402
+
+# bake, mesh, info, field, ...: every subcommand (clay.slice too, though `import *` leaves
+# it out, as it would shadow the builtin).
+globals().update({name: getattr(_commands, name) for name in _commands._COMMANDS})
+_command_names = _commands.__all__
 
 __version__ = _core.__version__
 

@@ -15,6 +15,7 @@ package is imported, so they always match the ``clay`` binary built from the sam
 
 from __future__ import annotations
 
+import builtins
 import logging
 import os
 import sys
@@ -99,4 +100,5 @@ class _Line:
         self.text, self.done, self.total, self.step = text, 0, 0, False
 
 
-__all__ = ["run", "usd", *_COMMANDS]
+# `from clay import *` must not shadow builtins (slice): those stay clay.slice.
+__all__ = ["run", "usd", *(n for n in _COMMANDS if not hasattr(builtins, n))]
