@@ -231,3 +231,38 @@ def test_the_validators_do_catch_a_broken_stage(baked):
     errors = validation_errors(stage)
     assert any("upAxis" in e for e in errors), errors
     assert any("missing.0000.vdb" in e for e in errors), errors
+
+
+def _bake_has(option):
+    return option in cli("bake", "--help").stdout
+
+
+def film_frames_stage(tmp_path, *bake_options):
+    pattern, stage_path = tmp_path / "d.####.vdb", tmp_path / "d.usda"
+    cli("bake", MODEL, "--voxel", "1", "-o", pattern, "--grids", "density", "-q",
+        "--usd", stage_path, *bake_options)
+    stage = Usd.Stage.Open(str(stage_path))
+    attr = UsdVol.OpenVDBAsset(stage.GetPrimAtPath("/World/d/density")).GetFilePathAttr()
+    return stage, attr
+
+
+def test_film_frame_numbers_are_the_time_codes(tmp_path):
+    stage, attr = film_frames_stage(tmp_path, "--frames", "1001-1031")
+    assert attr.GetTimeSamples() == list(range(1001, 1032))
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (1001, 1031)
+    assert attr.Get(1017).resolvedPath == str(tmp_path / "d.1017.vdb")
+    assert validation_errors(stage) == []
+
+
+@pytest.mark.skipif(not _bake_has("--frame-offset"), reason="clay bake has no --frame-offset")
+def test_a_frame_offset_of_1000_gives_time_codes_1001_to_1031(tmp_path):
+    stage, attr = film_frames_stage(tmp_path, "--frames", "1-31", "--frame-offset", "1000")
+    assert attr.GetTimeSamples() == list(range(1001, 1032))
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (1001, 1031)
+    assert validation_errors(stage) == []
+
+
+@pytest.mark.skipif(not _bake_has("--fps"), reason="clay bake has no --fps")
+def test_the_frames_fps_metadata_sets_the_stage_rate(tmp_path):
+    stage, _ = film_frames_stage(tmp_path, "--frames", "1-3", "--fps", "25")
+    assert stage.GetTimeCodesPerSecond() == stage.GetFramesPerSecond() == 25
