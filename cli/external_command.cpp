@@ -131,7 +131,10 @@ int runChild(std::vector<std::string> words) {
     ::close(errPipe[1]);
   }
   if (err != 0) {
-    if (relay) ::close(outPipe[0]), ::close(errPipe[0]);
+    if (relay) {
+      ::close(outPipe[0]);
+      ::close(errPipe[0]);
+    }
     throw IoError(fmt::format("cannot run {}: {}", words[0], std::strerror(err)));
   }
   if (!relay) return waitFor(pid);
