@@ -22,12 +22,15 @@ CLAY = os.environ.get("CLAY", os.path.join(SRC, "build", "cli", "clay"))
 
 
 def best_and_worst(run, repeat):
-    times = []
+    """(best, worst) wall seconds and the best CPU seconds of this process (0 for the
+    command line, which runs in a child)."""
+    times, cpu = [], []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         run()
         times.append(time.perf_counter() - start)
-    return min(times), max(times)
+        cpu.append(time.process_time() - start_cpu)
+    return min(times), max(times), min(cpu)
 
 
 def main():
@@ -48,9 +51,10 @@ def main():
     rows = []
 
     def add(case, n, seconds):
-        best, worst = seconds
+        best, worst, cpu = seconds
+        per_cpu = f"{n / cpu / 1e6:.3g}" if cpu > 0.01 * best else "-"
         rows.append(f"| {case} | {n:,} | {best:.3f}-{worst:.3f} | "
-                    f"{n / worst / 1e6:.3g}-{n / best / 1e6:.3g} |")
+                    f"{n / worst / 1e6:.3g}-{n / best / 1e6:.3g} | {per_cpu} |")
 
     # Each rule's field (its spatial index) is built on first use: outside the timing.
     scene.field(points[:1000])
@@ -71,8 +75,8 @@ def main():
                 args.cli_points, best_and_worst(run, args.repeat))
     print(f"Dancer ({len(scene.components)} components, {len(scene.primitives)} primitives), "
           f"points uniform in its bounds, {args.repeat} runs, {os.cpu_count()} CPUs\n")
-    print("| case | points | seconds (best-worst) | Mevals/s |")
-    print("|---|---:|---:|---:|")
+    print("| case | points | wall seconds (best-worst) | Mevals/s (wall) | Mevals per CPU s |")
+    print("|---|---:|---:|---:|---:|")
     print("\n".join(rows))
 
 
