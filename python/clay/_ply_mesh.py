@@ -1,7 +1,8 @@
 """A PLY triangle mesh of `clay mesh` (or any PLY) as NumPy arrays for USD, read with
-plyfile: points, faces, and the per-vertex normals (nx ny nz), colours (red green blue:
-uchar as value / 255, which Clay writes linear; float as is) and velocities (vx vy vz)
-when the file has them."""
+plyfile: points, faces, and the per-vertex normals (nx ny nz), colours (red green blue,
+sRGB-encoded as Clay, Blender and MeshLab write them: uchar / 255 or floats in [0, 1],
+decoded to the linear values USD's displayColor holds, as Clay's own io::readPly does) and
+velocities (vx vy vz, world units per second) when the file has them."""
 
 from __future__ import annotations
 
@@ -33,6 +34,12 @@ class PlyMesh:
         return float(np.sum(face * self.normals[tri[:, 0]]))
 
 
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """IEC 61966-2-1's decoding, the inverse of core/colour.h's linearToSrgb."""
+    c = np.clip(c, 0, 1)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
 def _columns(vertex: np.ndarray, names: tuple[str, str, str]) -> np.ndarray | None:
     if not all(n in vertex.dtype.names for n in names):
         return None
@@ -60,8 +67,10 @@ def read_ply(path: str) -> PlyMesh:
                    _columns(vertex, ("vx", "vy", "vz")))
     if mesh.points is None:
         raise IoError(f"clay usd: {path}: the PLY has no x y z", message=f"{path}: no x y z")
-    if mesh.colours is not None and vertex["red"].dtype == np.uint8:
-        mesh.colours = mesh.colours / np.float32(255)
+    if mesh.colours is not None:
+        if vertex["red"].dtype == np.uint8:
+            mesh.colours = mesh.colours / np.float32(255)
+        mesh.colours = srgb_to_linear(mesh.colours)
     if len(indices) and (indices.min() < 0 or indices.max() >= len(mesh.points)):
         raise IoError(f"clay usd: {path}: a face index is out of range",
                       message=f"{path}: a face index is out of range")

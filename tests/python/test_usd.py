@@ -143,6 +143,9 @@ def test_the_mesh_sequence_is_the_ply_files(baked):
         assert np.allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-3)
         rgb = np.array(colours.Get(t))
         assert rgb.shape == (vertices, 3) and rgb.min() >= 0 and rgb.max() <= 1
+        # The Dancer is POV-Ray's Grey all over (linear 0.752941); the PLY holds it sRGB
+        # encoded (0.878), which displayColor must not.
+        assert np.allclose(rgb, 0.752941, atol=0.005), (rgb.min(), rgb.max())
         ext = np.array(mesh.GetExtentAttr().Get(t))
         assert np.allclose(ext, [points.min(0), points.max(0)])
         # Faces wind counter-clockwise round their normals, as the orientation says.
