@@ -15,6 +15,7 @@
 #include "cli/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
+#include "cli/usd_stage.h"
 #include "core/error.h"
 #include "io/frame_pattern.h"
 #include "vdb/frame_writer.h"
@@ -42,6 +43,7 @@ struct BakeOptions {
   int frameOffset = 0;
   int threads = 0;
   bool quiet = false;
+  std::string usd;
 };
 
 vdb::GridSet parseGrids(const std::vector<std::string>& names) {
@@ -85,6 +87,7 @@ int bake(const BakeOptions& opt) {
         fmt::format("--voxel {}: expected a positive voxel size in world units", opt.voxel));
   }
   const vdb::GridSet grids = asUsage([&] { return parseGrids(opt.grids); });
+  checkUsdStage(opt.usd);
   const ThreadLimit threads(opt.threads);
   if (isVdbInput(opt.model)) {
     throw UsageError(fmt::format("{}: bake takes a modelling script (.model), not .vdb frames",
@@ -112,7 +115,7 @@ int bake(const BakeOptions& opt) {
   in.frameOffset = opt.frameOffset;
   FrameInputs inputs(in);
   for (const std::string& w : inputs.warnings()) {
-    std::fprintf(stderr, "clay bake: warning: %s\n", w.c_str());
+    diagnostic("clay bake: warning: " + w);
   }
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern =
@@ -161,6 +164,7 @@ int bake(const BakeOptions& opt) {
       written, written == 1 ? "" : "s", skipped, progress.elapsed(),
       written ? progress.elapsed() / written : 0.0, double(bytes) / 1e6, count(evaluations),
       count(fullEvaluations)));
+  if (!opt.usd.empty()) writeUsdStage(opt.usd, opt.output);
   return kExitOk;
 }
 
@@ -232,6 +236,7 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines (errors still)");
+  addUsdOption(cmd, opt->usd);
   cmd->callback([opt, &run] { run = [opt] { return bake(*opt); }; });
 }
 
