@@ -61,6 +61,13 @@ class Potential {
   /// f and (df/dr)/r from the squared distance r², both zero for r² >= R². The gradient of
   /// f(|P - G|) with respect to P is then `slope * (P - G)`; slope stays finite at r = 0.
   void evaluateSquared(double r2, double& f, double& slope) const;
+  /// evaluateSquared for a potential of kind K, without the dispatch on the kind (loops
+  /// over the voxels of one primitive). Precondition: kind() == K.
+  template <PotentialKind K>
+  void evaluateSquaredAs(double r2, double& f, double& slope) const;
+  /// valueSquared for a potential of kind K: the same bits. Precondition: kind() == K.
+  template <PotentialKind K>
+  double valueSquaredAs(double r2) const;
   /// f from the squared distance; zero for r² >= R².
   double valueSquared(double r2) const;
 
@@ -80,7 +87,8 @@ class Potential {
   double invR2_ = 1.0;  // 1 / R², cached: every evaluation needs it.
 };
 
-inline void Potential::evaluateSquared(double r2, double& f, double& slope) const {
+template <PotentialKind K>
+inline void Potential::evaluateSquaredAs(double r2, double& f, double& slope) const {
   const double x = r2 * invR2_;  // (r/R)²
   if (x >= 1.0) {
     f = 0.0;
@@ -88,37 +96,45 @@ inline void Potential::evaluateSquared(double r2, double& f, double& slope) cons
     return;
   }
   const double s = strength_;
+  if constexpr (K == PotentialKind::Pov) {
+    const double t = 1.0 - x;
+    f = s * t * t;
+    slope = -4.0 * s * invR2_ * t;
+  } else if constexpr (K == PotentialKind::Wyvill) {
+    f = s * (1.0 + x * (-22.0 / 9.0 + x * (17.0 / 9.0 - x * (4.0 / 9.0))));
+    slope = s * invR2_ * (-44.0 / 9.0 + x * (68.0 / 9.0 - x * (24.0 / 9.0)));
+  } else if constexpr (K == PotentialKind::Nishimura) {
+    if (x <= 1.0 / 9.0) {
+      f = s * (1.0 - 3.0 * x);
+      slope = -6.0 * s * invR2_;
+    } else {
+      const double a = std::sqrt(x);
+      const double t = 1.0 - a;
+      f = 1.5 * s * t * t;
+      slope = -3.0 * s * invR2_ * t / a;
+    }
+  } else {
+    f = s * std::exp(-blobbiness_ * x);
+    slope = -2.0 * blobbiness_ * invR2_ * f;
+  }
+}
+
+inline void Potential::evaluateSquared(double r2, double& f, double& slope) const {
   switch (kind_) {
-    case PotentialKind::Pov: {
-      const double t = 1.0 - x;
-      f = s * t * t;
-      slope = -4.0 * s * invR2_ * t;
-      return;
-    }
-    case PotentialKind::Wyvill: {
-      f = s * (1.0 + x * (-22.0 / 9.0 + x * (17.0 / 9.0 - x * (4.0 / 9.0))));
-      slope = s * invR2_ * (-44.0 / 9.0 + x * (68.0 / 9.0 - x * (24.0 / 9.0)));
-      return;
-    }
-    case PotentialKind::Nishimura: {
-      if (x <= 1.0 / 9.0) {
-        f = s * (1.0 - 3.0 * x);
-        slope = -6.0 * s * invR2_;
-      } else {
-        const double a = std::sqrt(x);
-        const double t = 1.0 - a;
-        f = 1.5 * s * t * t;
-        slope = -3.0 * s * invR2_ * t / a;
-      }
-      return;
-    }
-    case PotentialKind::Blinn: {
-      f = s * std::exp(-blobbiness_ * x);
-      slope = -2.0 * blobbiness_ * invR2_ * f;
-      return;
-    }
+    case PotentialKind::Pov: return evaluateSquaredAs<PotentialKind::Pov>(r2, f, slope);
+    case PotentialKind::Wyvill: return evaluateSquaredAs<PotentialKind::Wyvill>(r2, f, slope);
+    case PotentialKind::Nishimura:
+      return evaluateSquaredAs<PotentialKind::Nishimura>(r2, f, slope);
+    case PotentialKind::Blinn: return evaluateSquaredAs<PotentialKind::Blinn>(r2, f, slope);
   }
   f = slope = 0.0;
+}
+
+template <PotentialKind K>
+inline double Potential::valueSquaredAs(double r2) const {
+  double f, slope;
+  evaluateSquaredAs<K>(r2, f, slope);
+  return f;
 }
 
 // Inline: the field and the grid sampler evaluate it once per primitive and point.

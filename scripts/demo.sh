@@ -21,8 +21,9 @@ mkdir -p "$out"
 echo
 "$clay" info "$out/dancer.0009.vdb" | grep -v '^  clay_components'
 echo
-echo "Frames 0-30 in $out/ — open them in Houdini (File SOP), Blender (Add > Volume >"
-echo "Import OpenVDB), mesh one (clay mesh $out/dancer.0009.vdb -o dancer.ply) or render"
+echo "Frames 0-30 in $out/ — open them in Houdini (File SOP; \`density\` renders as it is, \`vel\`"
+echo "drives motion blur in Karma), Blender (Add > Volume > Import OpenVDB; Velocity Grid: vel),"
+echo "mesh one (clay mesh $out/dancer.0009.vdb -o dancer.ply) or render"
 echo "the sequence (clay render '$out/dancer.####.vdb' -o dancer.####.png). The USD stage"
 echo "$out/dancer.usda loads in Houdini Solaris, Blender and usdview (docs/pipeline.md);"
 echo "from Python: .venv/bin/python examples/python/dancer_slice.py (docs/python.md)."

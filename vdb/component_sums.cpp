@@ -41,19 +41,64 @@ struct Contribution {
   double velocityScale;
 };
 
+// A primitive's distance arithmetic for the voxels of one leaf row (x, y fixed, z along the
+// row): SceneField's (PackedPrimitive::distance2), term for term, so the voxels counted as
+// influenced are exactly those where the field sees the primitive.
+template <bool Point>
+struct RowDistance {
+  const PackedPrimitive& g;
+  double dx, dy;
+  double base;  // point: dx² + dy²; segment: (dx d.x + dy d.y), the dot product's first terms
+  RowDistance(const PackedPrimitive& p, double x, double y)
+      : g(p), dx(x), dy(y), base(Point ? x * x + y * y : x * p.d.x() + y * p.d.y()) {}
+  double operator()(double dz) const {
+    if constexpr (Point) {
+      return base + dz * dz;
+    } else {
+      const double t = std::clamp((base + dz * g.d.z()) * g.invLength2, 0.0, 1.0);
+      const double ox = dx - t * g.d.x(), oy = dy - t * g.d.y(), oz = dz - t * g.d.z();
+      return ox * ox + oy * oy + oz * oz;
+    }
+  }
+};
+
+// The leaf-row kernel: the eight (or fewer) voxels z0..z1 of one row, evaluated into small
+// arrays first (no branch, so the compiler vectorises it), then added to the sums. The
+// dirty bits of a row are one byte of the leaf's mask (z is the fastest index).
+template <PotentialKind K, bool Point>
+std::uint64_t accumulateRow(std::int64_t* data, std::uint8_t& dirtyByte,
+                            const RowDistance<Point>& distance, const Contribution& c,
+                            double zStart, double voxelSize, int z0, int z1) {
+  double f[8];
+  std::int64_t q[8];
+  bool in[8];
+  const double radius2 = distance.g.radius2;
+  for (int z = z0; z <= z1; ++z) {
+    const double r2 = distance(z * voxelSize - zStart);
+    in[z & 7] = r2 < radius2;
+    f[z & 7] = c.p.potential.valueSquaredAs<K>(r2);
+    q[z & 7] = roundToInt(f[z & 7] * c.scale);
+  }
+  std::uint64_t evaluated = 0;
+  std::uint8_t bits = 0;
+  for (int z = z0; z <= z1; ++z) {
+    const int n = z & 7;
+    if (!in[n]) continue;
+    data[n] += c.sign * (q[n] * kCountUnit + 1);
+    bits = static_cast<std::uint8_t>(bits | (1u << n));
+    ++evaluated;
+  }
+  dirtyByte = static_cast<std::uint8_t>(dirtyByte | bits);
+  return evaluated;
+}
+
 // Adds sign * (contribution, 1) of c.p to every voxel of `leaf` it influences (and, when it
 // moves, sign * f w to the velocity sums) and marks them in `dirty`; returns the number of
 // voxels evaluated.
-std::uint64_t accumulate(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMaskType& dirty,
-                         const Contribution& c, double voxelSize) {
-  CoordBBox box = voxelBounds(c.p, voxelSize);
-  box.intersect(leaf.getNodeBoundingBox());
-  if (box.empty()) return 0;
-  // SceneField's distance arithmetic, so the voxels counted as influenced are exactly those
-  // where the field sees the primitive.
+template <PotentialKind K, bool Point>
+std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMaskType& dirty,
+                           const Contribution& c, const CoordBBox& box, double voxelSize) {
   const PackedPrimitive g(c.p, 0);
-  const Potential& potential = c.p.potential;
-  const bool point = g.isPoint();
   const bool moving = velocity && !c.motion.isZero(0.0);
   const Vec3 motion = c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed))
                          .cwiseMin(Vec3::Constant(kMaxSpeed)) * c.velocityScale;
@@ -64,31 +109,51 @@ std::uint64_t accumulate(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMas
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
       const double dy = y * voxelSize - g.a.y();
       int zMin = box.min().z(), zMax = box.max().z();
-      if (point) {
-        // The row's chord of the ball, widened by a voxel: the exact test below decides.
+      if constexpr (Point) {
+        // The row's chord of the ball, widened by a voxel: the exact test decides.
         const double rest = g.radius2 - dx * dx - dy * dy;
         if (!(rest > 0.0)) continue;
         const double half = std::sqrt(rest) / voxelSize, mid = g.a.z() / voxelSize;
         zMin = std::max(zMin, static_cast<int>(std::floor(mid - half)) - 1);
         zMax = std::min(zMax, static_cast<int>(std::ceil(mid + half)) + 1);
+        if (zMin > zMax) continue;
       }
       const openvdb::Index row = SumLeaf::coordToOffset(Coord(x, y, 0)) & ~openvdb::Index(7);
-      for (int z = zMin; z <= zMax; ++z) {
-        const double r2 = g.distance2(Vec3(x * voxelSize, y * voxelSize, z * voxelSize));
-        if (!(r2 < g.radius2)) continue;
-        const double f = potential.valueSquared(r2);
-        const std::int64_t q = roundToInt(f * c.scale);
-        const openvdb::Index n = row | openvdb::Index(z & 7);
-        data[n] += c.sign * (q * kCountUnit + 1);
-        dirty.setOn(n);
-        ++evaluated;
-        if (moving) {
+      const RowDistance<Point> distance(g, dx, dy);
+      evaluated += accumulateRow<K, Point>(data + row, dirty.template getWord<std::uint8_t>(row >> 3),
+                                           distance, c, g.a.z(), voxelSize, zMin, zMax);
+      if (moving) {
+        for (int z = zMin; z <= zMax; ++z) {
+          const double r2 = distance(z * voxelSize - g.a.z());
+          if (!(r2 < g.radius2)) continue;
+          const double f = c.p.potential.valueSquaredAs<K>(r2);
+          const openvdb::Index n = row | openvdb::Index(z & 7);
           for (int a = 0; a < 3; ++a) velocity->v[a][n] += c.sign * roundToInt(f * motion[a]);
         }
       }
     }
   }
   return evaluated;
+}
+
+std::uint64_t accumulate(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMaskType& dirty,
+                         const Contribution& c, double voxelSize) {
+  CoordBBox box = voxelBounds(c.p, voxelSize);
+  box.intersect(leaf.getNodeBoundingBox());
+  if (box.empty()) return 0;
+  const bool point = PackedPrimitive(c.p, 0).isPoint();
+  switch (c.p.potential.kind()) {
+#define CLAY_ACCUMULATE(K)                                                                   \
+  case K:                                                                                    \
+    return point ? accumulateAs<K, true>(leaf, velocity, dirty, c, box, voxelSize)           \
+                 : accumulateAs<K, false>(leaf, velocity, dirty, c, box, voxelSize);
+    CLAY_ACCUMULATE(PotentialKind::Pov)
+    CLAY_ACCUMULATE(PotentialKind::Wyvill)
+    CLAY_ACCUMULATE(PotentialKind::Nishimura)
+    CLAY_ACCUMULATE(PotentialKind::Blinn)
+#undef CLAY_ACCUMULATE
+  }
+  return 0;
 }
 
 void forEachLeafOrigin(const CoordBBox& box, const std::function<void(const Coord&)>& f) {

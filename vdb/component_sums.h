@@ -30,8 +30,10 @@ using SumTree = openvdb::Int64Tree;
 using SumLeaf = SumTree::LeafNodeType;
 
 /// The largest speed the velocity sums carry, per axis (world units per second); faster
-/// velocity offsets saturate there.
-inline constexpr double kMaxSpeed = 1048576.0;  // 2^20
+/// velocity offsets saturate there. 2^14: 680 units a frame at 24 fps, far beyond any
+/// character's motion at the scale of the thesis's models (a few to a few hundred units),
+/// while every bit not spent on speed is a bit of velocity precision (decision 52).
+inline constexpr double kMaxSpeed = 16384.0;  // 2^14
 
 /// Bits of the accumulator that count contributing primitives: a component may have at
 /// most kMaxPrimitivesPerComponent primitives.
@@ -111,9 +113,10 @@ class ComponentSums {
                              const std::vector<std::uint32_t>& primitiveCounts);
 
   /// The fixed-point scale of velocity sums for a field scale of `fractionBits`: fixed,
-  /// so that it never changes with the speeds (sum |s| |w| 2^bits stays below 2^51 for
-  /// speeds up to kMaxSpeed).
-  static int velocityBitsFor(int fractionBits) { return fractionBits - 15; }
+  /// so that it never changes with the speeds: sum |s| |w| 2^bits stays below 2^51 for
+  /// speeds up to kMaxSpeed (2^46 * 2^14 * 2^-9), so each contribution rounds exactly and
+  /// no sum overflows.
+  static int velocityBitsFor(int fractionBits) { return fractionBits - 9; }
 
  private:
   using VelocityLeaves = std::unordered_map<openvdb::Coord, std::unique_ptr<VelocityLeaf>>;

@@ -5,6 +5,7 @@ Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
 import glob
 import json
+import math
 import os
 import random
 import signal
@@ -16,6 +17,8 @@ from clay_support import EXAMPLES, Case, clay, interrupt, run
 
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 COLLISION = os.path.join(EXAMPLES, "collision-two.model")
+STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
+JUMP = os.path.join(EXAMPLES, "stickleg-jump.anim")
 SWAY = os.path.join(EXAMPLES, "dancer-sway.motion.jsonl")
 
 
@@ -32,13 +35,14 @@ class StaticFrame(Bake):
         assert r.returncode == 0, r.stderr
         cls.stderr = r.stderr
 
-    def test_vdb_print_lists_the_four_grids(self):
+    def test_vdb_print_lists_the_six_grids(self):
         r = run("vdb_print", "-l", self.file)
         self.assertEqual(r.returncode, 0, r.stderr)
-        for name in ("density", "surface", "component", "Cd"):
+        for name in ("density", "vel", "surface", "component", "Cd", "field"):
             self.assertIn(name, r.stdout)
         self.assertIn("class: fog volume", r.stdout)
         self.assertIn("class: level set", r.stdout)
+        self.assertIn("vector_type: contravariant relative", r.stdout)
         self.assertIn("creator: clay", r.stdout)
 
     def test_python_module_reads_classes_backgrounds_transforms_and_metadata(self):
@@ -195,6 +199,101 @@ class Sequence(Bake):
         self.assertTrue(os.path.exists(self.path("a/b/c.vdb")))
 
 
+class RenderedByOpenVDB(Bake):
+    def test_vdb_render_shows_the_fog_as_the_objects(self):
+        """OpenVDB's own volume renderer, with no remapping, shows `density` as the two balls
+        (their analytic silhouette, discs of r_iso 2.165 at x = -1.5 and 1.5), not as the
+        cloud of their areas of influence (radius 4, three times the area)."""
+        path = self.path("two.vdb")
+        self.bake(COLLISION, "--voxel", "0.05", "--grids", "density", "-o", path)
+        w, h, frame = 240, 160, 12.0
+        image = self.path("two.ppm")
+        r = run("vdb_render", path, image, "-name", "density", "-camera", "ortho", "-frame",
+                str(frame), "-res", f"{w}x{h}", "-translate", "0,0,30", "-lookat", "0,0,0",
+                "-absorb", "5,5,5", "-scatter", "5,5,5", "-light", "0,0,1,1,1,1", "-gain", "0")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        with open(image, "rb") as f:
+            magic, size, _, pixels = f.read().split(b"\n", 3)
+        self.assertEqual((magic, size), (b"P6", f"{w} {h}".encode()))
+        brightest = max(pixels)
+        self.assertGreater(brightest, 50)
+        lit = wrong = expected = 0
+        for j in range(h):
+            for i in range(w):
+                x = (i + 0.5) / w * frame - frame / 2
+                y = frame * h / w / 2 - (j + 0.5) / w * frame
+                inside = min(math.hypot(x - 1.5, y), math.hypot(x + 1.5, y)) < 2.165
+                on = pixels[3 * (j * w + i)] > brightest / 2
+                lit += on
+                expected += inside
+                wrong += on != inside
+        # The fog's two-voxel ramp makes the edge up to a voxel wider (about 6% of pixels).
+        self.assertLess(wrong, 0.08 * expected, (lit, expected))
+        self.assertLess(abs(lit - expected), 0.08 * expected)
+
+
+class FilmFrames(Bake):
+    """Film conventions: 1001-style numbers, fps, velocities from the animation, threads."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.shots = cls.class_dir()
+        cls.out = os.path.join(cls.shots, "jump.####.vdb")
+        r = clay("bake", STICKLEG, "--anim", JUMP, "--frames", "4-6", "--voxel", "0.2",
+                 "--frame-offset", "1001", "--fps", "30", "--grids", "density,vel,surface",
+                 "-o", cls.out)
+        assert r.returncode == 0, r.stderr
+        cls.stderr = r.stderr
+
+    def shot(self, name):
+        return os.path.join(self.shots, name)
+
+    def test_files_are_numbered_from_the_offset_and_say_both_numbers(self):
+        names = sorted(os.listdir(self.shots))
+        self.assertEqual(names, ["jump.1005.vdb", "jump.1006.vdb", "jump.1007.vdb"])
+        for i, name in enumerate(names):
+            meta = vdb.readMetadata(self.shot(name))
+            self.assertEqual(meta["frame"], 1005 + i)
+            self.assertEqual(meta["clay_animation_frame"], 4 + i)
+            self.assertEqual(meta["fps"], 30.0)
+        self.assertIn("frame 1005:", self.stderr)
+
+    def test_vel_is_the_motion_between_frames_in_units_per_second(self):
+        # The jump moves Stickleg: its velocity is a displacement per frame times 30.
+        vel = vdb.read(self.shot("jump.1006.vdb"), "vel")
+        speeds = [sum(c * c for c in v["value"]) ** 0.5 for v in vel.iterOnValues()]
+        self.assertGreater(max(speeds), 0.0)
+        # Slower at 24 fps by exactly 24/30 (the same displacements, another rate).
+        self.bake(STICKLEG, "--anim", JUMP, "--frames", "5", "--voxel", "0.2", "--fps", "24",
+                  "--grids", "vel", "-o", self.path("slow.vdb"))
+        slow = vdb.read(self.path("slow.vdb"), "vel").getConstAccessor()
+        for v in list(vel.iterOnValues())[::97]:
+            for a, b in zip(slow.getValue(v["min"]), v["value"]):
+                self.assertAlmostEqual(a, b * 24 / 30, delta=1e-4 * (1 + abs(b)))
+
+    def test_mesh_and_render_name_the_files_frame(self):
+        r = self.ok("mesh", self.shot("jump.1006.vdb"), "-o", self.path("m.ply"))
+        self.assertIn("frame 1006", r.stderr)
+
+    def test_one_thread_gives_the_same_grids(self):
+        self.bake(STICKLEG, "--anim", JUMP, "--frames", "5", "--voxel", "0.2", "--threads", "1",
+                  "--frame-offset", "1001", "--fps", "30", "--grids", "density,vel,surface",
+                  "-o", self.path("one.vdb"))
+        for name in ("density", "vel", "surface"):
+            a = vdb.read(self.path("one.vdb"), name)
+            b = vdb.read(self.shot("jump.1006.vdb"), name)
+            self.assertEqual(a.activeVoxelCount(), b.activeVoxelCount())
+            acc = b.getConstAccessor()
+            for v in a.iterOnValues():
+                self.assertEqual(v["value"], acc.getValue(v["min"]))
+
+    def test_frames_past_the_animation_are_a_usage_error(self):
+        r = self.fails(2, "bake", STICKLEG, "--anim", JUMP, "--frames", "40-41", "--voxel", "0.5",
+                       "-o", self.path("late.#.vdb"), no_stdout=True)
+        self.assertIn("40", r.stderr)
+        self.assertEqual(os.listdir(self.dir), [])
+
+
 class Refusals(Bake):
     def test_over_max_voxels_refuses_before_writing_and_says_what_fits(self):
         r = self.fails(4, "bake", DANCER, "--voxel", "0.05", "--max-voxels", "1000000",
@@ -254,7 +353,8 @@ class Help(Case):
     def test_bake_help_explains_every_option(self):
         r = self.ok("bake", "--help")
         for word in ("MODEL", "--anim", "--motion", "--frames", "--voxel", "--output", "--grids",
-                     "--half", "--full", "--skip-existing", "--max-voxels", "--half-width"):
+                     "--half", "--full", "--skip-existing", "--max-voxels", "--half-width", "--fps",
+                     "--frame-offset", "--threads"):
             self.assertIn(word, r.stdout)
 
 

@@ -15,7 +15,8 @@ import clay
 from conftest import cli, cli_json, example
 
 MODEL = example("dancer.model")
-ANIM = example("dancer-jump.anim")
+ANIM = example("dancer-jump.anim")  # frames 0-7
+HAIR = example("dancer-jump-hair.anim")  # frames 0-30
 
 
 def frame_summary(path):
@@ -86,7 +87,7 @@ def test_an_exception_in_the_callback_stops_the_bake_cleanly(tmp_path):
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        clay.bake(MODEL, anim=ANIM, frames=(0, 9), voxel=0.5, output=tmp_path / "d.####.vdb",
+        clay.bake(MODEL, anim=ANIM, frames=(0, 7), voxel=0.5, output=tmp_path / "d.####.vdb",
                   progress=stop)
     assert sorted(os.listdir(tmp_path)) == ["d.0000.vdb", "d.0001.vdb"]
     for f in (0, 1):
@@ -104,7 +105,7 @@ def test_ctrl_c_stops_the_bake_with_keyboard_interrupt(tmp_path):
                                                                           signal.SIGINT))
     sender.start()
     with pytest.raises(KeyboardInterrupt):
-        clay.bake(MODEL, anim=ANIM, frames=(0, 30), voxel=0.25, output=tmp_path / "d.####.vdb",
+        clay.bake(MODEL, anim=HAIR, frames=(0, 30), voxel=0.25, output=tmp_path / "d.####.vdb",
                   progress=line)
     sender.join()
     written = sorted(os.listdir(tmp_path))

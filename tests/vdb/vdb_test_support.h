@@ -10,31 +10,10 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "tests/core/test_support.h"
 #include "vdb/frame_sampler.h"
 
 namespace clay::test {
-
-/// A scene of one object whose components own `prims` (world = local coordinates), with
-/// the given blendable pairs.
-inline Scene assembleScene(const std::vector<std::vector<Primitive>>& prims,
-                           const std::vector<std::pair<int, int>>& blendable = {},
-                           double iso = 0.5) {
-  Scene s;
-  s.iso = iso;
-  SceneObject object;
-  object.name = "Obj";
-  for (size_t c = 0; c < prims.size(); ++c) {
-    SceneComponent comp;
-    comp.name = "Obj/c" + std::to_string(c);
-    comp.definition = "c" + std::to_string(c);
-    comp.colour = {0.1 + 0.1 * double(c % 8), 0.9 - 0.1 * double(c % 8), 0.5};
-    object.components.push_back(s.addComponent(comp, prims[c]));
-  }
-  s.objects.push_back(object);
-  for (auto [a, b] : blendable) s.blending.addPair(a, b);
-  s.validate();
-  return s;
-}
 
 /// Bitwise equality of two grids of the same type: the same tree (leaves, active tiles,
 /// every value active or not, as bit patterns, so -0 differs from +0 and NaNs compare) and
