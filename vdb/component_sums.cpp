@@ -62,31 +62,35 @@ struct RowDistance {
   }
 };
 
-// The leaf-row kernel: the eight (or fewer) voxels z0..z1 of one row, evaluated into small
-// arrays first (no branch, so the compiler vectorises it), then added to the sums. The
-// dirty bits of a row are one byte of the leaf's mask (z is the fastest index).
-template <PotentialKind K, bool Point>
-std::uint64_t accumulateRow(std::int64_t* data, std::uint8_t& dirtyByte,
-                            const RowDistance<Point>& distance, const Contribution& c,
-                            double zStart, double voxelSize, int z0, int z1) {
+// One leaf row's values of a primitive: its field at the eight voxels and whether each is
+// inside its area of influence.
+struct RowValues {
   double f[8];
-  std::int64_t q[8];
   bool in[8];
+};
+
+// The leaf-row kernel: all eight voxels of one row (z = z0 .. z0 + 7; those outside the
+// primitive's box are outside its ball too), evaluated with a fixed trip count and no
+// branch so the compiler unrolls and vectorises it, then added to the sums. The dirty bits
+// of a row are one byte of the leaf's mask (z is the fastest index).
+template <PotentialKind K, bool Point>
+std::uint64_t accumulateRow(std::int64_t* data, std::uint8_t& dirtyByte, RowValues& row,
+                            const RowDistance<Point>& distance, const Contribution& c,
+                            double zStart, double voxelSize, int z0) {
   const double radius2 = distance.g.radius2;
-  for (int z = z0; z <= z1; ++z) {
-    const double r2 = distance(z * voxelSize - zStart);
-    in[z & 7] = r2 < radius2;
-    f[z & 7] = c.p.potential.valueSquaredAs<K>(r2);
-    q[z & 7] = roundToInt(f[z & 7] * c.scale);
+  const Potential& potential = c.p.potential;
+  for (int n = 0; n < 8; ++n) {
+    const double r2 = distance((z0 + n) * voxelSize - zStart);
+    row.in[n] = r2 < radius2;
+    row.f[n] = potential.valueSquaredAs<K>(r2);
   }
   std::uint64_t evaluated = 0;
-  std::uint8_t bits = 0;
-  for (int z = z0; z <= z1; ++z) {
-    const int n = z & 7;
-    if (!in[n]) continue;
-    data[n] += c.sign * (q[n] * kCountUnit + 1);
-    bits = static_cast<std::uint8_t>(bits | (1u << n));
-    ++evaluated;
+  unsigned bits = 0;
+  for (int n = 0; n < 8; ++n) {
+    const std::int64_t in = row.in[n];
+    data[n] += in * c.sign * (roundToInt(row.f[n] * c.scale) * kCountUnit + 1);
+    bits |= static_cast<unsigned>(in) << n;
+    evaluated += static_cast<std::uint64_t>(in);
   }
   dirtyByte = static_cast<std::uint8_t>(dirtyByte | bits);
   return evaluated;
@@ -103,32 +107,28 @@ std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeM
   const Vec3 motion = c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed))
                          .cwiseMin(Vec3::Constant(kMaxSpeed)) * c.velocityScale;
   std::int64_t* data = leaf.buffer().data();
+  const int z0 = leaf.origin().z();
   std::uint64_t evaluated = 0;
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
     const double dx = x * voxelSize - g.a.x();
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
       const double dy = y * voxelSize - g.a.y();
-      int zMin = box.min().z(), zMax = box.max().z();
       if constexpr (Point) {
-        // The row's chord of the ball, widened by a voxel: the exact test decides.
-        const double rest = g.radius2 - dx * dx - dy * dy;
-        if (!(rest > 0.0)) continue;
-        const double half = std::sqrt(rest) / voxelSize, mid = g.a.z() / voxelSize;
-        zMin = std::max(zMin, static_cast<int>(std::floor(mid - half)) - 1);
-        zMax = std::min(zMax, static_cast<int>(std::ceil(mid + half)) + 1);
-        if (zMin > zMax) continue;
+        // A row that misses the ball. (Trimming a row to its chord costs a square root and
+        // two roundings, more than the at most eight branch-free evaluations it saves.)
+        if (!(dx * dx + dy * dy < g.radius2)) continue;
       }
       const openvdb::Index row = SumLeaf::coordToOffset(Coord(x, y, 0)) & ~openvdb::Index(7);
       const RowDistance<Point> distance(g, dx, dy);
+      RowValues values;
       evaluated += accumulateRow<K, Point>(data + row, dirty.template getWord<std::uint8_t>(row >> 3),
-                                           distance, c, g.a.z(), voxelSize, zMin, zMax);
+                                           values, distance, c, g.a.z(), voxelSize, z0);
       if (moving) {
-        for (int z = zMin; z <= zMax; ++z) {
-          const double r2 = distance(z * voxelSize - g.a.z());
-          if (!(r2 < g.radius2)) continue;
-          const double f = c.p.potential.valueSquaredAs<K>(r2);
-          const openvdb::Index n = row | openvdb::Index(z & 7);
-          for (int a = 0; a < 3; ++a) velocity->v[a][n] += c.sign * roundToInt(f * motion[a]);
+        for (int n = 0; n < 8; ++n) {
+          if (!values.in[n]) continue;
+          for (int a = 0; a < 3; ++a) {
+            velocity->v[a][row | openvdb::Index(n)] += c.sign * roundToInt(values.f[n] * motion[a]);
+          }
         }
       }
     }
