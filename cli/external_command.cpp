@@ -153,6 +153,14 @@ int runChild(std::vector<std::string> words) {
   return waitFor(pid);
 }
 
+// Tells the tool which clay ran it (CLAY_BINARY), so a tool that runs clay commands itself,
+// such as clay-farm, runs this very binary rather than whichever is on PATH.
+void exportClayBinary() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) ::setenv("CLAY_BINARY", exe.c_str(), 1);
+}
+
 }  // namespace
 
 std::vector<std::string> externalSearchPlaces() {
@@ -197,6 +205,7 @@ int runExternalCommand(const std::string& name, const std::vector<std::string>& 
   }
   std::vector<std::string> words{program};
   words.insert(words.end(), args.begin(), args.end());
+  exportClayBinary();
   if (!(mayExec && currentRunHooks().execExternal)) return runChild(std::move(words));
   std::cout.flush();
   std::vector<char*> argv = argvOf(words);

@@ -20,7 +20,8 @@ std::string findExternalCommand(const std::string& name);
 /// the program replaces this process and the call returns only by throwing; otherwise it
 /// runs as a child process, its stdout going where this run's data goes and its stderr
 /// lines to the run's progress hook (or stderr), and its exit status is returned (128 +
-/// signal if it was killed). Throws UsageError when no `clay-NAME` is found, naming the
+/// signal if it was killed). The tool's environment has CLAY_BINARY, the path of this clay
+/// binary. Throws UsageError when no `clay-NAME` is found, naming the
 /// places searched and, when NAME is a typo of one of `builtins`, the nearest; IoError when
 /// it cannot be started.
 int runExternalCommand(const std::string& name, const std::vector<std::string>& args,

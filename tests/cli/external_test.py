@@ -30,6 +30,13 @@ class ExternalSubcommands(Case):
         self.assertEqual(int(parent), os.getpid())  # clay's parent: clay itself became the tool
         self.assertTrue(program.endswith("clay-pid"))
 
+    def test_the_tool_is_told_which_clay_ran_it(self):
+        env = self.tool("which", 'echo "$CLAY_BINARY"\n')
+        env["CLAY_BINARY"] = "/elsewhere/clay"  # an outer clay's value is replaced
+        r = clay("which", env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout.strip(), os.path.realpath(CLAY))
+
     def test_an_unknown_subcommand_names_the_places_searched(self):
         r = self.fails(2, "bkae", "x", no_stdout=True)
         self.assertIn("clay bkae: 'bkae' is not a clay command; did you mean 'bake'?", r.stderr)
