@@ -1,0 +1,109 @@
+"""Where ``clay farm`` runs its chunks: an existing Dask scheduler (``--scheduler``: an
+address such as tcp://host:8786, or the JSON file `dask scheduler --scheduler-file` writes)
+or, without one, a local cluster of worker processes on this machine; and the check, before
+any chunk, that every worker can run the clay binary."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+from typing import Iterator
+
+from .errors import IoError, UsageError
+from .farm_task import check_program
+
+#: Seconds to wait for a scheduler to answer, and for the first worker to join it.
+CONNECT_TIMEOUT = 30.0
+
+
+def machine_cores() -> int:
+    return len(os.sched_getaffinity(0))
+
+
+@contextlib.contextmanager
+def connect(scheduler: str | None, workers: int | None,
+            allowed_failures: int) -> Iterator[tuple[object, str]]:
+    """A distributed.Client on the given scheduler, or on a LocalCluster of `workers`
+    single-threaded processes (on 127.0.0.1, no dashboard) that lives for the block; and a
+    description for progress. `allowed_failures` is how many lost workers a local task
+    survives (an external scheduler keeps its own `distributed.scheduler.allowed-failures`)."""
+    import dask
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        with _client_of(Client, scheduler) as client:
+            yield client, f"scheduler {client.scheduler.address}"
+        return
+    dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures})
+    # A terminal's Ctrl-C reaches the whole foreground group: the spawned workers inherit
+    # SIGINT ignored, so only this process handles it (cancels, then closes the cluster).
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", memory_limit=0,
+                               # The HTTP servers start even without a dashboard, on
+                               # 0.0.0.0:8787 unless told: keep them local, on free ports.
+                               dashboard_address="127.0.0.1:0",
+                               worker_dashboard_address="127.0.0.1:0")
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    try:
+        with Client(cluster, timeout=CONNECT_TIMEOUT) as client:
+            yield client, f"a local cluster of {workers} worker process{'es' * (workers != 1)}"
+    finally:
+        cluster.close()
+
+
+@contextlib.contextmanager
+def _client_of(Client, scheduler: str) -> Iterator[object]:
+    if scheduler.endswith(".json") or os.path.isfile(scheduler):
+        # Client(scheduler_file=...) waits for a missing file forever: check it first.
+        if not os.path.isfile(scheduler):
+            raise IoError(f"clay farm: --scheduler {scheduler}: no such scheduler file (dask "
+                          "scheduler --scheduler-file writes it)",
+                          message=f"--scheduler {scheduler}: no such file")
+        kwargs = {"scheduler_file": scheduler}
+    elif "://" in scheduler or ":" in scheduler:
+        kwargs = {"address": scheduler}
+    else:
+        raise UsageError(f"clay farm: --scheduler {scheduler}: expected an address such as "
+                         "tcp://host:8786 or a scheduler file (.json)",
+                         message=f"--scheduler {scheduler}: not an address or file")
+    try:
+        client = Client(timeout=CONNECT_TIMEOUT, **kwargs)
+    except OSError as e:
+        raise IoError(f"clay farm: --scheduler {scheduler}: cannot reach the scheduler: {e}",
+                      message=f"cannot reach {scheduler}") from None
+    with client:
+        yield client
+
+
+def wait_for_workers(client, timeout: float = CONNECT_TIMEOUT) -> dict:
+    """The scheduler's workers ({address: info}) once at least one has joined."""
+    from distributed.exceptions import WorkerStartTimeoutError  # noqa: F401 (its type)
+
+    try:
+        client.wait_for_workers(1, timeout=timeout)
+    except Exception:
+        raise IoError(f"clay farm: no worker joined the scheduler in {timeout:.0f} s "
+                      "(start some with `dask worker ADDRESS`)",
+                      message="no workers") from None
+    return client.scheduler_info()["workers"]
+
+
+def check_workers(client, program: str) -> tuple[list[str], set[str]]:
+    """Runs `program --version` on every worker. Returns the problems, one line per worker
+    that cannot run it (naming the worker, its host and why), and the versions found."""
+    names = {a: str(w.get("name", a)) for a, w in client.scheduler_info()["workers"].items()}
+    reports = client.run(check_program, program, on_error="return")
+    problems, versions = [], set()
+    for address, r in sorted(reports.items(), key=lambda item: names.get(item[0], item[0])):
+        if isinstance(r, BaseException):
+            problems.append(f"worker {names.get(address, address)} ({address}): the check "
+                            f"failed: {type(r).__name__}: {r}")
+        elif r["error"]:
+            problems.append(f"worker {r['worker']} on {r['host']} ({address}): {r['error']}")
+        else:
+            versions.add(r["version"])
+    return problems, versions
