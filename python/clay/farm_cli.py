@@ -108,7 +108,8 @@ def _interrupt(signum, frame):
 
 
 def run(args: argparse.Namespace) -> int:
-    from .farm_cluster import check_workers, connect, machine_cores, wait_for_workers
+    from .farm_cluster import (check_here, check_workers, connect, machine_cores,
+                                wait_for_workers)
     from .farm_job import run_job
 
     local_clay = os.environ.get("CLAY_BINARY") or shutil.which("clay") or ""
@@ -137,7 +138,10 @@ def run(args: argparse.Namespace) -> int:
             args.threads = max(1, machine_cores() // workers)
         with connect(args.scheduler, workers, args.retries) as (client, where):
             joined = wait_for_workers(client)
-            problems, versions = check_workers(client, plan.program)
+            if args.scheduler is None:
+                problems, versions = check_here(plan.program), set()
+            else:
+                problems, versions = check_workers(client, plan.program)
             if problems:
                 raise Error(f"clay farm: {len(problems)} worker{'s' * (len(problems) != 1)} "
                             f"cannot run {plan.program}:\n  " + "\n  ".join(problems),

@@ -6,7 +6,9 @@ any chunk, that every worker can run the clay binary."""
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
+import shutil
 import signal
 from typing import Iterator
 
@@ -35,13 +37,20 @@ def connect(scheduler: str | None, workers: int | None,
         with _client_of(Client, scheduler) as client:
             yield client, f"scheduler {client.scheduler.address}"
         return
-    dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures})
+    dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures,
+                     # Workers forked from a clean single-threaded server start in a second
+                     # and close at once (spawn: 1.6-1.8 s and 0.6-0.9 s here); forking this
+                     # threaded process itself would be faster still, but not safe.
+                     "distributed.worker.multiprocessing-method": "forkserver"})
     # A terminal's Ctrl-C reaches the whole foreground group: the spawned workers inherit
     # SIGINT ignored, so only this process handles it (cancels, then closes the cluster).
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                host="127.0.0.1", memory_limit=0,
+                               # Its workers' shutdown chatter (heartbeats to a closed
+                               # scheduler) is not the user's business; errors are reported.
+                               silence_logs=logging.CRITICAL,
                                # The HTTP servers start even without a dashboard, on
                                # 0.0.0.0:8787 unless told: keep them local, on free ports.
                                dashboard_address="127.0.0.1:0",
@@ -90,6 +99,15 @@ def wait_for_workers(client, timeout: float = CONNECT_TIMEOUT) -> dict:
                       "(start some with `dask worker ADDRESS`)",
                       message="no workers") from None
     return client.scheduler_info()["workers"]
+
+
+def check_here(program: str) -> list[str]:
+    """The local cluster's check: its workers are this machine, so no need to ask them."""
+    found = program if os.sep in program else shutil.which(program)
+    if found and os.access(found, os.X_OK):
+        return []
+    where = "is not an executable file" if os.sep in program else "is not on PATH"
+    return [f"this machine's workers: {program} {where}"]
 
 
 def check_workers(client, program: str) -> tuple[list[str], set[str]]:

@@ -22,8 +22,8 @@ from .farm_chunks import Chunk
 from .farm_progress import Progress
 from .farm_task import ATTEMPT_TOPIC, FINAL_EXIT_CODES, FRAME_TOPIC, run_chunk
 
-#: Seconds between looks at the tasks (and status updates).
-POLL_SECONDS = 0.2
+#: Seconds at most between looks at the tasks (and status updates).
+POLL_SECONDS = 0.5
 #: Seconds the workers get to stop cancelled chunks before the job returns.
 CANCEL_GRACE = 1.5
 
@@ -79,7 +79,7 @@ class _Job:
                                   self.client.scheduler_info()["workers"].values()))
             while todo and len(self.inflight) < capacity:
                 self.submit(todo.popleft())
-            time.sleep(POLL_SECONDS)
+            self.wait()
             self.drain()
             for future in [f for f in self.inflight if f.done()]:
                 chunk = self.inflight.pop(future)
@@ -91,6 +91,16 @@ class _Job:
                 if again:
                     todo.appendleft(chunk)
             self.progress.tick()
+
+    def wait(self) -> None:
+        """Returns when a task finishes, or after POLL_SECONDS for a status update: the
+        next chunk goes out at once, with no idle poll interval on the worker."""
+        from distributed import wait
+
+        try:
+            wait(list(self.inflight), timeout=POLL_SECONDS, return_when="FIRST_COMPLETED")
+        except TimeoutError:
+            pass
 
     def submit(self, chunk: Chunk) -> None:
         self.tries[chunk] += 1
