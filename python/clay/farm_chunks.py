@@ -12,8 +12,9 @@ from dataclasses import dataclass
 
 from .errors import UsageError
 
-#: Chunk size when --chunk is not given; docs/farm.md "Chunk size" measures why.
-DEFAULT_CHUNK = 8
+#: The most frames a chunk has when --chunk is not given; docs/farm.md "Chunk size"
+#: measures why.
+MAX_CHUNK = 8
 
 #: What `clay farm map` replaces in each word of COMMAND, per chunk.
 PLACEHOLDERS = {
@@ -65,6 +66,14 @@ def split(frames: Chunk, size: int) -> list[Chunk]:
                          message=f"--chunk {size}: expected ≥ 1")
     return [Chunk(a, min(a + size - 1, frames.last))
             for a in range(frames.first, frames.last + 1, size)]
+
+
+def default_chunk(frames: int, slots: int, most: int = MAX_CHUNK) -> int:
+    """The chunk size for `frames` frames over `slots` worker threads: at most `most`
+    frames, in the fewest rounds of chunks that keep every slot busy to the end (500 frames,
+    50 slots: 2 rounds of chunks of 5, not 63 chunks of 8 with a last round on 13)."""
+    rounds = -(-frames // (max(1, slots) * most))
+    return max(1, -(-frames // (max(1, slots) * rounds)))
 
 
 def has_placeholder(words: list[str]) -> bool:

@@ -14,7 +14,7 @@ import traceback
 
 from . import farm_bake, farm_map
 from .errors import Error, UsageError
-from .farm_chunks import DEFAULT_CHUNK, Chunk, split
+from .farm_chunks import MAX_CHUNK, Chunk, default_chunk, split
 from .farm_progress import Progress
 
 DESCRIPTION = (
@@ -67,10 +67,12 @@ def add_cluster_arguments(p: argparse.ArgumentParser) -> None:
                        help="Without --scheduler: a local cluster of K worker processes "
                             "(default: one per core of this machine), each chunk's clay "
                             "limited to cores/K threads unless --threads says otherwise")
-    g.add_argument("--chunk", type=int, default=DEFAULT_CHUNK, metavar="N",
-                   help=f"Frames per chunk (default {DEFAULT_CHUNK}): each bake chunk starts "
-                        "with a full sample; longer chunks waste less on that, shorter "
-                        "ones spread over more workers (docs/farm.md measures it)")
+    g.add_argument("--chunk", type=int, metavar="N",
+                   help=f"Frames per chunk (default: at most {MAX_CHUNK}, in the fewest equal "
+                        "rounds over the workers' threads, e.g. 500 frames on 50 workers: "
+                        "chunks of 5). Each bake chunk starts with a full sample and a clay "
+                        "process: longer chunks waste less on that, shorter ones spread over "
+                        "more workers (docs/farm.md measures it)")
     g.add_argument("--retries", type=int, default=3, metavar="N",
                    help="Times a chunk is run again after a failure that may pass (its worker "
                         "lost more often than the scheduler's allowed-failures, a file error, "
@@ -108,58 +110,72 @@ def _interrupt(signum, frame):
 
 
 def run(args: argparse.Namespace) -> int:
-    from .farm_cluster import (check_here, check_workers, connect, machine_cores,
-                                wait_for_workers)
-    from .farm_job import run_job
+    plan = _plan(args)
+    progress = Progress(args.verb, set(plan.frames.numbers()), 0, quiet=args.quiet)
+    numbers = [plan.number(f) for f in plan.frames.numbers()]
+    result = None
+    if plan.outputs is None or plan.outputs.missing(numbers):
+        plan.prepare()
+        for note in plan.notes:
+            progress.message(note)
+        result = _run_on_cluster(args, plan, progress)
+        if plan.outputs is not None:
+            removed = plan.outputs.remove_temporaries(numbers)
+            if removed:
+                progress.message(f"removed {len(removed)} unfinished temporar"
+                                 f"{'ies' if len(removed) != 1 else 'y'} left by lost workers")
+    else:
+        for f in plan.frames.numbers():
+            progress.frame(f, True, "")
+        progress.message("every frame's file exists: nothing to run", detail=True)
+    return _conclude(plan, result, progress, args.verb)
 
+
+def _plan(args: argparse.Namespace):
     local_clay = os.environ.get("CLAY_BINARY") or shutil.which("clay") or ""
     clay = args.clay or local_clay
     if not clay:
         raise UsageError("clay farm: no clay binary: run it as `clay farm`, put clay on PATH "
                          "or give --clay PATH", message="no clay binary")
+    for option in ("workers", "chunk"):
+        value = getattr(args, option)
+        if value is not None and value < 1:
+            raise UsageError(f"clay farm: --{option} {value}: expected at least 1",
+                             message=f"--{option} < 1")
     if args.verb == "bake":
-        plan = farm_bake.plan(args, clay, local_clay or clay)
-    else:
-        plan = farm_map.plan(args, clay)
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"clay farm: --workers {args.workers}: expected at least 1",
-                         message="--workers < 1")
-    chunks = split(plan.frames, args.chunk)
-    progress = Progress(args.verb, set(plan.frames.numbers()), len(chunks), quiet=args.quiet)
-    chunks = _still_to_run(plan, chunks, progress)
-    if chunks:
-        plan.prepare()
-    for note in plan.notes:
-        progress.message(note)
-    result = None
-    if chunks:
-        workers = args.workers or machine_cores()
-        if args.verb == "bake" and args.scheduler is None and getattr(args, "threads", None) is None:
-            args.threads = max(1, machine_cores() // workers)
-        with connect(args.scheduler, workers, args.retries) as (client, where):
-            joined = wait_for_workers(client)
-            if args.scheduler is None:
-                problems, versions = check_here(plan.program), set()
-            else:
-                problems, versions = check_workers(client, plan.program)
-            if problems:
-                raise Error(f"clay farm: {len(problems)} worker{'s' * (len(problems) != 1)} "
-                            f"cannot run {plan.program}:\n  " + "\n  ".join(problems),
-                            exit_code=3)
-            if len(versions) > 1:
-                progress.message("warning: the workers run different clay versions: "
-                                 + ", ".join(sorted(versions)))
-            progress.message(f"{len(chunks)} chunk{'s' * (len(chunks) != 1)} of up to "
-                             f"{args.chunk} frames on {where}, {len(joined)} worker"
-                             f"{'s' * (len(joined) != 1)}", detail=True)
-            result = run_job(client, chunks, plan.command_for, progress, args.retries,
-                             os.getcwd())
-        if plan.outputs is not None:
-            removed = plan.outputs.remove_temporaries(plan.number(f) for f in plan.frames.numbers())
-            if removed:
-                progress.message(f"removed {len(removed)} unfinished temporar"
-                                 f"{'ies' if len(removed) != 1 else 'y'} left by lost workers")
-    return _conclude(plan, result, progress, args.verb)
+        return farm_bake.plan(args, clay, local_clay or clay)
+    return farm_map.plan(args, clay)
+
+
+def _run_on_cluster(args: argparse.Namespace, plan, progress: Progress):
+    from .farm_cluster import (check_here, check_workers, connect, machine_cores,
+                                wait_for_workers)
+    from .farm_job import run_job
+
+    workers = args.workers or machine_cores()
+    if args.verb == "bake" and args.scheduler is None and getattr(args, "threads", None) is None:
+        args.threads = max(1, machine_cores() // workers)
+    with connect(args.scheduler, workers, args.retries) as (client, where):
+        joined = wait_for_workers(client)
+        if args.scheduler is None:
+            problems, versions = check_here(plan.program), set()
+        else:
+            problems, versions = check_workers(client, plan.program)
+        if problems:
+            raise Error(f"clay farm: {len(problems)} worker{'s' * (len(problems) != 1)} "
+                        f"cannot run {plan.program}:\n  " + "\n  ".join(problems),
+                        exit_code=3)
+        if len(versions) > 1:
+            progress.message("warning: the workers run different clay versions: "
+                             + ", ".join(sorted(versions)))
+        slots = sum(w["nthreads"] for w in joined.values())
+        size = args.chunk or default_chunk(plan.frames.count, slots)
+        chunks = _still_to_run(plan, split(plan.frames, size), progress)
+        progress.chunks = len(chunks)
+        progress.message(f"{len(chunks)} chunk{'s' * (len(chunks) != 1)} of up to {size} "
+                         f"frames on {where}, {len(joined)} worker{'s' * (len(joined) != 1)}",
+                         detail=True)
+        return run_job(client, chunks, plan.command_for, progress, args.retries, os.getcwd())
 
 
 def _still_to_run(plan, chunks: list[Chunk], progress: Progress) -> list[Chunk]:

@@ -269,3 +269,12 @@ def test_command_line_errors(reference, tmp_path):
                    "--grids", "--threads", "--frame-offset"):
         assert option in done.stdout, option
     assert "{frames}" in farm("map", "--help").stdout
+
+
+def test_the_default_chunk_fills_every_worker_to_the_end():
+    from clay.farm_chunks import Chunk, default_chunk, split
+    assert default_chunk(24, 1) == 8       # three chunks of the most, 8
+    assert default_chunk(24, 2) == 6       # two rounds of 2 chunks, not 8 8 8
+    assert default_chunk(500, 50) == 5     # 100 chunks: 2 full rounds, not 63 of 8
+    assert default_chunk(12, 16) == 1      # more threads than frames: a frame each
+    assert split(Chunk(3, 12), 4) == [Chunk(3, 6), Chunk(7, 10), Chunk(11, 12)]
