@@ -51,7 +51,8 @@ std::string versionText() {
 constexpr const char* kExternalHelp =
     "External subcommands: `clay NAME ...` runs clay-NAME when NAME is none of the above,\n"
     "found beside clay, in the repository's .venv/bin or on PATH. Clay's own:\n"
-    "  usd PATTERN -o STAGE.usda   a USD stage of baked frames (docs/pipeline.md)";
+    "  usd PATTERN -o STAGE.usda   a USD stage of baked frames (docs/pipeline.md)\n"
+    "  farm bake|map ...           frames in chunks on a Dask cluster (docs/farm.md)";
 
 void report(const RunHooks& hooks, RunError error) {
   if (hooks.error) {

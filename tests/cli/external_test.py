@@ -57,6 +57,7 @@ class ExternalSubcommands(Case):
         r = self.ok("--help")
         self.assertIn("External subcommands", r.stdout)
         self.assertIn("usd PATTERN -o STAGE", r.stdout)
+        self.assertIn("farm bake|map", r.stdout)
 
 
 if __name__ == "__main__":
