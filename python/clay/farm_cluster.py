@@ -90,8 +90,6 @@ def _client_of(Client, scheduler: str) -> Iterator[object]:
 
 def wait_for_workers(client, timeout: float = CONNECT_TIMEOUT) -> dict:
     """The scheduler's workers ({address: info}) once at least one has joined."""
-    from distributed.exceptions import WorkerStartTimeoutError  # noqa: F401 (its type)
-
     try:
         client.wait_for_workers(1, timeout=timeout)
     except Exception:

@@ -5,7 +5,6 @@ UUID) and, read back by pyopenvdb, value for value; a worker SIGKILLed mid-chunk
 bad input leave only whole frames; a rerun resumes; `clay farm map` meshes equal `clay mesh`."""
 
 import os
-import shutil
 import signal
 import subprocess
 import time
