@@ -1,5 +1,5 @@
 // The motion of a scene at one frame, as a velocity field per primitive: what the `vel`
-// grid and mesh velocities are weighted from (docs/baking.md, decision 44).
+// grid and mesh velocities are weighted from (docs/baking.md, decision 52).
 //
 // Near primitive i of component C the velocity is v_i(P) = w_i + A_C (P - o_C): each
 // component moves as a best-fitting rigid motion (its linear part A_C about its centre o_C)

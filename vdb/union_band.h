@@ -1,6 +1,6 @@
 // Stage 3 of a frame (vdb/frame_sampler.h): from the union field U (F_W plus the blending
 // term, vdb/voxel_combine.h) at a voxel and its six neighbours, the narrow-band level set
-// `surface`, the fog `density`, and where `vel` is active (decision 43).
+// `surface`, the fog `density`, and where `vel` is active (decisions 51 and 53).
 //
 // The level set is U's first-order distance estimate phi = (iso - U) / |grad U|, the
 // gradient by central differences on the lattice, clamped to the band [-w, w] (w = half
