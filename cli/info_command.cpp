@@ -66,6 +66,14 @@ void printText(const Scene& scene, const std::string& file) {
           scene.components[e.link].name, vec(e.displacement));
     }
   }
+  if (scene.contact != ContactOptions{}) {
+    std::cout << fmt::format(
+        "\ncontact {}{}\n",
+        scene.contact.rule == ContactRule::Max ? "max (the largest unblendable field)"
+                                               : "sum (the thesis's collision term)",
+        scene.contact.smooth > 0 ? fmt::format(", rims blended over {:g}", scene.contact.smooth)
+                                 : std::string());
+  }
   const auto pairs = scene.blending.pairs();
   std::cout << fmt::format("\nblendable pairs ({}; every other pair is unblendable):\n",
                            pairs.size());

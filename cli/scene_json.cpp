@@ -45,10 +45,16 @@ json sceneJson(const Scene& scene) {
                      scene.components[b].name});
   }
   const Aabb box = scene.influenceBounds();
-  return {{"iso", scene.iso},
-          {"objects", objects},
-          {"blendable", pairs},
-          {"bounds", {{"min", vecJson(box.min)}, {"max", vecJson(box.max)}}}};
+  json out = {{"iso", scene.iso},
+              {"objects", objects},
+              {"blendable", pairs},
+              {"bounds", {{"min", vecJson(box.min)}, {"max", vecJson(box.max)}}}};
+  // Only where the script chose a contact rule, so the thesis's scripts print as before.
+  if (scene.contact != ContactOptions{}) {
+    out["contact"] = {{"rule", scene.contact.rule == ContactRule::Max ? "max" : "sum"},
+                      {"smooth", scene.contact.smooth}};
+  }
+  return out;
 }
 
 json sampleJson(const Scene& scene, const Vec3& p, const FieldSample& s) {

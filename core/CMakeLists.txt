@@ -12,6 +12,7 @@ add_library(clay_core STATIC
   plane_section.cpp
   potential.cpp
   primitive.cpp
+  rim_blend.cpp
   scene.cpp
   scene_builder.cpp
   script_lexer.cpp

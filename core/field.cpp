@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/rim_blend.h"
+
 namespace clay {
 namespace {
 
@@ -37,11 +39,60 @@ inline bool beats(const ComponentTerm& a, const ComponentTerm& b) {
   return a.f > b.f || (a.f == b.f && a.component < b.component);
 }
 
+// Whether terms[b] counts in the blending term of the components it blends with: always
+// under the naive rule; under the conditional rule of 3.3.2 when it beats every influencing
+// component unblendable with it. (It does not depend on which component wins.)
+bool countsInBlendingTerm(const ComponentTerm* terms, size_t n, size_t b,
+                          const BlendingGraph& blending, BlendingRule rule) {
+  if (rule != BlendingRule::Conditional) return true;
+  const int bc = terms[b].component;
+  for (size_t u = 0; u < n; ++u) {
+    if (u == b || blending.blendable(bc, terms[u].component)) continue;
+    if (!beats(terms[b], terms[u])) return false;
+  }
+  return true;
+}
+
+// Adds the rim blend of `contact ... smooth R` (core/rim_blend.h) to `out`: each term's
+// deformed field outside collisions, Phi = F_C + its blending term, feeds it.
+template <bool WithGradient>
+void addRimBlend(FieldSample& out, const ComponentTerm* terms, size_t n,
+                 const BlendingGraph& blending, double iso, BlendingRule rule, double range) {
+  constexpr size_t kInline = 16;
+  RimSide inlineSides[kInline];
+  char inlineCounts[kInline];
+  std::vector<RimSide> heapSides;
+  std::vector<char> heapCounts;
+  RimSide* sides = inlineSides;
+  char* counts = inlineCounts;
+  if (n > kInline) {
+    heapSides.resize(n);
+    heapCounts.resize(n);
+    sides = heapSides.data();
+    counts = heapCounts.data();
+  }
+  for (size_t b = 0; b < n; ++b) counts[b] = countsInBlendingTerm(terms, n, b, blending, rule);
+  for (size_t k = 0; k < n; ++k) {
+    sides[k] = {terms[k].f, terms[k].g};
+    for (size_t b = 0; b < n; ++b) {
+      if (b == k || !counts[b] || !blending.blendable(terms[k].component, terms[b].component)) {
+        continue;
+      }
+      sides[k].phi += terms[b].f;
+      sides[k].gradient += terms[b].g;
+    }
+  }
+  const RimBlend r = rimBlend(terms, sides, n, blending, iso, range);
+  out.value += r.value;
+  out.rimBlend = r.value;
+  if constexpr (WithGradient) out.gradient += r.gradient;
+}
+
 }  // namespace
 
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
-                         double iso, BlendingRule rule) {
+                         double iso, BlendingRule rule, const ContactOptions& contact) {
   FieldSample out;
   if (n == 0) return out;
   size_t w = 0;
@@ -58,23 +109,26 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   double collisionTerm = 0.0;
   Vec3 collisionGradient = Vec3::Zero();
   bool collides = false;
+  const bool largestOnly = contact.rule == ContactRule::Max;
+  const ComponentTerm* largest = nullptr;
   for (size_t b = 0; b < n; ++b) {
     if (b == w) continue;
     const int bc = terms[b].component;
     if (!blending.blendable(wc, bc)) {
-      collisionTerm += terms[b].f;
-      if constexpr (WithGradient) collisionGradient += terms[b].g;
+      // The collision term: the sum of the unblendable fields (3.3.2), or under `contact
+      // max` only the largest (ties to the lower index, as for the winner).
+      if (!largestOnly) {
+        collisionTerm += terms[b].f;
+        if constexpr (WithGradient) collisionGradient += terms[b].g;
+      } else if (!largest || beats(terms[b], *largest)) {
+        largest = &terms[b];
+        collisionTerm = terms[b].f;
+        if constexpr (WithGradient) collisionGradient = terms[b].g;
+      }
       if (terms[b].f >= iso) collides = true;
       continue;
     }
-    bool counts = true;
-    if (rule == BlendingRule::Conditional) {
-      for (size_t u = 0; u < n && counts; ++u) {
-        if (u == b || blending.blendable(bc, terms[u].component)) continue;
-        if (!beats(terms[b], terms[u])) counts = false;
-      }
-    }
-    if (counts) {
+    if (countsInBlendingTerm(terms, n, b, blending, rule)) {
       out.value += terms[b].f;
       if constexpr (WithGradient) out.gradient += terms[b].g;
     }
@@ -83,13 +137,16 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
     out.value += iso - collisionTerm;
     if constexpr (WithGradient) out.gradient -= collisionGradient;
   }
+  if (contact.smooth > 0.0 && n > 1) {
+    addRimBlend<WithGradient>(out, terms, n, blending, iso, rule, contact.smooth);
+  }
   return out;
 }
 
 template FieldSample combineTerms<false>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                         BlendingRule);
+                                         BlendingRule, const ContactOptions&);
 template FieldSample combineTerms<true>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                        BlendingRule);
+                                        BlendingRule, const ContactOptions&);
 
 std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours) {
   double weight = 0.0;
@@ -110,7 +167,7 @@ std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec
 }
 
 SceneField::SceneField(const Scene& scene, FieldOptions options)
-    : iso_(scene.iso), options_(options), blending_(scene.blending) {
+    : iso_(scene.iso), options_(options), contact_(scene.contact), blending_(scene.blending) {
   prims_.reserve(scene.primitives.size());
   std::vector<Aabb> boxes;
   boxes.reserve(scene.primitives.size());
@@ -137,6 +194,8 @@ void SceneField::forEachInfluence(const Vec3& p, F&& f) const {
 template <bool WithGradient>
 FieldSample SceneField::evaluate(const Vec3& p) const {
   Entries e;
+  // The rim blend needs the components' gradients even for a value.
+  const bool gradients = WithGradient || contact_.smooth > 0.0;
   // Cell lists are in increasing primitive order and primitives are grouped by component,
   // so each component's primitives arrive consecutively.
   forEachInfluence(p, [&](const PackedPrimitive& q, double r2, const Vec3& delta) {
@@ -145,10 +204,10 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
     if (e.empty() || e.back().component != q.component) e.push(q.component);
     ComponentTerm& cur = e.back();
     cur.f += f;
-    if constexpr (WithGradient) cur.g += slope * delta;
+    if (gradients) cur.g += slope * delta;
   });
 
-  return combineTerms<WithGradient>(e.begin(), e.size(), blending_, iso_, options_.rule);
+  return combineTerms<WithGradient>(e.begin(), e.size(), blending_, iso_, options_.rule, contact_);
 }
 
 double SceneField::value(const Vec3& p) const {
@@ -156,7 +215,31 @@ double SceneField::value(const Vec3& p) const {
 }
 
 FieldSample SceneField::sample(const Vec3& p) const {
-  return evaluate<true>(p);
+  FieldSample s = evaluate<true>(p);
+  if (s.rimBlend > 0.0) {
+    // The blend's range k = R |grad Phi| varies, and its derivative needs second derivatives
+    // of F: differentiate the blended field itself. At a step of 1e-6 R rounding (1e-16 F
+    // over the step) and truncation (the step squared times third derivatives) both stay
+    // far below 1e-8 of the gradient.
+    const double step = 1e-6 * contact_.smooth;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 d = Vec3::Zero();
+      d[a] = step;
+      s.gradient[a] = (value(p + d) - value(p - d)) / (2.0 * step);
+    }
+  }
+  return s;
+}
+
+void SceneField::addGradients(const Vec3& p, ComponentTerm* terms, size_t n) const {
+  size_t k = 0;
+  forEachInfluence(p, [&](const PackedPrimitive& q, double r2, const Vec3& delta) {
+    while (k < n && terms[k].component < q.component) ++k;
+    if (k == n || terms[k].component != q.component) return;
+    double f, slope;
+    q.potential.evaluateSquared(r2, f, slope);
+    terms[k].g += slope * delta;
+  });
 }
 
 std::vector<ComponentTerm> SceneField::componentValues(const Vec3& p) const {

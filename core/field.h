@@ -9,8 +9,9 @@
 //   - the blending term sums F_B over the influencing B in B(W) that beat every influencing
 //     component unblendable with B;
 //   - if F_W >= Iso and some influencing U in U(W) has F_U >= Iso, the collision term
-//     F_U(W) (the sum over all influencing unblendable components) is subtracted and Iso
-//     added;
+//     F_U(W) (the sum over all influencing unblendable components; under `contact max` only
+//     the largest of them, core/contact.h) is subtracted and Iso added;
+//   - under `contact ... smooth R` the rim blend of core/rim_blend.h is added;
 //   - the scene field is F_Wdef(P), and the component at P is W.
 // Ties (equal fields, a set of measure zero) go to the lower component index, both for the
 // winner and in the blending term's comparison, so exactly one of two tied components is
@@ -21,6 +22,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/contact.h"
 #include "core/math.h"
 #include "core/packed_primitive.h"
 #include "core/potential.h"
@@ -45,6 +47,8 @@ struct FieldSample {
   double value = 0.0;            ///< F_Wdef(P); 0 outside every maximal influence area.
   int component = -1;            ///< W, or -1 when no component has a positive field at P.
   Vec3 gradient = Vec3::Zero();  ///< Analytic gradient of the winner's deformed field.
+  /// The part of `value` the rim blend added (`contact ... smooth R`; 0 elsewhere).
+  double rimBlend = 0.0;
 };
 
 /// F_C, C's undeformed field, and its gradient at a point, for one component C influencing
@@ -58,10 +62,12 @@ struct ComponentTerm {
 /// The ABC combination above, from the undeformed fields of the n components that influence
 /// a point, in increasing component order (n may be 0). The one place the rule lives: the
 /// SceneField and the grid sampler (which sums F_C its own way) both call it. The gradient
-/// is filled only when WithGradient. Precondition: component indices < blending.size().
+/// is filled only when WithGradient. `contact` is the scene's contact rule (Scene::contact).
+/// Preconditions: component indices < blending.size(); when contact.smooth > 0 the terms'
+/// g are filled whatever WithGradient is (the rim blend's range is a distance).
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
-                         double iso, BlendingRule rule);
+                         double iso, BlendingRule rule, const ContactOptions& contact = {});
 
 /// The colour at a point with these terms (as combineTerms takes them): the mean of the
 /// colours of the components whose F_C > 0, weighted by F_C; a lone such component's own
@@ -78,11 +84,18 @@ class SceneField {
 
   /// The scene field at p (world coordinates).
   double value(const Vec3& p) const;
-  /// Value, winning component and gradient at p.
+  /// Value, winning component and gradient at p. Where the rim blend acts the gradient is
+  /// the central difference of value() (the blend's range depends on |grad F_C|).
   FieldSample sample(const Vec3& p) const;
   /// F_C(p) of every component influencing p, in component order (gradients left zero).
   std::vector<ComponentTerm> componentValues(const Vec3& p) const;
+  /// Adds to each of the n terms' g the gradient of its component's field at p (world
+  /// coordinates), from the primitives influencing p. Precondition: terms in increasing
+  /// component order.
+  void addGradients(const Vec3& p, ComponentTerm* terms, size_t n) const;
   FieldOptions options() const { return options_; }
+  /// The scene's contact rule, as the field applies it.
+  const ContactOptions& contact() const { return contact_; }
 
   double iso() const { return iso_; }
   size_t componentCount() const { return blending_.size(); }
@@ -99,6 +112,7 @@ class SceneField {
 
   double iso_;
   FieldOptions options_;
+  ContactOptions contact_;
   BlendingGraph blending_;
   std::vector<PackedPrimitive> prims_;
   UniformGrid index_;

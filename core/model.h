@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/colour.h"
+#include "core/contact.h"
 #include "core/math.h"
 #include "core/primitive.h"
 #include "core/source.h"
@@ -90,6 +91,8 @@ struct ModelDef {
   std::string file;  ///< Where the script came from, for diagnostics and metadata.
   double iso = 0.0;
   SourceLocation isoLocation;
+  ContactOptions contact;                      ///< `contact sum|max [smooth R]`.
+  std::optional<SourceLocation> contactLocation;  ///< Where it was given, if it was.
   std::vector<ObjectDef> objects;
 };
 

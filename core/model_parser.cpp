@@ -11,7 +11,7 @@
 namespace clay {
 namespace {
 
-const std::vector<std::string> kTopKeywords = {"iso", "object"};
+const std::vector<std::string> kTopKeywords = {"iso", "contact", "object"};
 const std::vector<std::string> kObjectKeywords = {"component", "joint",     "anchor",
                                                   "skin",      "blendable", "end"};
 const std::vector<std::string> kComponentKeywords = {
@@ -41,7 +41,7 @@ std::string keywordList(const std::vector<std::string>& words) {
 // next statement instead of swallowing it.
 const std::vector<std::string> kReserved = {"iso",    "object",  "component", "joint",
                                             "anchor", "skin",    "blendable", "end",
-                                            "point",  "segment", "blend"};
+                                            "point",  "segment", "blend",     "contact"};
 
 class ModelParser {
  public:
@@ -66,6 +66,8 @@ class ModelParser {
         }
         model.isoLocation = kw.location;
         haveIso = true;
+      } else if (ts_.atWord("contact")) {
+        contact(model);
       } else if (ts_.atWord("object")) {
         if (!haveIso) {
           ts_.fail(t, "expected `iso VALUE` (the scene's isovalue) before the first object");
@@ -87,6 +89,36 @@ class ModelParser {
     if (t.kind == TokenKind::Word) hint = didYouMean(t.text, expected);
     ts_.fail(t, fmt::format("expected {} {}, found {}{}", keywordList(expected), where, describe(t),
                             hint));
+  }
+
+  // `contact sum|max [smooth R]`, once, at the top level (core/contact.h).
+  void contact(ModelDef& model) {
+    Token kw = ts_.take();
+    if (model.contactLocation) {
+      ts_.fail(kw, fmt::format("the contact rule is already set at line {}",
+                               model.contactLocation->line));
+    }
+    const Token& how = ts_.peek();
+    if (ts_.acceptWord("sum")) {
+      model.contact.rule = ContactRule::Sum;
+    } else if (ts_.acceptWord("max")) {
+      model.contact.rule = ContactRule::Max;
+    } else {
+      std::string hint;
+      if (how.kind == TokenKind::Word) hint = didYouMean(how.text, {"sum", "max"});
+      ts_.fail(how, fmt::format("expected `sum` (the thesis's collision term) or `max` (the "
+                                "largest unblendable field only) after `contact`, found {}{}",
+                                describe(how), hint));
+    }
+    if (ts_.acceptWord("smooth")) {
+      SourceLocation where;
+      const double r = ts_.expectNumber("the range R of the rim blend after `smooth`", &where);
+      if (!(r > 0.0) || !std::isfinite(r)) {
+        ts_.fail(where, fmt::format("the range of the rim blend must be positive, got {}", r));
+      }
+      model.contact.smooth = r;
+    }
+    model.contactLocation = kw.location;
   }
 
   std::optional<Colour> colour() {

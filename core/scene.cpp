@@ -48,6 +48,10 @@ void Scene::validate() const {
   if (!std::isfinite(iso) || iso <= 0.0) {
     throw ModelError(fmt::format("isovalue must be a positive number, got {}", iso));
   }
+  if (!std::isfinite(contact.smooth) || contact.smooth < 0.0) {
+    throw ModelError(
+        fmt::format("the contact blend's range must be >= 0 and finite, got {}", contact.smooth));
+  }
   if (blending.size() != components.size()) {
     throw ModelError(fmt::format("blending graph has {} components, scene has {}", blending.size(),
                                  components.size()));

@@ -10,6 +10,7 @@
 
 #include "core/blending.h"
 #include "core/colour.h"
+#include "core/contact.h"
 #include "core/math.h"
 #include "core/primitive.h"
 
@@ -68,6 +69,8 @@ class Scene {
   /// The same primitives in world coordinates.
   std::vector<Primitive> primitives;
   BlendingGraph blending;
+  /// How unblendable components meet (`contact` in the script; the thesis's rule by default).
+  ContactOptions contact;
   std::vector<SceneSkin> skins;
   /// The script the scene came from ("" when assembled by code).
   std::string sourceFile;
@@ -83,8 +86,9 @@ class Scene {
   /// Every component's colour as linear RGB, in order (as blendColours takes them).
   std::vector<Vec3> componentColours() const;
 
-  /// Checks the invariants the field relies on: iso > 0 and finite, primitives grouped by
-  /// component, every primitive evaluable, blending graph sized to the components.
+  /// Checks the invariants the field relies on: iso > 0 and finite, a contact range >= 0
+  /// and finite, primitives grouped by component, every primitive evaluable, blending graph
+  /// sized to the components.
   /// Throws ModelError naming the offending primitive ("Dancer/head primitive 2: ...").
   void validate() const;
 

@@ -18,6 +18,7 @@ class SceneBuilder {
 
   Scene run() {
     scene_.iso = model_.iso;
+    scene_.contact = model_.contact;
     scene_.sourceFile = model_.file;
     std::map<std::string, SourceLocation> objectNames;
     objects_.resize(model_.objects.size());

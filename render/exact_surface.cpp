@@ -93,6 +93,18 @@ struct ExactSurface::Impl {
   double polynomialPiece(const Ray& ray, Scratch& scratch, double ta, double tb, bool inside) const;
   double sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active, double ta, double tb,
                       bool inside) const;
+  /// Whether two of the open influences' components are unblendable.
+  bool unblendablePair(const std::vector<std::uint32_t>& open,
+                       const std::vector<RayInfluence>& influences) const {
+    for (size_t a = 0; a < open.size(); ++a) {
+      const int ca = prims[influences[open[a]].prim].component;
+      for (size_t b = a + 1; b < open.size(); ++b) {
+        const int cb = prims[influences[open[b]].prim].component;
+        if (ca != cb && !field.blending().blendable(ca, cb)) return true;
+      }
+    }
+    return false;
+  }
   bool insideAt(const Ray& ray, double t) const {
     return field.value(ray.origin + t * ray.direction) >= field.iso();
   }
@@ -180,6 +192,9 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
     open.erase(std::remove_if(open.begin(), open.end(),
                               [&](std::uint32_t i) { return !(tm < influences[i].t1); }),
                open.end());
+    // The rim blend of `contact ... smooth R` is neither bounded by the terms nor
+    // polynomial: pieces where two unblendable components act are sampled.
+    const bool blended = field.contact().smooth > 0 && unblendablePair(open, influences);
     double bound = 0;
     for (const std::uint32_t i : open) {
       bound += fieldBound(influences[i], prims[influences[i].prim], ta, tb);
@@ -187,12 +202,12 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
     // The ABC field is at most the sum of its positive terms (combineTerms: the collision
     // term only lowers it), so a piece bounded below iso holds no surface: most of a ray's
     // pieces are settled here, before any polynomial is built. The margin covers rounding.
-    if (open.empty() || bound < iso * (1 - 1e-12)) {
+    if (open.empty() || (!blended && bound < iso * (1 - 1e-12))) {
       if (inside) return ta;
       continue;
     }
     active.clear();
-    bool polynomial = true;
+    bool polynomial = !blended;
     for (const std::uint32_t i : open) {
       active.push_back(influences[i]);
       polynomial = polynomial && prims[influences[i].prim].polynomial;
@@ -275,7 +290,8 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, dou
                           coefficient(polys[c], 3 * chunk + 2));
       }
       const FieldSample s =
-          combineTerms<true>(terms.data(), n, field.blending(), iso, field.options().rule);
+          combineTerms<true>(terms.data(), n, field.blending(), iso, field.options().rule,
+                             field.contact());
       for (int j = 0; j < 3 && 3 * chunk + j <= kMaxPolynomialDegree; ++j) {
         g.c[static_cast<size_t>(3 * chunk + j)] = s.gradient[j];
       }

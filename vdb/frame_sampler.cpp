@@ -64,6 +64,7 @@ std::optional<std::string> FrameSampler::structuralChange(const Scene& scene) co
     }
   }
   if (!(scene.blending == blending_)) return "the blending graph changed";
+  if (scene.contact != contact_) return "the contact rule changed";
   if (fractionBitsOf(scene) != sums_->fractionBits()) {
     return "strengths changed the fixed-point scale";
   }
@@ -74,6 +75,11 @@ void FrameSampler::remember(const Scene& scene) {
   sampled_ = true;
   iso_ = scene.iso;
   blending_ = scene.blending;
+  contact_ = scene.contact;
+  // The rim blend's range is a distance, so it needs the components' gradients, which the
+  // sums do not hold: they come from the primitives, at the voxels that need them.
+  gradientField_.reset();
+  if (contact_.smooth > 0.0) gradientField_ = std::make_unique<SceneField>(scene);
   names_ = scene.componentNames();
   colours_.clear();
   colourValues_.clear();
@@ -267,15 +273,21 @@ std::uint64_t FrameSampler::combineLeaf(const DirtyLeaf& dirty, const LeafTarget
       ComponentTerm& term = scratch.terms[start[it.pos()]++];
       term.component = scratch.owners[k];
       term.f = sums_->toField(fixedSum(acc[it.pos()]));
+      if (gradientField_) term.g = Vec3::Zero();
     }
   }
   // 4. The ABC value, winner and colour of each voxel; start[n] now ends voxel n's terms,
   // which begin where voxel n - 1's end.
   for (auto it = todo.beginOn(); it; ++it) {
     const openvdb::Index n = it.pos();
-    const ComponentTerm* first = scratch.terms.data() + (n == 0 ? 0 : start[n - 1]);
+    ComponentTerm* first = scratch.terms.data() + (n == 0 ? 0 : start[n - 1]);
     const size_t count = start[n] - (n == 0 ? 0 : start[n - 1]);
-    const FieldSample s = combineTerms<false>(first, count, blending_, iso_, options_.rule);
+    if (gradientField_ && count > 1) {
+      const Coord c = o + SumLeaf::offsetToLocalCoord(n);
+      gradientField_->addGradients(Vec3(c.x() * h, c.y() * h, c.z() * h), first, count);
+    }
+    const FieldSample s =
+        combineTerms<false>(first, count, blending_, iso_, options_.rule, contact_);
     density[n] = static_cast<float>(s.value);
     component[n] = s.component;
     const auto mix = blendColours(first, count, colourValues_.data());

@@ -53,7 +53,8 @@ class FrameSampler {
   /// Brings the grids to `scene`. Only voxels in the union of the old and new areas of
   /// influence of the primitives that differ from the previous frame are re-evaluated
   /// (primitives are matched by component and rank within it). A different component
-  /// list, blending graph, isovalue or colours, or the first call, resamples everything.
+  /// list, blending graph, contact rule, isovalue or colours, or the first call, resamples
+  /// everything.
   /// The result equals sampleFull(scene) bit for bit.
   SampleStats update(const Scene& scene);
 
@@ -89,6 +90,8 @@ class FrameSampler {
   bool sampled_ = false;
   double iso_ = 0.0;
   BlendingGraph blending_;
+  ContactOptions contact_;
+  std::unique_ptr<SceneField> gradientField_;  // under `contact ... smooth R` only
   std::vector<std::string> names_;
   std::vector<openvdb::Vec3s> colours_;
   std::vector<Vec3> colourValues_;  // colours_ in double, as blendColours takes them

@@ -40,16 +40,19 @@ std::vector<Vec3> randomPoints(const Aabb& box, int n, unsigned seed) {
 class FieldOnExample : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FieldOnExample, AgreesWithTheFormalDefinitionEvaluatedPlainly) {
-  const Scene scene = test::loadExample(GetParam());
-  for (auto rule : {BlendingRule::Conditional, BlendingRule::Naive}) {
-    const SceneField field(scene, {rule});
-    for (const Vec3& p : randomPoints(scene.influenceBounds(), 20000, 1)) {
-      const FieldSample got = field.sample(p);
-      const FieldSample want = test::referenceSample(scene, p, rule);
-      ASSERT_EQ(got.component, want.component) << p.transpose();
-      ASSERT_NEAR(got.value, want.value, 1e-12 * (1 + std::abs(want.value))) << p.transpose();
-      ASSERT_NEAR((got.gradient - want.gradient).norm(), 0.0, 1e-11) << p.transpose();
-      ASSERT_EQ(field.value(p), got.value);
+  Scene scene = test::loadExample(GetParam());
+  for (auto contact : {ContactRule::Sum, ContactRule::Max}) {
+    scene.contact.rule = contact;
+    for (auto rule : {BlendingRule::Conditional, BlendingRule::Naive}) {
+      const SceneField field(scene, {rule});
+      for (const Vec3& p : randomPoints(scene.influenceBounds(), 20000, 1)) {
+        const FieldSample got = field.sample(p);
+        const FieldSample want = test::referenceSample(scene, p, rule, contact);
+        ASSERT_EQ(got.component, want.component) << p.transpose();
+        ASSERT_NEAR(got.value, want.value, 1e-12 * (1 + std::abs(want.value))) << p.transpose();
+        ASSERT_NEAR((got.gradient - want.gradient).norm(), 0.0, 1e-11) << p.transpose();
+        ASSERT_EQ(field.value(p), got.value);
+      }
     }
   }
 }

@@ -1,6 +1,7 @@
 // A deliberately plain evaluation of the ABC field straight from thesis 3.3.2's formal
 // definition: every primitive of the scene is visited (no spatial index) and the sets
 // M(C), B(C), U(C) are built explicitly. The library's SceneField must agree with it.
+// `contact max` (core/contact.h) takes the largest field of U(C) for the collision term.
 #pragma once
 
 #include <set>
@@ -12,7 +13,8 @@
 namespace clay::test {
 
 inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
-                                   BlendingRule rule = BlendingRule::Conditional) {
+                                   BlendingRule rule = BlendingRule::Conditional,
+                                   ContactRule contact = ContactRule::Sum) {
   const size_t n = scene.components.size();
   std::vector<double> F(n, 0.0);
   std::vector<Vec3> G(n, Vec3::Zero());
@@ -56,10 +58,16 @@ inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
     }
   }
   bool someUnblendableAboveIso = false;
+  int largest = -1;
   for (int u : U) {
+    if (largest < 0 || beats(u, largest)) largest = u;
     collisionTerm += F[u];
     collisionGrad += G[u];
     someUnblendableAboveIso = someUnblendableAboveIso || F[u] >= scene.iso;
+  }
+  if (contact == ContactRule::Max && largest >= 0) {
+    collisionTerm = F[largest];
+    collisionGrad = G[largest];
   }
   out.component = winner;
   if (someUnblendableAboveIso && F[winner] >= scene.iso) {

@@ -194,6 +194,21 @@ TEST(ExactRender, AgreesWithTheMeshMethodOnSilhouettes) {
   RecordProperty("dancer_agreement", std::to_string(dancer));
 }
 
+// Under `contact max` both methods take combineTerms's largest unblendable field: the exact
+// pieces and the grid. (The two rules differ only inside collisions, which lie inside the
+// union, so from outside their surfaces are the same: SamplerContact and
+// ExactSurface.FirstCrossingMatchesMarchingUnderMaxAndTheRimBlend check the inside.)
+TEST(ExactRender, AgreesWithTheMeshMethodUnderMax) {
+  for (const char* name : {"collision-three.model", "collision-four.model"}) {
+    SCOPED_TRACE(name);
+    Scene scene = test::loadExample(name);
+    scene.contact.rule = ContactRule::Max;
+    const double agreement = silhouetteAgreement(scene, 200);
+    EXPECT_GE(agreement, 0.99);
+    RecordProperty(std::string(name) + "_max_agreement", std::to_string(agreement));
+  }
+}
+
 TEST(ExactRender, IsDeterministicAcrossThreadCounts) {
   const Scene scene = test::loadExample("collision-two.model");
   RenderOptions options;

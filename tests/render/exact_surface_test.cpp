@@ -123,5 +123,19 @@ TEST(ExactSurface, FirstCrossingMatchesMarchingOnTheExampleCollisions) {
   }
 }
 
+// Under `contact max` the polynomial pieces take the largest unblendable field (cut at the
+// same comparisons); the rim blend of `smooth R` is sampled where unblendable components act.
+TEST(ExactSurface, FirstCrossingMatchesMarchingUnderMaxAndTheRimBlend) {
+  for (const char* name :
+       {"collision-three.model", "collision-four.model", "self-collision.model"}) {
+    for (const double smooth : {0.0, 0.4}) {
+      SCOPED_TRACE(std::string(name) + " smooth " + std::to_string(smooth));
+      Scene scene = test::loadExample(name);
+      scene.contact = {ContactRule::Max, smooth};
+      expectAgreementWithMarching(scene, 120, 22);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace clay::render

@@ -93,6 +93,31 @@ TEST_P(SamplerOnExample, ActiveExactlyWhereSomePrimitiveInfluences) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, SamplerOnExample, ::testing::ValuesIn(kExamples));
 
+// The grids honour the scene's contact rule through combineTerms: `contact max` and the rim
+// blend of `smooth R` (whose gradients the sampler takes from the primitives).
+TEST(SamplerContact, VoxelsHoldTheSceneFieldUnderMaxAndTheRimBlend) {
+  for (const char* name : {"collision-three.model", "collision-four.model", "self-collision.model"}) {
+    for (const ContactOptions contact : {ContactOptions{ContactRule::Max, 0.0},
+                                         ContactOptions{ContactRule::Max, 0.5},
+                                         ContactOptions{ContactRule::Sum, 0.5}}) {
+      SCOPED_TRACE(std::string(name) + " smooth " + std::to_string(contact.smooth));
+      Scene scene = test::loadExample(name);
+      scene.contact = contact;
+      const double h = voxelSizeFor(scene, 40);
+      vdb::FrameSampler sampler({h});
+      sampler.sampleFull(scene);
+      const SceneField field(scene);
+      int blended = 0;
+      for (auto it = sampler.frame().density->cbeginValueOn(); it; ++it) {
+        const FieldSample want = field.sample(centre(it.getCoord(), h));
+        ASSERT_NEAR(*it, want.value, 1e-6 * (1.0 + std::abs(want.value)));
+        blended += want.rimBlend > 0;
+      }
+      EXPECT_EQ(blended > 0, contact.smooth > 0);
+    }
+  }
+}
+
 TEST(FrameSampler, ColourOfALoneComponentIsItsColour) {
   const Scene s = test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 2, 1})}});
   vdb::FrameSampler sampler({0.25});
@@ -151,6 +176,38 @@ TEST(FrameSampler, StructuralChangesResampleEverything) {
   EXPECT_EQ(sampler.update(test::assembleScene(more, {{0, 1}}, 0.6)).fullReason,
             "the component list changed");
   EXPECT_FALSE(sampler.update(test::assembleScene(more, {{0, 1}}, 0.6)).full);
+}
+
+// Under `contact max` every voxel of the union of the undeformed components (some F_C >=
+// iso at its centre) is inside the grid's surface (density >= iso); under the thesis's sum
+// the junctions of three or four are cavities, voxels of the union outside the surface.
+TEST(SamplerContact, UnderMaxTheUnionOfTheComponentsIsInside) {
+  for (const char* name : {"collision-three.model", "collision-four.model",
+                           "two-objects-self-collision.model"}) {
+    SCOPED_TRACE(name);
+    Scene scene = test::loadExample(name);
+    const double h = voxelSizeFor(scene, 48);
+    const SceneField field(scene);
+    auto cavityVoxels = [&](ContactRule rule) {
+      scene.contact.rule = rule;
+      vdb::FrameSampler sampler({h});
+      sampler.sampleFull(scene);
+      size_t cavity = 0, inUnion = 0;
+      for (auto it = sampler.frame().density->cbeginValueOn(); it; ++it) {
+        double largest = 0;
+        for (const auto& t : field.componentValues(centre(it.getCoord(), h))) {
+          largest = std::max(largest, t.f);
+        }
+        if (largest < scene.iso) continue;
+        ++inUnion;
+        cavity += double(*it) < scene.iso;
+      }
+      EXPECT_GT(inUnion, 1000u);
+      return cavity;
+    };
+    EXPECT_EQ(cavityVoxels(ContactRule::Max), 0u);
+    EXPECT_GT(cavityVoxels(ContactRule::Sum), 0u);
+  }
 }
 
 }  // namespace

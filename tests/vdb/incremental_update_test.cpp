@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/field.h"
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
 
@@ -121,6 +122,48 @@ TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, IncrementalUpdate, ::testing::Range(1u, 13u));
+
+// Under `contact max smooth R` the rim blend reads the components' gradients at each voxel
+// (from the primitives, not the sums): still a function of the voxel's influences alone.
+TEST(IncrementalUpdate, EqualsAFullResampleBitForBitUnderMaxWithTheRimBlend) {
+  for (unsigned seed : {3u, 5u, 8u}) {
+    RandomAnimation anim(seed);
+    auto scene = [&] {
+      Scene s = anim.scene();
+      s.contact = {ContactRule::Max, 0.2};
+      return s;
+    };
+    const double h = 0.1;
+    vdb::FrameSampler incremental({h});
+    ASSERT_TRUE(incremental.update(scene()).full);
+    int partial = 0, blended = 0;
+    for (int frame = 0; frame < 12; ++frame) {
+      anim.step();
+      const Scene s = scene();
+      partial += !incremental.update(s).full;
+      vdb::FrameSampler full({h});
+      full.sampleFull(s);
+      ASSERT_TRUE(test::sameFrame(incremental.frame(), full.frame()))
+          << "seed " << seed << " frame " << frame;
+      const SceneField field(s);
+      for (auto it = full.frame().density->cbeginValueOn(); it; ++it) {
+        const auto c = it.getCoord();
+        blended += field.sample(Vec3(c.x() * h, c.y() * h, c.z() * h)).rimBlend > 0;
+      }
+    }
+    EXPECT_GT(partial, 8);
+    if (anim.prims.size() > 1) {
+      EXPECT_GT(blended, 0) << "seed " << seed;
+    }
+  }
+  // A different contact rule is a structural change.
+  RandomAnimation anim(3);
+  vdb::FrameSampler sampler({0.1});
+  sampler.update(anim.scene());
+  Scene s = anim.scene();
+  s.contact.rule = ContactRule::Max;
+  EXPECT_TRUE(sampler.update(s).full);
+}
 
 TEST(IncrementalUpdate, TouchesOnlyTheChangedPrimitivesNeighbourhood) {
   // Two far-apart blobs; moving one must not touch the other's leaves.
