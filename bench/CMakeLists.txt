@@ -40,3 +40,13 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.render.runs COMMAND clay_render_bench --quick)
   set_tests_properties(bench.render.runs PROPERTIES TIMEOUT 120)
 endif()
+
+# The normal angle across contact rims with and without `contact ... smooth R`, and how far
+# the blend reaches (docs/benchmarks/rim-angle.md). A measurement, not a timing.
+add_executable(clay_rim_angle rim_angle.cpp)
+target_link_libraries(clay_rim_angle PRIVATE clay_core clay_warnings)
+target_compile_definitions(clay_rim_angle PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.rim_angle.runs COMMAND clay_rim_angle --quick)
+  set_tests_properties(bench.rim_angle.runs PROPERTIES TIMEOUT 120)
+endif()

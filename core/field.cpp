@@ -73,13 +73,13 @@ void addRimBlend(FieldSample& out, const ComponentTerm* terms, size_t n,
   }
   for (size_t b = 0; b < n; ++b) counts[b] = countsInBlendingTerm(terms, n, b, blending, rule);
   for (size_t k = 0; k < n; ++k) {
-    sides[k] = {terms[k].f, terms[k].g};
+    sides[k] = {terms[k].f, terms[k].rimGradient};
     for (size_t b = 0; b < n; ++b) {
       if (b == k || !counts[b] || !blending.blendable(terms[k].component, terms[b].component)) {
         continue;
       }
       sides[k].phi += terms[b].f;
-      sides[k].gradient += terms[b].g;
+      sides[k].gradient += terms[b].rimGradient;
     }
   }
   const RimBlend r = rimBlend(terms, sides, n, blending, iso, range);
@@ -179,6 +179,14 @@ SceneField::SceneField(const Scene& scene, FieldOptions options)
     }
   }
   index_.build(boxes);
+  if (contact_.smooth > 0.0) {
+    rimTaper_.reserve(prims_.size());
+    for (const auto& p : scene.primitives) {
+      const auto rIso = p.potential.isoRadius(iso_);
+      const double u = rIso ? std::min(0.9, *rIso * *rIso / (p.radius() * p.radius())) : 0.0;
+      rimTaper_.push_back(1.0 / (1.0 - u));
+    }
+  }
 }
 
 template <class F>
@@ -204,7 +212,10 @@ FieldSample SceneField::evaluate(const Vec3& p) const {
     if (e.empty() || e.back().component != q.component) e.push(q.component);
     ComponentTerm& cur = e.back();
     cur.f += f;
-    if (gradients) cur.g += slope * delta;
+    if (gradients) {
+      cur.g += slope * delta;
+      if (!rimTaper_.empty()) cur.rimGradient += rimTapered(q, r2, slope) * delta;
+    }
   });
 
   return combineTerms<WithGradient>(e.begin(), e.size(), blending_, iso_, options_.rule, contact_);
@@ -239,6 +250,7 @@ void SceneField::addGradients(const Vec3& p, ComponentTerm* terms, size_t n) con
     double f, slope;
     q.potential.evaluateSquared(r2, f, slope);
     terms[k].g += slope * delta;
+    if (!rimTaper_.empty()) terms[k].rimGradient += rimTapered(q, r2, slope) * delta;
   });
 }
 

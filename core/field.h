@@ -57,6 +57,12 @@ struct ComponentTerm {
   int component = 0;
   double f = 0.0;
   Vec3 g = Vec3::Zero();  ///< Read only when the gradient is wanted.
+  /// Under `contact ... smooth R` only: the gradient with each primitive's term tapered
+  /// by (1 - r²/R²) / (1 - r_iso²/R²), which vanishes with its derivative at R (unlike g,
+  /// whose derivative jumps there) and equals it at the primitive's radius in isolation.
+  /// The rim blend measures its range and the crease's angle with it, so that they vary
+  /// smoothly (core/rim_blend.h).
+  Vec3 rimGradient = Vec3::Zero();
 };
 
 /// The ABC combination above, from the undeformed fields of the n components that influence
@@ -64,7 +70,8 @@ struct ComponentTerm {
 /// SceneField and the grid sampler (which sums F_C its own way) both call it. The gradient
 /// is filled only when WithGradient. `contact` is the scene's contact rule (Scene::contact).
 /// Preconditions: component indices < blending.size(); when contact.smooth > 0 the terms'
-/// g are filled whatever WithGradient is (the rim blend's range is a distance).
+/// g and rimGradient are filled whatever WithGradient is (the rim blend's range is a
+/// distance).
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
                          double iso, BlendingRule rule, const ContactOptions& contact = {});
@@ -90,8 +97,8 @@ class SceneField {
   /// F_C(p) of every component influencing p, in component order (gradients left zero).
   std::vector<ComponentTerm> componentValues(const Vec3& p) const;
   /// Adds to each of the n terms' g the gradient of its component's field at p (world
-  /// coordinates), from the primitives influencing p. Precondition: terms in increasing
-  /// component order.
+  /// coordinates), and to rimGradient its tapered form, from the primitives influencing p.
+  /// Precondition: terms in increasing component order.
   void addGradients(const Vec3& p, ComponentTerm* terms, size_t n) const;
   FieldOptions options() const { return options_; }
   /// The scene's contact rule, as the field applies it.
@@ -105,6 +112,10 @@ class SceneField {
  private:
   template <bool WithGradient>
   FieldSample evaluate(const Vec3& p) const;
+  /// The slope of primitive q's term in ComponentTerm::rimGradient at r².
+  double rimTapered(const PackedPrimitive& q, double r2, double slope) const {
+    return slope * (1.0 - r2 / q.radius2) * rimTaper_[static_cast<size_t>(&q - prims_.data())];
+  }
   /// Calls f(primitive, r², p - closest point) for every primitive whose area of influence
   /// holds p, in primitive order (hence grouped by component).
   template <class F>
@@ -115,6 +126,9 @@ class SceneField {
   ContactOptions contact_;
   BlendingGraph blending_;
   std::vector<PackedPrimitive> prims_;
+  /// Per primitive, 1 / (1 - r_iso²/R²): the taper of ComponentTerm::rimGradient (empty
+  /// without `contact ... smooth R`).
+  std::vector<double> rimTaper_;
   UniformGrid index_;
 };
 
