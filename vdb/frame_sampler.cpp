@@ -273,7 +273,7 @@ std::uint64_t FrameSampler::combineLeaf(const DirtyLeaf& dirty, const LeafTarget
       ComponentTerm& term = scratch.terms[start[it.pos()]++];
       term.component = scratch.owners[k];
       term.f = sums_->toField(fixedSum(acc[it.pos()]));
-      if (gradientField_) term.g = Vec3::Zero();
+      if (gradientField_) term.g = term.rimGradient = Vec3::Zero();
     }
   }
   // 4. The ABC value, winner and colour of each voxel; start[n] now ends voxel n's terms,
