@@ -1,6 +1,8 @@
 #include "core/field.h"
 
 #include <algorithm>
+#include <new>
+#include <type_traits>
 
 #include "core/rim_blend.h"
 
@@ -8,7 +10,8 @@ namespace clay {
 namespace {
 
 // Per-query accumulator: a point is influenced by few components, so they live on the
-// stack; the heap takes over only for pathological scenes.
+// stack; the heap takes over only for pathological scenes. The stack slots are raw
+// storage, constructed as terms are pushed rather than all of them on every query.
 class Entries {
  public:
   size_t size() const { return size_; }
@@ -17,19 +20,23 @@ class Entries {
   ComponentTerm& back() { return data()[size_ - 1]; }
   bool empty() const { return size_ == 0; }
   void push(int component) {
-    if (size_ == kInline && heap_.empty()) heap_.assign(inline_, inline_ + kInline);
+    if (size_ == kInline && heap_.empty()) heap_.assign(inlineData(), inlineData() + kInline);
     if (size_ >= kInline) {
       heap_.push_back({component, 0.0, Vec3::Zero()});
     } else {
-      inline_[size_] = {component, 0.0, Vec3::Zero()};
+      new (inlineData() + size_) ComponentTerm{component, 0.0, Vec3::Zero()};
     }
     ++size_;
   }
 
  private:
-  ComponentTerm* data() { return size_ > kInline || !heap_.empty() ? heap_.data() : inline_; }
+  ComponentTerm* inlineData() { return reinterpret_cast<ComponentTerm*>(inline_); }
+  ComponentTerm* data() {
+    return size_ > kInline || !heap_.empty() ? heap_.data() : inlineData();
+  }
   static constexpr size_t kInline = 32;
-  ComponentTerm inline_[kInline];
+  static_assert(std::is_trivially_destructible_v<ComponentTerm>);
+  std::aligned_storage_t<sizeof(ComponentTerm), alignof(ComponentTerm)> inline_[kInline];
   std::vector<ComponentTerm> heap_;
   size_t size_ = 0;
 };
