@@ -15,7 +15,9 @@ add_library(clay_anim STATIC
   knobs.cpp
   motion_cache.cpp
   motion_cache_writer.cpp
+  volume_estimate.cpp
+  volume_keeper.cpp
 )
 # nlohmann_json is PUBLIC because anim/json_lines.h declares its checks on nlohmann::json.
 target_link_libraries(clay_anim PUBLIC clay_core nlohmann_json::nlohmann_json
-  PRIVATE clay_warnings)
+  PRIVATE TBB::tbb clay_warnings)

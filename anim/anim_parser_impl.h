@@ -29,7 +29,8 @@ inline const Words kMovementWords = {"rotatory", "plane", "conical", "translate"
 inline const Words kParameterWords = {
     "frames", "firmness", "flesh",         "network",         "connect", "adjacent", "iterate",
     "floor",  "gravity",  "damping",       "bounce",          "drag",    "timestep", "substeps",
-    "settle", "mass",     "lennard_jones", "velocity_adjust", "knob",    "coat",     "strand"};
+    "settle", "mass",     "lennard_jones", "velocity_adjust", "knob",    "coat",     "strand",
+    "preserve"};
 inline const Words kNetworkWords = {"chain", "neighbours", "none"};
 inline const Words kKnobNames = {"squash_stretch", "follow_through", "exaggeration"};
 
@@ -108,6 +109,7 @@ class AnimParser {
   void networkStatement();
   void lennardJones();
   void knobStatement();
+  void preserveStatement();
 
   TokenStream ts_;
   const Scene& scene_;

@@ -117,6 +117,8 @@ void AnimParser::parameter() {
     ph.velocityAdjust = c.number;
   } else if (w == "knob") {
     knobStatement();
+  } else if (w == "preserve") {
+    preserveStatement();
   } else if (w == "coat") {
     coatStatement(kw);
   } else {
@@ -180,6 +182,29 @@ void AnimParser::lennardJones() {
     ts_.fail(*exponentAt,
              fmt::format("n must be greater than m, found n = {} and m = {}", ph.ljN, ph.ljM));
   }
+}
+
+// `preserve volume [TOLERANCE] [spacing H]` or `preserve volume off`.
+void AnimParser::preserveStatement() {
+  static const Words kWhat = {"volume"};
+  choice(kWhat, "after `preserve`");
+  AnimParameters& p = out_.parameters;
+  if (ts_.peek().kind == TokenKind::Word && ts_.peek().text == "off") {
+    ts_.take();
+    p.preserveVolume.reset();
+    return;
+  }
+  VolumePreservation v;
+  if (ts_.peek().kind == TokenKind::Number) {
+    const Token t = number("the volume tolerance, a fraction of the rest volume");
+    check(t.number > 0.0 && t.number < 0.5, t, "the volume tolerance",
+          "greater than 0 and less than 0.5 (0.01 is 1%)");
+    v.tolerance = t.number;
+  }
+  options({"spacing"}, "preserve volume", [&](size_t) {
+    v.spacing = positive("the lattice spacing of the volume estimate", "the spacing");
+  });
+  p.preserveVolume = v;
 }
 
 void AnimParser::knobStatement() {

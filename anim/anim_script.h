@@ -132,6 +132,13 @@ struct FloorPlane {
 
 enum class Knob { SquashStretch, FollowThrough, Exaggeration };
 
+/// `preserve volume [TOLERANCE] [spacing H]` (anim/volume_keeper.h): keep every object's
+/// volume within TOLERANCE (a fraction of its rest volume) on every frame.
+struct VolumePreservation {
+  double tolerance = 0.01;
+  double spacing = 0.0;  ///< The estimator's lattice spacing, world units; 0: automatic.
+};
+
 /// Every parameter an animation script (or `--set`) can give. The last setting wins.
 struct AnimParameters {
   Firmness firmness{0.9, 0.8};  ///< Components' firmness unless set per component.
@@ -149,6 +156,8 @@ struct AnimParameters {
   /// `settle N`: N frames of flesh physics with the components at rest before frame 0, so
   /// that hair already hangs at frame 0 (Fig 4.15, frame 0).
   int settleFrames = 0;
+  /// `preserve volume ...`; none by default (the thesis's animation, volume unchecked).
+  std::optional<VolumePreservation> preserveVolume;
 };
 
 struct AnimScript {

@@ -24,6 +24,11 @@ struct AnimationSource::State {
   std::optional<FleshSimulator> flesh;
   int current = -1;  // the frame `scene` and `flesh` hold; -1 before the first step
   std::vector<Primitive> previousOutput;  // the last frame's primitives, for `changed`
+  std::optional<VolumeKeeper> volume;     // under `preserve volume`
+  // The last frame sceneAt returned and its primitives, so that stepping on to the next
+  // frame does not correct its volume again.
+  int outputFrame = -2;
+  std::vector<Primitive> outputPrimitives;
 };
 
 namespace {
@@ -122,6 +127,14 @@ AnimationSource::AnimationSource(const Scene& model, AnimScript script,
   }
   blendDerivedComponents(base_, rest_.blending, modelCount, parents);
   reset();
+  // The rest volumes are frame 0's as the animation makes it, uncorrected: the rest pose
+  // (unless an element covers frame 0) with the flesh after its first time steps, which
+  // move it off the isosurface it is built on (the samba's Stickleg loses 16% there).
+  if (p.preserveVolume) {
+    simulateFrame(0);
+    s.volume.emplace(frameScene(), p.preserveVolume->tolerance, p.preserveVolume->spacing);
+    reset();
+  }
 }
 
 AnimationSource::~AnimationSource() = default;
@@ -131,6 +144,7 @@ void AnimationSource::reset() {
   s.scene = rest_;
   s.current = -1;
   s.previousOutput.clear();
+  s.outputFrame = -2;
   if (s.restFlesh) {
     const AnimParameters& p = script_.parameters;
     s.flesh.emplace(*s.restFlesh, p.physics, p.fleshMotion, p.floor);
@@ -194,11 +208,28 @@ void AnimationSource::simulateFrame(int frame) {
 }
 
 void AnimationSource::stepTo(int frame) {
-  if (frame < state_->current) reset();
-  while (state_->current < frame) {
-    state_->previousOutput = frameScene().primitives;
-    simulateFrame(state_->current + 1);
+  State& s = *state_;
+  if (frame < s.current) reset();
+  while (s.current < frame) {
+    // The frame before the one asked for, as it is output, for `changed`.
+    if (s.current + 1 == frame) {
+      s.previousOutput = s.outputFrame == s.current ? s.outputPrimitives : outputScene().primitives;
+    }
+    simulateFrame(s.current + 1);
   }
+}
+
+Scene AnimationSource::outputScene(std::optional<VolumeCorrection>* correction) const {
+  Scene scene = frameScene();
+  if (state_->volume) {
+    VolumeCorrection c = state_->volume->correct(scene);
+    if (correction) *correction = std::move(c);
+  }
+  return scene;
+}
+
+const VolumeKeeper* AnimationSource::volumeKeeper() const {
+  return state_->volume ? &*state_->volume : nullptr;
 }
 
 Scene AnimationSource::frameScene() const {
@@ -236,7 +267,9 @@ Scene AnimationSource::sceneAt(int frame) {
                                  range_.first, range_.last));
   }
   stepTo(frame);
-  Scene scene = frameScene();
+  Scene scene = outputScene(&report_.volume);
+  state_->outputFrame = frame;
+  state_->outputPrimitives = scene.primitives;
   report_.changed.clear();
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const SceneComponent& comp = scene.components[c];

@@ -5,7 +5,9 @@
 //   2. each `move` of the frame's elements, in script order, translates one primitive and
 //      coherence propagates it (3.4, anim/coherence.h), then the floor lifts generators
 //      (3.5); the result is kept as the components' new local shapes (plastic, 3.5);
-//   3. the flesh layer follows (4.9, anim/flesh_motion.h).
+//   3. the flesh layer follows (4.9, anim/flesh_motion.h);
+//   4. under `preserve volume`, the frame's strengths are corrected (anim/volume_keeper.h),
+//      on the output only: the simulation goes on from the uncorrected state.
 // Frame 0 is the rest pose unless an element covers it. State carries from frame to frame,
 // so asking for frame t simulates every frame up to t (once: frames asked in increasing
 // order cost one step each; an earlier frame restarts from the rest pose). The same model,
@@ -20,6 +22,7 @@
 #include "anim/anim_script.h"
 #include "anim/frame_source.h"
 #include "anim/motion_cache.h"
+#include "anim/volume_keeper.h"
 #include "core/scene.h"
 
 namespace clay::anim {
@@ -33,6 +36,8 @@ struct AnimationFrameReport {
   double kineticEnergy = 0.0;  ///< Of the flesh, after the frame.
   /// (component, rank) of every primitive that differs from the previous frame.
   std::vector<std::pair<int, int>> changed;
+  /// Under `preserve volume`: the frame's estimated volumes and their correction.
+  std::optional<VolumeCorrection> volume;
 };
 
 class AnimationSource : public FrameSource {
@@ -61,6 +66,8 @@ class AnimationSource : public FrameSource {
   /// How many flesh primitives there are.
   int fleshCount() const;
   double iso() const { return rest_.iso; }
+  /// Under `preserve volume`, what keeps the volumes (its rest volumes and spacing).
+  const VolumeKeeper* volumeKeeper() const;
 
  private:
   struct State;
@@ -68,6 +75,8 @@ class AnimationSource : public FrameSource {
   void stepTo(int frame);
   void simulateFrame(int frame);
   Scene frameScene() const;
+  /// frameScene() with the volume correction, if any (reported in `correction`).
+  Scene outputScene(std::optional<VolumeCorrection>* correction = nullptr) const;
 
   Scene rest_;  // the model at rest
   Scene base_;  // frameBaseScene(rest_) plus the flesh components

@@ -50,3 +50,13 @@ if(CLAY_BUILD_TESTS)
   add_test(NAME bench.rim_angle.runs COMMAND clay_rim_angle --quick)
   set_tests_properties(bench.rim_angle.runs PROPERTIES TIMEOUT 120)
 endif()
+
+# The lattice volume estimator of `preserve volume` against `clay volume`'s voxel volumes,
+# and its cost per frame against the animation's (docs/benchmarks/volume.md).
+add_executable(clay_volume_bench volume_bench.cpp)
+target_link_libraries(clay_volume_bench PRIVATE clay_anim clay_vdb clay_core clay_warnings)
+target_compile_definitions(clay_volume_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.volume.runs COMMAND clay_volume_bench --quick)
+  set_tests_properties(bench.volume.runs PROPERTIES TIMEOUT 120)
+endif()

@@ -29,6 +29,16 @@ struct AnimateOptions {
   bool quiet = false;
 };
 
+// "; volume Stickleg +0.25% (corrected from +14.6%)" for each object (estimated).
+std::string volumeReport(const Scene& scene, const anim::VolumeCorrection& v) {
+  std::string out = "; volume";
+  for (size_t o = 0; o < v.before.size(); ++o) {
+    out += fmt::format(" {} {:+.2f}%", scene.objects[o].name, 100 * v.after[o]);
+    if (v.lambda[o] != 0) out += fmt::format(" (corrected from {:+.2f}%)", 100 * v.before[o]);
+  }
+  return out;
+}
+
 int animate(const AnimateOptions& opt) {
   const bool toStdout = opt.output == "-";
   const FrameSelection selection(opt.frames);
@@ -62,6 +72,7 @@ int animate(const AnimateOptions& opt) {
     if (r.floorLifted > 0) line += fmt::format("; floor lifted {}", r.floorLifted);
     if (source->fleshCount() > 0)
       line += fmt::format("; flesh kinetic energy {:.4g}", r.kineticEnergy);
+    if (r.volume) line += volumeReport(scene, *r.volume);
     line += fmt::format(" ({:.3f} s)", progress.elapsed() - t0);
     progress.step(frame - frames.first + 1, line);
   }

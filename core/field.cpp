@@ -188,11 +188,7 @@ SceneField::SceneField(const Scene& scene, FieldOptions options)
   index_.build(boxes);
   if (contact_.smooth > 0.0) {
     rimTaper_.reserve(prims_.size());
-    for (const auto& p : scene.primitives) {
-      const auto rIso = p.potential.isoRadius(iso_);
-      const double u = rIso ? std::min(0.9, *rIso * *rIso / (p.radius() * p.radius())) : 0.0;
-      rimTaper_.push_back(1.0 / (1.0 - u));
-    }
+    for (const auto& p : scene.primitives) rimTaper_.push_back(rimTaper(p, iso_));
   }
 }
 

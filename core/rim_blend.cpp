@@ -35,6 +35,12 @@ double interiorWeight(const RimSide& x, const RimSide& y, double gx, double gy, 
 
 }  // namespace
 
+double rimTaper(const Primitive& p, double iso) {
+  const auto rIso = p.potential.isoRadius(iso);
+  const double u = rIso ? std::min(0.9, *rIso * *rIso / (p.radius() * p.radius())) : 0.0;
+  return 1.0 / (1.0 - u);
+}
+
 RimBlend rimBlend(const ComponentTerm* terms, const RimSide* sides, size_t n,
                   const BlendingGraph& blending, double iso, double range) {
   RimBlend out;

@@ -31,6 +31,7 @@
 #include "core/blending.h"
 #include "core/field.h"
 #include "core/math.h"
+#include "core/primitive.h"
 
 namespace clay {
 
@@ -48,6 +49,11 @@ struct RimBlend {
   /// SceneField::sample differentiates the blended field numerically instead.
   Vec3 gradient = Vec3::Zero();
 };
+
+/// The factor 1 / (1 - r_iso²/R²) of p's term in ComponentTerm::rimGradient (r_iso its
+/// radius in isolation at `iso`; 1 when it has none), so that the tapered term equals the
+/// gradient at r_iso. Capped at 10 for primitives whose r_iso nears R.
+double rimTaper(const Primitive& p, double iso);
 
 /// The blend at a point from the n terms of combineTerms (their F_C, gradients g and
 /// rimGradient) and each one's RimSide, summed over the unblendable pairs with positive

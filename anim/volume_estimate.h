@@ -1,0 +1,68 @@
+// Each object's volume estimated from the ABC field on a lattice, cheaply enough to run at
+// every frame of an animation (`preserve volume`, anim/volume_keeper.h), and measured the
+// way `clay volume` measures it (tet/object_volumes.h): the inside of the scene field,
+// each point to the object of the component that wins there, contact faces included.
+//
+// Lattice points are at (i + 1/2) h. A point counts by its partial volume
+// clamp((F - iso) / (|grad F| h) + 1/2, 0, 1), the fraction of a cell of side h on the
+// inside of the surface's tangent plane: on average over positions this is exact for a
+// plane, so the estimate converges as (h / curvature radius)² and barely aliases as an
+// object moves through the lattice (voxel counting changes by whole voxels). Across a
+// contact between objects the point is split the same way by F_W - F_Z (W the winner, Z
+// the strongest unblendable component of another object).
+//
+// The volume of each point also goes to the primitives of its winning component and of
+// the components blending with it, in proportion to their (positive) fields there: the
+// primitives' shares, which tell where an object's shape gained or lost volume.
+//
+// With `keepBand`, the points near the surface or a contact keep every primitive's
+// contribution, so that the volumes after scaling the primitives' strengths (which the
+// field is linear in) can be recomputed from them alone, the other points being fully
+// inside one object and staying so for moderate scalings.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "core/scene.h"
+
+namespace clay::anim {
+
+/// A primitive's term at a band point: its field f, slope (df/dr)/r, offset delta from the
+/// generator and r² (so that both gradients combineTerms may need can be rebuilt).
+struct BandContribution {
+  std::uint32_t primitive = 0;
+  double f = 0.0, slope = 0.0, r2 = 0.0;
+  Vec3 delta = Vec3::Zero();
+};
+
+struct VolumeEstimate {
+  double spacing = 0.0;           ///< h, world units.
+  std::vector<double> objects;    ///< Per object (Scene::objects order), world units³.
+  std::vector<double> primitives; ///< Per primitive: its share of its object's volume.
+  std::vector<double> interior;   ///< Per object: the part not in the band.
+  /// The band points' contributions, point k's in [bandStart[k], bandStart[k + 1]).
+  std::vector<std::uint32_t> bandStart;
+  std::vector<BandContribution> band;
+  std::uint64_t points = 0;       ///< Lattice points evaluated (influenced by a primitive).
+};
+
+/// The estimate for `scene` at lattice spacing h (world units). Keeps the band if asked.
+/// Preconditions: scene.validate() passes; spacing > 0. Deterministic whatever the number
+/// of threads (blocks of the lattice are summed in order).
+VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand = false);
+
+/// The objects' volumes again from e's band (and interior) after scaling each primitive's
+/// strength by scale[i]. `scene` is the scene e was estimated from. Precondition: e kept
+/// its band; scale.size() == scene.primitives.size().
+std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
+                                const std::vector<double>& scale);
+
+/// The lattice spacing `preserve volume` uses for `scene`: a third of the smallest radius
+/// in isolation of its primitives (the finest feature a partial volume must resolve),
+/// enlarged if needed so that the lattice has at most maxPoints points in the primitives'
+/// areas of influence.
+double volumeSpacing(const Scene& scene, double maxPoints = 2e5);
+
+}  // namespace clay::anim
