@@ -327,6 +327,13 @@ VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand
   e.interior.assign(scene.objects.size(), 0.0);
   e.primitives.assign(scene.primitives.size(), 0.0);
   e.bandStart.push_back(0);
+  size_t bandPoints = 0, bandTerms = 0;
+  for (const BlockResult& r : results) {
+    bandPoints += r.bandCounts.size();
+    bandTerms += r.band.size();
+  }
+  e.bandStart.reserve(bandPoints + 1);
+  e.band.reserve(bandTerms);
   for (const BlockResult& r : results) {  // in block order: the same sums on any threads
     for (size_t o = 0; o < e.objects.size(); ++o) {
       e.objects[o] += r.objects[o];
@@ -357,6 +364,75 @@ std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
         const PointVolume v = pointVolume(c, terms);
         if (!(v.inside > 0)) continue;
         const double cell = c.h * c.h * c.h;
+        sums[k][size_t(c.objectOf[terms[size_t(v.winner)].component])] +=
+            v.inside * v.winnerShare * cell;
+        if (v.rival >= 0) {
+          sums[k][size_t(c.objectOf[terms[size_t(v.rival)].component])] +=
+              v.inside * (1.0 - v.winnerShare) * cell;
+        }
+      }
+    }
+  });
+  std::vector<double> out = e.interior;
+  for (const auto& s : sums) {
+    for (size_t o = 0; o < out.size(); ++o) out[o] += s[o];
+  }
+  return out;
+}
+
+LinearBand linearBand(const Scene& scene, const VolumeEstimate& e, const std::vector<double>& w) {
+  CLAY_CHECK(w.size() == scene.primitives.size() && !e.bandStart.empty());
+  const Context c = makeContext(scene, e.spacing, false);
+  LinearBand out;
+  out.start.reserve(e.bandStart.size());
+  out.terms.reserve(e.band.size());
+  out.start.push_back(0);
+  for (size_t p = 0; p + 1 < e.bandStart.size(); ++p) {
+    for (std::uint32_t k = e.bandStart[p]; k < e.bandStart[p + 1]; ++k) {
+      const BandContribution& b = e.band[k];
+      const PackedPrimitive& q = c.packed[b.primitive];
+      if (out.terms.size() == out.start.back() || out.terms.back().component != q.component) {
+        out.terms.push_back({});
+        out.terms.back().component = q.component;
+      }
+      LinearTerm& t = out.terms.back();
+      const double wi = w[b.primitive];
+      const Vec3 g = b.slope * b.delta;
+      t.f += b.f;
+      t.df += wi * b.f;
+      t.g += g;
+      t.dg += wi * g;
+      if (!c.taper.empty()) {
+        const Vec3 r = (1.0 - b.r2 / q.radius2) * c.taper[b.primitive] * g;
+        t.rim += r;
+        t.drim += wi * r;
+      }
+    }
+    out.start.push_back(static_cast<std::uint32_t>(out.terms.size()));
+  }
+  return out;
+}
+
+std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& e,
+                                      const LinearBand& band, const std::vector<double>& lambda) {
+  const Context c = makeContext(scene, e.spacing, false);
+  const size_t points = band.start.size() - 1;
+  constexpr size_t kChunk = 1024;
+  const size_t chunks = (points + kChunk - 1) / kChunk;
+  std::vector<std::vector<double>> sums(chunks, std::vector<double>(scene.objects.size(), 0.0));
+  const double cell = c.h * c.h * c.h;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks), [&](const auto& r) {
+    std::vector<ComponentTerm> terms;
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      for (size_t p = k * kChunk; p < std::min(points, (k + 1) * kChunk); ++p) {
+        terms.clear();
+        for (std::uint32_t i = band.start[p]; i < band.start[p + 1]; ++i) {
+          const LinearTerm& t = band.terms[i];
+          const double l = lambda[static_cast<size_t>(c.objectOf[t.component])];
+          terms.push_back({t.component, t.f + l * t.df, t.g + l * t.dg, t.rim + l * t.drim});
+        }
+        const PointVolume v = pointVolume(c, terms);
+        if (!(v.inside > 0)) continue;
         sums[k][size_t(c.objectOf[terms[size_t(v.winner)].component])] +=
             v.inside * v.winnerShare * cell;
         if (v.rival >= 0) {

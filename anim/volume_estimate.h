@@ -59,6 +59,28 @@ VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand
 std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
                                 const std::vector<double>& scale);
 
+/// A component's term at a band point split by a strength scaling 1 + lambda w_i of its
+/// primitives (lambda per object): f + lambda df, and likewise its gradients. The field
+/// is linear in the strengths, so the band's volumes for any lambda follow from these.
+struct LinearTerm {
+  int component = 0;
+  double f = 0.0, df = 0.0;
+  Vec3 g = Vec3::Zero(), dg = Vec3::Zero();
+  Vec3 rim = Vec3::Zero(), drim = Vec3::Zero();  ///< ComponentTerm::rimGradient's parts.
+};
+
+struct LinearBand {
+  std::vector<std::uint32_t> start;  ///< Point k's terms are [start[k], start[k + 1]).
+  std::vector<LinearTerm> terms;
+};
+
+/// e's band split by the weights w (per primitive). Precondition: e kept its band.
+LinearBand linearBand(const Scene& scene, const VolumeEstimate& e, const std::vector<double>& w);
+
+/// The objects' volumes from e's interior and the linear band at lambda (per object).
+std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& e,
+                                      const LinearBand& band, const std::vector<double>& lambda);
+
 /// The lattice spacing `preserve volume` uses for `scene`: a third of the smallest radius
 /// in isolation of its primitives (the finest feature a partial volume must resolve),
 /// enlarged if needed so that the lattice has at most maxPoints points in the primitives'

@@ -93,17 +93,19 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
   for (const size_t o : needy) {
     weigh(frame, e, restPrimitives_, objectOf, static_cast<int>(o), false, out.before[o] < 0, w);
   }
-  std::vector<double> scale(w.size(), 1.0);
-  auto scaleFor = [&](const std::vector<double>& lambda) {
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (objectOf[i] < 0) continue;
-      scale[i] = std::max(kMinScale, 1 + lambda[static_cast<size_t>(objectOf[i])] * w[i]);
-    }
-  };
+  // The band split by the weights: each volume evaluation is then linear in lambda.
+  LinearBand linear = linearBand(frame, e, w);
   auto volumesAt = [&](const std::vector<double>& lambda) {
-    scaleFor(lambda);
     ++out.estimates;
-    return bandVolumes(frame, e, scale);
+    return linearBandVolumes(frame, e, linear, lambda);
+  };
+  // lambda's upper bound for object o: no strength scaled below kMinScale.
+  auto lambdaMax = [&](size_t o) {
+    double most = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (objectOf[i] == static_cast<int>(o)) most = std::max(most, -w[i]);
+    }
+    return most > 0 ? std::min(kLambdaMax, (1 - kMinScale) / most) : kLambdaMax;
   };
   std::vector<double> volumes = e.objects;
   // The secant method on lambda_o, the other objects' lambdas fixed; false if it cannot
@@ -118,15 +120,16 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
       if (objectOf[i] == static_cast<int>(o)) weighted += w[i] * std::max(0.0, e.primitives[i]);
     }
     if (!(std::abs(weighted) > 1e-6 * rest_[o])) return false;
+    const double top = lambdaMax(o);
     double la = out.lambda[o];
-    double lb = std::clamp(la - ga / (1.5 * weighted), kLambdaMin, kLambdaMax);
+    double lb = std::clamp(la - ga / (1.5 * weighted), kLambdaMin, top);
     for (int step = 0; step < kSecantSteps; ++step) {
       out.lambda[o] = lb;
       volumes = volumesAt(out.lambda);
       const double gb = volumes[o] - target[o];
       if (std::abs(gb) <= kSolved * rest_[o]) return true;
       if (gb == ga) break;
-      const double next = std::clamp(lb - gb * (lb - la) / (gb - ga), kLambdaMin, kLambdaMax);
+      const double next = std::clamp(lb - gb * (lb - la) / (gb - ga), kLambdaMin, top);
       la = lb;
       ga = gb;
       lb = next;
@@ -138,12 +141,16 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
       if (solve(o)) continue;
       // The primitives whose shares moved cannot carry it: every primitive helps.
       weigh(frame, e, restPrimitives_, objectOf, static_cast<int>(o), true, out.before[o] < 0, w);
+      linear = linearBand(frame, e, w);
       out.lambda[o] = 0;
       volumes = volumesAt(out.lambda);
       solve(o);
     }
   }
-  scaleFor(out.lambda);
+  std::vector<double> scale(w.size(), 1.0);
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (objectOf[i] >= 0) scale[i] = 1 + out.lambda[static_cast<size_t>(objectOf[i])] * w[i];
+  }
   scaleStrengths(frame.primitives, scale);
   scaleStrengths(frame.localPrimitives, scale);
   out.after = relative(volumes);

@@ -21,11 +21,6 @@ void BlendingGraph::addPair(int a, int b) {
   insertSorted(blendable_[b], a);
 }
 
-bool BlendingGraph::blendable(int a, int b) const {
-  const auto& v = blendable_[a];
-  return std::binary_search(v.begin(), v.end(), b);
-}
-
 std::vector<std::pair<int, int>> BlendingGraph::pairs() const {
   std::vector<std::pair<int, int>> out;
   for (size_t a = 0; a < blendable_.size(); ++a) {

@@ -21,8 +21,14 @@ class BlendingGraph {
   /// a == b is ignored. Precondition: both indices < size().
   void addPair(int a, int b);
   /// Whether components a and b blend. False for a == b: a component is not in its own
-  /// blendable set B(C).
-  bool blendable(int a, int b) const;
+  /// blendable set B(C). (Inline, and a scan of a's few sorted partners: it is asked in
+  /// every evaluation of the field.)
+  bool blendable(int a, int b) const {
+    for (const int x : blendable_[static_cast<size_t>(a)]) {
+      if (x >= b) return x == b;
+    }
+    return false;
+  }
   /// B(C) as sorted component indices.
   const std::vector<int>& blendableWith(int c) const { return blendable_[c]; }
   /// All blendable pairs (a < b), sorted.

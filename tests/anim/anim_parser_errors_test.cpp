@@ -58,6 +58,20 @@ const BadScript kBadScripts[] = {
      "bad.anim:2:7: a frame number must be a whole number, found 1.5"},
     {"knob exaggeration 1.5", nullptr,
      "bad.anim:1:19: the exaggeration knob must be in [-1, 1], found 1.5"},
+    {"preserve volume 0.7", nullptr,
+     "bad.anim:1:17: the volume tolerance must be greater than 0 and less than 0.5 (0.01 is "
+     "1%), found 0.7"},
+    {"firmness 0.9 0.8\npreserve volume 0", nullptr,
+     "bad.anim:2:17: the volume tolerance must be greater than 0 and less than 0.5 (0.01 is "
+     "1%), found 0"},
+    {"object Dancer\n", "preserve volume -0.01",
+     "--set:1:17: the volume tolerance must be greater than 0 and less than 0.5 (0.01 is "
+     "1%), found -0.01"},
+    {"preserve volme 0.01", nullptr,
+     "bad.anim:1:10: expected `volume` after `preserve`, found 'volme'; did you mean "
+     "'volume'?"},
+    {"preserve volume 0.01 spacing 0", nullptr,
+     "bad.anim:1:30: the spacing must be positive, found 0"},
     {"knob squash_strech 0.5", nullptr,
      "bad.anim:1:6: unknown knob 'squash_strech'; did you mean 'squash_stretch'?"},
     {"object Dancer\n", "times 1 2",

@@ -233,6 +233,20 @@ floor off)");
   EXPECT_EQ(f.parameters.floor->normal, Vec3(0, 0, -1));
 }
 
+TEST(AnimParser, PreserveVolumeDefaultsToOnePercentAndCanBeTurnedOff) {
+  EXPECT_FALSE(parse("damping 0.5").parameters.preserveVolume.has_value());
+  const AnimParameters d = parse("preserve volume").parameters;
+  ASSERT_TRUE(d.preserveVolume.has_value());
+  EXPECT_EQ(d.preserveVolume->tolerance, 0.01);
+  EXPECT_EQ(d.preserveVolume->spacing, 0.0);
+  const AnimParameters g = parse("preserve volume 0.02 spacing 0.1  damping 0.5").parameters;
+  ASSERT_TRUE(g.preserveVolume.has_value());
+  EXPECT_EQ(g.preserveVolume->tolerance, 0.02);
+  EXPECT_EQ(g.preserveVolume->spacing, 0.1);
+  EXPECT_EQ(g.physics.damping, (std::vector<double>{0.5}));
+  EXPECT_FALSE(parse("preserve volume 0.02 preserve volume off").parameters.preserveVolume);
+}
+
 TEST(AnimParser, OverridesWinOverTheScript) {
   const std::vector<SourceText> overrides = {
       SourceText("--set", "firmness 0.3 0.2  knob exaggeration 0.5"),

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -91,6 +92,47 @@ TEST(Animation, MotionCacheRoundTripIsExact) {
   for (int f = source.frames().first; f <= source.frames().last; ++f) {
     expectSamePrimitives(cache.sceneAt(f), again.sceneAt(f), f);
   }
+  std::remove(path.c_str());
+}
+
+// `preserve volume`: the correction is a function of the frame alone (the same bits in any
+// order, from two sources), it changes strengths only, and the motion cache carries it.
+TEST(Animation, PreservedVolumeIsDeterministicAndCarriedByTheMotionCache) {
+  const Scene model = loadExample("stickleg.model");
+  const std::vector<std::string> sets = {"preserve volume", "frames 0 4"};
+  AnimationSource kept(model, script(model, "stickleg-samba.anim", sets));
+  AnimationSource free(model, script(model, "stickleg-samba.anim", {"frames 0 4"}));
+  ASSERT_NE(kept.volumeKeeper(), nullptr);
+  EXPECT_EQ(free.volumeKeeper(), nullptr);
+  const std::string path = ::testing::TempDir() + "clay-animation-preserve.jsonl";
+  std::vector<Scene> frames;
+  bool corrected = false;
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << motionCacheHeader("stickleg.model", kept.iso(), kept.connections()) << '\n';
+    for (int f = 0; f <= 4; ++f) {
+      frames.push_back(kept.sceneAt(f));
+      const auto& v = kept.lastReport().volume;
+      ASSERT_TRUE(v.has_value());
+      for (size_t o = 0; o < v->after.size(); ++o) {
+        EXPECT_LE(std::abs(v->after[o]), kept.volumeKeeper()->tolerance()) << "frame " << f;
+        if (v->lambda[o] != 0) corrected = true;
+      }
+      out << motionCacheFrame(f, frames.back(), kept.lastReport().changed) << '\n';
+      // Only strengths differ from the uncorrected animation.
+      const Scene u = free.sceneAt(f);
+      ASSERT_EQ(u.primitives.size(), frames.back().primitives.size());
+      for (size_t i = 0; i < u.primitives.size(); ++i) {
+        EXPECT_EQ(u.primitives[i].center, frames.back().primitives[i].center);
+        EXPECT_EQ(u.primitives[i].radius(), frames.back().primitives[i].radius());
+      }
+    }
+  }
+  EXPECT_TRUE(corrected);
+  AnimationSource again(model, script(model, "stickleg-samba.anim", sets));
+  for (const int f : {3, 1, 4, 0, 2}) expectSamePrimitives(again.sceneAt(f), frames[size_t(f)], f);
+  MotionCache cache(model, path);
+  for (int f = 0; f <= 4; ++f) expectSamePrimitives(cache.sceneAt(f), frames[size_t(f)], f);
   std::remove(path.c_str());
 }
 

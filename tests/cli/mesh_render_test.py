@@ -88,6 +88,39 @@ class Volume(Case):
         self.assertEqual(png_size(self.path("vol.png")), (800, 450))
 
 
+    def voxel_volumes(self, path):
+        with open(path) as f:
+            return {int(r["frame"]): float(r["voxel_volume"]) for r in csv.DictReader(f)}
+
+    def test_preserve_volume_keeps_the_samba_within_one_percent(self):
+        # The samba's first frames drift from -9% to +15% of the rest volume (frame 0); under
+        # `preserve volume` (1%) the motion cache's frames keep it, measured independently
+        # by clay volume's voxels inside the isosurface (a fast form: frames 0-4 at voxel
+        # 0.1; the full samba is in docs/benchmarks/volume.md).
+        cache = self.path("samba.jsonl")
+        r = self.ok("animate", STICKLEG, SAMBA, "--set", "preserve volume", "--frames", "0-4",
+                    "-o", cache)
+        self.assertIn("(corrected from", r.stderr)
+        kept = self.path("kept.csv")
+        self.ok("volume", STICKLEG, "--motion", cache, "--voxel", "0.1", "-o", kept, "-q")
+        volumes = self.voxel_volumes(kept)
+        self.assertEqual(sorted(volumes), [0, 1, 2, 3, 4])
+        for frame, v in volumes.items():
+            self.assertLessEqual(abs(v / volumes[0] - 1), 0.01, f"frame {frame}")
+        # Without it, frame 4 is far off (the check can fail).
+        free = self.path("free.csv")
+        self.ok("volume", STICKLEG, "--anim", SAMBA, "--frames", "4", "--voxel", "0.1", "-o",
+                free, "-q")
+        self.assertGreater(self.voxel_volumes(free)[4] / volumes[0] - 1, 0.1)
+
+    def test_a_bad_volume_tolerance_is_an_error_at_its_place(self):
+        r = self.fails(1, "animate", STICKLEG, SAMBA, "--set", "preserve volume 2", "-o",
+                       self.path("x.jsonl"))
+        self.assertIn("--set:1:17: the volume tolerance must be greater than 0", r.stderr)
+        self.assertIn("^", r.stderr)
+        self.assertFalse(os.path.exists(self.path("x.jsonl")))
+
+
 class Render(Case):
     def test_png_and_exr(self):
         self.ok("render", TWO, "--voxel", "0.15", "-o", self.path("two.png"), "--width", "160",
