@@ -15,6 +15,7 @@ add_library(clay_core STATIC
   rim_blend.cpp
   scene.cpp
   scene_builder.cpp
+  scene_motion.cpp
   script_lexer.cpp
   source.cpp
   spatial_index.cpp

@@ -99,8 +99,13 @@ void addRimBlend(FieldSample& out, const ComponentTerm* terms, size_t n,
 
 template <bool WithGradient>
 FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
-                         double iso, BlendingRule rule, const ContactOptions& contact) {
+                         double iso, BlendingRule rule, const ContactOptions& contact,
+                         TermGroup* group) {
   FieldSample out;
+  if (group) {
+    group->unionValue = 0.0;
+    if (group->members) std::fill(group->members, group->members + n, std::uint8_t{0});
+  }
   if (n == 0) return out;
   size_t w = 0;
   for (size_t k = 1; k < n; ++k) {
@@ -108,6 +113,7 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   }
   const ComponentTerm& win = terms[w];
   if (!(win.f > 0.0)) return out;
+  if (group && group->members) group->members[w] = 1;
   const int wc = win.component;
   out.component = wc;
   out.value = win.f;
@@ -138,30 +144,35 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
     if (countsInBlendingTerm(terms, n, b, blending, rule)) {
       out.value += terms[b].f;
       if constexpr (WithGradient) out.gradient += terms[b].g;
+      if (group && group->members) group->members[b] = 1;
     }
   }
+  if (group) group->unionValue = out.value;
   if (collides && win.f >= iso) {
     out.value += iso - collisionTerm;
     if constexpr (WithGradient) out.gradient -= collisionGradient;
   }
   if (contact.smooth > 0.0 && n > 1) {
     addRimBlend<WithGradient>(out, terms, n, blending, iso, rule, contact.smooth);
+    // The union's outer surface meets the rim too: the same fillet fills its crease.
+    if (group) group->unionValue += out.rimBlend;
   }
   return out;
 }
 
 template FieldSample combineTerms<false>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                         BlendingRule, const ContactOptions&);
+                                         BlendingRule, const ContactOptions&, TermGroup*);
 template FieldSample combineTerms<true>(const ComponentTerm*, size_t, const BlendingGraph&, double,
-                                        BlendingRule, const ContactOptions&);
+                                        BlendingRule, const ContactOptions&, TermGroup*);
 
-std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours) {
+std::optional<Vec3> blendColours(const ComponentTerm* terms, size_t n, const Vec3* colours,
+                                 const std::uint8_t* members) {
   double weight = 0.0;
   Vec3 mix = Vec3::Zero();
   int positive = 0;
   const ComponentTerm* last = nullptr;
   for (const ComponentTerm* t = terms; t != terms + n; ++t) {
-    if (!(t->f > 0.0)) continue;
+    if (!(t->f > 0.0) || (members && !members[t - terms])) continue;
     weight += t->f;
     mix += t->f * colours[t->component];
     ++positive;
@@ -264,6 +275,21 @@ std::vector<ComponentTerm> SceneField::componentValues(const Vec3& p) const {
     out.back().f += q.potential.valueSquared(r2);
   });
   return out;
+}
+
+std::vector<ComponentTerm> SceneField::winnerGroup(const Vec3& p) const {
+  std::vector<ComponentTerm> terms = componentValues(p);
+  std::vector<std::uint8_t> members(terms.size());
+  TermGroup group;
+  group.members = members.data();
+  combineTerms<false>(terms.data(), terms.size(), blending_, iso_, options_.rule, contact_,
+                      &group);
+  size_t kept = 0;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    if (members[k]) terms[kept++] = terms[k];
+  }
+  terms.resize(kept);
+  return terms;
 }
 
 }  // namespace clay
