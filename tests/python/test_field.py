@@ -98,3 +98,28 @@ def test_bad_points_are_refused():
         scene.field(bad)
     with pytest.raises(ValueError, match="blending 'soft'"):
         scene.field(np.zeros((1, 3)), blending="soft")
+
+
+@pytest.mark.parametrize("contact", ["contact max", "contact max smooth 0.8",
+                                     "contact sum smooth 0.8"])
+def test_contact_rules_reach_scene_field(contact, tmp_path):
+    # `contact max` and the rim blend live in the core field that Scene.field calls: the
+    # three-ball junction (a cavity under the thesis's sum) is inside under max, and every
+    # value equals clay field's on the same script bit for bit.
+    with open(example("collision-three.model")) as f:
+        text = f.read()
+    model = tmp_path / "three.model"
+    model.write_text(text.replace("iso 0.5", f"iso 0.5\n{contact}", 1))
+    scene = clay.load_model(str(model))
+    thesis = clay.load_model(example("collision-three.model"))
+    centre = np.zeros((1, 3))
+    assert thesis.field(centre)[0][0] < 0.5  # the cavity of `contact sum`
+    if "max" in contact:
+        assert scene.field(centre)[0][0] >= 0.5
+    points = probe_points(scene)
+    expected = reference(str(model), points, tmp_path)
+    assert_equal_to_cli(scene, points, expected)
+    if "smooth" in contact:
+        # The blend changes the field near the rims: not the plain rule's values.
+        plain = clay.load_model(example("collision-three.model")).field(points)[0]
+        assert any(v != p for v, p in zip(scene.field(points)[0], plain))
