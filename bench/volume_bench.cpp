@@ -46,13 +46,15 @@ std::vector<double> parseList(const std::string& s) {
 
 // `clay volume`'s voxel volume of each object, from the baked density and winner grids.
 std::vector<double> referenceVolumes(const clay::Scene& scene, double voxel) {
-  clay::vdb::FrameSampler sampler({voxel});
+  clay::vdb::SamplerOptions options(voxel);
+  options.grids = {false, false, false, false, true, true};  // component and field, as clay volume
+  clay::vdb::FrameSampler sampler(options);
   sampler.sampleFull(scene);
   const auto& f = sampler.frame();
-  // Voxel counts only (no tetrahedralisation): count density > iso per winning object.
+  // Voxel counts only (no tetrahedralisation): count field > iso per winning object.
   std::vector<double> volume(scene.objects.size(), 0.0);
   auto winners = f.component->getConstAccessor();
-  for (auto it = f.density->cbeginValueOn(); it; ++it) {
+  for (auto it = f.field->cbeginValueOn(); it; ++it) {
     if (!(double(*it) > scene.iso)) continue;
     const int w = winners.getValue(it.getCoord());
     if (w >= 0) volume[static_cast<size_t>(scene.components[size_t(w)].object)] += 1;
