@@ -41,6 +41,26 @@ if(CLAY_BUILD_TESTS)
   set_tests_properties(bench.render.runs PROPERTIES TIMEOUT 120)
 endif()
 
+# The normal angle across contact rims with and without `contact ... smooth R`, and how far
+# the blend reaches (docs/benchmarks/rim-angle.md). A measurement, not a timing.
+add_executable(clay_rim_angle rim_angle.cpp)
+target_link_libraries(clay_rim_angle PRIVATE clay_core clay_warnings)
+target_compile_definitions(clay_rim_angle PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.rim_angle.runs COMMAND clay_rim_angle --quick)
+  set_tests_properties(bench.rim_angle.runs PROPERTIES TIMEOUT 120)
+endif()
+
+# The lattice volume estimator of `preserve volume` against `clay volume`'s voxel volumes,
+# and its cost per frame against the animation's (docs/benchmarks/volume.md).
+add_executable(clay_volume_bench volume_bench.cpp)
+target_link_libraries(clay_volume_bench PRIVATE clay_anim clay_vdb clay_core clay_warnings)
+target_compile_definitions(clay_volume_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.volume.runs COMMAND clay_volume_bench --quick)
+  set_tests_properties(bench.volume.runs PROPERTIES TIMEOUT 120)
+endif()
+
 # What a bake costs frame by frame (motion, sums, combine, union band, writing): the update
 # against --full on the Appendix B animation, the Dancer's jump with hair, and ns per
 # contribution (docs/benchmarks/bake.md). A plain program, std::chrono timing.

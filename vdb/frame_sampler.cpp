@@ -84,6 +84,8 @@ std::vector<DirtyLeaf> dilated(const std::vector<DirtyLeaf>& dirty) {
 struct FrameSampler::Previous {
   double iso = 0.0;
   BlendingGraph blending;
+  ContactOptions contact;
+  std::unique_ptr<SceneField> gradients;  // under `contact ... smooth R` only
   std::vector<std::string> names;
   std::vector<openvdb::Vec3s> colours;
   std::vector<Vec3> colourValues;                   // colours in double, for blendColours
@@ -121,6 +123,7 @@ std::optional<std::string> FrameSampler::structuralChange(const Scene& scene) co
     }
   }
   if (!(scene.blending == p->blending)) return "the blending graph changed";
+  if (scene.contact != p->contact) return "the contact rule changed";
   if (fractionBitsOf(scene) != sums_->fractionBits()) {
     return "strengths changed the fixed-point scale";
   }
@@ -131,6 +134,10 @@ void FrameSampler::remember(const Scene& scene, const SceneMotion& motion) {
   auto p = std::make_unique<Previous>();
   p->iso = scene.iso;
   p->blending = scene.blending;
+  p->contact = scene.contact;
+  // The rim blend's range is a distance, so it needs the components' gradients, which the
+  // sums do not hold: they come from the primitives, at the voxels that need them.
+  if (p->contact.smooth > 0.0) p->gradients = std::make_unique<SceneField>(scene);
   p->names = scene.componentNames();
   p->primitives.assign(scene.components.size(), {});
   p->motions.assign(scene.components.size(), {});
@@ -295,7 +302,8 @@ void FrameSampler::refresh(const std::vector<DirtyLeaf>& sumsDirty, SampleStats&
   const Previous& prev = *previous_;
   const CombineContext context{*sums_,         prev.componentIndex, prev.blending,
                                prev.iso,       options_.rule,       options_.voxelSize,
-                               prev.colourValues, g.velocity ? &prev.motion : nullptr};
+                               prev.colourValues, g.velocity ? &prev.motion : nullptr,
+                               prev.contact,   prev.gradients.get()};
   auto t0 = Clock::now();
   std::atomic<std::uint64_t> combined{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {

@@ -83,7 +83,7 @@ class FrameSampler {
   /// influence of the primitives that differ from the previous frame (in geometry or in
   /// velocity; matched by component and rank within it), dilated by one voxel, are
   /// re-evaluated; with UpdatePolicy::Auto a full resample instead when that is estimated
-  /// to be less work. A different component list, blending graph, isovalue, colours or
+  /// to be less work. A different component list, blending graph, contact rule, isovalue, colours or
   /// fixed-point scale, or the first call, resamples everything. The result equals
   /// sampleFull(scene, motion) bit for bit.
   SampleStats update(const Scene& scene, const SceneMotion* motion = nullptr);

@@ -51,6 +51,7 @@ void gatherTerms(const CombineContext& c, const VoxelMask& todo, CombineScratch&
       ComponentTerm& term = s.terms[start[it.pos()]++];
       term.component = s.owners[k];
       term.f = c.sums.toField(fixedSum(acc[it.pos()]));
+      if (c.gradients) term.g = term.rimGradient = Vec3::Zero();
     }
   }
 }
@@ -103,10 +104,15 @@ std::uint64_t combineLeaf(const CombineContext& c, const Coord& o, const VoxelMa
     const openvdb::Index n = it.pos();
     const size_t first = n == 0 ? 0 : s.start[n - 1];
     const size_t count = s.start[n] - first;
+    if (c.gradients && count > 1) {
+      const Coord ijk = FloatLeaf::offsetToLocalCoord(n) + o;
+      c.gradients->addGradients(Vec3(ijk.x() * h, ijk.y() * h, ijk.z() * h),
+                                s.terms.data() + first, count);
+    }
     TermGroup group;
     group.members = s.members.data() + first;
     const FieldSample v = combineTerms<false>(s.terms.data() + first, count, c.blending, c.iso,
-                                              c.rule, &group);
+                                              c.rule, c.contact, &group);
     if (out.field) out.field->buffer().data()[n] = static_cast<float>(v.value);
     if (out.unionField) out.unionField->buffer().data()[n] = static_cast<float>(group.unionValue);
     if (out.component) out.component->buffer().data()[n] = v.component;

@@ -31,6 +31,10 @@ struct CombineContext {
   double voxelSize = 0.1;             ///< World units; voxel (i,j,k) centred at (i,j,k)·h.
   const std::vector<Vec3>& colours;   ///< Per component, linear RGB.
   const SceneMotion* motion = nullptr;  ///< Its linear parts and centres; null: no velocity.
+  ContactOptions contact;               ///< The scene's contact rule (Scene::contact).
+  /// Under `contact ... smooth R`: the scene's field, which adds the components' gradients
+  /// the rim blend needs (the sums hold values only); null otherwise.
+  const SceneField* gradients = nullptr;
 };
 
 /// The output leaves at one origin; a null one is not written.
