@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/error.h"
 #include "anim/frame_source.h"
@@ -44,6 +45,11 @@ std::array<int, 2> parseImageSize(const std::string& text, const char* option, i
 /// Creates the directories an output file will go in (nothing for a bare name); a failure
 /// shows when the file itself is written.
 void createParentDirectories(const std::string& path);
+
+/// `text` safe to print to a terminal: control characters (C0, DEL and C1) and bytes that
+/// are not UTF-8 become escapes (\n, \t, \xNN, \u0080); valid UTF-8 passes unchanged. For
+/// names and metadata read from files, which may hold escape sequences.
+std::string printable(std::string_view text);
 
 /// Runs f, turning any clay::Error it throws into a UsageError.
 template <class F>

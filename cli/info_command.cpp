@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/scene_json.h"
@@ -105,30 +106,41 @@ int runVdbInfo(const InfoOptions& opt) {
       e["type"] = g.type;
       e["class"] = g.gridClass;
       e["voxel_size"] = {g.voxelSize[0], g.voxelSize[1], g.voxelSize[2]};
-      e["active_voxels"] = g.activeVoxels;
-      e["index_bounds"] = {{g.indexMin[0], g.indexMin[1], g.indexMin[2]},
-                           {g.indexMax[0], g.indexMax[1], g.indexMax[2]}};
+      if (g.counted) {
+        e["active_voxels"] = g.activeVoxels;
+        e["index_bounds"] = {{g.indexMin[0], g.indexMin[1], g.indexMin[2]},
+                             {g.indexMax[0], g.indexMax[1], g.indexMax[2]}};
+      } else {
+        e["active_voxels"] = nullptr;
+        e["index_bounds"] = nullptr;
+      }
       e["background"] = g.background;
       e["half"] = g.savedAsHalf;
       e["metadata"] = nlohmann::ordered_json::object();
       for (const auto& [k, v] : g.metadata) e["metadata"][k] = v;
       j["grids"].push_back(e);
     }
-    std::cout << j.dump(2) << "\n";
+    // Metadata is never a reason to fail: bytes that are not UTF-8 become U+FFFD.
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return kExitOk;
   }
-  std::cout << fmt::format("{}: {} grid{} ({})\n", s.path, s.grids.size(),
+  // Names and metadata come from the file: escaped, so they cannot drive the terminal.
+  std::cout << fmt::format("{}: {} grid{} ({})\n", printable(s.path), s.grids.size(),
                            s.grids.size() == 1 ? "" : "s", s.version);
-  for (const auto& [k, v] : s.metadata) std::cout << fmt::format("  {}: {}\n", k, v);
+  for (const auto& [k, v] : s.metadata) {
+    std::cout << fmt::format("  {}: {}\n", printable(k), printable(v));
+  }
   for (const auto& g : s.grids) {
-    std::cout << fmt::format(
-        "\ngrid {}: {} {}, voxel size {:g}, {} active voxels, index bounds ({}, {}, {}) to "
-        "({}, {}, {}), background {}{}\n",
-        g.name, g.type, g.gridClass, g.voxelSize[0], g.activeVoxels, g.indexMin[0], g.indexMin[1],
-        g.indexMin[2], g.indexMax[0], g.indexMax[1], g.indexMax[2], g.background,
-        g.savedAsHalf ? ", saved as half floats" : "");
+    const std::string active =
+        g.counted ? fmt::format("{} active voxels, index bounds ({}, {}, {}) to ({}, {}, {})",
+                                g.activeVoxels, g.indexMin[0], g.indexMin[1], g.indexMin[2],
+                                g.indexMax[0], g.indexMax[1], g.indexMax[2])
+                  : std::string("active voxels not counted (a tree clay does not check)");
+    std::cout << fmt::format("\ngrid {}: {} {}, voxel size {:g}, {}, background {}{}\n",
+                             printable(g.name), printable(g.type), g.gridClass, g.voxelSize[0],
+                             active, g.background, g.savedAsHalf ? ", saved as half floats" : "");
     for (const auto& [k, v] : g.metadata) {
-      std::cout << fmt::format("  {}: {}\n", k, v);
+      std::cout << fmt::format("  {}: {}\n", printable(k), printable(v));
     }
   }
   return kExitOk;

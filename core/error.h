@@ -28,6 +28,14 @@ class IoError : public Error {
   using Error::Error;
 };
 
+/// A file whose contents are not valid input: malformed or truncated, inconsistent, or
+/// holding invalid values (NaN voxels, out-of-range indices). The message names the file
+/// and where in it. Distinct from IoError: the file was read, but what it holds is wrong.
+class DataError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Work refused before it starts because it would exceed a limit (memory, voxel count).
 /// The message says what to change.
 class LimitError : public Error {

@@ -1,7 +1,10 @@
 # vdb/: the ABC field in sparse OpenVDB grids: per-component sums and the incremental
 # sampler, the level set, reading and writing frames, meshing from grids, slices of grids.
 add_library(clay_vdb STATIC
+  byte_reader.cpp
   component_sums.cpp
+  file_check.cpp
+  frame_check.cpp
   frame_reader.cpp
   frame_sampler.cpp
   frame_writer.cpp
@@ -9,6 +12,7 @@ add_library(clay_vdb STATIC
   mesh.cpp
   slice_raster.cpp
   surface.cpp
+  tree_check.cpp
   vdb_info.cpp
   voxel_budget.cpp
 )

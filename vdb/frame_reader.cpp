@@ -25,14 +25,16 @@ typename GridT::Ptr gridOf(openvdb::io::File& file, const std::string& name,
 
 }  // namespace
 
-Frame readFrame(const std::string& path) {
+Frame readFrame(const std::string& path, const FrameLimits& limits) {
   openvdb::initialize();
+  // OpenVDB believes what a file declares: only a file that checks out is handed to it.
+  checkFrameFile(checkVdbFile(path), limits);
   Frame out;
   FrameMetadata& meta = out.meta;
   meta.frame = 0;
   try {
     openvdb::io::File file(path);
-    file.open();
+    file.open(/*delayLoad=*/false);
     out.density = gridOf<openvdb::FloatGrid>(file, "density", path);
     out.surface = gridOf<openvdb::FloatGrid>(file, "surface", path);
     out.component = gridOf<openvdb::Int32Grid>(file, "component", path);
@@ -65,7 +67,8 @@ Frame readFrame(const std::string& path) {
     }
     file.close();
   } catch (const openvdb::Exception& e) {
-    throw IoError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
+    // The structure checked out, so what OpenVDB finds wrong is in the data (a corrupt block).
+    throw DataError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
   }
   if (out.density && meta.iso <= 0.0) {
     if (auto iso = out.density->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) {
@@ -78,6 +81,7 @@ Frame readFrame(const std::string& path) {
         "frames with clay bake)",
         path));
   }
+  checkFrameValues(out, path);
   return out;
 }
 

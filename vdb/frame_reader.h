@@ -6,13 +6,16 @@
 #include <string>
 
 #include "vdb/frame.h"
+#include "vdb/frame_check.h"
 
 namespace clay::vdb {
 
 /// Reads the grids of a frame file by name (density, surface, component, Cd: others are
-/// ignored) and its metadata (frame and isovalue 0 when absent). Throws IoError if the
-/// file cannot be read or holds neither a float `density` with an `isovalue` nor a float
-/// `surface`; a grid of the wrong type is an IoError too.
-Frame readFrame(const std::string& path);
+/// ignored) and its metadata (frame and isovalue 0 when absent). The file is checked before
+/// OpenVDB reads it (checkVdbFile, checkFrameFile against `limits`) and its values after
+/// (checkFrameValues). Throws IoError if the file cannot be read or holds neither a float
+/// `density` with an `isovalue` nor a float `surface`, or a grid of the wrong type;
+/// DataError for a malformed file or invalid values; LimitError over the limits.
+Frame readFrame(const std::string& path, const FrameLimits& limits = {});
 
 }  // namespace clay::vdb

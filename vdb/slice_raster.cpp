@@ -174,8 +174,13 @@ SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceW
       pixelColour[k] = Vec3(v.x(), v.y(), v.z());
     }
   });
+  // The winners are indices the reader checked (vdb::checkFrameValues): sizes from them are
+  // bounded.
   int count = int(names.size());
-  for (const std::int32_t w : r.winner) count = std::max(count, w + 1);
+  for (const std::int32_t w : r.winner) {
+    CLAY_CHECK(w < kMaxUnnamedComponents);
+    count = std::max(count, w + 1);
+  }
   std::vector<Vec3> sum(std::size_t(count), Vec3::Zero());
   std::vector<double> pixels(std::size_t(count), 0);
   for (std::size_t k = 0; k < n; ++k) {

@@ -15,6 +15,7 @@
 #include "core/plane_section.h"
 #include "core/scene.h"
 #include "vdb/frame.h"
+#include "vdb/frame_check.h"
 
 namespace clay::vdb {
 
@@ -75,7 +76,8 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
 /// component's fill, the mean over its pixels. The component names label the regions
 /// (missing names become "component k"). Touching labels are contacts unless the frame's
 /// blendable pairs (when it records them) list them. Same limit as sliceScene.
-/// Precondition: frame.density is not null.
+/// Preconditions: frame.density is not null; component labels are below
+/// kMaxUnnamedComponents (as readFrame checks them).
 SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window);
 
 /// The box where a grid's active voxels lie (world), for fitWindow.

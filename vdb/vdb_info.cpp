@@ -6,6 +6,8 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "vdb/file_check.h"
+#include "vdb/frame_check.h"
 
 namespace clay::vdb {
 namespace {
@@ -25,10 +27,42 @@ std::vector<std::pair<std::string, std::string>> metadataOf(const openvdb::MetaM
   return out;
 }
 
+GridSummary summaryOf(const GridCheck& c, const openvdb::GridBase& g) {
+  GridSummary s;
+  s.name = g.getName();
+  s.type = c.treeChecked ? c.valueType : g.valueType();
+  s.gridClass = openvdb::GridBase::gridClassToString(g.getGridClass());
+  const openvdb::Vec3d vs = g.voxelSize();
+  for (int a = 0; a < 3; ++a) s.voxelSize[a] = vs[a];
+  s.counted = c.treeChecked;
+  s.activeVoxels = c.activeVoxels;
+  for (int a = 0; a < 3; ++a) {
+    s.indexMin[a] = c.activeVoxels ? static_cast<int>(c.activeMin[a]) : 0;
+    s.indexMax[a] = c.activeVoxels ? static_cast<int>(c.activeMax[a]) : 0;
+  }
+  s.background = c.background;
+  s.savedAsHalf = c.half;
+  s.metadata = metadataOf(g);
+  return s;
+}
+
 }  // namespace
 
 VdbFileSummary readVdbSummary(const std::string& path) {
   openvdb::initialize();
+  // The counts come from the check's walk of the trees; OpenVDB reads only the metadata and
+  // transforms (every grid's tree too for a file without grid offsets, so those are held to
+  // the memory budget first).
+  const FileCheck check = checkVdbFile(path);
+  if (!check.gridOffsets) {
+    std::uint64_t bytes = 0;
+    for (const GridCheck& g : check.grids) bytes += g.treeBytes;
+    if (bytes > defaultMemoryBudget()) {
+      throw LimitError(fmt::format("{}: a file without grid offsets whose grids would take {:.1f} "
+                                   "GB of memory to list",
+                                   path, double(bytes) / 1e9));
+    }
+  }
   VdbFileSummary out;
   out.path = path;
   try {
@@ -37,36 +71,16 @@ VdbFileSummary readVdbSummary(const std::string& path) {
     out.version =
         fmt::format("file format {}, library {}", file.fileVersion(), file.libraryVersion().first);
     if (auto meta = file.getMetadata()) out.metadata = metadataOf(*meta);
-    auto grids = file.getGrids();
-    file.close();
-    for (const auto& g : *grids) {
-      GridSummary s;
-      s.name = g->getName();
-      s.type = g->valueType();
-      s.gridClass = openvdb::GridBase::gridClassToString(g->getGridClass());
-      const openvdb::Vec3d vs = g->voxelSize();
-      for (int a = 0; a < 3; ++a) s.voxelSize[a] = vs[a];
-      s.activeVoxels = g->activeVoxelCount();
-      const openvdb::CoordBBox box = g->evalActiveVoxelBoundingBox();
-      for (int a = 0; a < 3; ++a) {
-        s.indexMin[a] = s.activeVoxels ? box.min()[a] : 0;
-        s.indexMax[a] = s.activeVoxels ? box.max()[a] : 0;
-      }
-      if (auto f = openvdb::GridBase::grid<openvdb::FloatGrid>(g)) {
-        s.background = fmt::format("{}", f->background());
-      } else if (auto i = openvdb::GridBase::grid<openvdb::Int32Grid>(g)) {
-        s.background = fmt::format("{}", i->background());
-      } else if (auto v = openvdb::GridBase::grid<openvdb::Vec3SGrid>(g)) {
-        const auto b = v->background();
-        s.background = fmt::format("({}, {}, {})", b[0], b[1], b[2]);
-      }
-      s.savedAsHalf = g->saveFloatAsHalf();
-      s.metadata = metadataOf(*g);
-      out.grids.push_back(std::move(s));
+    for (const GridCheck& c : check.grids) {
+      out.grids.push_back(summaryOf(c, *file.readGridMetadata(c.uniqueName)));
     }
+    file.close();
   } catch (const openvdb::Exception& e) {
-    throw IoError(fmt::format("cannot read {} as a VDB file: {}", path, e.what()));
+    throw DataError(fmt::format("cannot read {} as a VDB file: {}", path, e.what()));
   }
+  // In name order, as OpenVDB's File lists them.
+  std::stable_sort(out.grids.begin(), out.grids.end(),
+                   [](const GridSummary& a, const GridSummary& b) { return a.name < b.name; });
   return out;
 }
 

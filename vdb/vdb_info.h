@@ -14,7 +14,10 @@ struct GridSummary {
   std::string type;                 ///< OpenVDB's value type name: "float", "int32", "vec3s".
   std::string gridClass;            ///< "fog volume", "level set", "unknown", ...
   double voxelSize[3] = {0, 0, 0};  ///< World units.
-  std::uint64_t activeVoxels = 0;
+  /// Whether the active voxels were counted: for the tree types the file check walks
+  /// (float, double, int32, int64, vec3i, vec3s, vec3d), not for bool, mask or points.
+  bool counted = true;
+  std::uint64_t activeVoxels = 0;  ///< Tiles counted at their full extent.
   int indexMin[3] = {0, 0, 0};  ///< Active voxel bounding box (index space, inclusive).
   int indexMax[3] = {0, 0, 0};
   std::string background;  ///< The background value as text.
@@ -29,8 +32,9 @@ struct VdbFileSummary {
   std::vector<GridSummary> grids;
 };
 
-/// Reads `path` (every grid, to count active voxels). Throws IoError if it cannot be read
-/// as a VDB file.
+/// Summarises `path`: checks its structure (vdb/file_check.h, which counts the active
+/// voxels), then has OpenVDB read its metadata and transforms, not its trees. Throws
+/// IoError if it cannot be read, DataError if it is not a valid VDB file.
 VdbFileSummary readVdbSummary(const std::string& path);
 
 }  // namespace clay::vdb

@@ -106,10 +106,12 @@ TEST(FrameWriter, UnwritableDirectoryIsAnIoErrorAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(VdbSummary, NotAVdbFileIsAnIoError) {
+// A file that is there but is no VDB file is invalid input (exit 1); one that cannot be
+// read is a file error (exit 3).
+TEST(VdbSummary, NotAVdbFileIsADataErrorAndAMissingOneAnIoError) {
   const std::string path = tempDir("garbage") + "/f.vdb";
   { std::ofstream(path) << "this is not a vdb file"; }
-  EXPECT_THROW(vdb::readVdbSummary(path), IoError);
+  EXPECT_THROW(vdb::readVdbSummary(path), DataError);
   EXPECT_THROW(vdb::readVdbSummary(path + ".missing"), IoError);
 }
 
