@@ -17,6 +17,7 @@
 #include "cli/progress.h"
 #include "core/error.h"
 #include "io/frame_pattern.h"
+#include "vdb/frame_check.h"
 #include "vdb/frame_writer.h"
 #include "vdb/voxel_budget.h"
 
@@ -63,6 +64,15 @@ GridChoice parseGrids(const std::vector<std::string>& names) {
       throw Error(fmt::format("--grids: unknown grid '{}' (density, surface, component, Cd)", n));
   }
   return g;
+}
+
+std::vector<std::string> gridNames(const GridChoice& g) {
+  std::vector<std::string> names;
+  if (g.density) names.push_back("density");
+  if (g.surface) names.push_back("surface");
+  if (g.component) names.push_back("component");
+  if (g.colour) names.push_back("Cd");
+  return names;
 }
 
 std::string count(std::uint64_t n) {
@@ -123,9 +133,15 @@ int bake(const BakeOptions& opt) {
     const std::string path = pattern.path(frame);
     const int step = frame - range.first + 1;
     if (opt.skipExisting && std::filesystem::exists(path)) {
-      ++skipped;
-      progress.step(step, fmt::format("frame {}: {} exists, skipped", frame, path));
-      continue;
+      // A leftover of a crash or a full disk is no finished frame: only whole files count.
+      std::string why;
+      if (vdb::isWholeFrameFile(path, gridNames(grids), &why)) {
+        ++skipped;
+        progress.step(step, fmt::format("frame {}: {} exists, skipped", frame, path));
+        continue;
+      }
+      progress.message(fmt::format("frame {}: {} is not a whole frame ({}); baking it again",
+                                   frame, path, why));
     }
     const auto t0 = progress.elapsed();
     InputFrame input = inputs.frame(frame);
@@ -194,7 +210,8 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
   cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");
   cmd->add_flag("--full", opt->full, "Resample every frame from scratch (for comparison)");
   cmd->add_flag("--skip-existing", opt->skipExisting,
-                "Leave frames whose file exists alone (resumes an interrupted bake)");
+                "Leave frames whose file exists alone (resumes an interrupted bake); a file "
+                "that is not a whole frame with the grids asked for is baked again");
   cmd->add_option("--max-voxels", opt->maxVoxels,
                   "Refuse a frame whose grids would hold more voxels than this, counting the "
                   "per-component accumulators (estimated before allocating)")

@@ -120,7 +120,7 @@ InputFrame FrameInputs::frame(int f) {
   out.number = f;
   if (pattern_) {
     out.source = pattern_->path(f);
-    out.grids = vdb::readFrame(out.source);
+    out.grids = vdb::readFrame(out.source, {options_.maxVoxels, 0});
     return out;
   }
   auto scene = std::make_shared<Scene>(source_->sceneAt(f));

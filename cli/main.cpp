@@ -11,6 +11,7 @@
 #include "cli/exit_codes.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "io/stale_temporaries.h"
 #include "render/libraries.h"
 #include "tet/libraries.h"
 #include "vdb/libraries.h"
@@ -30,10 +31,22 @@ std::string versionText() {
   return out;
 }
 
+// What the atomic writer finds of killed runs, said where diagnostics go.
+void reportStaleTemporary(const clay::io::StaleTemporary& t) {
+  if (t.removed) {
+    std::cerr << "clay: removed " << clay::cli::printable(t.path) << ", left by process " << t.pid
+              << " (killed while writing)\n";
+  } else {
+    std::cerr << "clay: warning: left " << clay::cli::printable(t.path) << ": process " << t.pid
+              << " still runs; remove the file if it is no clay writing it\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace clay::cli;
+  clay::io::setStaleTemporaryReporter(reportStaleTemporary);
   CLI::App app{
       "clay: skeleton-based implicit surfaces with the ABC model of Opalach (1996): "
       "appearance graph, blending properties, coherence.",

@@ -4,5 +4,6 @@ add_library(clay_io STATIC
   atomic_file.cpp
   frame_pattern.cpp
   mesh_io.cpp
+  stale_temporaries.cpp
 )
 target_link_libraries(clay_io PUBLIC clay_core PRIVATE clay_warnings)

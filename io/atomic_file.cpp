@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "io/stale_temporaries.h"
 
 namespace clay::io {
 namespace {
@@ -147,9 +149,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
       if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
     } else {
+      reportStaleTemporaries(path_);  // of this target, left by a killed run
       std::string name = temporaryPrefixFor(path_) + "XXXXXX";
       fd_ = ::mkostemp(name.data(), O_CLOEXEC);
       if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
+      // Held while writing: a later run takes an unlocked temporary for a killed writer's.
+      ::flock(fd_, LOCK_EX | LOCK_NB);
       temp_ = std::move(name);
       slot_ = registerTemporary(temp_);
       if (::fchmod(fd_, creationMode()) != 0) fail("cannot set its permissions", errno);

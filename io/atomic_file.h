@@ -20,8 +20,9 @@ namespace clay::io {
 class AtomicFile {
  public:
   /// Opens the temporary for `path` (or `path` itself when it is not a regular file; "-" is
-  /// stdout) and registers it for removal on interrupt (removeTemporariesNow). Throws
-  /// IoError naming `path` with the OS's reason.
+  /// stdout), locked while it is written, and registers it for removal on interrupt
+  /// (removeTemporariesNow). Stale temporaries of `path` left by killed runs are removed
+  /// first (io/stale_temporaries.h). Throws IoError naming `path` with the OS's reason.
   explicit AtomicFile(std::string path);
   /// Removes the temporary unless commit() succeeded.
   ~AtomicFile();

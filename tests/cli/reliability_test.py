@@ -1,0 +1,245 @@
+"""Reliability of the command line (docs/reliability.md), one test per reproducer of the
+fault run (tests/data/reliability/README.txt): a full disk, killed runs, devices and planted
+links lose nothing; hostile .vdb files are refused quickly within bounded memory, with exit 1
+(invalid) or 4 (over a limit), never 70 or a signal.
+
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+"""
+import json
+import os
+import resource
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import pyopenvdb as vdb
+
+from clay_support import CLAY, EXAMPLES, SRC, Case, clay
+
+DATA = os.path.join(SRC, "tests", "data", "reliability")
+DANCER = os.path.join(EXAMPLES, "dancer.model")
+JUMP = os.path.join(EXAMPLES, "dancer-jump.anim")
+SWAY = os.path.join(EXAMPLES, "dancer-sway.motion.jsonl")
+COLLISION = os.path.join(EXAMPLES, "collision-two.model")
+TRIPOD = os.path.join(EXAMPLES, "tripod.model")
+
+
+def limited(*args, file_size=None, memory=8 << 30, timeout=120):
+    """Runs clay with at most MEMORY bytes of address space and, if given, files of at most
+    FILE_SIZE bytes (SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk).
+    Returns (completed process, seconds)."""
+    def limits():
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+        if file_size is not None:
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (file_size, file_size))
+    start = time.monotonic()
+    r = subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout,
+                       preexec_fn=limits)
+    return r, time.monotonic() - start
+
+
+def dead_pid():
+    """A PID that ran and no longer does."""
+    p = subprocess.Popen(["true"])
+    p.wait()
+    return p.pid
+
+
+class DiskFull(Case):
+    def whole(self, path):
+        r = clay("info", path)
+        return r.returncode == 0
+
+    def test_a_bake_into_a_full_file_system_exits_3_and_leaves_only_whole_frames(self):
+        mnt = tempfile.mkdtemp(prefix="clay-full-")
+        self.addCleanup(os.rmdir, mnt)
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", mnt],
+                          capture_output=True).returncode != 0:
+            self.skipTest("cannot mount a tmpfs here (the RLIMIT_FSIZE test covers writes)")
+        self.addCleanup(subprocess.run, ["umount", mnt])  # before the rmdir (cleanups: LIFO)
+        out = os.path.join(mnt, "d.####.vdb")
+        r, _ = limited("bake", DANCER, "--anim", JUMP, "--voxel", "0.5", "--frames", "0-5",
+                       "-o", out)
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertIn("No space left on device", r.stderr)
+        self.assertIn(mnt, r.stderr)
+        names = sorted(os.listdir(mnt))
+        self.assertEqual([n for n in names if n.startswith(".")], [])
+        self.assertGreater(len(names), 0)
+        for n in names:
+            self.assertTrue(self.whole(os.path.join(mnt, n)), n)
+        # Resuming into the same full disk skips the whole frames and fails again, cleanly.
+        r, _ = limited("bake", DANCER, "--anim", JUMP, "--voxel", "0.5", "--frames", "0-5",
+                       "-o", out, "--skip-existing")
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertEqual(r.stderr.count("exists, skipped"), len(names))
+        self.assertEqual(sorted(os.listdir(mnt)), names)
+
+    def test_a_write_past_the_file_size_limit_exits_3_and_keeps_the_previous_file(self):
+        out = self.path("d.vdb")
+        with open(out, "w") as f:
+            f.write("previous")
+        r, _ = limited("bake", DANCER, "--voxel", "0.5", "-o", out, file_size=64 << 10)
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertIn(out, r.stderr)
+        self.assertIn("File too large", r.stderr)
+        with open(out) as f:
+            self.assertEqual(f.read(), "previous")
+        self.assertEqual(self.leftovers(), [])
+
+    def test_a_render_on_a_full_disk_exits_3_and_writes_no_picture(self):
+        out = self.path("x.png")
+        r, _ = limited("render", COLLISION, "--method", "exact", "--width", "200", "--height", "150",
+                       "-o", out,
+                       file_size=4096)
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertIn(out, r.stderr)
+        self.assertFalse(os.path.exists(out))
+        self.assertEqual(self.leftovers(), [])
+
+    def test_skip_existing_bakes_a_truncated_or_empty_leftover_again(self):
+        out = self.path("s.####.vdb")
+        self.ok("bake", DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density",
+                "-o", out, "-q")
+        good = vdb.read(self.path("s.0002.vdb"), "density").activeVoxelCount()
+        with open(self.path("s.0002.vdb"), "r+b") as f:
+            f.truncate(os.path.getsize(self.path("s.0002.vdb")) // 2)
+        open(self.path("s.0004.vdb"), "w").close()
+        r = self.ok("bake", DANCER, "--motion", SWAY, "--voxel", "0.5", "--grids", "density",
+                    "-o", out, "--skip-existing")
+        self.assertIn("s.0002.vdb is not a whole frame", r.stderr)
+        self.assertIn("truncated", r.stderr)
+        self.assertIn("s.0004.vdb is not a whole frame", r.stderr)
+        self.assertEqual(r.stderr.count("exists, skipped"), 3)
+        self.assertEqual(vdb.read(self.path("s.0002.vdb"), "density").activeVoxelCount(), good)
+        for i in range(1, 6):
+            self.assertTrue(self.whole(self.path(f"s.{i:04d}.vdb")), i)
+        # A frame lacking a grid asked for is not finished either.
+        r = self.ok("bake", DANCER, "--motion", SWAY, "--voxel", "0.5", "--frames", "1",
+                    "--grids", "density,surface", "-o", out, "--skip-existing")
+        self.assertIn("no grid 'surface'", r.stderr)
+
+
+class KilledRuns(Case):
+    def test_a_dead_writers_temporary_is_removed_by_the_next_run(self):
+        stale = self.path(f".x.vdb.clay-{dead_pid()}-AbCdEf")
+        with open(stale, "w") as f:
+            f.write("half a frame")
+        r = self.ok("bake", TRIPOD, "--voxel", "0.5", "-o", self.path("x.vdb"), "-q")
+        self.assertIn("removed " + stale, r.stderr)
+        self.assertEqual(self.leftovers(), [])
+
+    def test_kill_9_during_a_bake_then_a_rerun_leaves_no_temporaries(self):
+        out = self.path("d.####.vdb")
+        args = ["bake", DANCER, "--anim", JUMP, "--voxel", "0.2", "-o", out]
+        for after in (0.3, 0.9, 1.7):
+            p = subprocess.Popen([CLAY, *args, "--frames", "0-30"], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL)
+            time.sleep(after)
+            p.send_signal(signal.SIGKILL)
+            p.wait()
+        r = self.ok(*args, "--frames", "0-2", "--skip-existing")
+        self.assertEqual(self.leftovers(), [], r.stderr)
+        for n in os.listdir(self.dir):
+            self.assertEqual(clay("info", self.path(n)).returncode, 0, n)
+
+
+class Targets(Case):
+    def test_a_character_device_is_written_not_replaced(self):
+        dev = self.path("null")
+        if subprocess.run(["mknod", dev, "c", "1", "3"], capture_output=True).returncode:
+            self.skipTest("cannot make a device node here")
+        self.ok("animate", TRIPOD, os.path.join(EXAMPLES, "tripod.anim"), "-o", dev, "-q")
+        self.assertTrue(os.path.exists(dev) and not os.path.isfile(dev))
+        self.assertEqual(os.stat(dev).st_rdev, os.makedev(1, 3))
+
+    def test_links_planted_at_predictable_names_are_not_followed(self):
+        victim = self.path("precious")
+        with open(victim, "w") as f:
+            f.write("precious")
+        out = self.path("out")
+        os.mkdir(out)
+        pid = os.getpid()
+        for p in range(pid, pid + 2000):
+            os.symlink(victim, os.path.join(out, f".x.vdb.tmp-{p}"))
+            os.symlink(victim, os.path.join(out, f".x.vdb.clay-{p}-XXXXXX"))
+        self.ok("bake", TRIPOD, "--voxel", "0.5", "-o", os.path.join(out, "x.vdb"), "-q")
+        with open(victim) as f:
+            self.assertEqual(f.read(), "precious")
+        self.assertTrue(os.path.isfile(os.path.join(out, "x.vdb")))
+
+
+class HostileFrames(Case):
+    """Each reproducer, its command and the exit it must give, in well under a second of
+    clay's own time (the bound leaves room for a loaded machine) and 8 GB of address
+    space (they took 4-20 GB before)."""
+
+    def refused(self, code, *args, text=None):
+        r, seconds = limited(*args)
+        self.assertEqual(r.returncode, code, r.stderr)
+        self.assertEqual(r.stdout, "")
+        self.assertLess(seconds, 5.0, args)
+        if text:
+            self.assertIn(text, r.stderr)
+        return r
+
+    def test_hostile_files_are_refused_quickly(self):
+        f = lambda name: os.path.join(DATA, name)
+        self.refused(1, "info", f("truncated-1024.vdb"), text="truncated")
+        self.refused(1, "info", f("info-bitflip-6GB.vdb"), text="corrupt")
+        self.refused(1, "info", "--json", f("info-json-invalid-utf8.vdb"))
+        for cmd in (["mesh", "-o", self.path("x.ply")], ["render", "-o", self.path("x.png")]):
+            self.refused(4, cmd[0], f("mesh-render-tiles-huge.vdb"), *cmd[1:],
+                         text="274877906944 active voxels")
+        self.refused(1, "mesh", f("mesh-nan-values-exit70.vdb"), "-o", self.path("x.ply"),
+                     text="grid 'density' holds nan at voxel (")
+        for name in ("slice-component-intmax.vdb", "slice-component-2e28.vdb"):
+            self.refused(1, "slice", f(name), "--axis", "z", "--at", "0", "-o",
+                         self.path("x.png"), text="grid 'component' holds")
+        self.assertEqual(self.leftovers(), [])
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_an_eight_byte_file_is_no_vdb_file(self):
+        with open(os.path.join(DATA, "truncated-1024.vdb"), "rb") as src:
+            head = src.read(8)
+        with open(self.path("eight.vdb"), "wb") as f:
+            f.write(head)
+        self.refused(1, "info", self.path("eight.vdb"), text="truncated")
+        self.refused(3, "info", self.path("missing.vdb"))
+
+    def test_a_huge_voxel_size_is_invalid_input_not_a_camera_error(self):
+        g = vdb.FloatGrid()
+        g.name = "density"
+        g.transform = vdb.createLinearTransform(voxelSize=1e300)
+        g.fill((0, 0, 0), (10, 10, 10), 1.0)
+        g.metadata = {"isovalue": 0.5}
+        vdb.write(self.path("huge.vdb"), grids=[g])
+        self.refused(1, "render", self.path("huge.vdb"), "-o", self.path("x.png"),
+                     text="voxel size of 1e+300")
+
+    def test_metadata_that_is_not_utf8_is_replaced_in_json(self):
+        r, _ = limited("info", "--json", os.path.join(DATA, "info-json-latin1-model-path.vdb"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        info = json.loads(r.stdout)
+        self.assertEqual(info["metadata"]["clay_model"], "caf\ufffd.model")
+        r, _ = limited("info", os.path.join(DATA, "info-json-latin1-model-path.vdb"))
+        self.assertIn("clay_model: caf\\xe9.model", r.stdout)
+
+    def test_info_escapes_control_characters_from_files(self):
+        model = self.path("red\x1b[31m\x07.model")
+        shutil.copy(COLLISION, model)
+        self.ok("bake", model, "--voxel", "0.5", "-o", self.path("e.vdb"), "-q")
+        r = self.ok("info", self.path("e.vdb"))
+        self.assertNotIn("\x1b", r.stdout)
+        self.assertNotIn("\x07", r.stdout)
+        self.assertIn("red\\x1b[31m\\x07.model", r.stdout)
+        j = json.loads(self.ok("info", "--json", self.path("e.vdb")).stdout)
+        self.assertTrue(j["metadata"]["clay_model"].endswith("red\x1b[31m\x07.model"))
+
+
+if __name__ == "__main__":
+    unittest.main()
