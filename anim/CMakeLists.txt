@@ -10,6 +10,7 @@ add_library(clay_anim STATIC
   derived_components.cpp
   distance_constraint.cpp
   flesh.cpp
+  flesh_budget.cpp
   flesh_motion.cpp
   json_lines.cpp
   knobs.cpp

@@ -36,6 +36,9 @@ inline const Words kKnobNames = {"squash_stretch", "follow_through", "exaggerati
 constexpr int kMaxFrame = 1000000;
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxSettleFrames = 100000;
+// Physical parameters beyond these are mistakes, and would overflow the integration.
+constexpr double kMaxGravity = 1e6;  // world units per time unit squared, each axis
+constexpr double kMaxTimeStep = 10.0;  // time units per substep
 
 inline bool contains(const Words& words, std::string_view w) {
   return std::find(words.begin(), words.end(), w) != words.end();

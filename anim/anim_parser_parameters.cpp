@@ -83,7 +83,13 @@ void AnimParser::parameter() {
     const Token offset = number("the floor's offset along its normal");
     p.floor = FloorPlane{n, offset.number};
   } else if (w == "gravity") {
-    ph.gravity = ts_.expectVector("the gravity acceleration");
+    SourceLocation at;
+    ph.gravity = ts_.expectVector("the gravity acceleration", &at);
+    if (!(ph.gravity.cwiseAbs().maxCoeff() <= kMaxGravity)) {
+      ts_.fail(at, fmt::format("the gravity acceleration must be at most {:g} world units per "
+                               "time unit squared along each axis",
+                               kMaxGravity));
+    }
   } else if (w == "damping") {
     std::vector<double> values;
     do {
@@ -101,7 +107,11 @@ void AnimParser::parameter() {
   } else if (w == "bounce") {
     ph.radialBounce = choice({"full", "radial"}, "after `bounce`") == 1;
   } else if (w == "timestep") {
-    ph.timeStep = positive("the time step after `timestep`", "the time step");
+    const Token t = number("the time step after `timestep`");
+    check(t.number > 0.0, t, "the time step", "positive");
+    check(t.number <= kMaxTimeStep, t, "the time step",
+          fmt::format("at most {:g} time units", kMaxTimeStep));
+    ph.timeStep = t.number;
   } else if (w == "substeps") {
     ph.substeps = integer("the number of substeps per frame", "substeps", 1, 1000);
   } else if (w == "settle") {

@@ -12,6 +12,7 @@
 #include "anim/derived_components.h"
 #include "core/error.h"
 #include "anim/flesh.h"
+#include "anim/flesh_budget.h"
 #include "anim/flesh_motion.h"
 #include "anim/knobs.h"
 
@@ -134,6 +135,7 @@ void AnimationSource::reset() {
   if (s.restFlesh) {
     const AnimParameters& p = script_.parameters;
     s.flesh.emplace(*s.restFlesh, p.physics, p.fleshMotion, p.floor);
+    checkFleshWork(*s.flesh, p.physics.substeps, p.settleFrames);
     // `settle N`: the flesh finds its rest under gravity before the animation starts.
     for (int k = 0; k < p.settleFrames; ++k) s.flesh->step(rest_.primitives, rest_.primitives);
   }

@@ -68,9 +68,15 @@ class CellList {
     bool operator<(const Entry& o) const { return key != o.key ? key < o.key : index < o.index; }
   };
   std::array<std::int64_t, 3> cellOf(const Vec3& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() * inv_)),
-            static_cast<std::int64_t>(std::floor(p.y() * inv_)),
-            static_cast<std::int64_t>(std::floor(p.z() * inv_))};
+    return {cellIndex(p.x() * inv_), cellIndex(p.y() * inv_), cellIndex(p.z() * inv_)};
+  }
+  // Clamped, so that the conversion and the neighbours' +-1 are defined for any position
+  // (far cells merge through the key's wrap anyway); NaN goes to cell 0 and the step
+  // reports the position.
+  static std::int64_t cellIndex(double v) {
+    constexpr double kLimit = 4503599627370496.0;  // 2^52
+    const double f = std::floor(v);
+    return static_cast<std::int64_t>(std::isnan(f) ? 0.0 : std::clamp(f, -kLimit, kLimit));
   }
   // 21 bits a coordinate: cells wrap after 2^21, which only merges far-apart cells (their
   // points are then tested and found out of reach, never missed).
@@ -153,6 +159,21 @@ double FleshSimulator::equilibriumDistance(size_t i, size_t j) const {
   const auto cj = static_cast<size_t>(potentialClass_[j]);
   if (rest < kDuplicateFraction * 0.5 * (p[i].isoRadius + p[j].isoRadius)) return 0.0;
   return std::min(rest, dMax_[ci * classes_ + cj]);
+}
+
+std::uint64_t FleshSimulator::pairsInReach(std::uint64_t cap) const {
+  const auto& prims = flesh_.primitives;
+  if (motion_ != FleshMotion::Physical || prims.size() < 2 || !(searchRadius_ > 0.0)) return 0;
+  const CellList cells(prims, searchRadius_);
+  const double reach2 = searchRadius_ * searchRadius_;
+  std::uint64_t pairs = 0;
+  for (size_t i = 0; i < prims.size() && pairs <= cap; ++i) {
+    const Vec3& gi = prims[i].primitive.center;
+    cells.forEachNear(gi, [&](std::uint32_t j) {
+      if (j > i && (prims[j].primitive.center - gi).squaredNorm() < reach2) ++pairs;
+    });
+  }
+  return pairs;
 }
 
 std::vector<Vec3> FleshSimulator::forces() const {

@@ -4,6 +4,7 @@
 // (4.9.2, READING-NOTES 9 and 10). World units; time in the script's time units.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -65,6 +66,10 @@ class FleshSimulator {
   /// near-duplicates closer at rest than 1/4 of their mean r_iso. Precondition: i, j <
   /// primitives().size().
   double equilibriumDistance(size_t i, size_t j) const;
+  /// The pairs of flesh primitives now within the largest cut-off of each other: what a
+  /// time step of physical motion evaluates (0 under geometric motion), for the budget.
+  /// Counting stops past `cap`.
+  std::uint64_t pairsInReach(std::uint64_t cap) const;
 
  private:
   void geometricStep(const std::vector<Primitive>& before, const std::vector<Primitive>& after);

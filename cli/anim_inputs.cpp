@@ -4,8 +4,17 @@
 
 #include "cli/cli_support.h"
 #include "anim/anim_parser.h"
+#include "anim/flesh.h"
+
+#include <cstdio>
 
 namespace clay::cli {
+namespace {
+
+// Coats of at least this many samples (about a tenth of a second) are announced.
+constexpr std::int64_t kAnnouncedCoatSamples = 20000;
+
+}  // namespace
 
 void addAnimInputOptions(CLI::App* cmd, AnimInputs& inputs) {
   // One value per occurrence, so `--set 'damping 0.9' MODEL ANIM` leaves the positionals.
@@ -38,6 +47,17 @@ std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
                                                      const AnimInputs& inputs,
                                                      std::optional<anim::FrameRange> range) {
   anim::AnimScript script = anim::loadAnimation(animPath, model, overrideTexts(inputs));
+  // Generating a fine coat takes seconds before the first frame: say what is going on.
+  std::int64_t samples = 0;
+  for (const anim::CoatDef& c : script.coats) {
+    if (c.component < 0 || std::size_t(c.component) >= model.components.size()) continue;
+    samples += std::int64_t{anim::coatSampleCount(c.dPhi, c.dPsi)} *
+               model.components[std::size_t(c.component)].primitiveCount;
+  }
+  if (samples >= kAnnouncedCoatSamples) {
+    std::fprintf(stderr, "clay: generating the flesh: %lld coat samples migrated onto the "
+                 "isosurface...\n", static_cast<long long>(samples));
+  }
   return std::make_unique<anim::AnimationSource>(model, std::move(script), range);
 }
 

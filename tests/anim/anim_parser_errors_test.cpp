@@ -103,6 +103,12 @@ const BadScript kBadScripts[] = {
     {"damping 0.5 1.2", nullptr, "bad.anim:1:13: the damping factor must be in [-1, 1], found 1.2"},
     {"substeps 0", nullptr, "bad.anim:1:10: substeps must be in [1, 1000], found 0"},
     {"timestep 0", nullptr, "bad.anim:1:10: the time step must be positive, found 0"},
+    // Absurd physics would overflow the integration (tests/data/reliability).
+    {"timestep 1e308", nullptr,
+     "bad.anim:1:10: the time step must be at most 10 time units, found 1e308"},
+    {"gravity (0, -1e308, 0)", nullptr,
+     "bad.anim:1:9: the gravity acceleration must be at most 1e+06 world units per time unit "
+     "squared along each axis"},
     {"drag -1", nullptr, "bad.anim:1:6: drag must be at least 0, found -1"},
     {"settle 100001", nullptr,
      "bad.anim:1:8: the number of settling frames must be in [0, 100000], found 100001"},

@@ -180,6 +180,21 @@ TEST(FleshMotion, FirstStepUnderGravityFollowsTheClosedForm) {
   EXPECT_NEAR(sim.kineticEnergy(), 0.5 * 2.0 * (Vec3(1, 0, 0.5) + g * dt).squaredNorm(), 1e-12);
 }
 
+// Positions far out (a flesh thrown by absurd forces) find their cells without overflow:
+// the cell list clamps them (under UBSan this was a float-to-integer overflow and a signed
+// overflow in the neighbours' +-1, tests/data/reliability/anim-flesh-int64-overflow.anim).
+TEST(FleshMotion, FarPositionsStepWithoutOverflow) {
+  PhysicsParameters physics;
+  physics.substeps = 1;
+  FleshLayer layer = singleFlesh(Vec3(1e300, -1e300, 3), {0.0, 1e301});
+  layer.primitives.push_back(layer.primitives[0]);
+  layer.primitives[1].primitive.center = layer.primitives[1].primitive.end = Vec3(-1e300, 1e300, 0);
+  FleshSimulator sim(layer, physics, FleshMotion::Physical);
+  EXPECT_EQ(sim.pairsInReach(100), 0u);
+  sim.step(kOrigin, kOrigin);
+  EXPECT_TRUE(std::isfinite(sim.primitives()[0].primitive.center.x()));
+}
+
 TEST(FleshMotion, ClampReversesAndDampsTheVelocity) {
   PhysicsParameters physics;
   physics.drag = 0.0;

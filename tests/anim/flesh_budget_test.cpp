@@ -1,0 +1,54 @@
+// The flesh work budget (anim/flesh_budget.h): a coat too fine to animate in useful time is
+// refused before frame 0, in seconds, with what to change; the bundled flesh stays far
+// inside the budget; settling is bounded too.
+#include "anim/flesh_budget.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "anim/animation.h"
+#include "core/error.h"
+#include "tests/anim/anim_parser_test_support.h"
+
+namespace clay::anim {
+namespace {
+
+using parser_test::dancer;
+using parser_test::parse;
+
+double secondsToOpen(const std::string& text) {
+  const auto start = std::chrono::steady_clock::now();
+  AnimationSource source(dancer(), parse(text));
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+TEST(FleshBudget, ACoatTooFineToAnimateIsRefusedBeforeTheFirstFrame) {
+  // The fault run's `coat torso steps 1 1` took over 300 s for two frames.
+  std::ifstream in(std::string(CLAY_SOURCE_DIR) + "/tests/data/reliability/anim-coat-steps-1.anim");
+  std::stringstream text;
+  text << "object Dancer\n" << in.rdbuf() << "\nend\n";
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    AnimationSource source(dancer(), parse(text.str()));
+    FAIL() << "accepted";
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("use larger coat steps"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+}
+
+TEST(FleshBudget, GeometricFleshAndModerateCoatsAreWithinIt) {
+  EXPECT_LT(secondsToOpen("object Dancer\ncoat torso steps 30 30\nend\n"), 10.0);
+  EXPECT_NO_THROW(secondsToOpen("flesh motion geometric\nobject Dancer\ncoat torso steps 2 2\nend\n"));
+}
+
+TEST(FleshBudget, SettlingIsBoundedToo) {
+  EXPECT_THROW(secondsToOpen("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
+               LimitError);
+}
+
+}  // namespace
+}  // namespace clay::anim
