@@ -215,7 +215,8 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("--max-voxels", opt->maxVoxels,
                   "Refuse a frame whose grids would hold more voxels than this, counting the "
                   "per-component accumulators (estimated before allocating)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(std::uint64_t{512}, ~std::uint64_t{0}).description("at least 512"));
   cmd->add_option("--half-width", opt->halfWidth,
                   "Half-width of the surface level set's narrow band, in voxels")
       ->capture_default_str()

@@ -30,8 +30,9 @@ void addFrameInputOptions(CLI::App* cmd, FrameInputOptions& o) {
                   "frames, the .vdb files that exist, or frame 1 for a model alone)");
   cmd->add_option("--voxel", o.voxel, "Voxel size in world units (model input)");
   cmd->add_option("--max-voxels", o.maxVoxels,
-                  "Refuse a model frame needing more voxels than this (default: half the "
-                  "memory at 48 bytes a voxel)");
+                  "Refuse a model frame needing more voxels than this, or a .vdb grid holding "
+                  "more active voxels (default: half the memory at 48 bytes a voxel)")
+      ->check(CLI::Range(std::uint64_t{512}, ~std::uint64_t{0}).description("at least 512"));
 }
 
 FrameInputs::FrameInputs(const FrameInputOptions& options)

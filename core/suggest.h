@@ -15,10 +15,14 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b);
 /// case.
 size_t editDistance(std::string_view a, std::string_view b);
 
+/// editDistance(a, b) if it is at most `limit`, else limit + 1, in O(min(|a|, |b|) ·
+/// limit) time: only the band of the table within `limit` of its diagonal is computed,
+/// and the computation stops at the first row that is all over the limit.
+size_t boundedEditDistance(std::string_view a, std::string_view b, size_t limit);
+
 /// The candidate closest to `name`, if it is close enough to be a plausible typo
 /// (distance at most max(2, min(|name|, 24) / 3)); ties go to the earliest candidate.
-/// Candidates whose length differs by more than that are not compared, so a huge unknown
-/// name costs nothing.
+/// Each comparison is bounded (boundedEditDistance), so N long names cost N·L, not N·L².
 std::optional<std::string> nearestName(std::string_view name,
                                        const std::vector<std::string>& candidates);
 

@@ -10,6 +10,7 @@ add_library(clay_vdb STATIC
   frame_writer.cpp
   libraries.cpp
   mesh.cpp
+  node_overhead.cpp
   slice_raster.cpp
   surface.cpp
   tree_check.cpp

@@ -102,9 +102,10 @@ int ComponentSums::fractionBitsFor(const std::vector<double>& strengthSums,
                                    const std::vector<std::uint32_t>& primitiveCounts) {
   for (size_t c = 0; c < primitiveCounts.size(); ++c) {
     if (primitiveCounts[c] > kMaxPrimitivesPerComponent) {
-      throw ModelError(fmt::format(
-          "component {} has {} primitives; the grid sampler takes at most {} per component", c,
-          primitiveCounts[c], kMaxPrimitivesPerComponent));
+      throw LimitError(fmt::format(
+          "component {} has {} primitives; the grid sampler takes at most {} per component "
+          "(split it into components)",
+          c, primitiveCounts[c], kMaxPrimitivesPerComponent));
     }
   }
   double largest = 1.0;

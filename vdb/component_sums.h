@@ -79,7 +79,7 @@ class ComponentSums {
   /// The largest fixed-point scale at which no accumulator of these components can
   /// overflow: sum over a component of |strength| * 2^bits < 2^46. At most 32 bits (a
   /// resolution of 2.3e-10 field units). Throws ModelError when strengths are so large that
-  /// fewer than 8 bits would remain, or when a component has more than
+  /// fewer than 8 bits would remain; LimitError when a component has more than
   /// kMaxPrimitivesPerComponent primitives. `strengthSums[c]` = sum of |s| over c.
   static int fractionBitsFor(const std::vector<double>& strengthSums,
                              const std::vector<std::uint32_t>& primitiveCounts);

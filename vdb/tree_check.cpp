@@ -10,22 +10,14 @@
 #include <map>
 #include <vector>
 
+#include "core/saturating.h"
+
 namespace clay::vdb {
 namespace {
 
 namespace vio = openvdb::io;
 
 using Coord64 = std::array<std::int64_t, 3>;
-
-constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
-
-std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
-  return a > kSaturated - b ? kSaturated : a + b;
-}
-
-std::uint64_t saturatingMul(std::uint64_t a, std::uint64_t b) {
-  return b != 0 && a > kSaturated / b ? kSaturated : a * b;
-}
 
 // The three node levels below the root: log2 of their size in voxels along an axis (TOTAL)
 // and of their table (LOG2DIM).

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/saturating.h"
 #include "vdb/component_sums.h"
+#include "vdb/node_overhead.h"
 
 namespace clay::vdb {
 namespace {
@@ -21,9 +23,11 @@ constexpr std::uint64_t kCountLimit = std::uint64_t{1} << 22;
 
 struct LeafBox {
   int lo[3], hi[3];
-  std::uint64_t count() const {
+  std::uint64_t count() const {  // saturating: a huge primitive must not wrap to few
     std::uint64_t n = 1;
-    for (int a = 0; a < 3; ++a) n *= static_cast<std::uint64_t>(hi[a] - lo[a] + 1);
+    for (int a = 0; a < 3; ++a) {
+      n = saturatingMul(n, static_cast<std::uint64_t>(hi[a] - lo[a] + 1));
+    }
     return n;
   }
 };
@@ -43,8 +47,8 @@ std::uint64_t uniqueCount(std::vector<LeafKey>& keys) {
   return static_cast<std::uint64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
 }
 
-std::uint64_t unionBoxCount(const std::vector<LeafBox>& boxes) {
-  if (boxes.empty()) return 0;
+// Precondition: boxes not empty.
+LeafBox unionBox(const std::vector<LeafBox>& boxes) {
   LeafBox u = boxes.front();
   for (const auto& b : boxes) {
     for (int a = 0; a < 3; ++a) {
@@ -52,7 +56,20 @@ std::uint64_t unionBoxCount(const std::vector<LeafBox>& boxes) {
       u.hi[a] = std::max(u.hi[a], b.hi[a]);
     }
   }
-  return u.count();
+  return u;
+}
+
+// Adds at most the voxels of the boxes' leaves to `voxels` and of the internal nodes above
+// them to `nodes`.
+void addBounded(const std::vector<LeafBox>& boxes, const NodeCost& cost, std::uint64_t& voxels,
+                std::uint64_t& nodes) {
+  if (boxes.empty()) return;
+  std::uint64_t sum = 0;
+  for (const auto& b : boxes) sum = saturatingAdd(sum, b.count());
+  const LeafBox u = unionBox(boxes);
+  const std::uint64_t leaves = std::min(sum, u.count());
+  voxels = saturatingAdd(voxels, saturatingMul(leaves, 512));
+  nodes = saturatingAdd(nodes, internalNodeVoxelsBound(leaves, u.lo, u.hi, cost));
 }
 
 }  // namespace
@@ -66,7 +83,7 @@ VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize) {
     const auto& comp = scene.components[c];
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       perComponent[c].push_back(leafBox(scene.primitives[comp.firstPrimitive + k], voxelSize));
-      pairs += perComponent[c].back().count();
+      pairs = saturatingAdd(pairs, perComponent[c].back().count());
       all.push_back(perComponent[c].back());
     }
   }
@@ -83,21 +100,27 @@ VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize) {
         }
       }
       everything.insert(everything.end(), mine.begin(), mine.end());
-      out.componentVoxels += uniqueCount(mine) * kLeafVoxels;
+      // Each accumulator tree's own internal nodes too: most of the memory for many
+      // components (vdb/node_overhead.h).
+      const std::size_t n = uniqueCount(mine);
+      out.componentVoxels += n * kLeafVoxels;
+      out.nodeVoxels += internalNodeVoxels(mine.data(), n, accumulatorNodeCost());
     }
-    out.densityVoxels = uniqueCount(everything) * kLeafVoxels;
+    const std::size_t n = uniqueCount(everything);
+    out.densityVoxels = n * kLeafVoxels;
+    out.nodeVoxels += internalNodeVoxels(everything.data(), n, frameNodeCost());
     return out;
   }
   out.exact = false;
-  std::uint64_t density = 0;
   for (const auto& boxes : perComponent) {
-    std::uint64_t sum = 0;
-    for (const auto& b : boxes) sum += b.count();
-    out.componentVoxels += std::min(sum, unionBoxCount(boxes)) * kLeafVoxels;
-    density += sum;
+    addBounded(boxes, accumulatorNodeCost(), out.componentVoxels, out.nodeVoxels);
   }
-  out.densityVoxels = std::min(density, unionBoxCount(all)) * kLeafVoxels;
+  addBounded(all, frameNodeCost(), out.densityVoxels, out.nodeVoxels);
   return out;
+}
+
+std::uint64_t VoxelEstimate::total() const {
+  return saturatingAdd(saturatingAdd(densityVoxels, componentVoxels), nodeVoxels);
 }
 
 std::uint64_t defaultMaxVoxels() {
@@ -113,6 +136,13 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
   };
   const std::uint64_t first = estimateVoxels(scene, voxelSize).total();
   if (first <= maxVoxels) return voxelSize;
+  // Each tree's internal nodes do not shrink with the voxels: at a voxel as large as the
+  // scene they are all that is left, and if they do not fit, nothing does.
+  const Aabb box = scene.influenceBounds();
+  const double extent = (box.max - box.min).maxCoeff();
+  if (std::isfinite(extent) && estimateVoxels(scene, std::max(voxelSize, extent)).total() > maxVoxels) {
+    return 0.0;
+  }
   double h = voxelSize * std::cbrt(static_cast<double>(first) / static_cast<double>(maxVoxels));
   for (int i = 0; i < 200; ++i, h *= 1.05) {
     const double rounded = twoDigits(h);
@@ -124,10 +154,15 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
 void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame) {
   const VoxelEstimate estimate = estimateVoxels(scene, voxelSize);
   if (estimate.total() <= maxVoxels) return;
-  throw LimitError(fmt::format(
-      "frame {} would need up to {} voxels at voxel size {:g}, over --max-voxels {}; a "
-      "voxel size of {:g} would fit (or raise --max-voxels)",
-      frame, estimate.total(), voxelSize, maxVoxels, voxelSizeToFit(scene, voxelSize, maxVoxels)));
+  const double fits = voxelSizeToFit(scene, voxelSize, maxVoxels);
+  const std::string advice =
+      fits > 0.0 ? fmt::format("a voxel size of {:g} would fit (or raise --max-voxels)", fits)
+                 : fmt::format("no voxel size fits: the trees of its {} components take more at "
+                               "any voxel size; raise --max-voxels",
+                               scene.components.size());
+  throw LimitError(fmt::format("frame {} would need up to {} voxels at voxel size {:g}, over "
+                               "--max-voxels {}; {}",
+                               frame, estimate.total(), voxelSize, maxVoxels, advice));
 }
 
 }  // namespace clay::vdb

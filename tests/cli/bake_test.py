@@ -182,14 +182,23 @@ class Sequence(Bake):
 
 class Refusals(Bake):
     def test_over_max_voxels_refuses_before_writing_and_says_what_fits(self):
-        r = self.fails(4, "bake", DANCER, "--voxel", "0.05", "--max-voxels", "1000000",
+        # 3M voxels (144 MB): the Dancer's trees take about 60 MB at any voxel size (their
+        # internal nodes), so 1M (48 MB), as here before the estimate counted them, fits
+        # nothing (test_a_budget_below_the_trees_themselves_fits_no_voxel_size).
+        r = self.fails(4, "bake", DANCER, "--voxel", "0.05", "--max-voxels", "3000000",
                        "-o", self.path("big.vdb"))
-        self.assertIn("--max-voxels 1000000", r.stderr)
+        self.assertIn("--max-voxels 3000000", r.stderr)
         self.assertIn("a voxel size of", r.stderr)
         self.assertEqual(os.listdir(self.dir), [])
         size = float(r.stderr.split("a voxel size of ")[1].split()[0])
-        self.bake(DANCER, "--voxel", str(size), "--max-voxels", "1000000",
+        self.bake(DANCER, "--voxel", str(size), "--max-voxels", "3000000",
                   "--grids", "density", "-o", self.path("fits.vdb"))
+
+    def test_a_budget_below_the_trees_themselves_fits_no_voxel_size(self):
+        r = self.fails(4, "bake", DANCER, "--voxel", "0.05", "--max-voxels", "100000",
+                       "-o", self.path("big.vdb"))
+        self.assertIn("no voxel size fits", r.stderr)
+        self.assertEqual(os.listdir(self.dir), [])
 
     def test_bad_values_are_usage_errors(self):
         cases = [

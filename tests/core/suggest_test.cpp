@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <random>
+
 #include "core/colour.h"
 
 namespace clay {
@@ -22,6 +25,40 @@ TEST(Suggest, NearestNameOnlyForPlausibleTypos) {
   EXPECT_FALSE(nearestName("elephant", names).has_value());
   EXPECT_EQ(didYouMean("trso", names), "; did you mean 'torso'?");
   EXPECT_EQ(didYouMean("xyzzy", names), "");
+}
+
+// The banded distance agrees with the full one wherever it is within the limit, on random
+// strings of a small alphabet (many near-misses, transpositions included).
+TEST(Suggest, BoundedEditDistanceIsTheDistanceWithinItsLimit) {
+  std::mt19937 random(14);
+  const auto word = [&] {
+    std::string w(random() % 12, 'a');
+    for (char& c : w) c = static_cast<char>("abcA"[random() % 4]);
+    return w;
+  };
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::string a = word(), b = word();
+    const size_t limit = random() % 6;
+    const size_t full = editDistance(a, b);
+    EXPECT_EQ(boundedEditDistance(a, b, limit), full <= limit ? full : limit + 1)
+        << a << " " << b << " " << limit;
+  }
+}
+
+// The fault run's 600 names of 1000 characters took 5.5 s in the "did you mean" search
+// (1000 names of 3000 characters, over 120 s): bounded comparisons take milliseconds.
+TEST(Suggest, LongNamesAreComparedInLinearTime) {
+  std::mt19937 random(7);
+  std::vector<std::string> names(1000, std::string(3000, 'a'));
+  for (auto& n : names) {
+    for (char& c : n) c = static_cast<char>('a' + random() % 2);
+  }
+  std::string typo = names[777];
+  typo[1500] = typo[1500] == 'a' ? 'b' : 'a';
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(nearestName(typo, names), names[777]);
+  EXPECT_FALSE(nearestName(std::string(3000, 'c'), names).has_value());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
 
 TEST(Colour, PovRayNamesWithColorsIncValues) {

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "tests/core/test_support.h"
+#include "tests/vdb/vdb_test_support.h"
+#include "vdb/component_sums.h"
 #include "vdb/frame_sampler.h"
+#include "vdb/node_overhead.h"
 
 namespace clay {
 namespace {
@@ -38,6 +42,50 @@ TEST(VoxelBudget, HugeScenesAreBoundedWithoutCountingEveryLeaf) {
   const auto estimate = vdb::estimateVoxels(s, 1e-4);  // ~10^13 voxels: must not hang
   EXPECT_FALSE(estimate.exact);
   EXPECT_GT(estimate.total(), std::uint64_t{1} << 40);
+}
+
+// A primitive as wide as index space: the leaf count no longer wraps to a small number
+// (tests/data/reliability/voxel-estimate-overflow.model estimated 0 and allocated until it
+// died); it saturates and the frame is refused before anything is allocated.
+TEST(VoxelBudget, EstimatesTooLargeToCountSaturateAndAreRefused) {
+  const Scene s = test::sceneFromText(
+      "iso 0.5\nobject O\n  component c\n    point (2097151,2097151,2097151) POV 2097151 1\n"
+      "end\n");
+  const auto estimate = vdb::estimateVoxels(s, 1.0);
+  EXPECT_EQ(estimate.total(), ~std::uint64_t{0});
+  EXPECT_THROW(vdb::checkVoxelBudget(s, 1.0, vdb::defaultMaxVoxels(), 1), LimitError);
+}
+
+// Components of a few voxels straddling the origin each hold four lower and four upper
+// internal nodes (1.2 MB): thousands of them took 2-5 times the estimate of leaves alone.
+// The estimate now bounds the real memory (what OpenVDB reports), at 48 bytes a voxel.
+TEST(VoxelBudget, ManyComponentsCountTheirTreesInternalNodes) {
+  std::vector<std::vector<Primitive>> prims;
+  for (int c = 0; c < 200; ++c) {
+    const Potential pot(PotentialKind::Pov, 0.6, 1);
+    prims.push_back({Primitive::point(Vec3(0.5 * c, 0, 0), pot),
+                     Primitive::point(Vec3(0.5 * c + 0.2, 0, 0), pot)});
+  }
+  const Scene s = test::assembleScene(prims);
+  const double h = 0.1;
+  std::vector<vdb::PrimitiveChange> changes;
+  for (size_t c = 0; c < s.components.size(); ++c) {
+    for (std::uint32_t k = 0; k < s.components[c].primitiveCount; ++k) {
+      changes.push_back({int(c), nullptr, &s.primitives[s.components[c].firstPrimitive + k]});
+    }
+  }
+  vdb::ComponentSums sums(h, 20, s.components.size());
+  sums.apply(changes);
+  std::uint64_t bytes = 0;
+  for (size_t c = 0; c < sums.componentCount(); ++c) bytes += sums.tree(c).memUsage();
+  vdb::FrameSampler sampler({h});
+  sampler.sampleFull(s);
+  const vdb::Frame& f = sampler.frame();
+  bytes += f.density->memUsage() + f.component->memUsage() + f.colour->memUsage();
+  if (f.surface) bytes += f.surface->memUsage();
+  const std::uint64_t estimated = vdb::estimateVoxels(s, h).total() * vdb::kBudgetBytesPerVoxel;
+  EXPECT_GE(estimated, bytes);
+  EXPECT_LE(estimated, 3 * bytes);
 }
 
 TEST(VoxelBudget, DefaultLimitIsSizedForThisMachine) {

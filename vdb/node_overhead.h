@@ -1,0 +1,40 @@
+// The memory of the internal nodes above a tree's leaves, for the voxel budget
+// (vdb/voxel_budget.h). Every OpenVDB tree holding a leaf also holds its lower node (16³
+// leaves, 34 KB) and upper node (32³ lower nodes, 270 KB), whatever the leaf holds: a
+// component of a few leaves straddling the origin holds four of each, 1.2 MB. Scenes of
+// thousands of components have one accumulator tree each, so these nodes, not the voxels,
+// are most of the memory (docs/benchmarks/large-inputs.md).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace clay::vdb {
+
+/// Bytes of memory the voxel budget counts as one voxel (defaultMaxVoxels).
+inline constexpr std::uint64_t kBudgetBytesPerVoxel = 48;
+
+/// What one lower and one upper internal node cost, in bytes, for a kind of tree (or for
+/// several trees sharing one topology).
+struct NodeCost {
+  std::uint64_t lower = 0, upper = 0;
+};
+
+/// A component's accumulator tree (ComponentSums).
+NodeCost accumulatorNodeCost();
+/// The frame's grids together (density, surface, component, Cd: one topology).
+NodeCost frameNodeCost();
+
+/// The internal nodes of a tree with the `count` distinct leaves at `leaves` (leaf
+/// coordinates: voxel >> 3), sorted, in voxels of the budget.
+std::uint64_t internalNodeVoxels(const std::array<int, 3>* leaves, std::size_t count,
+                                 const NodeCost& cost);
+
+/// An upper bound of the same for `leafCount` leaves within the box [lo, hi] of leaf
+/// coordinates, when the leaves are not listed: no more nodes than leaves, nor than the
+/// box meets.
+std::uint64_t internalNodeVoxelsBound(std::uint64_t leafCount, const int lo[3], const int hi[3],
+                                      const NodeCost& cost);
+
+}  // namespace clay::vdb
