@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
@@ -53,7 +54,7 @@ struct MotionCache::ParsedFrame {
   std::vector<std::pair<int, int>> changed;
 };
 
-MotionCache::MotionCache(const Scene& model, const std::string& path)
+MotionCache::MotionCache(const Scene& model, const std::string& path, ScanProgress progress)
     : path_(path),
       base_(frameBaseScene(model)),
       modelComponentCount_(static_cast<int>(model.components.size())),
@@ -66,7 +67,7 @@ MotionCache::MotionCache(const Scene& model, const std::string& path)
         model.primitives.begin() + comp.firstPrimitive + comp.primitiveCount);
     componentIndex_.emplace(comp.name, c);
   }
-  scan();
+  scan(progress);
   blendDerivedComponents();
   file_.open(path, std::ios::binary);
   if (!file_) throw IoError(fmt::format("{}: cannot open file for reading", path));
@@ -78,8 +79,12 @@ FrameRange MotionCache::frames() const {
   return {firstFrame_, firstFrame_ + (static_cast<int>(frameLines_.size()) - 1)};
 }
 
-void MotionCache::scan() {
+void MotionCache::scan(const ScanProgress& progress) {
   LineReader reader(path_, kFormat);
+  constexpr std::uint64_t kReportBytes = 1u << 20;
+  std::error_code ec;
+  const std::uint64_t total = progress ? std::filesystem::file_size(path_, ec) : 0;
+  std::uint64_t nextReport = kReportBytes;
   std::string text;
   std::uint64_t offset = 0;
   bool haveHeader = false;
@@ -89,6 +94,10 @@ void MotionCache::scan() {
   int gapLine = 0;
   while (reader.next(text, offset)) {
     const int line = reader.lineNumber();
+    if (progress && offset >= nextReport) {
+      progress(offset, total);
+      nextReport = offset + kReportBytes;
+    }
     if (isBlankLine(text)) continue;
     if (!haveHeader) {
       parseHeader(text, line);

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -45,6 +46,10 @@ struct MotionConnection {
   double rMax = 0.0;
 };
 
+/// Called while a cache is checked on opening: bytes read so far and the file's size, every
+/// few megabytes (a 200 MB cache takes seconds).
+using ScanProgress = std::function<void(std::uint64_t done, std::uint64_t total)>;
+
 /// Reads a motion cache for a model. Not thread-safe: sceneAt and changedAt share one file
 /// handle; open one MotionCache per thread.
 class MotionCache : public FrameSource {
@@ -52,7 +57,7 @@ class MotionCache : public FrameSource {
   /// Opens `path` for the model scene `model` (as built by loadScene): reads the header,
   /// checks and indexes every frame line. Throws IoError if the file cannot be read, and
   /// ScriptError (`path:line:column: message`) for any malformed line.
-  MotionCache(const Scene& model, const std::string& path);
+  MotionCache(const Scene& model, const std::string& path, ScanProgress progress = nullptr);
   ~MotionCache() override;
 
   /// [first frame, last frame] of the file; every frame in between exists.
@@ -85,7 +90,7 @@ class MotionCache : public FrameSource {
     int line = 0;              // 1-based line number
   };
 
-  void scan();
+  void scan(const ScanProgress& progress);
   void parseHeader(const std::string& text, int line);
   ParsedFrame parseFrame(const std::string& text, int line, bool mayDerive);
   ParsedFrame readFrame(int frame);

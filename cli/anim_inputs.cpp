@@ -61,4 +61,19 @@ std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
   return std::make_unique<anim::AnimationSource>(model, std::move(script), range);
 }
 
+std::unique_ptr<anim::MotionCache> openMotionCache(const Scene& model, const std::string& path) {
+  // Lines every tenth of a large file (a terminal or a farm log alike).
+  constexpr std::uint64_t kShownBytes = 32u << 20;
+  int shown = 0;
+  const auto progress = [&path, &shown](std::uint64_t done, std::uint64_t total) {
+    if (total < kShownBytes) return;
+    const int tenths = static_cast<int>(10 * done / total);
+    if (tenths <= shown) return;
+    shown = tenths;
+    std::fprintf(stderr, "clay: checking motion cache %s: %d%% of %.0f MB\n",
+                 printable(path).c_str(), 10 * tenths, double(total) / 1e6);
+  };
+  return std::make_unique<anim::MotionCache>(model, path, progress);
+}
+
 }  // namespace clay::cli

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "anim/animation.h"
+#include "anim/motion_cache.h"
 #include "core/scene.h"
 #include "core/source.h"
 
@@ -33,5 +34,9 @@ std::vector<SourceText> overrideTexts(const AnimInputs& inputs);
 std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
                                                const AnimInputs& inputs,
                                                std::optional<anim::FrameRange> range);
+
+/// Opens the motion cache `path` for `model`, showing on stderr how far the check of a large
+/// cache has got. Throws what MotionCache throws.
+std::unique_ptr<anim::MotionCache> openMotionCache(const Scene& model, const std::string& path);
 
 }  // namespace clay::cli

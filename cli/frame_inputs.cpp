@@ -76,7 +76,7 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
                                                    const AnimInputs& animInputs,
                                                    const FrameSelection& frames,
                                                    std::vector<std::string>* warnings) {
-  if (!motion.empty()) return std::make_unique<anim::MotionCache>(model, motion);
+  if (!motion.empty()) return openMotionCache(model, motion);
   if (!anim.empty()) {
     std::optional<FrameRange> range;
     if (frames.given()) range = frames.within(anim::kAnimationFrames);

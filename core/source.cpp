@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -22,8 +25,15 @@ SourceText::SourceText(std::string name, std::string text)
 }
 
 SourceText SourceText::fromFile(const std::string& path) {
+  // A directory opens as a stream of no bytes: say what it is rather than parse nothing.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw IoError(fmt::format("{}: cannot open file for reading: it is a directory", path));
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("{}: cannot open file for reading", path));
+  if (!in) {
+    throw IoError(fmt::format("{}: cannot open file for reading: {}", path, std::strerror(errno)));
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw IoError(fmt::format("{}: read error", path));

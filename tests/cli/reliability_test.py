@@ -241,5 +241,73 @@ class HostileFrames(Case):
         self.assertTrue(j["metadata"]["clay_model"].endswith("red\x1b[31m\x07.model"))
 
 
+class Scripts(Case):
+    """The script and number reproducers: located errors or refusals (exit 1, 2, 3 or 4) in
+    seconds, never a hang, an unbounded allocation or undefined behaviour."""
+
+    def test_a_voxel_estimate_too_large_to_count_is_refused_at_once(self):
+        r, seconds = limited("bake", os.path.join(DATA, "voxel-estimate-overflow.model"),
+                             "--voxel", "1", "-o", self.path("x.vdb"))
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("would need up to", r.stderr)
+        self.assertLess(seconds, 10)
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_absurd_physics_is_an_error_at_its_location(self):
+        anim = os.path.join(DATA, "anim-flesh-int64-overflow.anim")
+        r, _ = limited("animate", DANCER, anim, "-o", self.path("x.jsonl"))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn(anim + ":1:9: the gravity acceleration must be at most", r.stderr)
+
+    def test_a_coat_too_fine_to_animate_is_refused_before_the_first_frame(self):
+        with open(os.path.join(DATA, "anim-coat-steps-1.anim")) as f:
+            anim = self.write("coat.anim", "object Dancer\n" + f.read() + "\nend\n")
+        r, seconds = limited("bake", DANCER, "--anim", anim, "--frames", "0-2", "--voxel", "0.5",
+                             "-o", self.path("c.####.vdb"))
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("generating the flesh", r.stderr)
+        self.assertIn("use larger coat steps", r.stderr)
+        self.assertLess(seconds, 60)  # over 300 s before
+        self.assertEqual(os.listdir(self.dir), ["coat.anim"])
+
+    def test_the_did_you_mean_search_is_bounded(self):
+        r, seconds = limited("info", os.path.join(DATA, "suggest-quadratic.model"))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("did you mean", r.stderr)
+        self.assertLess(seconds, 2)  # 5.5 s before
+        self.assertLess(len(r.stderr), 2000)  # the long names are abbreviated
+
+    def test_smaller_exit_codes(self):
+        self.fails(2, "bake", TRIPOD, "--voxel", "0.5", "--max-voxels", "0", "-o",
+                   self.path("x.vdb"))
+        r = self.fails(3, "info", EXAMPLES)
+        self.assertIn("it is a directory", r.stderr)
+        self.fails(3, "bake", EXAMPLES, "--voxel", "0.5", "-o", self.path("x.vdb"))
+        self.fails(4, "bake", self.write("wide.model", "iso 0.5\nobject O\n  component c\n" +
+                                         "".join(f"    point ({i % 300 * 0.1:g},0,0) POV 0.5 1\n"
+                                                 for i in range(70000)) + "end\n"),
+                   "--voxel", "0.5", "-o", self.path("x.vdb"))
+
+    def test_checking_a_large_motion_cache_shows_progress(self):
+        with open(os.path.join(EXAMPLES, "dancer-sway.motion.jsonl")) as f:
+            lines = [l for l in f if l.strip()]
+        cache = self.path("big.motion.jsonl")
+        with open(cache, "w") as f:
+            f.write(lines[0])
+            n, size = 0, 0
+            while size < 40e6:
+                frame = json.loads(lines[1 + n % (len(lines) - 1)])
+                frame["frame"] = n + 1
+                text = json.dumps(frame) + "\n"
+                f.write(text)
+                size += len(text)
+                n += 1
+        r = self.ok("bake", DANCER, "--motion", cache, "--frames", "1", "--voxel", "0.5",
+                    "-o", self.path("x.vdb"))
+        self.assertIn("checking motion cache", r.stderr)
+        for pct in ("10%", "50%", "90%"):
+            self.assertIn(pct, r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
