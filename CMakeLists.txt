@@ -13,6 +13,7 @@ endif()
 option(CLAY_WERROR "Treat warnings as errors" OFF)
 option(CLAY_BUILD_TESTS "Build the test suite" ON)
 option(CLAY_BUILD_BENCH "Build the benchmarks" ON)
+option(CLAY_FUZZ "Build the libFuzzer targets of fuzz/ (clang; see scripts/fuzz.sh)" OFF)
 
 # Warnings apply to Clay's own targets only, never to the libraries' headers.
 add_library(clay_warnings INTERFACE)
@@ -55,6 +56,9 @@ add_subdirectory(tet)
 add_subdirectory(viewer)
 add_subdirectory(cli)
 
+if(CLAY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(CLAY_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages the whole Clay design needs, only those missing.
+# Installs the Debian packages the whole Clay design needs, only those missing; extra package
+# names given as arguments are installed too (scripts/fuzz.sh and sanitize.sh add clang and
+# its sanitizer runtimes, which the normal build and .ci/run do not need).
 # Idempotent: a second run installs nothing and takes a second.
 set -euo pipefail
 
@@ -14,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-openvdb python3-numpy povray povray-includes
 )
+packages+=("$@")
 
 missing=()
 for p in "${packages[@]}"; do

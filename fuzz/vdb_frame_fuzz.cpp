@@ -1,0 +1,30 @@
+// libFuzzer target: .vdb frames through the checks `clay info` and the frame commands use
+// (vdb/file_check.h, vdb/frame_check.h): the summary, then the frame read under limits
+// small enough for the fuzzer's memory (-rss_limit_mb), then, for a frame that passes, its
+// mesh. Any input must be refused with a clay::Error or read whole.
+#include <cstdint>
+
+#include "core/error.h"
+#include "fuzz/fuzz_support.h"
+#include "vdb/frame_reader.h"
+#include "vdb/mesh.h"
+#include "vdb/vdb_info.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = clay::fuzz::scratchFile(data, size, ".vdb");
+  try {
+    (void)clay::vdb::readVdbSummary(path);
+  } catch (const clay::Error&) {
+  }
+  try {
+    // 2^20 active voxels and 256 MB of trees: what a fuzzing process can afford.
+    const clay::vdb::Frame f = clay::vdb::readFrame(path, {1u << 20, 256u << 20});
+    if (f.density && f.meta.iso > 0.0 && f.density->activeVoxelCount() < (1u << 16)) {
+      (void)clay::vdb::meshFromDensity(*f.density, f.meta.iso, 0.0);
+    } else if (f.surface && f.surface->activeVoxelCount() < (1u << 16)) {
+      (void)clay::vdb::meshFromLevelSet(*f.surface, 0.0);
+    }
+  } catch (const clay::Error&) {
+  }
+  return 0;
+}
