@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/frame_inputs.h"
+#include "cli/progress.h"
 #include "core/scene_builder.h"
 #include "io/frame_pattern.h"
 #include "viewer/interactive_view.h"
@@ -32,6 +33,7 @@ int view(const ViewCommandOptions& opt) {
     return io::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   });
   FrameInputOptions inputOptions = opt.input;
+  inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
   if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
     // A voxel a 128th of the model's largest extent: a smooth surface in about a second.
     const Aabb box = loadScene(inputOptions.input).influenceBounds();
@@ -40,7 +42,7 @@ int view(const ViewCommandOptions& opt) {
   FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   for (const std::string& warning : inputs.warnings()) {
-    std::fprintf(stderr, "clay view: warning: %s\n", warning.c_str());
+    diagnostic("clay view: warning: " + warning);
   }
   viewer::ViewOptions vo;
   vo.width = w;
@@ -51,12 +53,12 @@ int view(const ViewCommandOptions& opt) {
   vo.keys = opt.keys;
   vo.exitAfterKeys = opt.exitAfterKeys;
   vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
-  vo.message = [](const std::string& m) { std::fprintf(stderr, "clay view: %s\n", m.c_str()); };
+  vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
   viewer::runView(
       [&](int f) {
         const InputFrame frame = inputs.frame(f);
         viewer::ViewFrame out;
-        out.mesh = frameMesh(frame, 0.0, MeshSource::Auto, true);
+        out.mesh = frameMesh(frame, 0.0, std::nullopt, true);
         out.scene = frame.scene;
         out.grids = frame.grids;
         return out;

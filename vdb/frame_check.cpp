@@ -16,7 +16,9 @@ namespace {
 // The value type clay reads each frame grid as.
 const std::map<std::string, std::string>& frameTypes() {
   static const std::map<std::string, std::string> types = {
+      {"field", openvdb::typeNameAsString<float>()},
       {"density", openvdb::typeNameAsString<float>()},
+      {"vel", openvdb::typeNameAsString<openvdb::Vec3s>()},
       {"surface", openvdb::typeNameAsString<float>()},
       {"component", openvdb::typeNameAsString<std::int32_t>()},
       {"Cd", openvdb::typeNameAsString<openvdb::Vec3s>()}};
@@ -86,13 +88,18 @@ void checkFrameFile(const FileCheck& file, const FrameLimits& limits) {
 
 void checkFrameValues(const Frame& frame, const std::string& path) {
   const auto finite = [](float v) { return std::isfinite(v); };
+  const auto finite3 = [](const openvdb::Vec3s& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+  };
+  // An old file's density is read as its field (Frame::legacyDensity): named as stored.
+  if (frame.field) {
+    checkValues(*frame.field, frame.legacyDensity ? "density" : "field", path, "a finite value",
+                finite);
+  }
   if (frame.density) checkValues(*frame.density, "density", path, "a finite value", finite);
   if (frame.surface) checkValues(*frame.surface, "surface", path, "a finite value", finite);
-  if (frame.colour) {
-    checkValues(*frame.colour, "Cd", path, "a finite colour", [](const openvdb::Vec3s& v) {
-      return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-    });
-  }
+  if (frame.velocity) checkValues(*frame.velocity, "vel", path, "a finite velocity", finite3);
+  if (frame.colour) checkValues(*frame.colour, "Cd", path, "a finite colour", finite3);
   if (frame.component) {
     const int named = static_cast<int>(frame.meta.components.size());
     const int count = named > 0 ? named : kMaxUnnamedComponents;

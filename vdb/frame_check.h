@@ -14,7 +14,8 @@
 namespace clay::vdb {
 
 /// The names of the grids a frame file holds for clay (vdb/frame.h).
-inline const std::vector<std::string> kFrameGrids = {"density", "surface", "component", "Cd"};
+inline const std::vector<std::string> kFrameGrids = {"field", "density", "surface", "vel",
+                                                     "component", "Cd"};
 
 /// Component indices a "component" grid may hold when the file names no components.
 inline constexpr int kMaxUnnamedComponents = 1 << 16;
@@ -37,7 +38,7 @@ std::uint64_t defaultMemoryBudget();
 void checkFrameFile(const FileCheck& file, const FrameLimits& limits);
 
 /// Checks the values of a frame read from `path`: every value (active or not, and the
-/// background) of the float grids and of Cd is finite, and the component grid holds -1 or
+/// background) of the float grids, of vel and of Cd is finite, and the component grid holds -1 or
 /// an index of a named component (below kMaxUnnamedComponents when none are named).
 /// Throws DataError naming the grid, the voxel and the value.
 void checkFrameValues(const Frame& frame, const std::string& path);

@@ -56,8 +56,8 @@ NodeCost accumulatorNodeCost() {
 NodeCost frameNodeCost() {
   const NodeCost f = costOf<openvdb::FloatTree>(), i = costOf<openvdb::Int32Tree>(),
                  v = costOf<openvdb::Vec3STree>();
-  // density and surface (floats), component, Cd.
-  return {2 * f.lower + i.lower + v.lower, 2 * f.upper + i.upper + v.upper};
+  // field, density and surface (floats), component, vel and Cd (vectors).
+  return {3 * f.lower + i.lower + 2 * v.lower, 3 * f.upper + i.upper + 2 * v.upper};
 }
 
 std::uint64_t internalNodeVoxels(const std::array<int, 3>* leaves, std::size_t count,

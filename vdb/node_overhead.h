@@ -23,7 +23,7 @@ struct NodeCost {
 
 /// A component's accumulator tree (ComponentSums).
 NodeCost accumulatorNodeCost();
-/// The frame's grids together (density, surface, component, Cd: one topology).
+/// The frame's grids together (field, density, surface, vel, component, Cd: one topology).
 NodeCost frameNodeCost();
 
 /// The internal nodes of a tree with the `count` distinct leaves at `leaves` (leaf

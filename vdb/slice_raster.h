@@ -71,12 +71,13 @@ struct SliceRaster {
 SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const SlicePlane& plane,
                        const SliceWindow& window);
 
-/// Samples a baked frame: its `density` (trilinear) against the isovalue, the `component`
+/// Samples a baked frame: its `field` (trilinear) against the isovalue (else its fog `density`
+/// against one half), the `component`
 /// labels (nearest voxel; may be null: one region) and `Cd` (may be null) for each
 /// component's fill, the mean over its pixels. The component names label the regions
 /// (missing names become "component k"). Touching labels are contacts unless the frame's
 /// blendable pairs (when it records them) list them. Same limit as sliceScene.
-/// Preconditions: frame.density is not null; component labels are below
+/// Preconditions: frame.field or frame.density is not null; component labels are below
 /// kMaxUnnamedComponents (as readFrame checks them).
 SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window);
 

@@ -165,7 +165,7 @@ TEST(VdbFileCheck, BackgroundsAndInstancesAsOpenVdbHasThem) {
 // A small real frame, as clay bake writes it.
 std::string smallFrame(const std::string& dir) {
   const Scene s = test::loadExample("collision-two.model");
-  vdb::FrameSampler sampler({0.5});
+  vdb::FrameSampler sampler(vdb::SamplerOptions(0.5));
   sampler.sampleFull(s);
   vdb::Frame f = sampler.frame();
   f.meta.iso = s.iso;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -29,7 +30,7 @@ std::string tempDir(const std::string& name) {
 
 vdb::Frame sampled() {
   const Scene s = test::loadExample("collision-two.model");
-  vdb::FrameSampler sampler({0.25});
+  vdb::FrameSampler sampler(vdb::SamplerOptions(0.25));
   sampler.sampleFull(s);
   vdb::Frame f = sampler.frame();
   f.meta.iso = s.iso;
@@ -104,7 +105,14 @@ TEST(FrameCheck, LimitsAreAppliedBeforeReading) {
   const std::string path = tempDir("limits") + "/f.vdb";
   const vdb::Frame f = sampled();
   vdb::writeFrame(path, f, {});
-  const std::uint64_t active = f.density->activeVoxelCount();
+  // The limit is per grid: the largest of the frame's grids (the field's, wider than the fog).
+  std::uint64_t active = 0;
+  for (const openvdb::GridBase::ConstPtr& g :
+       {openvdb::GridBase::ConstPtr(f.field), openvdb::GridBase::ConstPtr(f.density),
+        openvdb::GridBase::ConstPtr(f.surface), openvdb::GridBase::ConstPtr(f.velocity),
+        openvdb::GridBase::ConstPtr(f.component), openvdb::GridBase::ConstPtr(f.colour)}) {
+    if (g) active = std::max<std::uint64_t>(active, g->activeVoxelCount());
+  }
   EXPECT_NO_THROW(vdb::readFrame(path, {active, 0}));
   EXPECT_THROW(vdb::readFrame(path, {active - 1, 0}), LimitError);
   EXPECT_THROW(vdb::readFrame(path, {0, 1000}), LimitError);  // bytes of the trees
@@ -122,7 +130,9 @@ TEST(FrameCheck, WrongTypesAreRefusedBeforeReading) {
 TEST(FrameCheck, TruncatedEmptyOrIncompleteFilesAreNotWholeFrames) {
   const std::string dir = tempDir("whole");
   const std::string path = dir + "/f.vdb";
-  vdb::writeFrame(path, sampled(), {});
+  vdb::Frame f = sampled();
+  f.surface = nullptr;  // as `--grids density,component,Cd` writes it
+  vdb::writeFrame(path, f, {});
   std::string why;
   EXPECT_FALSE(vdb::isWholeFrameFile(path, {"density", "surface"}, &why));
   EXPECT_NE(why.find("no grid 'surface'"), std::string::npos) << why;

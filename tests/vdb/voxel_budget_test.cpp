@@ -18,12 +18,12 @@ TEST(VoxelBudget, BoundsWhatTheSamplerAllocates) {
     const double h = 0.2;
     const auto estimate = vdb::estimateVoxels(s, h);
     EXPECT_TRUE(estimate.exact);
-    vdb::FrameSampler sampler({h});
+    vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
     const auto stats = sampler.sampleFull(s);
-    EXPECT_GE(estimate.densityVoxels, sampler.frame().density->tree().leafCount() * 512) << name;
+    EXPECT_GE(estimate.densityVoxels, sampler.frame().field->tree().leafCount() * 512) << name;
     EXPECT_GE(estimate.densityVoxels, stats.activeVoxels);
     // Leaf-box rounding aside, the estimate is not wildly pessimistic.
-    EXPECT_LE(estimate.densityVoxels, 4 * sampler.frame().density->tree().leafCount() * 512);
+    EXPECT_LE(estimate.densityVoxels, 4 * sampler.frame().field->tree().leafCount() * 512);
   }
 }
 
@@ -78,11 +78,15 @@ TEST(VoxelBudget, ManyComponentsCountTheirTreesInternalNodes) {
   sums.apply(changes);
   std::uint64_t bytes = 0;
   for (size_t c = 0; c < sums.componentCount(); ++c) bytes += sums.tree(c).memUsage();
-  vdb::FrameSampler sampler({h});
+  vdb::FrameSampler sampler(vdb::SamplerOptions{h});
   sampler.sampleFull(s);
   const vdb::Frame& f = sampler.frame();
-  bytes += f.density->memUsage() + f.component->memUsage() + f.colour->memUsage();
-  if (f.surface) bytes += f.surface->memUsage();
+  for (const openvdb::GridBase::ConstPtr& g :
+       {openvdb::GridBase::ConstPtr(f.field), openvdb::GridBase::ConstPtr(f.density),
+        openvdb::GridBase::ConstPtr(f.surface), openvdb::GridBase::ConstPtr(f.velocity),
+        openvdb::GridBase::ConstPtr(f.component), openvdb::GridBase::ConstPtr(f.colour)}) {
+    if (g) bytes += g->memUsage();
+  }
   const std::uint64_t estimated = vdb::estimateVoxels(s, h).total() * vdb::kBudgetBytesPerVoxel;
   EXPECT_GE(estimated, bytes);
   EXPECT_LE(estimated, 3 * bytes);
