@@ -1,7 +1,9 @@
 // clay._core.read_vdb_header(path): what a .vdb file's grids are (names, value types,
 // classes, transforms, active bounds and metadata) from the file's grid descriptors alone,
 // without reading voxels, for the USD stage writer (clay/stage.py). Through OpenVDB itself:
-// Debian's pyopenvdb cannot open the int32 `component` grid every bake writes.
+// Debian's pyopenvdb cannot open the int32 `component` grid every bake writes. The file's
+// structure is checked first (vdb/file_check.h), as for every .vdb clay reads: OpenVDB
+// believes the sizes a file declares.
 #include <nanobind/stl/string.h>
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
@@ -11,6 +13,7 @@
 
 #include "core/error.h"
 #include "python/bindings.h"
+#include "vdb/file_check.h"
 
 using namespace nanobind::literals;
 
@@ -67,6 +70,11 @@ nb::dict readHeader(const std::string& path) {
   openvdb::MetaMap::Ptr fileMeta;
   {
     nb::gil_scoped_release nogil;
+    try {
+      (void)vdb::checkVdbFile(path);
+    } catch (const DataError& e) {
+      throw IoError(std::string(e.what()));  // a file the stage cannot use, like a missing one
+    }
     try {
       openvdb::io::File file(path);
       file.open(false);  // no delayed loading: only descriptors are read

@@ -12,7 +12,7 @@ import pytest
 from pxr import Sdf, Usd, UsdGeom, UsdValidation, UsdVol
 
 import clay
-from conftest import cli, cli_json, example
+from conftest import SRC, cli, cli_json, example
 
 MODEL = example("dancer.model")
 ANIM = example("dancer-jump.anim")
@@ -269,3 +269,19 @@ def test_a_frame_offset_of_1000_gives_time_codes_1001_to_1031(tmp_path):
 def test_the_frames_fps_metadata_sets_the_stage_rate(tmp_path):
     stage, _ = film_frames_stage(tmp_path, "--frames", "1-3", "--fps", "25")
     assert stage.GetTimeCodesPerSecond() == stage.GetFramesPerSecond() == 25
+
+
+def test_a_corrupt_frame_is_refused_before_openvdb_reads_it(tmp_path, baked):
+    """The stage writer reads descriptors through clay's .vdb structure check: a bit-flipped
+    frame of the fault run (a metadata size of 1.7 GB, which OpenVDB would allocate) is a
+    file error naming the frame and the byte, and no stage is written."""
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    shutil.copy(baked / "frames" / "dancer.0000.vdb", frames / "d.0000.vdb")
+    hostile = os.path.join(SRC, "tests", "data", "reliability", "info-bitflip-6GB.vdb")
+    shutil.copy(hostile, frames / "d.0001.vdb")
+    with pytest.raises(clay.IoError, match=r"d\.0001\.vdb: truncated or corrupt: .* at byte 274"):
+        clay.usd(frames / "d.####.vdb", output=tmp_path / "x.usda")
+    done = cli("usd", frames / "d.####.vdb", "-o", tmp_path / "x.usda", check=False)
+    assert done.returncode == 3 and "d.0001.vdb: truncated or corrupt" in done.stderr
+    assert not (tmp_path / "x.usda").exists()

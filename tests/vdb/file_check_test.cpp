@@ -175,6 +175,48 @@ std::string smallFrame(const std::string& dir) {
   return path;
 }
 
+// Every grid and metadata entry clay bake writes (issue 13's frames: the raw field, the fog,
+// the level set, vel, Cd, component; fps and a renumbered frame) passes the check, counted
+// as OpenVDB counts it, and reads back through readFrame, in floats and in halves.
+TEST(VdbFileCheck, EveryGridABakeWritesPasses) {
+  const std::string dir = tempDir("bake-grids");
+  const Scene s = test::loadExample("collision-two.model");
+  vdb::FrameSampler sampler(vdb::SamplerOptions(0.5));
+  sampler.sampleFull(s);
+  vdb::Frame f = sampler.frame();
+  f.meta.iso = s.iso;
+  f.meta.components = s.componentNames();
+  f.meta.frame = 1001;
+  f.meta.animationFrame = 0;
+  f.meta.fps = 30.0;
+  ASSERT_TRUE(f.field && f.density && f.surface && f.velocity && f.component && f.colour);
+  const std::vector<std::pair<std::string, openvdb::GridBase::ConstPtr>> grids = {
+      {"field", f.field},  {"density", f.density},     {"surface", f.surface},
+      {"vel", f.velocity}, {"component", f.component}, {"Cd", f.colour}};
+  for (const bool half : {false, true}) {
+    const std::string path = dir + (half ? "/half.vdb" : "/float.vdb");
+    vdb::writeFrame(path, f, {half});
+    const vdb::FileCheck check = vdb::checkVdbFile(path);
+    for (const auto& [name, grid] : grids) {
+      const vdb::GridCheck* g = check.find(name);
+      ASSERT_NE(g, nullptr) << name;
+      EXPECT_TRUE(g->treeChecked) << name;
+      EXPECT_EQ(g->valueType, grid->valueType()) << name;
+      EXPECT_EQ(g->activeVoxels, grid->activeVoxelCount()) << name;
+    }
+    const vdb::Frame back = vdb::readFrame(path);
+    EXPECT_TRUE(back.field && back.density && back.surface && back.velocity && back.component &&
+                back.colour);
+    EXPECT_FALSE(back.legacyDensity);
+    EXPECT_EQ(back.density->getGridClass(), openvdb::GRID_FOG_VOLUME);
+    EXPECT_EQ(back.surface->getGridClass(), openvdb::GRID_LEVEL_SET);
+    EXPECT_EQ(back.meta.frame, 1001);
+    EXPECT_EQ(back.meta.animationFrame, std::optional<int>(0));
+    EXPECT_DOUBLE_EQ(back.meta.fps, 30.0);
+    EXPECT_EQ(vdb::readVdbSummary(path).grids.size(), grids.size());
+  }
+}
+
 TEST(VdbFileCheck, EveryTruncationIsRefusedAsCorrupt) {
   const std::string dir = tempDir("truncated");
   const std::string whole = bytesOf(smallFrame(dir));
