@@ -143,12 +143,23 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
   if (std::isfinite(extent) && estimateVoxels(scene, std::max(voxelSize, extent)).total() > maxVoxels) {
     return 0.0;
   }
-  double h = voxelSize * std::cbrt(static_cast<double>(first) / static_cast<double>(maxVoxels));
-  for (int i = 0; i < 200; ++i, h *= 1.05) {
-    const double rounded = twoDigits(h);
-    if (estimateVoxels(scene, rounded).total() <= maxVoxels) return rounded;
+  // From the 1/h³ guess, double until a size fits, then bisect (geometrically) to within
+  // 5%: a few estimates, each listing leaves, rather than one per 5% step.
+  const auto fits = [&](double h) { return estimateVoxels(scene, h).total() <= maxVoxels; };
+  const double ratio = static_cast<double>(first) / static_cast<double>(maxVoxels);
+  double lo = twoDigits(voxelSize * std::cbrt(ratio));
+  if (fits(lo)) return lo;
+  double hi = twoDigits(2.0 * lo);
+  for (int i = 0; i < 64 && !fits(hi); ++i) {
+    lo = hi;
+    hi = twoDigits(2.0 * hi);
   }
-  return twoDigits(h);
+  while (hi > 1.05 * lo) {
+    const double mid = twoDigits(std::sqrt(lo * hi));
+    if (mid <= lo || mid >= hi) break;
+    (fits(mid) ? hi : lo) = mid;
+  }
+  return hi;
 }
 
 void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame) {

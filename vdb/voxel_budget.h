@@ -31,10 +31,11 @@ VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize);
 /// a voxel (grids, accumulators and the level set together).
 std::uint64_t defaultMaxVoxels();
 
-/// The smallest voxel size >= `voxelSize` (world units, two significant digits, searched
-/// in 5% steps) at which estimateVoxels(scene, ·) fits in `maxVoxels`. Voxel counts go
-/// roughly as 1/h³, less steeply when the leaves' rounding dominates; the trees' internal
-/// nodes not at all. 0 when no voxel size fits (those nodes alone are over maxVoxels).
+/// The smallest voxel size >= `voxelSize` (world units, two significant digits, found to
+/// within 5% by doubling from the 1/h³ guess, then bisecting) at which
+/// estimateVoxels(scene, ·) fits in `maxVoxels`. Voxel counts go roughly as 1/h³, less
+/// steeply when the leaves' rounding dominates; the trees' internal nodes not at all. 0
+/// when no voxel size fits (those nodes alone are over maxVoxels).
 /// Precondition: maxVoxels >= 512 (a single leaf).
 double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels);
 
