@@ -86,7 +86,7 @@ def test_an_exception_in_the_callback_stops_the_bake_cleanly(tmp_path):
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        clay.bake(MODEL, anim=ANIM, frames=(0, 9), voxel=0.5, output=tmp_path / "d.####.vdb",
+        clay.bake(MODEL, anim=ANIM, frames=(0, 7), voxel=0.5, output=tmp_path / "d.####.vdb",
                   progress=stop)
     assert sorted(os.listdir(tmp_path)) == ["d.0000.vdb", "d.0001.vdb"]
     for f in (0, 1):
@@ -104,11 +104,11 @@ def test_ctrl_c_stops_the_bake_with_keyboard_interrupt(tmp_path):
                                                                           signal.SIGINT))
     sender.start()
     with pytest.raises(KeyboardInterrupt):
-        clay.bake(MODEL, anim=ANIM, frames=(0, 30), voxel=0.25, output=tmp_path / "d.####.vdb",
+        clay.bake(MODEL, anim=ANIM, frames=(0, 7), voxel=0.25, output=tmp_path / "d.####.vdb",
                   progress=line)
     sender.join()
     written = sorted(os.listdir(tmp_path))
-    assert 1 <= len(written) < 31 and not no_partial_files(tmp_path)
+    assert 1 <= len(written) < 8 and not no_partial_files(tmp_path)
 
 
 def test_functions_have_the_clis_options_as_signature_and_docs():
