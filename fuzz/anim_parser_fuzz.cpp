@@ -9,7 +9,8 @@
 #include "fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const clay::SourceText source("fuzz.anim", std::string(reinterpret_cast<const char*>(data), size));
+  const clay::SourceText source("fuzz.anim",
+                                std::string(reinterpret_cast<const char*>(data), size));
   try {
     (void)clay::anim::parseAnimation(source, clay::fuzz::dancer(), {});
   } catch (const clay::Error&) {

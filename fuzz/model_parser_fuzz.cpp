@@ -8,7 +8,8 @@
 #include "core/scene_builder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const clay::SourceText source("fuzz.model", std::string(reinterpret_cast<const char*>(data), size));
+  const clay::SourceText source("fuzz.model",
+                                std::string(reinterpret_cast<const char*>(data), size));
   try {
     const clay::ModelDef model = clay::parseModel(source);
     const clay::Scene scene = clay::buildScene(model, &source);

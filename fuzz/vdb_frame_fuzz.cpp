@@ -1,8 +1,9 @@
 // libFuzzer target: .vdb frames through the checks `clay info` and the frame commands use
 // (vdb/file_check.h, vdb/frame_check.h): the summary, then the frame read under limits
 // small enough for the fuzzer's memory (-rss_limit_mb), then, for a frame that passes, its
-// mesh. Any input must be refused with a clay::Error or read whole.
+// mesh and its attributes. Any input must be refused with a clay::Error or read whole.
 #include <cstdint>
+#include <optional>
 
 #include "core/error.h"
 #include "fuzz/fuzz_support.h"
@@ -19,10 +20,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     // 2^20 active voxels and 256 MB of trees: what a fuzzing process can afford.
     const clay::vdb::Frame f = clay::vdb::readFrame(path, {1u << 20, 256u << 20});
-    if (f.density && f.meta.iso > 0.0 && f.density->activeVoxelCount() < (1u << 16)) {
-      (void)clay::vdb::meshFromDensity(*f.density, f.meta.iso, 0.0);
-    } else if (f.surface && f.surface->activeVoxelCount() < (1u << 16)) {
-      (void)clay::vdb::meshFromLevelSet(*f.surface, 0.0);
+    // Then a mesh with its attributes, from the grid the frame has (as clay mesh chooses).
+    using clay::vdb::MeshSource;
+    const auto small = [](const auto& g) { return g && g->activeVoxelCount() < (1u << 16); };
+    std::optional<MeshSource> from;
+    if (small(f.surface)) {
+      from = MeshSource::Surface;
+    } else if (small(f.density)) {
+      from = MeshSource::Density;
+    } else if (small(f.field) && f.meta.iso > 0.0) {
+      from = MeshSource::Field;
+    }
+    if (from) {
+      clay::TriangleMesh mesh = clay::vdb::meshFromFrame(f, *from, 0.0);
+      clay::vdb::addGridAttributes(mesh, f, *from);
     }
   } catch (const clay::Error&) {
   }
