@@ -106,6 +106,8 @@ case "${1:-}" in
   replay) replay ;;
   run)
     minutes="${2:?minutes}"
+    # libFuzzer takes -max_total_time=0 as no limit at all.
+    [ "$minutes" -ge 1 ] 2>/dev/null || { echo "clay fuzz: MINUTES must be 1 or more" >&2; exit 2; }
     shift 2
     chosen=("${@:-${targets[@]}}")
     status=0
