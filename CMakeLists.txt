@@ -21,6 +21,7 @@ option(CLAY_WERROR "Treat warnings as errors" OFF)
 option(CLAY_BUILD_TESTS "Build the test suite" ${clay_default_all})
 option(CLAY_BUILD_BENCH "Build the benchmarks" ${clay_default_all})
 option(CLAY_BUILD_PYTHON "Build the clay Python module (python/, nanobind)" OFF)
+option(CLAY_FUZZ "Build the libFuzzer targets of fuzz/ (clang; see scripts/fuzz.sh)" OFF)
 
 # Every static library is position-independent, so that the Python module links the very
 # libraries the clay executable does (one build for both; no measurable cost on x86-64).
@@ -70,6 +71,9 @@ if(CLAY_BUILD_PYTHON OR SKBUILD)
   add_subdirectory(python)
 endif()
 
+if(CLAY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(CLAY_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)

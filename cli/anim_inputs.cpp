@@ -4,8 +4,17 @@
 
 #include "cli/cli_support.h"
 #include "anim/anim_parser.h"
+#include "anim/flesh.h"
+
+#include <cstdio>
 
 namespace clay::cli {
+namespace {
+
+// Coats of at least this many samples (about a tenth of a second) are announced.
+constexpr std::int64_t kAnnouncedCoatSamples = 20000;
+
+}  // namespace
 
 void addAnimInputOptions(CLI::App* cmd, AnimInputs& inputs) {
   // One value per occurrence, so `--set 'damping 0.9' MODEL ANIM` leaves the positionals.
@@ -38,7 +47,33 @@ std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
                                                      const AnimInputs& inputs,
                                                      std::optional<anim::FrameRange> range) {
   anim::AnimScript script = anim::loadAnimation(animPath, model, overrideTexts(inputs));
+  // Generating a fine coat takes seconds before the first frame: say what is going on.
+  std::int64_t samples = 0;
+  for (const anim::CoatDef& c : script.coats) {
+    if (c.component < 0 || std::size_t(c.component) >= model.components.size()) continue;
+    samples += std::int64_t{anim::coatSampleCount(c.dPhi, c.dPsi)} *
+               model.components[std::size_t(c.component)].primitiveCount;
+  }
+  if (samples >= kAnnouncedCoatSamples) {
+    std::fprintf(stderr, "clay: generating the flesh: %lld coat samples migrated onto the "
+                 "isosurface...\n", static_cast<long long>(samples));
+  }
   return std::make_unique<anim::AnimationSource>(model, std::move(script), range);
+}
+
+std::unique_ptr<anim::MotionCache> openMotionCache(const Scene& model, const std::string& path) {
+  // Lines every tenth of a large file (a terminal or a farm log alike).
+  constexpr std::uint64_t kShownBytes = 32u << 20;
+  int shown = 0;
+  const auto progress = [&path, &shown](std::uint64_t done, std::uint64_t total) {
+    if (total < kShownBytes) return;
+    const int tenths = static_cast<int>(10 * done / total);
+    if (tenths <= shown) return;
+    shown = tenths;
+    std::fprintf(stderr, "clay: checking motion cache %s: %d%% of %.0f MB\n",
+                 printable(path).c_str(), 10 * tenths, double(total) / 1e6);
+  };
+  return std::make_unique<anim::MotionCache>(model, path, progress);
 }
 
 }  // namespace clay::cli

@@ -18,6 +18,7 @@
 #include "cli/usd_stage.h"
 #include "core/error.h"
 #include "io/frame_pattern.h"
+#include "vdb/frame_check.h"
 #include "vdb/frame_writer.h"
 #include "vdb/voxel_budget.h"
 
@@ -69,6 +70,18 @@ vdb::GridSet parseGrids(const std::vector<std::string>& names) {
           "--grids: unknown grid '{}' (density, vel, surface, Cd, component, field, all)", n));
   }
   return g;
+}
+
+// The grids a frame baked with `g` holds (by the names vdb/frame_writer.cpp gives them).
+std::vector<std::string> gridNames(const vdb::GridSet& g) {
+  std::vector<std::string> names;
+  if (g.field) names.push_back("field");
+  if (g.density) names.push_back("density");
+  if (g.surface) names.push_back("surface");
+  if (g.velocity) names.push_back("vel");
+  if (g.component) names.push_back("component");
+  if (g.colour) names.push_back("Cd");
+  return names;
 }
 
 std::string count(std::uint64_t n) {
@@ -134,9 +147,15 @@ int bake(const BakeOptions& opt) {
     const std::string path = pattern.path(number);
     const int step = frame - range.first + 1;
     if (opt.skipExisting && std::filesystem::exists(path)) {
-      ++skipped;
-      progress.step(step, fmt::format("frame {}: {} exists, skipped", number, path));
-      continue;
+      // A leftover of a crash or a full disk is no finished frame: only whole files count.
+      std::string why;
+      if (vdb::isWholeFrameFile(path, gridNames(grids), &why)) {
+        ++skipped;
+        progress.step(step, fmt::format("frame {}: {} exists, skipped", number, path));
+        continue;
+      }
+      progress.message(fmt::format("frame {}: {} is not a whole frame ({}); baking it again",
+                                   number, path, why));
     }
     const auto t0 = progress.elapsed();
     InputFrame input = inputs.frame(frame);
@@ -222,11 +241,13 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
                 "Resample every frame from scratch (for comparison: the default updates each "
                 "frame, or resamples it when that is estimated to be less work)");
   cmd->add_flag("--skip-existing", opt->skipExisting,
-                "Leave frames whose file exists alone (resumes an interrupted bake)");
+                "Leave frames whose file exists alone (resumes an interrupted bake); a file "
+                "that is not a whole frame with the grids asked for is baked again");
   cmd->add_option("--max-voxels", opt->maxVoxels,
                   "Refuse a frame whose grids would hold more voxels than this, counting the "
                   "per-component accumulators (estimated before allocating)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(std::uint64_t{512}, ~std::uint64_t{0}).description("at least 512"));
   cmd->add_option("--half-width", opt->halfWidth,
                   "Half-width of the surface level set's narrow band, in voxels")
       ->capture_default_str()

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/error.h"
 #include "anim/frame_source.h"
@@ -64,6 +65,11 @@ class ThreadLimit {
 /// Creates the directories an output file will go in (nothing for a bare name); a failure
 /// shows when the file itself is written.
 void createParentDirectories(const std::string& path);
+
+/// `text` safe to print to a terminal: control characters (C0, DEL and C1) and bytes that
+/// are not UTF-8 become escapes (\n, \t, \xNN, \u0080); valid UTF-8 passes unchanged. For
+/// names and metadata read from files, which may hold escape sequences.
+std::string printable(std::string_view text);
 
 /// Runs f, turning any clay::Error it throws into a UsageError.
 template <class F>

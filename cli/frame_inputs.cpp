@@ -30,8 +30,9 @@ void addFrameInputOptions(CLI::App* cmd, FrameInputOptions& o) {
                   "frames, the .vdb files that exist, or frame 1 for a model alone)");
   cmd->add_option("--voxel", o.voxel, "Voxel size in world units (model input)");
   cmd->add_option("--max-voxels", o.maxVoxels,
-                  "Refuse a model frame needing more voxels than this (default: half the "
-                  "memory at 48 bytes a voxel)");
+                  "Refuse a model frame needing more voxels than this, or a .vdb grid holding "
+                  "more active voxels (default: half the memory at 48 bytes a voxel)")
+      ->check(CLI::Range(std::uint64_t{512}, ~std::uint64_t{0}).description("at least 512"));
   cmd->add_option("--frame-offset", o.frameOffset,
                   "Number model frame t as t + K in outputs and their metadata (e.g. 1001 for "
                   "the studio convention of sequences starting at 1001); the animation's own "
@@ -87,7 +88,7 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
                                                    const AnimInputs& animInputs,
                                                    const FrameSelection& frames,
                                                    std::vector<std::string>* warnings) {
-  if (!motion.empty()) return std::make_unique<anim::MotionCache>(model, motion);
+  if (!motion.empty()) return openMotionCache(model, motion);
   if (!anim.empty()) {
     // The script's own frames: --frames past them is an error (FrameSelection::within).
     if (frames.given()) frames.within(anim::kAnimationFrames);
@@ -167,7 +168,7 @@ InputFrame FrameInputs::frame(int f) {
   out.number = f;
   if (pattern_) {
     out.source = pattern_->path(f);
-    out.grids = vdb::readFrame(out.source);
+    out.grids = vdb::readFrame(out.source, {options_.maxVoxels, 0});
     // A lone file is numbered by what it says it is.
     if (!pattern_->hasFrameToken()) out.number = out.grids.meta.frame;
     return out;

@@ -14,6 +14,7 @@
 #include "cli/output_capture.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "io/stale_temporaries.h"
 #include "render/libraries.h"
 #include "tet/libraries.h"
 #include "vdb/libraries.h"
@@ -59,6 +60,22 @@ void report(const RunHooks& hooks, RunError error) {
     hooks.error(error);
   } else {
     std::cerr << error.text << "\n";
+  }
+}
+
+// What the atomic writer finds of killed runs, said where diagnostics go (a host's lines).
+void reportStaleTemporary(const io::StaleTemporary& t) {
+  const std::string text =
+      t.removed ? fmt::format("clay: removed {}, left by process {} (killed while writing)",
+                              printable(t.path), t.pid)
+                : fmt::format("clay: warning: left {}: process {} still runs; remove the file if "
+                              "it is no clay writing it",
+                              printable(t.path), t.pid);
+  const RunHooks& hooks = currentRunHooks();
+  if (hooks.lines) {
+    hooks.lines(ProgressLine{text, 0, 0, false});
+  } else {
+    std::cerr << text << "\n";
   }
 }
 
@@ -140,6 +157,7 @@ RunError describeError(const std::exception_ptr& error, const std::string& subco
 int runClay(const std::vector<std::string>& args, const RunHooks& hooks) {
   ScopedHooks scope(hooks);
   ScopedCoutCapture capture(hooks.out);
+  io::setStaleTemporaryReporter(reportStaleTemporary);
   CLI::App app{
       "clay: skeleton-based implicit surfaces with the ABC model of Opalach (1996): "
       "appearance graph, blending properties, coherence.",
