@@ -378,8 +378,10 @@ SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax) const {
   const double len = s.gradient.norm();
   if (len > 0) hit.normal = -s.gradient / len;
   hit.component = s.component;
-  const auto terms = impl_->field.componentValues(hit.point);
-  if (auto c = blendColours(terms.data(), terms.size(), impl_->colours.data())) hit.colour = *c;
+  // Over the winner's blending group only, as the Cd grid and meshes: the colour changes
+  // crisply across a contact surface.
+  const auto group = impl_->field.winnerGroup(hit.point);
+  if (auto c = blendColours(group.data(), group.size(), impl_->colours.data())) hit.colour = *c;
   return hit;
 }
 

@@ -43,8 +43,9 @@ struct SurfaceHit {
                                                        ///< for a unit direction).
   Vec3 point = Vec3::Zero();                           ///< origin + t * direction (world).
   Vec3 normal = Vec3::Zero();  ///< Outward unit normal -grad F / |grad F| (zero if grad = 0).
-  /// The components' colours weighted by their undeformed fields F_C > 0 at the point (as
-  /// vdb::addFieldAttributes colours mesh vertices); grey 0.5 where none is positive.
+  /// The colours of the winner's blending group (SceneField::winnerGroup) weighted by their
+  /// undeformed fields F_C > 0 at the point (blendColours, as mesh vertices and the Cd grid
+  /// are coloured): crisp across a contact surface; grey 0.5 where none is positive.
   Vec3 colour = Vec3::Constant(0.5);
   int component = -1;  ///< The winning component W at the point (-1 for none).
 };

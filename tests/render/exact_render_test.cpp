@@ -166,6 +166,36 @@ TEST(ExactSurface, CollisionHitsLieOnTheSurfaceAndSplitAtTheContactPlane) {
   }
 }
 
+// Colours blend only within the winner's blending group (issue 17): across the contact of
+// two unblendable objects, red (1, 0, 0) and blue (0, 0, 1), no pixel mixes the two. Lights
+// are white, so a pixel's green is its specular part alone; a mixed colour would show both
+// red and blue above it. Right at the contact plane each side is its own object's colour.
+TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
+  const Scene scene = test::loadExample("collision-two.model");
+  const ExactSurface surface(scene);
+  for (const double x : {-1e-3, 1e-3}) {
+    const SurfaceHit hit = surface.intersect(rayFrom(Vec3(x, 0.5, 10), Vec3(x, 0.5, 0)));
+    ASSERT_TRUE(hit.hit);
+    EXPECT_EQ(hit.colour, x < 0 ? Vec3(1, 0, 0) : Vec3(0, 0, 1)) << x;
+  }
+  RenderOptions options;
+  options.camera = framing(scene.influenceBounds(), 160, 120, 40);
+  options.shadows = false;
+  const RenderedImage image = renderExact(surface, options);
+  int red = 0, blue = 0, mixed = 0;
+  for (int i = 0; i < image.width * image.height; ++i) {
+    const float* p = image.rgba.data() + 4 * i;
+    if (p[3] == 0) continue;
+    const float r = p[0] - p[1], b = p[2] - p[1];
+    red += r > 1e-3f && b <= 1e-6f;
+    blue += b > 1e-3f && r <= 1e-6f;
+    mixed += r > 1e-6f && b > 1e-6f;
+  }
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 1000);
+  EXPECT_EQ(mixed, 0);
+}
+
 // Hit/miss agreement of the exact method with the mesh method at a fine voxel.
 double silhouetteAgreement(const Scene& scene, double voxelsAcross) {
   const Aabb box = scene.influenceBounds();
