@@ -315,8 +315,13 @@ struct PlotBox {
 void placeCamera(vtkRenderer* renderer, const PlotBox& b, const SliceStyle& style) {
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
-  const double cx = b.aMin - kLeft * b.px + 0.5 * style.width * b.px;
-  const double cy = b.bMin - kBottom * b.px + 0.5 * style.height * b.px;
+  // A quarter pixel off the raster's grid. The contours' vertices lie on the lines through
+  // the raster's pixel centres; on the screen's pixel centres exactly, Mesa's rasteriser
+  // drops the fragments of every other segment on one side (outlines and contours broken
+  // into dots on the +x side, issue 17). A quarter pixel keeps each screen pixel inside its
+  // own fill texel.
+  const double cx = b.aMin - kLeft * b.px + 0.5 * style.width * b.px + 0.25 * b.px;
+  const double cy = b.bMin - kBottom * b.px + 0.5 * style.height * b.px + 0.25 * b.px;
   camera->SetFocalPoint(cx, cy, 0);
   camera->SetPosition(cx, cy, 10);
   camera->SetViewUp(0, 1, 0);

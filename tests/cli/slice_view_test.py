@@ -36,6 +36,52 @@ class Slice(Case):
         self.assertGreater(colours.get((0, 0, 255), 0), 2000)
         self.assertGreater(colours.get((255, 255, 255), 0), 20000)
 
+    def assert_closed_around(self, path, centre, is_line):
+        """The line pixels (is_line of an RGB) enclose `centre`: a flood fill from it through
+        the other pixels (4-neighbours) never reaches the picture's border."""
+        w, h, rows = png_pixels(path)
+        seen, todo = {centre}, [centre]
+        while todo:
+            x, y = todo.pop()
+            self.assertTrue(0 < x < w - 1 and 0 < y < h - 1,
+                            f"{path}: the outline round {centre} is open (reached {x},{y})")
+            for q in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+                if q not in seen and not is_line(rows[q[1]][q[0]]):
+                    seen.add(q)
+                    todo.append(q)
+        return len(seen)
+
+    def test_outlines_and_contours_are_closed_on_every_side(self):
+        # Issue 17: outlines dropped out on the +x side of each region, contours became dots.
+        # A lone ball at the centre of the plot: its black outline, and each grey contour of
+        # the field map, must enclose the centre, and the fill be enclosed by it on all sides.
+        ball = self.write("ball.model", "iso 0.5\nobject O colour Red\n  component ball\n"
+                          "    point (0,0,0) POV 1 1\nend\n")
+        region = "-1,1,-1,1"
+        out = self.path("ball.png")
+        self.ok("slice", ball, "--axis", "z", "--at", "0", "--region", region, "--no-legend",
+                "--no-primitives", "--size", "400x300", "-o", out, "-q")
+        w, h, rows = png_pixels(out)
+        red = [(x, y) for y in range(h) for x in range(w) if rows[y][x] == (255, 0, 0)]
+        centre = (sum(p[0] for p in red) // len(red), sum(p[1] for p in red) // len(red))
+        dark = lambda p: max(p) < 100
+        inside = self.assert_closed_around(out, centre, dark)
+        self.assertGreater(inside, 3000)
+        # The outline's pixels on the far side of each of the four directions.
+        cx, cy = centre
+        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            x, y = cx, cy
+            while rows[y][x] == (255, 0, 0):
+                x, y = x + dx, y + dy
+            self.assertTrue(dark(rows[y][x]), f"no outline at {x},{y} going {dx},{dy}")
+        field = self.path("field.png")
+        self.ok("slice", ball, "--axis", "z", "--at", "0", "--region", region, "--field",
+                "--contours", "0.2,0.8", "--no-legend", "--no-primitives", "--size", "400x300",
+                "-o", field, "-q")
+        # Contour lines are grey or black; the colour map's hues are saturated.
+        grey = lambda p: max(p) - min(p) < 40 and max(p) < 160
+        self.assert_closed_around(field, centre, grey)
+
     def test_sequence_from_an_animation_and_from_baked_frames(self):
         self.ok("slice", STICKLEG, "--anim", JUMP, "--frames", "0-1", "--axis", "x", "--at", "0",
                 "-o", self.path("leg.####.png"), "--size", "300x300", "-q")
