@@ -162,6 +162,11 @@ SceneMotion FrameInputs::motionAt(int f, const Scene& scene) {
   return estimateMotion(before.get(), scene, after.get(), options_.fps);
 }
 
+Aabb FrameInputs::subjectBounds(int f) {
+  if (pattern_) return vdb::readFrameBounds(pattern_->path(f));
+  return source_->sceneAt(f).influenceBounds();
+}
+
 InputFrame FrameInputs::frame(int f) {
   InputFrame out;
   out.number = f;

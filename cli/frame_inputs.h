@@ -79,6 +79,12 @@ class FrameInputs {
   /// the same as the whole sequence). Throws LimitError when a model frame would exceed
   /// --max-voxels.
   InputFrame frame(int frame);
+  /// The box the subject of `frame` lies in (world), without sampling or reading voxels: a
+  /// model's areas of influence (where its field is positive, so the surface is inside),
+  /// else the active-voxel box of the .vdb frame's surface, density or field grid
+  /// (vdb::readFrameBounds). Empty when the frame has nothing. For framing a sequence;
+  /// frame() may be called afterwards from any frame.
+  Aabb subjectBounds(int frame);
   /// What sampling the last model frame did (zero for .vdb inputs).
   const vdb::SampleStats& lastStats() const { return stats_; }
 

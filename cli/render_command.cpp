@@ -28,11 +28,12 @@ struct RenderCommandOptions {
   FrameInputOptions input;
   std::string output;
   std::string method = "mesh";
-  std::vector<double> eye, target, up, background;
+  std::vector<double> eye, target, up, view, background;
   std::vector<std::string> lights;
   double fov = 40.0;
   int width = 640, height = 480, spp = 1;
   bool noShadows = false;
+  bool alpha = false;
   double adaptivity = 0.0;
   int threads = 0;
   bool quiet = false;
@@ -69,6 +70,39 @@ Vec3 vec(const std::vector<double>& v, const char* option) {
   return Vec3(v[0], v[1], v[2]);
 }
 
+// The camera, fixed over the sequence: --eye/--target as given, else framing the box of the
+// subject over every frame rendered (FrameInputs::subjectBounds), so that no frame is
+// cropped however far the subject moves. Both methods frame a model alike.
+render::Camera sequenceCamera(const RenderCommandOptions& opt, FrameInputs& inputs,
+                              const FrameRange& range) {
+  render::Camera c;
+  if (!opt.eye.empty() || !opt.target.empty()) {
+    c.target = opt.target.empty() ? Vec3::Zero() : vec(opt.target, "--target");
+    c.eye = opt.eye.empty() ? Vec3(c.target + Vec3(0, 0, 10)) : vec(opt.eye, "--eye");
+    c.width = opt.width;
+    c.height = opt.height;
+    c.fovDeg = opt.fov;
+    if (!opt.up.empty()) c.up = vec(opt.up, "--up");
+  }
+  if (opt.target.empty()) {
+    Aabb bounds;
+    for (int f = range.first; f <= range.last; ++f) bounds.extend(inputs.subjectBounds(f));
+    if (bounds.empty()) bounds.extend(Vec3::Zero());
+    if (!opt.eye.empty()) {
+      c.target = Vec3(0.5 * (bounds.min + bounds.max));
+    } else {
+      const Vec3 view = opt.view.empty() ? Vec3(0, 0, -1) : vec(opt.view, "--view");
+      c = asUsage([&] { return render::framing(bounds, opt.width, opt.height, opt.fov, view); });
+      if (!opt.up.empty()) c.up = vec(opt.up, "--up");
+    }
+  }
+  asUsage([&] {
+    c.validate();
+    return 0;
+  });
+  return c;
+}
+
 int render(const RenderCommandOptions& opt) {
   if (opt.method == "exact" && isVdbInput(opt.input.input)) {
     throw UsageError(
@@ -97,6 +131,7 @@ int render(const RenderCommandOptions& opt) {
   if (!opt.eye.empty()) vec(opt.eye, "--eye");
   if (!opt.target.empty()) vec(opt.target, "--target");
   if (!opt.up.empty()) vec(opt.up, "--up");
+  if (!opt.view.empty()) vec(opt.view, "--view");
   if (!opt.background.empty()) vec(opt.background, "--background");
   std::vector<render::Light> lights;
   for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
@@ -104,7 +139,7 @@ int render(const RenderCommandOptions& opt) {
   for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
   for (const std::string& n : notes) progress.message(n);
   installInterruptHandlers();
-  std::optional<render::Camera> camera;  // fixed over the sequence: from the first frame
+  const render::Camera camera = sequenceCamera(opt, inputs, range);
   render::RenderStats total;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
@@ -112,33 +147,8 @@ int render(const RenderCommandOptions& opt) {
     const bool exact = exactMethod;
     const TriangleMesh mesh =
         exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, std::nullopt, true);
-    if (!camera) {
-      Aabb bounds;
-      for (const Vec3& p : mesh.points) bounds.extend(p);
-      // The exact method frames the box of the areas of influence, where the field is
-      // positive (what a sampled density's active voxels would cover).
-      if (exact && frame.scene) bounds.extend(frame.scene->influenceBounds());
-      if (bounds.empty()) bounds.extend(Vec3::Zero());
-      if (!opt.eye.empty() || !opt.target.empty()) {
-        render::Camera c;
-        c.target = opt.target.empty() ? Vec3(0.5 * (bounds.min + bounds.max))
-                                      : vec(opt.target, "--target");
-        c.eye = opt.eye.empty() ? Vec3(c.target + Vec3(0, 0, 10)) : vec(opt.eye, "--eye");
-        c.width = opt.width;
-        c.height = opt.height;
-        c.fovDeg = opt.fov;
-        if (!opt.up.empty()) c.up = vec(opt.up, "--up");
-        camera = c;
-      } else {
-        camera = render::framing(bounds, opt.width, opt.height, opt.fov);
-      }
-      asUsage([&] {
-        camera->validate();
-        return 0;
-      });
-    }
     render::RenderOptions ro;
-    ro.camera = *camera;
+    ro.camera = camera;
     ro.spp = opt.spp;
     ro.shadows = !opt.noShadows;
     if (!lights.empty()) ro.lights = lights;
@@ -151,7 +161,9 @@ int render(const RenderCommandOptions& opt) {
     total.traceSeconds += stats.traceSeconds;
     const std::string path = pattern.path(frame.number);
     createParentDirectories(path);
-    render::writeImage(path, image);
+    render::ImageWriteOptions wo;
+    wo.opaque = !opt.alpha;  // PNG; JPEG is always opaque, EXR always keeps alpha
+    render::writeImage(path, image, wo);
     progress.step(
         f - range.first + 1,
         fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", frame.number, path,
@@ -187,11 +199,18 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
                   "field's polynomial solved in each, normals from the analytic gradient")
       ->capture_default_str()
       ->check(CLI::IsMember({"mesh", "exact"}));
-  cmd->add_option("--eye", opt->eye, "Camera position X,Y,Z (default: framing the first frame)")
+  cmd->add_option("--eye", opt->eye, "Camera position X,Y,Z (default: framing the subject over every frame rendered)")
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--target", opt->target, "Point looked at X,Y,Z")->delimiter(',')->expected(3);
   cmd->add_option("--up", opt->up, "Up direction X,Y,Z")->delimiter(',')->expected(3);
+  cmd->add_option("--view", opt->view,
+                  "Direction X,Y,Z the default camera looks along (default 0,0,-1, the front "
+                  "view); it still frames the subject over every frame")
+      ->delimiter(',')
+      ->expected(3)
+      ->excludes(cmd->get_option("--eye"))
+      ->excludes(cmd->get_option("--target"));
   cmd->add_option("--fov", opt->fov, "Vertical field of view, degrees")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 170.0));
@@ -209,9 +228,14 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
                   "A directional light towards X,Y,Z with intensity I (X,Y,Z[,I]; repeatable; "
                   "default: a key light from the upper left front and a fill)")
       ->allow_extra_args(false);
-  cmd->add_option("--background", opt->background, "Background colour R,G,B (linear, 0-1)")
+  cmd->add_option("--background", opt->background,
+                  "Background colour R,G,B (linear, 0-1; default 0.05,0.05,0.05) that PNG and "
+                  "JPEG pictures are composited over")
       ->delimiter(',')
       ->expected(3);
+  cmd->add_flag("--alpha", opt->alpha,
+                 "PNG: keep the alpha channel (coverage; transparent background) instead of "
+                 "compositing over --background. EXR always has alpha, JPEG never");
   cmd->add_option("--adaptivity", opt->adaptivity, "Mesh adaptivity, as in clay mesh")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));

@@ -98,4 +98,37 @@ Frame readFrame(const std::string& path) {
   return out;
 }
 
+Aabb readFrameBounds(const std::string& path) {
+  openvdb::initialize();
+  openvdb::GridPtrVecPtr grids;
+  try {
+    openvdb::io::File file(path);
+    file.open(false);  // descriptors only
+    grids = file.readAllGridMetadata();
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw IoError(fmt::format("{}: cannot read as an OpenVDB file ({})", path, e.what()));
+  }
+  Aabb box;
+  for (const char* name : {"surface", "density", "field"}) {
+    for (const openvdb::GridBase::Ptr& g : *grids) {
+      if (g->getName() != name) continue;
+      const auto lo = g->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MIN);
+      const auto hi = g->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MAX);
+      if (!lo || !hi) continue;
+      const openvdb::CoordBBox b(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
+      if (b.empty()) continue;
+      for (int k = 0; k < 8; ++k) {
+        const openvdb::Vec3d ijk((k & 1) ? b.max().x() : b.min().x(),
+                                 (k & 2) ? b.max().y() : b.min().y(),
+                                 (k & 4) ? b.max().z() : b.min().z());
+        const openvdb::Vec3d w = g->indexToWorld(ijk);
+        box.extend(Vec3(w.x(), w.y(), w.z()));
+      }
+      return box;
+    }
+  }
+  return box;
+}
+
 }  // namespace clay::vdb

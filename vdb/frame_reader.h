@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/math.h"
 #include "vdb/frame.h"
 
 namespace clay::vdb {
@@ -14,5 +15,11 @@ namespace clay::vdb {
 /// file cannot be read or holds neither a float `density` with an `isovalue` nor a float
 /// `surface`; a grid of the wrong type is an IoError too.
 Frame readFrame(const std::string& path);
+
+/// The world box of the active voxels of a frame file's `surface` grid (else `density`,
+/// else `field`: the grid a mesh of it comes from), from the grid's descriptor
+/// (file_bbox_min/max) without reading voxels. Empty when none of them has active voxels.
+/// Throws IoError if the file cannot be read.
+Aabb readFrameBounds(const std::string& path);
 
 }  // namespace clay::vdb

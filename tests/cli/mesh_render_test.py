@@ -7,11 +7,13 @@ import csv
 import os
 import unittest
 
-from clay_support import EXAMPLES, Case, png_size
+from clay_support import EXAMPLES, Case, png_pixels, png_size
 
 TWO = os.path.join(EXAMPLES, "collision-two.model")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
+CHUNK = os.path.join(EXAMPLES, "clay-chunk.model")
+CHAIN = os.path.join(EXAMPLES, "chunk-pull-chain.anim")
 
 
 def ply_counts(path):
@@ -116,6 +118,34 @@ class Render(Case):
         r = self.fails(2, "render", self.path("two.vdb"), "--method", "exact", "-o",
                        self.path("x.png"))
         self.assertIn("--method mesh", r.stderr)
+
+    def test_the_default_camera_frames_every_frame_of_a_sequence(self):
+        # Issue 17: the camera was fitted to the first frame, so a primitive pulled far
+        # left of the chunk left the picture. Over a black background, every frame's
+        # subject (lit at least by the ambient light) must be inside, off the border.
+        for method in (["--method", "exact"], ["--voxel", "0.1"]):
+            out = self.path(f"{method[1]}.####.png")
+            self.ok("render", CHUNK, "--anim", CHAIN, "--frames", "0-10", *method, "--width",
+                    "80", "--height", "60", "--background", "0,0,0", "--no-shadows", "-o", out,
+                    "-q")
+            for f in (0, 10):
+                w, h, rows = png_pixels(out.replace("####", f"{f:04d}"))
+                subject = [(x, y) for y in range(h) for x in range(w) if max(rows[y][x]) > 0]
+                self.assertGreater(len(subject), 200, (method, f))
+                border = [(x, y) for x, y in subject if x in (0, w - 1) or y in (0, h - 1)]
+                self.assertEqual(border, [], (method, f))
+
+    def test_pngs_are_opaque_unless_alpha_is_asked_for(self):
+        def colour_type(path):
+            with open(path, "rb") as f:
+                return f.read(26)[25]  # IHDR: 2 RGB, 6 RGBA
+        self.ok("render", TWO, "--method", "exact", "-o", self.path("o.png"), "--width", "40",
+                "--height", "30", "--background", "1,1,1", "-q")
+        self.assertEqual(colour_type(self.path("o.png")), 2)
+        self.assertEqual(png_pixels(self.path("o.png"))[2][0][0], (255, 255, 255))
+        self.ok("render", TWO, "--method", "exact", "-o", self.path("a.png"), "--width", "40",
+                "--height", "30", "--alpha", "-q")
+        self.assertEqual(colour_type(self.path("a.png")), 6)
 
     def test_lights_change_the_picture(self):
         a, b = self.path("a.png"), self.path("b.png")
