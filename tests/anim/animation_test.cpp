@@ -176,6 +176,54 @@ TEST(Animation, SticklegHasACoatOfAboutTwoHundredPrimitives) {
   EXPECT_GE(s.findComponent("Stickleg/leg/flesh"), 0);
 }
 
+// The lowest field value along the Dancer's neck: from the neck's primitive through the
+// top_spine joint to the head's lowest primitive (a bent line when the head turns). With
+// `alone`, of the head, the neck and what is round them only (the torso and the neck's
+// joints): the other limbs' primitives lose their influence, so that an arm crossing the
+// axis (in frames 6-7 of the jump) does not count.
+double lowestAlongTheNeck(Scene s, bool alone = false) {
+  if (alone) {
+    for (SceneComponent& c : s.components) {
+      if (c.name == "Dancer/head" || c.name == "Dancer/neck" || c.name == "Dancer/top_spine" ||
+          c.name == "Dancer/torso" || c.name == "Dancer/low_neck#1") {
+        continue;
+      }
+      for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
+        Potential& p = s.primitives[k].potential;
+        p = Potential(p.kind(), 1e-6, p.strength());
+      }
+    }
+  }
+  const auto centre = [&](const char* name, std::uint32_t k) {
+    const int c = s.findComponent(name);
+    EXPECT_GE(c, 0) << name;
+    return s.primitives[s.components[static_cast<size_t>(c)].firstPrimitive + k].center;
+  };
+  const Vec3 neck = centre("Dancer/neck", 0), joint = centre("Dancer/top_spine", 0),
+             head = centre("Dancer/head", 2);
+  const SceneField field(s);
+  double lowest = 1e300;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i / 100.0;
+    const Vec3 p = t <= 1 ? Vec3(neck + t * (joint - neck)) : Vec3(joint + (t - 1) * (head - joint));
+    lowest = std::min(lowest, field.value(p));
+  }
+  return lowest;
+}
+
+// Issue 17: the head is attached to the neck (decision 58) at rest and through the jump.
+// The OCR's literal reading leaves a gap at rest, where the field dips below iso.
+TEST(Animation, DancerHeadStaysOnItsNeckThroughTheJump) {
+  const Scene model = loadExample("dancer.model");
+  EXPECT_GE(lowestAlongTheNeck(model), model.iso);
+  AnimationSource source(model, script(model, "dancer-jump.anim"));
+  for (int f = source.frames().first; f <= source.frames().last; ++f) {
+    EXPECT_GE(lowestAlongTheNeck(source.sceneAt(f), true), model.iso) << "frame " << f;
+  }
+  const Scene literal = loadExample("dancer-literal.model");
+  EXPECT_LT(lowestAlongTheNeck(literal), literal.iso);
+}
+
 TEST(Animation, DancerHairIsEightStrands) {
   const Scene model = loadExample("dancer.model");
   AnimationSource source(model, script(model, "dancer-jump-hair.anim"));

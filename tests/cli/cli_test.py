@@ -62,7 +62,7 @@ class InfoJson(Case):
 
     def test_world_space_and_instances(self):
         comps = {c["name"]: c for c in self.doc["objects"][0]["components"]}
-        self.assertEqual(comps["Dancer/head"]["primitives"][0]["center"], [-1.5, 17.5, 0.0])
+        self.assertEqual(comps["Dancer/head"]["primitives"][0]["center"], [-1.5, 16.5, 0.0])
         self.assertEqual(comps["Dancer/l_foot"]["primitives"][2]["center"], [-3.0, -23.5, -4.0])
         for n in ("Dancer/low_neck#1", "Dancer/low_neck#2", "Dancer/low_neck#3",
                   "Dancer/groin#1", "Dancer/groin#2"):

@@ -45,11 +45,12 @@ TEST_F(Dancer, WorldPositionsCheckedByHand) {
   // waist at the origin; torso at waist - (0,0,0); pelvis at waist - (0,2,0).
   EXPECT_EQ(origin("torso"), Vec3(0, 0, 0));
   EXPECT_EQ(origin("pelvis"), Vec3(0, -2, 0));
-  // neck: low_neck#1 = torso + (0,6.5,0), neck = low_neck#1 - (0,-2,0).
+  // neck: low_neck#1 = torso + (0,6.5,0), neck = low_neck#1 - (0,-2,0); head = neck +
+  // (0,2,0) (top_spine at neck (0,2,0), decision 58).
   EXPECT_EQ(origin("low_neck#1"), Vec3(0, 6.5, 0));
   EXPECT_EQ(origin("neck"), Vec3(0, 8.5, 0));
-  EXPECT_EQ(origin("head"), Vec3(0, 11.5, 0));
-  EXPECT_EQ(primitive("head", 0).center, Vec3(-1.5, 17.5, 0));
+  EXPECT_EQ(origin("head"), Vec3(0, 10.5, 0));
+  EXPECT_EQ(primitive("head", 0).center, Vec3(-1.5, 16.5, 0));
   // arms: shoulders at torso + (-+6,7,0), elbows 8.5 lower, wrists 5.5 lower still.
   EXPECT_EQ(origin("low_neck#2"), Vec3(-6, 7, 0));
   EXPECT_EQ(origin("l_elbow"), Vec3(-6, -1.5, 0));
@@ -134,9 +135,9 @@ TEST_F(Dancer, FeetLowestHeadHighestHandsBelowShoulders) {
   EXPECT_TRUE(all.lowest == "Dancer/l_foot" || all.lowest == "Dancer/r_foot") << all.lowest;
   EXPECT_EQ(all.highest, "Dancer/head");
   EXPECT_LT(lowestHand, origin("low_neck#2").y() - 10.0);
-  // Top of the head: above the head primitives at y = 17.5 by about their r_iso (2.14).
-  EXPECT_GT(all.maxY, 19.0);
-  EXPECT_LT(all.maxY, 21.0);
+  // Top of the head: above the head primitives at y = 16.5 by about their r_iso (2.14).
+  EXPECT_GT(all.maxY, 18.0);
+  EXPECT_LT(all.maxY, 20.0);
   // Bottom: below the ankles (y = -23.5), by about a foot primitive's r_iso (0.86).
   EXPECT_LT(all.minY, -24.0);
   EXPECT_GT(all.minY, -25.5);
