@@ -131,6 +131,32 @@ vtkSmartPointer<vtkTextActor> text(const std::string& s, int size, double x, dou
 
 }  // namespace
 
+std::vector<Vec3> fillColours(const vdb::SliceRaster& r) {
+  std::vector<Vec3> out = r.colours;
+  std::vector<bool> present(out.size(), false);
+  for (const std::int32_t w : r.winner) {
+    if (w >= 0 && std::size_t(w) < present.size()) present[std::size_t(w)] = true;
+  }
+  // Lightness steps for the second, third, ... present component of one colour: darker,
+  // lighter, darker still, ... (linear RGB: towards black, or towards white).
+  constexpr double kSteps[] = {0.4, 0.45, 0.65, 0.7, 0.8, 0.85};
+  std::vector<std::pair<Vec3, int>> seen;  // colour, how many present components have it
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    if (!present[c]) continue;
+    auto it = std::find_if(seen.begin(), seen.end(),
+                           [&](const auto& s) { return s.first == r.colours[c]; });
+    if (it == seen.end()) {
+      seen.emplace_back(r.colours[c], 1);
+      continue;
+    }
+    const int k = it->second++ - 1;  // 0 for the second one
+    const double a = kSteps[k % 6];
+    out[c] = k % 2 == 0 ? Vec3((1 - a) * r.colours[c])
+                        : Vec3(r.colours[c] + a * (Vec3::Ones() - r.colours[c]));
+  }
+  return out;
+}
+
 render::RenderedImage windowImage(vtkRenderWindow* window) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -216,6 +242,7 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
   lut->SetRange(0, std::max(double(top), r.iso * 1.01));
   lut->SetHueRange(0.667, 0.0);
   lut->Build();
+  const std::vector<Vec3> colours = fillColours(r);
   for (int j = 0; j < w.height; ++j) {
     for (int i = 0; i < w.width; ++i) {
       const std::size_t k = r.index(i, j);
@@ -226,8 +253,8 @@ std::vector<vtkSmartPointer<vtkProp3D>> sliceProps(const vdb::SliceRaster& r,
         lut->GetColor(double(r.value[k]), m);
         empty = !(r.value[k] > 0);
         if (!empty) c = Vec3(m[0], m[1], m[2]);
-      } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < r.colours.size()) {
-        const Vec3& lin = r.colours[std::size_t(r.winner[k])];
+      } else if (r.winner[k] >= 0 && std::size_t(r.winner[k]) < colours.size()) {
+        const Vec3& lin = colours[std::size_t(r.winner[k])];
         c = Vec3(linearToSrgb(lin.x()), linearToSrgb(lin.y()), linearToSrgb(lin.z()));
       } else {
         empty = true;
@@ -414,9 +441,10 @@ void addLegend(vtkRenderer* renderer, const vdb::SliceRaster& r, const SliceStyl
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   const int x0 = style.width - rightMargin(style) + 12;
+  const std::vector<Vec3> fills = fillColours(r);
   for (int e = 0; e < shown; ++e) {
     const int y = style.height - kTop - 20 * (e + 1);
-    const Vec3& lin = r.colours[std::size_t(present[std::size_t(e)])];
+    const Vec3& lin = fills[std::size_t(present[std::size_t(e)])];
     vtkIdType ids[4];
     const int corners[4][2] = {{0, 0}, {14, 0}, {14, 14}, {0, 14}};
     for (int c = 0; c < 4; ++c) {

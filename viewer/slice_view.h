@@ -38,6 +38,12 @@ std::array<int, 2> plotSize(const SliceStyle& style);
 std::vector<std::array<Eigen::Vector2d, 2>> contactSegments(const vdb::SliceRaster& raster,
                                                             std::size_t pair);
 
+/// The colours the regions are filled with and the legend shows (linear RGB, by component):
+/// each component's own, except that the second, third, ... component present in the slice
+/// with the same colour as an earlier one (an object's components share the object's) gets
+/// a darker or lighter shade of it, so that the regions and swatches can be told apart.
+std::vector<Vec3> fillColours(const vdb::SliceRaster& raster);
+
 /// Renders the whole picture off screen: style.width x style.height, row 0 at the top,
 /// linear RGB with alpha 1 (for render::writeImage). Precondition: the raster's window has
 /// plotSize(style) pixels. Throws IoError when there is no X display to render with.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -50,6 +51,32 @@ TEST(SliceView, ContactLinePointsLieWhereTheTwoFieldsAreEqual) {
       }
     }
   }
+}
+
+// Issue 17 (Figs 3.8, 3.21): an object's components share its colour, so their regions and
+// legend swatches looked alike. Each present component now has a fill of its own; the
+// first of each colour keeps it exactly.
+TEST(SliceView, ComponentsOfOneColourGetDistinctFills) {
+  const Scene scene = test::loadExample("two-objects-self-collision.model");
+  const SlicePlane plane = axisPlane(2, 0);
+  const vdb::SliceRaster r =
+      vdb::sliceScene(scene, {}, plane, vdb::fitWindow(scene.influenceBounds(), plane, 200, 150));
+  const std::vector<Vec3> fills = fillColours(r);
+  ASSERT_EQ(fills.size(), r.colours.size());
+  std::vector<int> present;
+  for (std::size_t c = 0; c < fills.size(); ++c) {
+    if (std::find(r.winner.begin(), r.winner.end(), int(c)) != r.winner.end()) {
+      present.push_back(int(c));
+    }
+  }
+  ASSERT_GE(present.size(), 4u);
+  for (std::size_t i = 0; i < present.size(); ++i) {
+    for (std::size_t j = i + 1; j < present.size(); ++j) {
+      const auto a = std::size_t(present[i]), b = std::size_t(present[j]);
+      EXPECT_GT((fills[a] - fills[b]).norm(), 0.15) << r.names[a] << " " << r.names[b];
+    }
+  }
+  EXPECT_EQ(fills[std::size_t(present[0])], r.colours[std::size_t(present[0])]);
 }
 
 TEST(SliceView, PictureFillsEachBallInItsColour) {
