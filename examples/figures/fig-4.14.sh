@@ -2,5 +2,5 @@
 # Fig 4.14: Stickleg jumps with flesh controlled by a) the geometric restriction method, b) geometric restriction with Lennard-Jones forces.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 strip fig-4.14a "$EX/stickleg.model" "$EX/stickleg-jump.anim" "0 4 8 12 16 20" \
-  --set "flesh motion geometric" --eye 0,7,23 --target 0,7,0
-strip fig-4.14b "$EX/stickleg.model" "$EX/stickleg-jump.anim" "0 4 8 12 16 20" --eye 0,7,23 --target 0,7,0
+  --set "flesh motion geometric"
+strip fig-4.14b "$EX/stickleg.model" "$EX/stickleg-jump.anim" "0 4 8 12 16 20"

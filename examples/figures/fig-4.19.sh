@@ -2,12 +2,11 @@
 # Fig 4.19: tuning the effects on the Dancer's hair: a) reference, b) lighter, c) looser,
 # d) suspended.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-cam=(--eye 0,2,62 --target 0,2,0)
 frames="0 6 12 18 24 30"
-strip fig-4.19a "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" "${cam[@]}"
-strip fig-4.19b "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" "${cam[@]}" \
+strip fig-4.19a "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames"
+strip fig-4.19b "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" \
   --set "gravity (0,-5,0)"
-strip fig-4.19c "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" "${cam[@]}" \
+strip fig-4.19c "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" \
   --set "flesh firmness 0.2 0.1"
-strip fig-4.19d "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" "${cam[@]}" \
+strip fig-4.19d "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" \
   --set "damping -0.1 0.5" --set "bounce full"

@@ -1,17 +1,22 @@
 # Shared by the figure scripts: source it, then call `still` or `strip`.
-# CLAY (the binary), OUT (the output directory) and SIZE (WxH of each panel) come from
-# make-all.sh; the scripts also run alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
+# CLAY (the binary), OUT (the output directory), SIZE (WxH of each panel) and SPP (samples
+# per pixel of the 3D pictures, default 4: smooth silhouettes) come from make-all.sh; the
+# scripts also run alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 EX="$(cd "$here/.." && pwd)"
 CLAY="${CLAY:-$(cd "$EX/.." && pwd)/build/cli/clay}"
 OUT="${OUT:-$(cd "$EX/.." && pwd)/out/figures}"
 SIZE="${SIZE:-640x480}"
+SPP="${SPP:-4}"
 W="${SIZE%x*}"
 H="${SIZE#*x}"
 mkdir -p "$OUT"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+
+# The 3D pictures are framed by `clay render`'s default camera, which covers the subject
+# over every frame rendered (pass --view to turn it, not --eye, which would fix it).
 
 # still NAME MODEL [SLICE OPTIONS...] [-- RENDER OPTIONS...]: the exact 3D picture of the
 # model beside its cross-section (`clay slice`), as OUT/NAME.png.
@@ -25,7 +30,7 @@ still() {
     shift
   done
   "$CLAY" render "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
-    -o "$tmp/$name-3d.jpg" -q "${render[@]+"${render[@]}"}"
+    --spp "$SPP" -o "$tmp/$name-3d.jpg" -q "${render[@]+"${render[@]}"}"
   "$CLAY" slice "$model" --size "$SIZE" -o "$tmp/$name-slice.png" -q "${slice[@]}"
   oiiotool "$tmp/$name-3d.jpg" "$tmp/$name-slice.png" --ch R,G,B --mosaic 2x1 -o "$OUT/$name.png"
   echo "$OUT/$name.png"
@@ -41,7 +46,7 @@ strip() {
   last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
   "$CLAY" render "$model" --anim "$anim" --frames "$first-$last" --method exact \
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
-    -o "$tmp/$name.####.jpg" -q "$@"
+    --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
   local panels=()
   for f in $frames; do panels+=("$(printf '%s/%s.%04d.jpg' "$tmp" "$name" "$f")"); done
   oiiotool "${panels[@]}" --mosaic "${#panels[@]}x1" -o "$OUT/$name.png"

@@ -97,7 +97,7 @@ class Figures(Case):
     @classmethod
     def setUpClass(cls):
         cls.out = cls.class_dir()
-        env = dict(os.environ, CLAY=CLAY, SIZE=f"{W}x{H}")
+        env = dict(os.environ, CLAY=CLAY, SIZE=f"{W}x{H}", SPP="1")  # 1 sample: quick
         cls.made = run(os.path.join(SRC, "examples", "figures", "make-all.sh"), cls.out,
                        env=env, timeout=1200)
         cls.pictures = {}  # name -> (width, height, rows), decoded once for all tests
@@ -153,6 +153,20 @@ class Figures(Case):
             (a, pa), (b, pb) = panels[0], panels[-1]
             with self.subTest(figure=name, frames=(a, b)):
                 self.assertGreater(differing(pa, pb), 0, f"{a} and {b} are one picture")
+
+    def test_every_frame_is_inside_its_panel(self):
+        # Issue 17: feet, heads and pulled primitives were cut by a camera fixed on the
+        # first frame. The default camera frames the whole sequence, so no panel of a strip
+        # has its subject (anything darker than the white background's JPEG noise) on its
+        # border.
+        for name in [name for name, (size, _) in FIGURES.items() if size == HALF]:
+            for label, rows in self.panels(name).items():
+                h, w = len(rows), len(rows[0])
+                border = [rows[y][x] for y in range(h) for x in range(w)
+                          if x in (0, w - 1) or y in (0, h - 1)]
+                cut = sum(min(p) < 200 for p in border)
+                with self.subTest(figure=name, panel=label):
+                    self.assertEqual(cut, 0, f"{cut} subject pixels on the border")
 
     def test_the_panels_of_a_figure_show_different_things(self):
         # The 3D view beside its cross-section; naive beside conditional blending (3.19).
