@@ -199,7 +199,8 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
                   "field's polynomial solved in each, normals from the analytic gradient")
       ->capture_default_str()
       ->check(CLI::IsMember({"mesh", "exact"}));
-  cmd->add_option("--eye", opt->eye, "Camera position X,Y,Z (default: framing the subject over every frame rendered)")
+  cmd->add_option("--eye", opt->eye,
+                  "Camera position X,Y,Z (default: framing the subject over every frame rendered)")
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--target", opt->target, "Point looked at X,Y,Z")->delimiter(',')->expected(3);
@@ -234,8 +235,8 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       ->delimiter(',')
       ->expected(3);
   cmd->add_flag("--alpha", opt->alpha,
-                 "PNG: keep the alpha channel (coverage; transparent background) instead of "
-                 "compositing over --background. EXR always has alpha, JPEG never");
+                "PNG: keep the alpha channel (coverage; transparent background) instead of "
+                "compositing over --background. EXR always has alpha, JPEG never");
   cmd->add_option("--adaptivity", opt->adaptivity, "Mesh adaptivity, as in clay mesh")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));

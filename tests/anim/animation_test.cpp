@@ -205,7 +205,8 @@ double lowestAlongTheNeck(Scene s, bool alone = false) {
   double lowest = 1e300;
   for (int i = 0; i <= 200; ++i) {
     const double t = i / 100.0;
-    const Vec3 p = t <= 1 ? Vec3(neck + t * (joint - neck)) : Vec3(joint + (t - 1) * (head - joint));
+    const Vec3 p =
+        t <= 1 ? Vec3(neck + t * (joint - neck)) : Vec3(joint + (t - 1) * (head - joint));
     lowest = std::min(lowest, field.value(p));
   }
   return lowest;
