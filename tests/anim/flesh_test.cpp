@@ -113,7 +113,7 @@ TEST(Flesh, CoatPrimitivesSitOnTheirComponentsIsosurface) {
     ASSERT_FALSE(coats.empty());
     const FleshLayer layer = generateFlesh(scene, coats, {}, Firmness{0.5, 0.9}, 1.0);
     ASSERT_EQ(layer.groups.size(), coats.size()) << example;
-    size_t checked = 0;
+    size_t checked = 0, jumps = 0;
     for (const FleshPrimitive& f : layer.primitives) {
       const int comp = layer.groups[static_cast<size_t>(f.group)].component;
       const Primitive& parent = scene.primitives[static_cast<size_t>(f.parent)];
@@ -123,11 +123,22 @@ TEST(Flesh, CoatPrimitivesSitOnTheirComponentsIsosurface) {
       const double step = parent.radius() / 64;
       EXPECT_LT(field.value(p + step * u), scene.iso) << example;
       EXPECT_GE(field.value(p - step * u), scene.iso) << example;
-      EXPECT_NEAR(field.value(p), scene.iso, 1e-6) << example;
+      // On the isosurface, or where the field jumps across iso: the conditional blending
+      // term drops a blendable component (a joint) where an unblendable one outvalues it,
+      // a step in F (the Dancer's top_spine against the torso, decision 58). There the
+      // crossing is the step itself, bracketed to a billionth of the radius.
+      const double e = 1e-9 * parent.radius();
+      const bool jump = field.value(p - e * u) >= scene.iso && field.value(p + e * u) < scene.iso &&
+                        std::abs(field.value(p) - scene.iso) > 1e-6;
+      jumps += jump;
+      if (!jump) {
+        EXPECT_NEAR(field.value(p), scene.iso, 1e-6) << example;
+      }
       EXPECT_EQ(field.sample(p).component, comp) << example;
       ++checked;
     }
     EXPECT_GT(checked, 30u) << example;
+    EXPECT_LE(jumps, checked / 20) << example;
     expectRestInRange(layer, scene);
   }
 }
