@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/math.h"
 #include "vdb/frame.h"
 #include "vdb/frame_check.h"
 
@@ -18,5 +19,11 @@ namespace clay::vdb {
 /// `surface`, or a grid of the wrong type; DataError for a malformed file or invalid
 /// values; LimitError over the limits.
 Frame readFrame(const std::string& path, const FrameLimits& limits = {});
+
+/// The world box of the active voxels of a frame file's `surface` grid (else `density`,
+/// else `field`: the grid a mesh of it comes from), from the grid's descriptor
+/// (file_bbox_min/max) without reading voxels. Empty when none of them has active voxels.
+/// Throws IoError if the file cannot be read.
+Aabb readFrameBounds(const std::string& path);
 
 }  // namespace clay::vdb
