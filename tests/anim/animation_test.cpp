@@ -254,7 +254,7 @@ double lowestAlongTheNeck(Scene s, bool alone = false) {
   return lowest;
 }
 
-// Issue 17: the head is attached to the neck (decision 58) at rest and through the jump.
+// Issue 17: the head is attached to the neck (decision 65) at rest and through the jump.
 // The OCR's literal reading leaves a gap at rest, where the field dips below iso.
 TEST(Animation, DancerHeadStaysOnItsNeckThroughTheJump) {
   const Scene model = loadExample("dancer.model");

@@ -125,7 +125,7 @@ TEST(Flesh, CoatPrimitivesSitOnTheirComponentsIsosurface) {
       EXPECT_GE(field.value(p - step * u), scene.iso) << example;
       // On the isosurface, or where the field jumps across iso: the conditional blending
       // term drops a blendable component (a joint) where an unblendable one outvalues it,
-      // a step in F (the Dancer's top_spine against the torso, decision 58). There the
+      // a step in F (the Dancer's top_spine against the torso, decision 65). There the
       // crossing is the step itself, bracketed to a billionth of the radius.
       const double e = 1e-9 * parent.radius();
       const bool jump = field.value(p - e * u) >= scene.iso && field.value(p + e * u) < scene.iso &&

@@ -46,7 +46,7 @@ TEST_F(Dancer, WorldPositionsCheckedByHand) {
   EXPECT_EQ(origin("torso"), Vec3(0, 0, 0));
   EXPECT_EQ(origin("pelvis"), Vec3(0, -2, 0));
   // neck: low_neck#1 = torso + (0,6.5,0), neck = low_neck#1 - (0,-2,0); head = neck +
-  // (0,2,0) (top_spine at neck (0,2,0), decision 58).
+  // (0,2,0) (top_spine at neck (0,2,0), decision 65).
   EXPECT_EQ(origin("low_neck#1"), Vec3(0, 6.5, 0));
   EXPECT_EQ(origin("neck"), Vec3(0, 8.5, 0));
   EXPECT_EQ(origin("head"), Vec3(0, 10.5, 0));
