@@ -95,7 +95,7 @@ class DiskFull(Case):
         out = self.path("x.png")
         r, _ = limited("render", COLLISION, "--method", "exact", "--width", "200", "--height", "150",
                        "-o", out,
-                       file_size=4096)
+                       file_size=1024)
         self.assertEqual(r.returncode, 3, r.stderr)
         self.assertIn(out, r.stderr)
         self.assertFalse(os.path.exists(out))

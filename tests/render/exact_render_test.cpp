@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -179,7 +180,7 @@ TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
     EXPECT_EQ(hit.colour, x < 0 ? Vec3(1, 0, 0) : Vec3(0, 0, 1)) << x;
   }
   RenderOptions options;
-  options.camera = framing(scene.influenceBounds(), 160, 120, 40);
+  options.camera = framing(scene.influenceBounds(), 320, 240, 40);
   options.shadows = false;
   const RenderedImage image = renderExact(surface, options);
   int red = 0, blue = 0, mixed = 0;
@@ -187,9 +188,11 @@ TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
     const float* p = image.rgba.data() + 4 * i;
     if (p[3] == 0) continue;
     const float r = p[0] - p[1], b = p[2] - p[1];
-    red += r > 1e-3f && b <= 1e-6f;
-    blue += b > 1e-3f && r <= 1e-6f;
-    mixed += r > 1e-6f && b > 1e-6f;
+    // The fill light is not pure white, so a red surface's specular has a little more blue
+    // than green (b - g about a tenth of g): judge each channel's excess against the other.
+    red += r > 1e-3f && b < 0.05f * r;
+    blue += b > 1e-3f && r < 0.05f * b;
+    mixed += std::min(r, b) > 1e-4f && std::min(r, b) >= 0.05f * std::max(r, b);
   }
   EXPECT_GT(red, 1000);
   EXPECT_GT(blue, 1000);
