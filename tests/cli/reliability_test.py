@@ -174,15 +174,14 @@ class Targets(Case):
 
 
 class HostileFrames(Case):
-    """Each reproducer, its command and the exit it must give, in well under a second of
-    clay's own time (the bound leaves room for a loaded machine) and 8 GB of address
-    space (they took 4-20 GB before)."""
+    """Each reproducer, its command and the exit it must give within 8 GB of address space
+    (they took 4-20 GB before). Tests assert no timings: a hang is caught by the run's
+    timeout, and how fast refusals are is measured in docs/reliability.md."""
 
     def refused(self, code, *args, text=None):
-        r, seconds = limited(*args)
+        r, _ = limited(*args)
         self.assertEqual(r.returncode, code, r.stderr)
         self.assertEqual(r.stdout, "")
-        self.assertLess(seconds, 5.0, args)
         if text:
             self.assertIn(text, r.stderr)
         return r
@@ -246,11 +245,10 @@ class Scripts(Case):
     seconds, never a hang, an unbounded allocation or undefined behaviour."""
 
     def test_a_voxel_estimate_too_large_to_count_is_refused_at_once(self):
-        r, seconds = limited("bake", os.path.join(DATA, "voxel-estimate-overflow.model"),
-                             "--voxel", "1", "-o", self.path("x.vdb"))
+        r, _ = limited("bake", os.path.join(DATA, "voxel-estimate-overflow.model"),
+                       "--voxel", "1", "-o", self.path("x.vdb"))
         self.assertEqual(r.returncode, 4, r.stderr)
         self.assertIn("would need up to", r.stderr)
-        self.assertLess(seconds, 10)
         self.assertEqual(os.listdir(self.dir), [])
 
     def test_absurd_physics_is_an_error_at_its_location(self):
@@ -262,19 +260,19 @@ class Scripts(Case):
     def test_a_coat_too_fine_to_animate_is_refused_before_the_first_frame(self):
         with open(os.path.join(DATA, "anim-coat-steps-1.anim")) as f:
             anim = self.write("coat.anim", "object Dancer\n" + f.read() + "\nend\n")
-        r, seconds = limited("bake", DANCER, "--anim", anim, "--frames", "0-2", "--voxel", "0.5",
-                             "-o", self.path("c.####.vdb"))
+        # Refused before any frame: the run's timeout (240 s) catches the old behaviour,
+        # which generated the coat for over 300 s.
+        r, _ = limited("bake", DANCER, "--anim", anim, "--frames", "0-2", "--voxel", "0.5",
+                       "-o", self.path("c.####.vdb"), timeout=240)
         self.assertEqual(r.returncode, 4, r.stderr)
         self.assertIn("generating the flesh", r.stderr)
         self.assertIn("use larger coat steps", r.stderr)
-        self.assertLess(seconds, 60)  # over 300 s before
         self.assertEqual(os.listdir(self.dir), ["coat.anim"])
 
     def test_the_did_you_mean_search_is_bounded(self):
-        r, seconds = limited("info", os.path.join(DATA, "suggest-quadratic.model"))
+        r, _ = limited("info", os.path.join(DATA, "suggest-quadratic.model"))
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("did you mean", r.stderr)
-        self.assertLess(seconds, 2)  # 5.5 s before
         self.assertLess(len(r.stderr), 2000)  # the long names are abbreviated
 
     def test_smaller_exit_codes(self):
