@@ -309,6 +309,29 @@ std::vector<std::pair<Key, std::vector<std::uint32_t>>> blocksOf(const Scene& sc
   return blocks;
 }
 
+// Adds a band point's volume (`cell` world units³ times its inside fraction) to the objects
+// of its winner and, for a point split between two, its rival.
+void addBandPoint(const Context& c, const std::vector<ComponentTerm>& terms, const PointVolume& v,
+                  double cell, std::vector<double>& sums) {
+  if (!(v.inside > 0)) return;
+  sums[size_t(c.objectOf[terms[size_t(v.winner)].component])] += v.inside * v.winnerShare * cell;
+  if (v.rival >= 0) {
+    sums[size_t(c.objectOf[terms[size_t(v.rival)].component])] +=
+        v.inside * (1.0 - v.winnerShare) * cell;
+  }
+}
+
+// The estimate's interior volumes plus the band sums of each chunk (in chunk order, so the
+// result is the same on any number of threads).
+std::vector<double> withInterior(const VolumeEstimate& e,
+                                 const std::vector<std::vector<double>>& sums) {
+  std::vector<double> out = e.interior;
+  for (const auto& s : sums) {
+    for (size_t o = 0; o < out.size(); ++o) out[o] += s[o];
+  }
+  return out;
+}
+
 }  // namespace
 
 VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand) {
@@ -361,23 +384,11 @@ std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
       for (size_t p = k * kChunk; p < std::min(points, (k + 1) * kChunk); ++p) {
         buildTerms(c, e.band.data() + e.bandStart[p], e.band.data() + e.bandStart[p + 1],
                    scale.data(), terms);
-        const PointVolume v = pointVolume(c, terms);
-        if (!(v.inside > 0)) continue;
-        const double cell = c.h * c.h * c.h;
-        sums[k][size_t(c.objectOf[terms[size_t(v.winner)].component])] +=
-            v.inside * v.winnerShare * cell;
-        if (v.rival >= 0) {
-          sums[k][size_t(c.objectOf[terms[size_t(v.rival)].component])] +=
-              v.inside * (1.0 - v.winnerShare) * cell;
-        }
+        addBandPoint(c, terms, pointVolume(c, terms), c.h * c.h * c.h, sums[k]);
       }
     }
   });
-  std::vector<double> out = e.interior;
-  for (const auto& s : sums) {
-    for (size_t o = 0; o < out.size(); ++o) out[o] += s[o];
-  }
-  return out;
+  return withInterior(e, sums);
 }
 
 LinearBand linearBand(const Scene& scene, const VolumeEstimate& e, const std::vector<double>& w) {
@@ -431,22 +442,11 @@ std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& 
           const double l = lambda[static_cast<size_t>(c.objectOf[t.component])];
           terms.push_back({t.component, t.f + l * t.df, t.g + l * t.dg, t.rim + l * t.drim});
         }
-        const PointVolume v = pointVolume(c, terms);
-        if (!(v.inside > 0)) continue;
-        sums[k][size_t(c.objectOf[terms[size_t(v.winner)].component])] +=
-            v.inside * v.winnerShare * cell;
-        if (v.rival >= 0) {
-          sums[k][size_t(c.objectOf[terms[size_t(v.rival)].component])] +=
-              v.inside * (1.0 - v.winnerShare) * cell;
-        }
+        addBandPoint(c, terms, pointVolume(c, terms), cell, sums[k]);
       }
     }
   });
-  std::vector<double> out = e.interior;
-  for (const auto& s : sums) {
-    for (size_t o = 0; o < out.size(); ++o) out[o] += s[o];
-  }
-  return out;
+  return withInterior(e, sums);
 }
 
 double volumeSpacing(const Scene& scene, double maxPoints) {
