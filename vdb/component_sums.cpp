@@ -101,8 +101,8 @@ std::uint64_t accumulateRow(std::int64_t* data, std::uint8_t& dirtyByte, RowValu
 // voxels evaluated.
 template <PotentialKind K, bool Point>
 std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMaskType& dirty,
-                           const Contribution& c, const CoordBBox& box, double voxelSize) {
-  const PackedPrimitive g(c.p, 0);
+                           const Contribution& c, const PackedPrimitive& g, const CoordBBox& box,
+                           double voxelSize) {
   const bool moving = velocity && !c.motion.isZero(0.0);
   const Vec3 motion = c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed))
                          .cwiseMin(Vec3::Constant(kMaxSpeed)) * c.velocityScale;
@@ -141,12 +141,12 @@ std::uint64_t accumulate(SumLeaf& leaf, VelocityLeaf* velocity, SumLeaf::NodeMas
   CoordBBox box = voxelBounds(c.p, voxelSize);
   box.intersect(leaf.getNodeBoundingBox());
   if (box.empty()) return 0;
-  const bool point = PackedPrimitive(c.p, 0).isPoint();
+  const PackedPrimitive g(c.p, 0);
   switch (c.p.potential.kind()) {
 #define CLAY_ACCUMULATE(K)                                                                   \
   case K:                                                                                    \
-    return point ? accumulateAs<K, true>(leaf, velocity, dirty, c, box, voxelSize)           \
-                 : accumulateAs<K, false>(leaf, velocity, dirty, c, box, voxelSize);
+    return g.isPoint() ? accumulateAs<K, true>(leaf, velocity, dirty, c, g, box, voxelSize)  \
+                       : accumulateAs<K, false>(leaf, velocity, dirty, c, g, box, voxelSize);
     CLAY_ACCUMULATE(PotentialKind::Pov)
     CLAY_ACCUMULATE(PotentialKind::Wyvill)
     CLAY_ACCUMULATE(PotentialKind::Nishimura)
