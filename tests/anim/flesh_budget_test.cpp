@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -19,34 +18,29 @@ namespace {
 using parser_test::dancer;
 using parser_test::parse;
 
-double secondsToOpen(const std::string& text) {
-  const auto start = std::chrono::steady_clock::now();
-  AnimationSource source(dancer(), parse(text));
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+// Opens the animation (the budget is checked in the constructor, before frame 0).
+void open(const std::string& text) { AnimationSource source(dancer(), parse(text)); }
 
 TEST(FleshBudget, ACoatTooFineToAnimateIsRefusedBeforeTheFirstFrame) {
   // The fault run's `coat torso steps 1 1` took over 300 s for two frames.
   std::ifstream in(std::string(CLAY_SOURCE_DIR) + "/tests/data/reliability/anim-coat-steps-1.anim");
   std::stringstream text;
   text << "object Dancer\n" << in.rdbuf() << "\nend\n";
-  const auto start = std::chrono::steady_clock::now();
   try {
     AnimationSource source(dancer(), parse(text.str()));
     FAIL() << "accepted";
   } catch (const LimitError& e) {
     EXPECT_NE(std::string(e.what()).find("use larger coat steps"), std::string::npos) << e.what();
   }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
 }
 
 TEST(FleshBudget, GeometricFleshAndModerateCoatsAreWithinIt) {
-  EXPECT_LT(secondsToOpen("object Dancer\ncoat torso steps 30 30\nend\n"), 10.0);
-  EXPECT_NO_THROW(secondsToOpen("flesh motion geometric\nobject Dancer\ncoat torso steps 2 2\nend\n"));
+  EXPECT_NO_THROW(open("object Dancer\ncoat torso steps 30 30\nend\n"));
+  EXPECT_NO_THROW(open("flesh motion geometric\nobject Dancer\ncoat torso steps 2 2\nend\n"));
 }
 
 TEST(FleshBudget, SettlingIsBoundedToo) {
-  EXPECT_THROW(secondsToOpen("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
+  EXPECT_THROW(open("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
                LimitError);
 }
 

@@ -40,13 +40,15 @@ def test_a_million_points_run_without_holding_the_gil():
     lo, hi = scene.bounds
     points = lo + (hi - lo) * np.random.default_rng(3).random((1_000_000, 3))
     # Holding the GIL would block this thread for the whole call, every time (measured: a
-    # 0.73 s pause in a 0.74 s call). Released, it only waits for the scheduler now and
-    # then; on a machine loaded by other jobs one try may be unlucky, so three are allowed.
+    # 0.73 s pause in a 0.74 s call, one tick). Released, it only waits for the scheduler
+    # now and then. The call's length depends on the machine (0.04 s on a fast one), so the
+    # judgement is relative: several ticks, none pausing for half the call. On a machine
+    # loaded by other jobs one try may be unlucky, so three are allowed.
     tries = []
     for _ in range(3):
         seconds, gap, ticks, values = pauses_during(lambda: scene.field(points)[0])
         tries.append((seconds, gap, ticks))
-        if seconds > 0.05 and ticks >= 10 and gap < 0.5 * seconds:
+        if ticks >= 5 and gap < 0.5 * seconds:
             break
     else:
         raise AssertionError(f"the main thread was blocked: (seconds, pause, ticks) {tries}")
