@@ -1,14 +1,37 @@
 # fuzz/: libFuzzer targets for the inputs Clay reads (docs/reliability.md). Configured by
 # scripts/fuzz.sh with clang and -DCLAY_FUZZ=ON, which builds the libraries they link with
-# -fsanitize=address,undefined and -fsanitize=fuzzer-no-link.
+# -fsanitize=address,undefined and -fsanitize=fuzzer-no-link. Without CLAY_FUZZ, the same
+# targets are linked with replay_main.cpp into clay_replay_* and the suite replays the
+# committed corpus, the seeds and the reproducers through them (tests fuzz.replay.*).
 set(clay_fuzz_model_parser_LIBS clay_core)
 set(clay_fuzz_anim_parser_LIBS clay_anim)
 set(clay_fuzz_motion_cache_LIBS clay_anim)
 set(clay_fuzz_vdb_frame_LIBS clay_vdb)
+# The seeds of each target, as scripts/fuzz.sh lists them.
+set(src ${PROJECT_SOURCE_DIR})
+file(GLOB clay_fuzz_model_parser_SEEDS ${src}/examples/*.model ${src}/tests/data/bad_scripts/*
+     ${src}/tests/data/reliability/*.model)
+file(GLOB clay_fuzz_anim_parser_SEEDS ${src}/examples/*.anim ${src}/tests/data/reliability/*.anim)
+file(GLOB clay_fuzz_motion_cache_SEEDS ${src}/examples/*.jsonl)
+file(GLOB clay_fuzz_vdb_frame_SEEDS ${src}/tests/data/reliability/*.vdb)
+
 foreach(target model_parser anim_parser motion_cache vdb_frame)
-  add_executable(clay_fuzz_${target} ${target}_fuzz.cpp)
-  target_include_directories(clay_fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(clay_fuzz_${target} PRIVATE ${clay_fuzz_${target}_LIBS})
-  target_compile_definitions(clay_fuzz_${target} PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_options(clay_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  if(CLAY_FUZZ)
+    set(exe clay_fuzz_${target})
+    add_executable(${exe} ${target}_fuzz.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(exe clay_replay_${target})
+    add_executable(${exe} ${target}_fuzz.cpp replay_main.cpp)
+    set(corpus ${src}/fuzz/corpus/${target})
+    set(inputs ${clay_fuzz_${target}_SEEDS})
+    if(EXISTS ${corpus})
+      list(APPEND inputs ${corpus})
+    endif()
+    add_test(NAME fuzz.replay.${target} COMMAND ${exe} ${inputs})
+    set_tests_properties(fuzz.replay.${target} PROPERTIES TIMEOUT 600)
+  endif()
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${exe} PRIVATE ${clay_fuzz_${target}_LIBS})
+  target_compile_definitions(${exe} PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
