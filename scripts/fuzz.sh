@@ -49,6 +49,7 @@ build_targets() {
       launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
     fi
     local flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    flags+=" -fsanitize-ignorelist=$root/fuzz/ubsan-ignorelist.txt"
     flags+=" -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g"
     CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja "${launcher[@]}" \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLAY_FUZZ=ON -DCLAY_BUILD_TESTS=OFF \
