@@ -26,7 +26,10 @@
 
 namespace clay::vdb {
 
-using SumTree = openvdb::Int64Tree;
+/// 8³ leaves under 8³-wide internal nodes (4 KB each), not OpenVDB's default 16³ and 32³
+/// (34 KB and 270 KB): every component has a tree of its own, most of them a few leaves,
+/// and the default nodes made a 5000-link chain take 12.9 GB for 684k voxels.
+using SumTree = openvdb::tree::Tree4<std::int64_t, 3, 3, 3>::Type;
 using SumLeaf = SumTree::LeafNodeType;
 
 /// The largest speed the velocity sums carry, per axis (world units per second); faster

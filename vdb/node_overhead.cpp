@@ -11,8 +11,6 @@
 namespace clay::vdb {
 namespace {
 
-// Leaves along an axis of a lower node, and lower nodes along an axis of an upper one.
-constexpr int kLowerShift = 4, kUpperShift = 5;
 // What the allocator adds to each node.
 constexpr std::uint64_t kAllocation = 16;
 
@@ -20,8 +18,10 @@ template <class TreeT>
 NodeCost costOf() {
   using Upper = typename TreeT::RootNodeType::ChildNodeType;
   using Lower = typename Upper::ChildNodeType;
-  static_assert(Lower::LOG2DIM == kLowerShift && Upper::LOG2DIM == kUpperShift);
-  return {sizeof(Lower) + kAllocation, sizeof(Upper) + kAllocation};
+  // Leaf coordinates are voxel >> 3 (8³ leaves) under one lower and one upper level.
+  static_assert(TreeT::DEPTH == 4 && Lower::ChildNodeType::LOG2DIM == 3);
+  return {sizeof(Lower) + kAllocation, sizeof(Upper) + kAllocation, int(Lower::LOG2DIM),
+          int(Upper::LOG2DIM)};
 }
 
 std::uint64_t voxels(std::uint64_t lowers, std::uint64_t uppers, const NodeCost& cost) {
@@ -56,22 +56,23 @@ NodeCost accumulatorNodeCost() {
 NodeCost frameNodeCost() {
   const NodeCost f = costOf<openvdb::FloatTree>(), i = costOf<openvdb::Int32Tree>(),
                  v = costOf<openvdb::Vec3STree>();
-  // field, density and surface (floats), component, vel and Cd (vectors).
-  return {3 * f.lower + i.lower + 2 * v.lower, 3 * f.upper + i.upper + 2 * v.upper};
+  // field, density and surface (floats), component, vel and Cd (vectors): one topology.
+  return {3 * f.lower + i.lower + 2 * v.lower, 3 * f.upper + i.upper + 2 * v.upper,
+          f.lowerShift, f.upperShift};
 }
 
 std::uint64_t internalNodeVoxels(const std::array<int, 3>* leaves, std::size_t count,
                                  const NodeCost& cost) {
   if (count == 0) return 0;
-  return voxels(distinctShifted(leaves, count, kLowerShift),
-                distinctShifted(leaves, count, kLowerShift + kUpperShift), cost);
+  return voxels(distinctShifted(leaves, count, cost.lowerShift),
+                distinctShifted(leaves, count, cost.lowerShift + cost.upperShift), cost);
 }
 
 std::uint64_t internalNodeVoxelsBound(std::uint64_t leafCount, const int lo[3], const int hi[3],
                                       const NodeCost& cost) {
   if (leafCount == 0) return 0;
-  return voxels(std::min(leafCount, boxCount(lo, hi, kLowerShift)),
-                std::min(leafCount, boxCount(lo, hi, kLowerShift + kUpperShift)), cost);
+  return voxels(std::min(leafCount, boxCount(lo, hi, cost.lowerShift)),
+                std::min(leafCount, boxCount(lo, hi, cost.lowerShift + cost.upperShift)), cost);
 }
 
 }  // namespace clay::vdb

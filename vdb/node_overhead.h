@@ -1,9 +1,10 @@
 // The memory of the internal nodes above a tree's leaves, for the voxel budget
-// (vdb/voxel_budget.h). Every OpenVDB tree holding a leaf also holds its lower node (16³
-// leaves, 34 KB) and upper node (32³ lower nodes, 270 KB), whatever the leaf holds: a
-// component of a few leaves straddling the origin holds four of each, 1.2 MB. Scenes of
-// thousands of components have one accumulator tree each, so these nodes, not the voxels,
-// are most of the memory (docs/benchmarks/large-inputs.md).
+// (vdb/voxel_budget.h). Every OpenVDB tree holding a leaf also holds its lower and upper
+// internal nodes, whatever the leaf holds: in the frame's grids 16³ leaves (34 KB) and 32³
+// lower nodes (270 KB), so a region of a few leaves straddling the origin holds four of
+// each, 1.2 MB; in the per-component accumulators (vdb/component_sums.h) 8³ of each, 4 KB.
+// Scenes of thousands of components have one accumulator tree each, so their nodes can be
+// most of the memory (docs/benchmarks/large-inputs.md).
 #pragma once
 
 #include <array>
@@ -16,9 +17,11 @@ namespace clay::vdb {
 inline constexpr std::uint64_t kBudgetBytesPerVoxel = 48;
 
 /// What one lower and one upper internal node cost, in bytes, for a kind of tree (or for
-/// several trees sharing one topology).
+/// several trees sharing one topology), and how many children each has along an axis
+/// (log2: a lower node spans 2^lowerShift leaves, an upper 2^upperShift lower nodes).
 struct NodeCost {
   std::uint64_t lower = 0, upper = 0;
+  int lowerShift = 4, upperShift = 5;
 };
 
 /// A component's accumulator tree (ComponentSums).
