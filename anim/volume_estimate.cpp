@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/check.h"
 #include "core/field.h"
@@ -90,7 +91,8 @@ struct PointVolume {
   double winnerShare = 1.0;     // of `inside`, the winner's object's part
   bool band = false;
   // First-order distances, in cells, to the surface and to a contact with another object.
-  double farCells = INFINITY, contactCells = INFINITY;
+  double farCells = std::numeric_limits<double>::infinity();
+  double contactCells = std::numeric_limits<double>::infinity();
 };
 
 PointVolume pointVolume(const Context& c, const std::vector<ComponentTerm>& terms) {
@@ -450,7 +452,7 @@ std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& 
 }
 
 double volumeSpacing(const Scene& scene, double maxPoints) {
-  double finest = INFINITY, influence = 0;
+  double finest = std::numeric_limits<double>::infinity(), influence = 0;
   for (const Primitive& p : scene.primitives) {
     const auto r = p.potential.isoRadius(scene.iso);
     finest = std::min(finest, r ? *r : p.radius());

@@ -57,8 +57,8 @@ NodeCost frameNodeCost() {
   const NodeCost f = costOf<openvdb::FloatTree>(), i = costOf<openvdb::Int32Tree>(),
                  v = costOf<openvdb::Vec3STree>();
   // field, density and surface (floats), component, vel and Cd (vectors): one topology.
-  return {3 * f.lower + i.lower + 2 * v.lower, 3 * f.upper + i.upper + 2 * v.upper,
-          f.lowerShift, f.upperShift};
+  return {3 * f.lower + i.lower + 2 * v.lower, 3 * f.upper + i.upper + 2 * v.upper, f.lowerShift,
+          f.upperShift};
 }
 
 std::uint64_t internalNodeVoxels(const std::array<int, 3>* leaves, std::size_t count,

@@ -172,7 +172,7 @@ SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceW
     if (colour) {
       const openvdb::tools::GridSampler<openvdb::Vec3SGrid, openvdb::tools::BoxSampler> cd(*colour);
       const openvdb::Vec3s v = cd.wsSample(w);
-      pixelColour[k] = Vec3(v.x(), v.y(), v.z());
+      pixelColour[k] = Vec3(double(v.x()), double(v.y()), double(v.z()));
     }
   });
   // The winners are indices the reader checked (vdb::checkFrameValues): sizes from them are

@@ -46,7 +46,7 @@ void bandLeaf(const BandContext& c, const Coord& o, const VoxelMask& mask, const
     const openvdb::Index n = it.pos();
     const Coord l = FloatLeaf::offsetToLocalCoord(n);
     const int i = l.x() + 1, j = l.y() + 1, k = l.z() + 1;
-    const double u = nb.u[i][j][k];
+    const double u = double(nb.u[i][j][k]);
     const double gx = (double(nb.u[i + 1][j][k]) - double(nb.u[i - 1][j][k])) * inv2h;
     const double gy = (double(nb.u[i][j + 1][k]) - double(nb.u[i][j - 1][k])) * inv2h;
     const double gz = (double(nb.u[i][j][k + 1]) - double(nb.u[i][j][k - 1])) * inv2h;
