@@ -2,6 +2,7 @@
 """Generates the large inputs of docs/benchmarks/large-inputs.md into a directory:
 
   one-component-100k.model  one component of 100,000 point primitives (a 100 x 1000 sheet)
+  one-component-65k.model   the largest component the grid sampler takes: 65,535 primitives
   objects-10k.model         10,000 objects of 10 point primitives each (a 100 x 100 grid)
   chain-5000.model          a chain of 5,000 links of 19 points, joined by 4,999 one-point
                             joints (99,999 primitives)
@@ -18,10 +19,10 @@ def sheet(f, count, columns, spacing, radius):
         f.write(f"    point ({x:g},{y:g},0) POV {radius:g} 1\n")
 
 
-def one_component(path):
+def one_component(path, count=100_000):
     with open(path, "w") as f:
         f.write("iso 0.5\nobject Sheet\n  component sheet\n")
-        sheet(f, 100_000, 1000, 0.5, 0.6)
+        sheet(f, count, 1000, 0.5, 0.6)
         f.write("  anchor sheet (0,0,0)\nend\n")
 
 
@@ -56,6 +57,7 @@ def main():
     out = sys.argv[1]
     os.makedirs(out, exist_ok=True)
     one_component(os.path.join(out, "one-component-100k.model"))
+    one_component(os.path.join(out, "one-component-65k.model"), 65_535)
     objects(os.path.join(out, "objects-10k.model"))
     chain(os.path.join(out, "chain-5000.model"))
 

@@ -90,7 +90,7 @@ fuzz() {  # fuzz target $1 for $2 seconds
   [ -d "$root/fuzz/corpus/$t" ] && cp "$root/fuzz/corpus/$t"/* "$seeddir/" 2>/dev/null || true
   local log="$build/fuzz-$t.log"
   if "$build/fuzz/clay_fuzz_$t" -max_total_time="$seconds" -rss_limit_mb=$rss_mb \
-      -timeout=$timeout_s -max_len=65536 -dict="$(dict "$t")" -artifact_prefix="$artifacts" \
+      -timeout=$timeout_s -max_len=131072 -dict="$(dict "$t")" -artifact_prefix="$artifacts" \
       -print_final_stats=1 "$corpus" "$seeddir" >"$log" 2>&1; then
     local runs
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')

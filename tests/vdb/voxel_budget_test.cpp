@@ -57,8 +57,9 @@ TEST(VoxelBudget, EstimatesTooLargeToCountSaturateAndAreRefused) {
 }
 
 // Components of a few voxels straddling the origin each hold four lower and four upper
-// internal nodes (1.2 MB): thousands of them took 2-5 times the estimate of leaves alone.
-// The estimate now bounds the real memory (what OpenVDB reports), at 48 bytes a voxel.
+// internal nodes of their accumulator tree (4 KB each), and each frame grid its own (1.2 MB
+// a grid): thousands of components once took 2-5 times an estimate of leaves alone. The
+// estimate bounds the real memory (what OpenVDB reports), at 48 bytes a voxel.
 TEST(VoxelBudget, ManyComponentsCountTheirTreesInternalNodes) {
   std::vector<std::vector<Primitive>> prims;
   for (int c = 0; c < 200; ++c) {
