@@ -1,7 +1,8 @@
 # Shared by the figure scripts: source it, then call `still` or `strip`.
-# CLAY (the binary), OUT (the output directory), SIZE (WxH of each panel) and SPP (samples
-# per pixel of the 3D pictures, default 4: smooth silhouettes) come from make-all.sh; the
-# scripts also run alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
+# CLAY (the binary), PYTHON (an interpreter that imports clay, for the plots), OUT (the
+# output directory), SIZE (WxH of each panel) and SPP (samples per pixel of the 3D
+# pictures, default 4: smooth silhouettes) come from make-all.sh; the scripts also run
+# alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 EX="$(cd "$here/.." && pwd)"
@@ -9,6 +10,9 @@ CLAY="${CLAY:-$(cd "$EX/.." && pwd)/build/cli/clay}"
 OUT="${OUT:-$(cd "$EX/.." && pwd)/out/figures}"
 SIZE="${SIZE:-640x480}"
 SPP="${SPP:-4}"
+# The plots (matplotlib) evaluate Clay through its Python module, installed in .venv by
+# scripts/build.sh.
+PYTHON="${PYTHON:-$(cd "$EX/.." && pwd)/.venv/bin/python}"
 W="${SIZE%x*}"
 H="${SIZE#*x}"
 mkdir -p "$OUT"

@@ -28,9 +28,10 @@ def frames(*numbers):
 
 
 FIGURES = {
-    "fig-2.3": (FULL, ("Blinn",)),
-    "fig-2.4": (FULL, ("Nishimura",)),
-    "fig-2.5": (FULL, ("Wyvill",)),
+    "fig-2.3": (FULL, ("Blinn's curve", "Blinn's isosurfaces")),
+    "fig-2.4": (FULL, ("Nishimura's curve", "Nishimura's isosurfaces")),
+    "fig-2.5": (FULL, ("Wyvill's curve", "Wyvill's isosurfaces")),
+    "fig-2.6": (FULL, ("the potentials",)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
     "fig-3.11": (FULL, STILL),
