@@ -1,0 +1,155 @@
+"""The plots of thesis Appendix B (Figs 4, 6 and 7) from the Markdown tables that
+bench/appendix_b_bench.cpp prints: the recorded full run of docs/benchmarks/appendix-b.md
+(25 minutes: too long for make-all.sh) or any other run of it (`--quick` included).
+
+  appendix_b.py static RUN.md OUT_PREFIX          Fig 4: time against radius, one panel per
+                                                  primitive count (OUT_PREFIX-32.png, ...)
+  appendix_b.py animation RUN.md COUNT OUT_PREFIX Figs 6-7: time per frame against the
+                                                  number moved, one panel per radius
+                                                  (OUT_PREFIX-20.png, ...)
+
+Each panel is SIZE=WxH. Blob mode (the thesis's plain blob sum) is drawn solid, abc mode
+(the full ABC field) dashed, and the thesis's own table (copied into appendix-b.md) in
+grey on a second axis. Prints the panels written, one a line, in order.
+"""
+import re
+import sys
+
+from matplotlib.ticker import MaxNLocator, NullFormatter
+
+from plotting import figure, save
+
+# The thesis's own Tables 1-8, as appendix-b.md copies them ahead of Clay's run.
+THESIS = re.compile(r"^\| Table (\d+), (\d+) primitives(?:, radius (\d+))?: method")
+HEADING = re.compile(r"^#### Table (\d+) \((\w+)\): (static image|animation), (\d+) primitives"
+                     r"(?:, radius (\d+))?")
+# The bench's row names for the methods, and how the plots name them (the thesis's names
+# in brackets: its update method is our full sparse resample in the static experiment and
+# our incremental update in the animation).
+METHODS = {"naive dense": ("naive dense (naive)", "tab:red"),
+           "full sparse (= update, from scratch)": ("full sparse (update)", "tab:blue"),
+           "full sparse": ("full sparse", "tab:blue"),
+           "incremental": ("incremental (update)", "tab:green")}
+
+
+def number(cell):
+    return float(cell.replace("k", "e3").replace("M", "e6"))
+
+
+def read_thesis(path):
+    """{(kind, count, radius): {"x": [...], "naive": [...], "update": [...]}} of the
+    thesis's tables in appendix-b.md (none in a bench run's own output)."""
+    tables, key = {}, None
+    with open(path) as f:
+        text = f.read().split("## Clay's run", 1)[0]
+    for line in text.splitlines():
+        m = THESIS.match(line)
+        if m:
+            table, count, radius = m.groups()
+            key = ("static" if int(table) <= 2 else "animation", int(count),
+                   int(radius) if radius else None)
+            tables[key] = {"x": [number(c) for c in line.strip().strip("|").split("|")[1:]]}
+        elif key and line.startswith("| naive |") or key and line.startswith("| update |"):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            tables[key][cells[0]] = [number(c) for c in cells[1:]]
+        elif not line.startswith("|"):
+            key = None
+    return tables
+
+
+def read_run(path):
+    """{(kind, mode, count, radius): {"x": [...], method: [...]}} of every table in the run
+    (radius None for the static tables, whose columns are radii)."""
+    tables, key = {}, None
+    with open(path) as f:
+        text = f.read()
+    # The recorded run follows the thesis's own tables in appendix-b.md: read only it.
+    text = text.split("## Clay's run", 1)[-1]
+    for line in text.splitlines():
+        m = HEADING.match(line)
+        if m:
+            _, mode, kind, count, radius = m.groups()
+            key = ("static" if kind == "static image" else "animation", mode, int(count),
+                   int(radius) if radius else None)
+            tables[key] = {}
+            continue
+        if key is None or not line.startswith("|"):
+            if line.startswith("#"):
+                key = None
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if cells[0].startswith("method"):
+            tables[key]["x"] = [number(c) for c in cells[1:]]
+        elif cells[0] in METHODS:
+            tables[key][cells[0]] = [number(c) for c in cells[1:]]
+    return tables
+
+
+def panel(series, thesis, title, xlabel, ylabel, out):
+    """One plot of SERIES [(mode, method, x, y)]: blob solid, abc dashed; the thesis's
+    table THESIS (or None) in grey on its own axis, since its times are in 1995 units."""
+    fig, ax = figure()
+    if thesis:
+        twin = ax.twinx()
+        for method, marker in (("naive", "x"), ("update", "+")):
+            twin.plot(thesis["x"], thesis[method], color="0.6", lw=0.8, marker=marker,
+                      label=f"thesis {method}")
+        twin.set_yscale("log")
+        twin.yaxis.set_minor_formatter(NullFormatter())  # the decades are enough here
+        twin.set_ylabel("thesis [its time units]", color="0.45")
+        twin.tick_params(axis="y", colors="0.45")
+        twin.legend(fontsize="x-small", loc="lower right")
+    for mode, method, x, y in series:
+        label, colour = METHODS[method]
+        ax.plot(x, y, color=colour, ls="-" if mode == "blob" else "--", marker="o",
+                markersize=3, label=f"{label}, {mode}")
+    ax.set_yscale("log")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", color="0.92")
+    ax.legend(fontsize="x-small", loc="upper left")
+    fig.tight_layout()
+    save(fig, out)
+    print(out)
+
+
+def series_of(tables, kind, count, radius):
+    series = []
+    for mode in ("blob", "abc"):
+        table = tables.get((kind, mode, count, radius))
+        if not table:
+            continue
+        for method in METHODS:
+            if method in table:
+                series.append((mode, method, table["x"], table[method]))
+    return series
+
+
+def main(argv):
+    if len(argv) == 3 and argv[0] == "static":
+        tables, thesis = read_run(argv[1]), read_thesis(argv[1])
+        counts = sorted({k[2] for k in tables if k[0] == "static"})
+        if not counts:
+            sys.exit(f"appendix_b.py: no static tables in {argv[1]}")
+        for count in counts:
+            panel(series_of(tables, "static", count, None), thesis.get(("static", count, None)),
+                  f"Static image, {count} primitives", "radius of the primitives",
+                  "time [ms]", f"{argv[2]}-{count}.png")
+    elif len(argv) == 4 and argv[0] == "animation":
+        tables, thesis, count = read_run(argv[1]), read_thesis(argv[1]), int(argv[2])
+        radii = sorted({k[3] for k in tables if k[0] == "animation" and k[2] == count})
+        if not radii:
+            sys.exit(f"appendix_b.py: no animation tables of {count} primitives in {argv[1]}")
+        for radius in radii:
+            panel(series_of(tables, "animation", count, radius),
+                  thesis.get(("animation", count, radius)),
+                  f"Animation, {count} primitives, radius {radius}",
+                  "primitives moved a frame", "time per frame [ms]", f"{argv[3]}-{radius}.png")
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
