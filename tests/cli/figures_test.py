@@ -57,6 +57,7 @@ FIGURES = {
     "fig-4.19b": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19c": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19d": (HALF, frames(0, 6, 12, 18, 24, 30)),
+    "fig-4.16": (FULL, ("f_min", "f_max")),
     "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
     "fig-b.6": (FULL, ("radius 20", "radius 40", "radius 50")),
     "fig-b.7": (FULL, ("radius 20", "radius 40", "radius 50")),
