@@ -1,0 +1,48 @@
+"""A script file as a picture, for figures that print a script beside its model (Fig 4.4):
+the file's own words, flowed into lines of monospace text as the thesis prints its scripts
+(newlines mean nothing in the modelling language), on one panel of SIZE=WxH.
+
+  script_text.py FILE OUT.png
+
+Comments (Clay's additions: the thesis's scripts have none) are left out; every other word
+is printed as it is, in file order.
+"""
+import sys
+import textwrap
+
+from plotting import figure, panel_size, save
+
+
+def script_words(path):
+    words = []
+    with open(path) as f:
+        for line in f:
+            for word in line.split():
+                if word.startswith("#"):
+                    break  # a comment runs to the end of the line
+                words.append(word)
+    return words
+
+
+def main(argv):
+    if len(argv) != 2:
+        sys.exit(__doc__)
+    text = " ".join(script_words(argv[0]))
+    width, height = panel_size()
+    # The largest monospace size at which the flowed text fits the panel: a glyph is about
+    # 0.6 em wide and a line 1.2 em high (72 points an inch, 100 pixels an inch).
+    for size in [s / 4 for s in range(40, 4, -1)]:
+        em = size * 100 / 72
+        wrapped = textwrap.fill(text, width=int(0.97 * width / (0.6 * em)))
+        if wrapped.count("\n") + 1 <= 0.97 * height / (1.2 * em):
+            break
+    fig, ax = figure()
+    ax.set_axis_off()
+    ax.set_position([0, 0, 1, 1])
+    ax.text(0.015, 0.985, wrapped, family="monospace", fontsize=size, va="top", ha="left",
+            linespacing=1.2, transform=ax.transAxes)
+    save(fig, argv[1])
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
