@@ -34,6 +34,7 @@ FIGURES = {
     "fig-2.6": (FULL, ("the potentials",)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
+    "fig-3.10": (FULL, STILL),
     "fig-3.11": (FULL, STILL),
     "fig-3.13": (FULL, STILL),
     "fig-3.15": (FULL, STILL),
@@ -74,7 +75,9 @@ SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
 # in every panel but a strip's first frame, the rest pose the runs may share.
 VARIANTS = [
     ("fig-2.3", "fig-2.4", "fig-2.5"),
+    ("fig-b.6", "fig-b.7"),
     ("fig-3.08-top", "fig-3.08-bottom"),
+    ("fig-3.10", "fig-3.11"),  # the same two balls, blending and colliding
     ("fig-3.20-left", "fig-3.20"),
     ("fig-3.21-top", "fig-3.21-bottom"),
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
