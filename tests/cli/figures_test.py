@@ -62,7 +62,9 @@ FIGURES = {
     "fig-4.19d": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
     "fig-4.16": (FULL, ("f_min", "f_max")),
+    "fig-b.3": (FULL, STILL),
     "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
+    "fig-b.5": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-b.6": (FULL, ("radius 20", "radius 40", "radius 50")),
     "fig-b.7": (FULL, ("radius 20", "radius 40", "radius 50")),
 }
