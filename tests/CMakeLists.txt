@@ -57,4 +57,6 @@ if(TARGET clay_python)
       FIXTURES_REQUIRED clay_module
       ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
+  # The figure scripts' plots evaluate Clay through the module installed in .venv.
+  set_tests_properties(py.cli.figures_test PROPERTIES FIXTURES_REQUIRED clay_module)
 endif()
