@@ -56,6 +56,8 @@ FIGURES = {
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 15, 17, 19)),
+    "fig-4.18a": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
+    "fig-4.18b": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
     "fig-4.19a": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19b": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19c": (HALF, frames(0, 6, 12, 18, 24, 30)),
@@ -86,6 +88,7 @@ VARIANTS = [
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
     ("fig-3.29", "fig-3.30"),
     ("fig-4.14a", "fig-4.14b"),
+    ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
 ]
 
