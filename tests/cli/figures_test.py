@@ -36,9 +36,13 @@ FIGURES = {
     "fig-3.08-bottom": (FULL, STILL),
     "fig-3.10": (FULL, STILL),
     "fig-3.11": (FULL, STILL),
+    "fig-3.12": (FULL, ("diagram",)),
     "fig-3.13": (FULL, STILL),
+    "fig-3.14": (FULL, ("diagram",)),
     "fig-3.15": (FULL, STILL),
     "fig-3.16": (FULL, STILL),
+    "fig-3.17": (FULL, ("diagram",)),
+    "fig-3.18": (FULL, ("diagram",)),
     "fig-3.19": (FULL, ("naive blending", "conditional blending")),
     "fig-3.20-left": (FULL, STILL),
     "fig-3.20": (FULL, STILL),
@@ -82,7 +86,8 @@ VARIANTS = [
     ("fig-2.3", "fig-2.4", "fig-2.5"),
     ("fig-b.6", "fig-b.7"),
     ("fig-3.08-top", "fig-3.08-bottom"),
-    ("fig-3.10", "fig-3.11"),  # the same two balls, blending and colliding
+    ("fig-3.10", "fig-3.11"),
+    ("fig-3.12", "fig-3.14", "fig-3.17", "fig-3.18"),  # the same two balls, blending and colliding
     ("fig-3.20-left", "fig-3.20"),
     ("fig-3.21-top", "fig-3.21-bottom"),
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
