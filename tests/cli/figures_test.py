@@ -54,6 +54,7 @@ FIGURES = {
     "fig-3.29": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-3.30": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-3.31": (HALF, frames(0, 4, 8, 12, 16, 20, 24)),
+    "fig-3.32": (HALF, frames(0, 2, 4, 6, 8)),
     "fig-3.33": (FULL, ("3D", "connection network")),
     "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
     "fig-4.04": (FULL, ("script", "Dancer")),
