@@ -34,6 +34,7 @@ FIGURES = {
     "fig-2.6": (FULL, ("the potentials",)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
+    "fig-3.09": (FULL, ("a) components", "b) restricted to M(C)", "c) deformed", "d) union")),
     "fig-3.10": (FULL, STILL),
     "fig-3.11": (FULL, STILL),
     "fig-3.12": (FULL, ("diagram",)),
