@@ -8,10 +8,4 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$PYTHON" "$here/appendix_b_scene.py" 128 25 100 10 "$tmp"
 still fig-b.3 "$tmp/scene.model" --axis z --at 50 --region 0,100,0,100 --field \
   --no-primitives --no-legend
-"$CLAY" render "$tmp/scene.model" --motion "$tmp/scene.motion.jsonl" --frames 0-10 \
-  --method exact --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
-  --spp "$SPP" -o "$tmp/b5.####.jpg" -q
-panels=()
-for f in 0 2 4 6 8 10; do panels+=("$(printf '%s/b5.%04d.jpg' "$tmp" "$f")"); done
-oiiotool "${panels[@]}" --mosaic "${#panels[@]}x1" -o "$OUT/fig-b.5.png"
-echo "$OUT/fig-b.5.png"
+strip fig-b.5 "$tmp/scene.model" "$tmp/scene.motion.jsonl" "0 2 4 6 8 10"

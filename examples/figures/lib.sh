@@ -41,14 +41,17 @@ still() {
 }
 
 # strip NAME MODEL ANIM "F1 F2 ..." [RENDER OPTIONS...]: frames of an animation rendered
-# with the exact method, side by side in one row, as OUT/NAME.png.
+# with the exact method, side by side in one row, as OUT/NAME.png. ANIM is an animation
+# script, or a motion cache (.jsonl) that a figure's Python wrote.
 strip() {
   local name="$1" model="$2" anim="$3" frames="$4"
   shift 4
   local first last
   first="$(echo "$frames" | tr ' ' '\n' | sort -n | head -1)"
   last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
-  "$CLAY" render "$model" --anim "$anim" --frames "$first-$last" --method exact \
+  local input=(--anim "$anim")
+  [[ "$anim" == *.jsonl ]] && input=(--motion "$anim")
+  "$CLAY" render "$model" "${input[@]}" --frames "$first-$last" --method exact \
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
   local panels=()

@@ -32,6 +32,7 @@ FIGURES = {
     "fig-2.4": (FULL, ("Nishimura's curve", "Nishimura's isosurfaces")),
     "fig-2.5": (FULL, ("Wyvill's curve", "Wyvill's isosurfaces")),
     "fig-2.6": (FULL, ("the potentials",)),
+    "fig-3.06": (HALF, frames(0, 1, 2, 3)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
     "fig-3.09": (FULL, ("a) components", "b) restricted to M(C)", "c) deformed", "d) union")),
