@@ -60,6 +60,7 @@ FIGURES = {
     "fig-3.33": (FULL, ("3D", "connection network")),
     "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
     "fig-4.04": (FULL, ("script", "Dancer")),
+    "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 15, 17, 19)),
