@@ -62,6 +62,9 @@ FIGURES = {
     "fig-4.02": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.03": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.04": (FULL, ("script", "Dancer")),
+    "fig-4.06": (HALF, frames(0, 2, 4, 6)),
+    "fig-4.07": (HALF, frames(6, 8, 10, 12)),
+    "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
@@ -85,6 +88,10 @@ FIGURES = {
 # stickleg-jump.anim ends at frame 14 and geometrically restricted flesh has no inertia,
 # so Stickleg stands still from there (with Lennard-Jones forces, Fig 4.14b, it jiggles on).
 SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
+
+# Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
+# the head turning, the Dancer's shoulders cut by the panel's edges.
+CLOSE_UPS = {"fig-4.06"}
 
 # Figures of one thesis figure, or of one model under different settings: each pair differs
 # in every panel but a strip's first frame, the rest pose the runs may share.
@@ -187,7 +194,8 @@ class Figures(Case):
         # first frame. The default camera frames the whole sequence, so no panel of a strip
         # has its subject (anything darker than the white background's JPEG noise) on its
         # border.
-        for name in [name for name, (size, _) in FIGURES.items() if size == HALF]:
+        for name in [name for name, (size, _) in FIGURES.items()
+                     if size == HALF and name not in CLOSE_UPS]:
             for label, rows in self.panels(name).items():
                 h, w = len(rows), len(rows[0])
                 border = [rows[y][x] for y in range(h) for x in range(w)
