@@ -65,6 +65,7 @@ FIGURES = {
     "fig-4.06": (HALF, frames(0, 2, 4, 6)),
     "fig-4.07": (HALF, frames(6, 8, 10, 12)),
     "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
+    "fig-4.09": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
