@@ -5,7 +5,10 @@ module's Animation.scene(0): flesh generated, strands settled under gravity); ea
 sphere of the radius at which it would reach the isovalue alone, found on Clay's field of
 the primitive alone along a ray (no potential formula re-typed).
 
-  flesh_spheres.py MODEL ANIM OUT.png
+  flesh_spheres.py MODEL ANIM OUT.png            the spheres seen from the front
+  flesh_spheres.py MODEL ANIM OUT.png section    Fig 4.1's three layers on the plane z = 0:
+                                                 the spheres' sections, and the skin, the
+                                                 isocontour of Clay's field of the frame
 
 Seen from the front (Clay's default view: along -z, y up). Flesh primitives are orange and
 translucent, component primitives grey with black outlines, drawn over them.
@@ -38,9 +41,10 @@ def iso_radius(potential, radius, strength, iso, tmp, cache={}):
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) not in (3, 4) or argv[3:] not in ([], ["section"]):
         sys.exit(__doc__)
-    model, anim, out = argv
+    model, anim, out = argv[:3]
+    section = len(argv) == 4
     rest = clay.load_model(model)
     scene = clay.Animation(rest, anim).scene(0)
     prims = scene.primitives
@@ -55,6 +59,11 @@ def main(argv):
     # x-y plane: spheres seen from the front; the components' outlines on top, since a coat
     # of many translucent layers hides what it covers.
     order = np.argsort(prims.center[:, 2])
+    if section:  # each sphere's circle on z = 0, where the plane cuts it
+        dz = prims.center[:, 2]
+        cut = np.abs(dz) < radii
+        radii = np.where(cut, np.sqrt(np.maximum(radii ** 2 - dz ** 2, 0)), 0)
+        order = order[cut[order]]
     for i in order[flesh[order]]:
         ax.add_patch(Circle(prims.center[i, :2], radii[i], facecolor=(1.0, 0.6, 0.25),
                             edgecolor=(0.55, 0.3, 0.1), lw=0.3, alpha=0.35))
@@ -63,14 +72,24 @@ def main(argv):
                             edgecolor="k", lw=1.2))
     lo = (prims.center[:, :2] - radii[:, None]).min(axis=0)
     hi = (prims.center[:, :2] + radii[:, None]).max(axis=0)
-    mid, half = (lo + hi) / 2, (hi - lo).max() / 2 * 1.05
+    mid, half = (lo + hi) / 2, (hi - lo).max() / 2 * (1.2 if section else 1.05)  # the skin lies outside
     w, h = fig.get_size_inches()
     ax.set_xlim(mid[0] - half * w / h, mid[0] + half * w / h)
     ax.set_ylim(mid[1] - half, mid[1] + half)
+    if section:
+        xs = np.linspace(*ax.get_xlim(), 400)
+        ys = np.linspace(*ax.get_ylim(), 300)
+        X, Y = np.meshgrid(xs, ys)
+        values = scene.field(np.stack([X.ravel(), Y.ravel(), 0 * X.ravel()], axis=1))[0]
+        ax.contour(X, Y, values.reshape(X.shape), levels=[scene.iso], colors="k",
+                   linewidths=2)
     ax.set_aspect("equal")
     ax.set_axis_off()
-    ax.set_title(f"{int((~flesh).sum())} component primitives (grey), "
-                 f"{int(flesh.sum())} flesh primitives", fontsize="small")
+    if section:
+        ax.set_title("z = 0: components (grey), flesh (orange), skin (black)", fontsize="small")
+    else:
+        ax.set_title(f"{int((~flesh).sum())} component primitives (grey), "
+                     f"{int(flesh.sum())} flesh primitives", fontsize="small")
     save(fig, out)
 
 

@@ -59,6 +59,7 @@ FIGURES = {
     "fig-3.32": (HALF, frames(0, 2, 4, 6, 8)),
     "fig-3.33": (FULL, ("3D", "connection network")),
     "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
+    "fig-4.01": (FULL, ("layers", "skin")),
     "fig-4.02": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.03": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.04": (FULL, ("script", "Dancer")),
