@@ -15,6 +15,7 @@ grey on a second axis. Prints the panels written, one a line, in order.
 import re
 import sys
 
+from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator, NullFormatter
 
 from plotting import figure, save
@@ -102,14 +103,21 @@ def panel(series, thesis, title, xlabel, ylabel, out):
     for mode, method, x, y in series:
         label, colour = METHODS[method]
         ax.plot(x, y, color=colour, ls="-" if mode == "blob" else "--", marker="o",
-                markersize=3, label=f"{label}, {mode}")
+                markersize=3)
     ax.set_yscale("log")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(True, which="both", color="0.92")
-    ax.legend(fontsize="x-small", loc="upper left")
+    # One entry per method (colour) and per mode (line style), not per curve.
+    shown = dict.fromkeys(method for _, method, _, _ in series)
+    handles = [Line2D([], [], color=METHODS[m][1], marker="o", markersize=3, label=METHODS[m][0])
+               for m in shown]
+    handles += [Line2D([], [], color="0.3", ls=ls, label=mode)
+                for mode, ls in (("blob", "-"), ("abc", "--"))
+                if any(s[0] == mode for s in series)]
+    ax.legend(handles=handles, fontsize="x-small", loc="upper left", framealpha=0.8)
     fig.tight_layout()
     save(fig, out)
     print(out)
