@@ -1,9 +1,12 @@
 """examples/figures/make-all.sh makes every figure docs/figures.md shows, with Clay's own
-commands (small panels here, to keep the suite quick), and the pictures show something:
-each figure is its panels side by side, no panel is blank, the frames of a strip differ,
-and panels or figures that show different things differ.
+commands and plots of the values Clay computes (small panels here, to keep the suite
+quick), and the pictures show something: each figure is its panels side by side, no panel
+is blank, the frames of a strip differ, and panels or figures that show different things
+differ.
 
-Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment; the plots need
+an interpreter that imports the `clay` module (PYTHON, default the repository's .venv, where
+CTest's clay_module fixture installs it).
 """
 import collections
 import itertools
@@ -70,6 +73,8 @@ FIGURES = {
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
+    "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
+    "fig-4.16": (FULL, ("f_min", "f_max")),
     "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 15, 17, 19)),
     "fig-4.18a": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
     "fig-4.18b": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
@@ -77,8 +82,6 @@ FIGURES = {
     "fig-4.19b": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19c": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19d": (HALF, frames(0, 6, 12, 18, 24, 30)),
-    "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
-    "fig-4.16": (FULL, ("f_min", "f_max")),
     "fig-b.3": (FULL, STILL),
     "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
     "fig-b.5": (HALF, frames(0, 2, 4, 6, 8, 10)),
@@ -99,10 +102,9 @@ CLOSE_UPS = {"fig-4.06"}
 # in every panel but a strip's first frame, the rest pose the runs may share.
 VARIANTS = [
     ("fig-2.3", "fig-2.4", "fig-2.5"),
-    ("fig-b.6", "fig-b.7"),
     ("fig-3.08-top", "fig-3.08-bottom"),
-    ("fig-3.10", "fig-3.11"),
-    ("fig-3.12", "fig-3.14", "fig-3.17", "fig-3.18"),  # the same two balls, blending and colliding
+    ("fig-3.10", "fig-3.11"),  # the same two balls, blending and colliding
+    ("fig-3.12", "fig-3.14", "fig-3.17", "fig-3.18"),  # diagrams of the same kind
     ("fig-3.20-left", "fig-3.20"),
     ("fig-3.21-top", "fig-3.21-bottom"),
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
@@ -111,6 +113,7 @@ VARIANTS = [
     ("fig-4.14a", "fig-4.14b"),
     ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
+    ("fig-b.6", "fig-b.7"),
 ]
 
 # A panel shows something: more than this fraction of it is not its dominant (background)
