@@ -1,7 +1,8 @@
 # Shared by the figure scripts: source it, then call `still` or `strip`.
-# CLAY (the binary), OUT (the output directory), SIZE (WxH of each panel) and SPP (samples
-# per pixel of the 3D pictures, default 4: smooth silhouettes) come from make-all.sh; the
-# scripts also run alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
+# CLAY (the binary), PYTHON (an interpreter that imports clay, for the plots), OUT (the
+# output directory), SIZE (WxH of each panel) and SPP (samples per pixel of the 3D
+# pictures, default 4: smooth silhouettes) come from make-all.sh; the scripts also run
+# alone from a build: CLAY=build/cli/clay ./fig-3.11.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 EX="$(cd "$here/.." && pwd)"
@@ -9,6 +10,9 @@ CLAY="${CLAY:-$(cd "$EX/.." && pwd)/build/cli/clay}"
 OUT="${OUT:-$(cd "$EX/.." && pwd)/out/figures}"
 SIZE="${SIZE:-640x480}"
 SPP="${SPP:-4}"
+# The plots (matplotlib) evaluate Clay through its Python module, installed in .venv by
+# scripts/build.sh.
+PYTHON="${PYTHON:-$(cd "$EX/.." && pwd)/.venv/bin/python}"
 W="${SIZE%x*}"
 H="${SIZE#*x}"
 mkdir -p "$OUT"
@@ -37,14 +41,17 @@ still() {
 }
 
 # strip NAME MODEL ANIM "F1 F2 ..." [RENDER OPTIONS...]: frames of an animation rendered
-# with the exact method, side by side in one row, as OUT/NAME.png.
+# with the exact method, side by side in one row, as OUT/NAME.png. ANIM is an animation
+# script, or a motion cache (.jsonl) that a figure's Python wrote.
 strip() {
   local name="$1" model="$2" anim="$3" frames="$4"
   shift 4
   local first last
   first="$(echo "$frames" | tr ' ' '\n' | sort -n | head -1)"
   last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
-  "$CLAY" render "$model" --anim "$anim" --frames "$first-$last" --method exact \
+  local input=(--anim "$anim")
+  [[ "$anim" == *.jsonl ]] && input=(--motion "$anim")
+  "$CLAY" render "$model" "${input[@]}" --frames "$first-$last" --method exact \
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
   local panels=()

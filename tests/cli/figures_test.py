@@ -1,9 +1,12 @@
 """examples/figures/make-all.sh makes every figure docs/figures.md shows, with Clay's own
-commands (small panels here, to keep the suite quick), and the pictures show something:
-each figure is its panels side by side, no panel is blank, the frames of a strip differ,
-and panels or figures that show different things differ.
+commands and plots of the values Clay computes (small panels here, to keep the suite
+quick), and the pictures show something: each figure is its panels side by side, no panel
+is blank, the frames of a strip differ, and panels or figures that show different things
+differ.
 
-Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment; the plots need
+an interpreter that imports the `clay` module (PYTHON, default the repository's .venv, where
+CTest's clay_module fixture installs it).
 """
 import collections
 import itertools
@@ -28,15 +31,23 @@ def frames(*numbers):
 
 
 FIGURES = {
-    "fig-2.3": (FULL, ("Blinn",)),
-    "fig-2.4": (FULL, ("Nishimura",)),
-    "fig-2.5": (FULL, ("Wyvill",)),
+    "fig-2.3": (FULL, ("Blinn's curve", "Blinn's isosurfaces")),
+    "fig-2.4": (FULL, ("Nishimura's curve", "Nishimura's isosurfaces")),
+    "fig-2.5": (FULL, ("Wyvill's curve", "Wyvill's isosurfaces")),
+    "fig-2.6": (FULL, ("the potentials",)),
+    "fig-3.06": (HALF, frames(0, 1, 2, 3)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
+    "fig-3.09": (FULL, ("a) components", "b) restricted to M(C)", "c) deformed", "d) union")),
+    "fig-3.10": (FULL, STILL),
     "fig-3.11": (FULL, STILL),
+    "fig-3.12": (FULL, ("diagram",)),
     "fig-3.13": (FULL, STILL),
+    "fig-3.14": (FULL, ("diagram",)),
     "fig-3.15": (FULL, STILL),
     "fig-3.16": (FULL, STILL),
+    "fig-3.17": (FULL, ("diagram",)),
+    "fig-3.18": (FULL, ("diagram",)),
     "fig-3.19": (FULL, ("naive blending", "conditional blending")),
     "fig-3.20-left": (FULL, STILL),
     "fig-3.20": (FULL, STILL),
@@ -48,14 +59,34 @@ FIGURES = {
     "fig-3.29": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-3.30": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-3.31": (HALF, frames(0, 4, 8, 12, 16, 20, 24)),
+    "fig-3.32": (HALF, frames(0, 2, 4, 6, 8)),
+    "fig-3.33": (FULL, ("3D", "connection network")),
     "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
+    "fig-4.01": (FULL, ("layers", "skin")),
+    "fig-4.02": (FULL, ("components", "flesh primitives", "blended with flesh")),
+    "fig-4.03": (FULL, ("components", "flesh primitives", "blended with flesh")),
+    "fig-4.04": (FULL, ("script", "Dancer")),
+    "fig-4.06": (HALF, frames(0, 2, 4, 6)),
+    "fig-4.07": (HALF, frames(6, 8, 10, 12)),
+    "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
+    "fig-4.09": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
+    "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
+    "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
+    "fig-4.16": (FULL, ("f_min", "f_max")),
     "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 15, 17, 19)),
+    "fig-4.18a": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
+    "fig-4.18b": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
     "fig-4.19a": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19b": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19c": (HALF, frames(0, 6, 12, 18, 24, 30)),
     "fig-4.19d": (HALF, frames(0, 6, 12, 18, 24, 30)),
+    "fig-b.3": (FULL, STILL),
+    "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
+    "fig-b.5": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-b.6": (FULL, ("radius 20", "radius 40", "radius 50")),
+    "fig-b.7": (FULL, ("radius 20", "radius 40", "radius 50")),
 }
 
 # Frames of a strip that show the same picture, rightly: in Fig 4.14a the motion of
@@ -63,17 +94,26 @@ FIGURES = {
 # so Stickleg stands still from there (with Lennard-Jones forces, Fig 4.14b, it jiggles on).
 SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
 
+# Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
+# the head turning, the Dancer's shoulders cut by the panel's edges.
+CLOSE_UPS = {"fig-4.06"}
+
 # Figures of one thesis figure, or of one model under different settings: each pair differs
 # in every panel but a strip's first frame, the rest pose the runs may share.
 VARIANTS = [
     ("fig-2.3", "fig-2.4", "fig-2.5"),
     ("fig-3.08-top", "fig-3.08-bottom"),
+    ("fig-3.10", "fig-3.11"),  # the same two balls, blending and colliding
+    ("fig-3.12", "fig-3.14", "fig-3.17", "fig-3.18"),  # diagrams of the same kind
     ("fig-3.20-left", "fig-3.20"),
     ("fig-3.21-top", "fig-3.21-bottom"),
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
     ("fig-3.29", "fig-3.30"),
+    ("fig-4.02", "fig-4.03"),
     ("fig-4.14a", "fig-4.14b"),
+    ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
+    ("fig-b.6", "fig-b.7"),
 ]
 
 # A panel shows something: more than this fraction of it is not its dominant (background)
@@ -159,7 +199,8 @@ class Figures(Case):
         # first frame. The default camera frames the whole sequence, so no panel of a strip
         # has its subject (anything darker than the white background's JPEG noise) on its
         # border.
-        for name in [name for name, (size, _) in FIGURES.items() if size == HALF]:
+        for name in [name for name, (size, _) in FIGURES.items()
+                     if size == HALF and name not in CLOSE_UPS]:
             for label, rows in self.panels(name).items():
                 h, w = len(rows), len(rows[0])
                 border = [rows[y][x] for y in range(h) for x in range(w)
