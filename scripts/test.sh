@@ -2,6 +2,9 @@
 # Sets Clay up, builds it and runs the whole test suite through CTest. VTK renders through
 # X only, so the suite runs under a virtual display (xvfb-run). Tests assert no timings; a
 # hang fails its test after --timeout seconds (the slowest test takes under a minute).
+# Then, unless CTest arguments were given or CLAY_FUZZ_CI=0, the short sanitized fuzz run:
+# a clang build of the fuzz targets, a replay of every seed, reproducer and committed corpus
+# input under ASan+UBSan, and 30 s of fuzzing a target (scripts/fuzz.sh ci, about 10 min).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
@@ -9,3 +12,6 @@ build="${CLAY_BUILD_DIR:-$root/build}"
 "$root/scripts/build.sh"
 cd "$build"
 xvfb-run -a ctest --output-on-failure --timeout 900 --parallel "$(nproc)" "$@"
+if [[ $# -eq 0 && "${CLAY_FUZZ_CI:-1}" != 0 ]]; then
+  "$root/scripts/fuzz.sh" ci
+fi
