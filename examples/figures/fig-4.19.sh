@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fig 4.19: tuning the effects on the Dancer's hair: a) reference, b) lighter, c) looser,
-# d) suspended.
+# d) suspended. Frames 0 (strands grown outwards), 2-6 (crouch, the hair falls), 9-12 (up,
+# it hangs), 18 (down, it lifts slightly), 22-26 (landed, it bounces on).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-frames="0 6 12 18 24 30"
+frames="0 2 6 9 12 18 22 26"
 strip fig-4.19a "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames"
 strip fig-4.19b "$EX/dancer.model" "$EX/dancer-jump-hair.anim" "$frames" \
   --set "gravity (0,-5,0)"

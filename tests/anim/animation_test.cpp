@@ -154,9 +154,9 @@ TEST(Animation, ChangedListsExactlyThePrimitivesThatMoved) {
 TEST(Animation, TranslateMovesTheAnchorByItsFraction) {
   const Scene model = loadExample("dancer.model");
   AnimationSource source(model, script(model, "dancer-jump-hair.anim"));
-  // times 4 9 translate waist (0,10,0) and times 1 3 translate waist (0,-1,0): at frame 6
+  // times 7 12 translate waist (0,10,0) and times 2 6 translate waist (0,-1,0): at frame 9
   // 3/6 of the rise and all of the crouch.
-  const Scene s = source.sceneAt(6);
+  const Scene s = source.sceneAt(9);
   const int waist = model.findComponent("Dancer/waist");
   const Vec3 rest =
       model.primitives[model.components[static_cast<size_t>(waist)].firstPrimitive].center;

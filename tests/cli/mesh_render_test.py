@@ -12,6 +12,9 @@ from clay_support import EXAMPLES, Case, png_pixels, png_size
 TWO = os.path.join(EXAMPLES, "collision-two.model")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
+# The earlier samba (decision 90), whose volume drifts furthest in its first frames; the
+# measurements of docs/benchmarks/volume.md were made on it.
+SAMBA_EXTREMES = os.path.join(EXAMPLES, "stickleg-samba-extremes.anim")
 CHUNK = os.path.join(EXAMPLES, "clay-chunk.model")
 CHAIN = os.path.join(EXAMPLES, "chunk-pull-chain.anim")
 
@@ -95,13 +98,13 @@ class Volume(Case):
             return {int(r["frame"]): float(r["voxel_volume"]) for r in csv.DictReader(f)}
 
     def test_preserve_volume_keeps_the_samba_within_one_percent(self):
-        # The samba's first frames drift from -9% to +15% of the rest volume (frame 0); under
-        # `preserve volume` (1%) the motion cache's frames keep it, measured independently
-        # by clay volume's voxels inside the isosurface (a fast form: frames 0-4 at voxel
-        # 0.1; the full samba is in docs/benchmarks/volume.md).
+        # The earlier samba's first frames drift from -9% to +15% of the rest volume (frame
+        # 0); under `preserve volume` (1%) the motion cache's frames keep it, measured
+        # independently by clay volume's voxels inside the isosurface (a fast form: frames
+        # 0-4 at voxel 0.1; the full samba is in docs/benchmarks/volume.md).
         cache = self.path("samba.jsonl")
-        r = self.ok("animate", STICKLEG, SAMBA, "--set", "preserve volume", "--frames", "0-4",
-                    "-o", cache)
+        r = self.ok("animate", STICKLEG, SAMBA_EXTREMES, "--set", "preserve volume",
+                    "--frames", "0-4", "-o", cache)
         self.assertIn("(corrected from", r.stderr)
         kept = self.path("kept.csv")
         self.ok("volume", STICKLEG, "--motion", cache, "--voxel", "0.1", "-o", kept, "-q")
@@ -111,8 +114,8 @@ class Volume(Case):
             self.assertLessEqual(abs(v / volumes[0] - 1), 0.01, f"frame {frame}")
         # Without it, frame 4 is far off (the check can fail).
         free = self.path("free.csv")
-        self.ok("volume", STICKLEG, "--anim", SAMBA, "--frames", "4", "--voxel", "0.1", "-o",
-                free, "-q")
+        self.ok("volume", STICKLEG, "--anim", SAMBA_EXTREMES, "--frames", "4", "--voxel", "0.1",
+                "-o", free, "-q")
         self.assertGreater(self.voxel_volumes(free)[4] / volumes[0] - 1, 0.1)
 
     def test_a_bad_volume_tolerance_is_an_error_at_its_place(self):

@@ -1,0 +1,132 @@
+"""The motion behind the thesis's animated figures does what the thesis's text says
+(issue 17): read from the motion caches of `clay animate` on the examples the figure
+scripts render (docs/figures.md, decisions 90-91), not from pictures.
+
+Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
+"""
+import math
+import os
+import unittest
+
+from clay_support import EXAMPLES, Case, parse_cache
+
+STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
+SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
+DANCER = os.path.join(EXAMPLES, "dancer.model")
+HAIR = os.path.join(EXAMPLES, "dancer-jump-hair.anim")
+
+
+def centres(frame, component):
+    """The centres of COMPONENT's primitives in a frame of a motion cache, by index."""
+    found = {p["index"]: p["center"] for p in frame["primitives"] if p["component"] == component}
+    return [found[i] for i in sorted(found)]
+
+
+def flesh_speed(a, b):
+    """The mean distance the flesh primitives move from frame A to frame B."""
+    def flesh(frame):
+        return [p["center"] for p in frame["primitives"] if "/flesh" in p["component"]]
+    pa, pb = flesh(a), flesh(b)
+    return sum(math.dist(p, q) for p, q in zip(pa, pb)) / len(pa)
+
+
+class Motion(Case):
+    def animate(self, model, anim, *sets):
+        r = self.ok("animate", model, anim, "-q", *[a for s in sets for a in ("--set", s)])
+        return parse_cache(r.stdout)[1]
+
+
+class Samba(Motion):
+    """4.10.1-4.10.2, Fig 4.17 (decision 90)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.frames = None
+
+    def samba(self):
+        if Samba.frames is None:
+            Samba.frames = self.animate(STICKLEG, SAMBA)
+        return Samba.frames
+
+    def body(self, f):
+        """The height of the body around the hip: first stick primitive to first leg's."""
+        frame = self.samba()[f]
+        return centres(frame, "Stickleg/stick")[0][1] - centres(frame, "Stickleg/leg")[0][1]
+
+    def test_the_hip_is_at_its_middle_in_3_9_14_and_at_an_extreme_in_6_12_16(self):
+        hip = [centres(f, "Stickleg/hip")[0][0] for f in self.samba()]
+        for f in (3, 9, 14):
+            self.assertAlmostEqual(hip[f], 0.0, places=9, msg=f"frame {f}")
+        for f in (6, 12, 16):
+            self.assertAlmostEqual(abs(hip[f]), 3.6, places=9, msg=f"frame {f}")
+        self.assertLess(hip[6] * hip[12], 0)  # one extreme, then the other
+
+    def test_it_stretches_at_the_middle_and_squashes_at_the_extremes(self):
+        # "the character stretches upwards (frames 3,9,14) ... squashes (frames 6,12,16)"
+        for stretch, squash in ((3, 6), (9, 6), (9, 12), (14, 12), (14, 16)):
+            with self.subTest(stretch=stretch, squash=squash):
+                self.assertGreater(self.body(stretch), self.body(squash) + 0.4)
+
+    def test_the_flesh_comes_down_to_rest_by_frame_19(self):
+        # "the next three frames present the flesh that bounces around static components
+        # until it slowly comes down to rest in frame 19": the components stop at 16; the
+        # flesh slows down every frame, to under a quarter of its speed at 16 (0.09 units a
+        # frame; the earlier samba's flesh still moved 0.33).
+        frames = self.samba()
+        speed = {f: flesh_speed(frames[f - 1], frames[f]) for f in range(16, 20)}
+        self.assertLess(speed[17], speed[16])
+        self.assertLess(speed[18], speed[17])
+        self.assertLess(speed[19], speed[18])
+        self.assertLess(speed[19], 0.25 * speed[16])
+        self.assertLess(speed[19], 0.15)
+
+
+class JumpWithHair(Motion):
+    """4.10.3, Fig 4.19 (decision 91): the hair, relative to the head."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.runs = {}
+
+    def tips(self, *sets):
+        """Per frame, the mean height of the strands' last primitives over the head's."""
+        if sets not in JumpWithHair.runs:
+            out = []
+            for frame in self.animate(DANCER, HAIR, *sets):
+                head = centres(frame, "Dancer/head")
+                top = max(c[1] for c in head)
+                tips = [p["center"][1] for p in frame["primitives"]
+                        if "/strand#" in p["component"] and p["index"] == 9]
+                out.append(sum(tips) / len(tips) - top)
+            JumpWithHair.runs[sets] = out
+        return JumpWithHair.runs[sets]
+
+    def test_the_hair_falls_while_she_crouches_and_hangs_while_she_rises(self):
+        t = self.tips()
+        self.assertGreater(t[0], -1.0)  # grown outwards from the head (frame a1)
+        self.assertLess(t[6], t[0] - 8)  # "her hair falls down under gravity" (a2-a6)
+        for f in range(7, 15):  # "during the motion up the hair continues to fall down"
+            self.assertLess(t[f], -10, f"frame {f}")
+
+    def test_the_hair_lifts_only_slightly_on_the_way_down(self):
+        t = self.tips()
+        for f in range(15, 23):  # a14-a21: "the hair moves slightly upwards"
+            self.assertLess(t[f], -6, f"frame {f}")
+        self.assertGreater(max(t[15:23]), t[12] + 1)
+
+    def test_the_variants_differ_as_the_text_says(self):
+        t = self.tips()
+        lighter = self.tips("gravity (0,-5,0)")
+        looser = self.tips("flesh firmness 0.2 0.1")
+        suspended = self.tips("damping -0.1 0.5", "bounce full")
+        # b: "stays longer in the air before falling down" and "higher above the shoulders"
+        self.assertGreater(lighter[2], t[2] + 3)
+        self.assertGreater(sum(lighter[26:31]), sum(t[26:31]))
+        # c: "longer and thinner chains of primitives"
+        self.assertLess(looser[12], t[12] - 5)
+        # d: "hair staying above the head, not falling flatly on it"
+        self.assertGreater(sum(suspended[24:31]) / 7, sum(t[24:31]) / 7 + 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
