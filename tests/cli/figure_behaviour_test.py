@@ -1,6 +1,6 @@
-"""The motion behind the thesis's animated figures does what the thesis's text says
-(issue 17): read from the motion caches of `clay animate` on the examples the figure
-scripts render (docs/figures.md, decisions 90-91), not from pictures.
+"""What the thesis's figures show happens in the models and motions the figure scripts use
+(issue 17; docs/figures.md, decisions 90-91), as the thesis's text tells it: read from
+`clay field` values and the motion caches of `clay animate`, not from pictures.
 
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
 """
@@ -14,6 +14,7 @@ STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 HAIR = os.path.join(EXAMPLES, "dancer-jump-hair.anim")
+SELF_COLLISION = os.path.join(EXAMPLES, "self-collision.model")
 
 
 def centres(frame, component):
@@ -28,6 +29,34 @@ def flesh_speed(a, b):
         return [p["center"] for p in frame["primitives"] if "/flesh" in p["component"]]
     pa, pb = flesh(a), flesh(b)
     return sum(math.dist(p, q) for p, q in zip(pa, pb)) / len(pa)
+
+
+class NaiveBlending(Case):
+    """Fig 3.19 (examples/figures/fig-3.19.sh): the plane z = 2 it shows."""
+
+    def row(self, blending):
+        """The field along y = -0.8 on z = 2, x from -0.6 to 0: across the edge of the
+        hinge's maximal influence area, where the figure's isocontour steps."""
+        pts = self.write("row.txt", "".join(f"{-0.6 + 0.006 * i} -0.8 2\n" for i in range(101)))
+        r = self.ok("field", SELF_COLLISION, "--points", pts, "--blending", blending)
+        return [float(line.split()[3]) for line in r.stdout.splitlines()
+                if not line.startswith("#")]
+
+    def test_the_naive_term_breaks_the_surface_and_the_conditional_does_not(self):
+        # "Figure 3.19 shows the resulting C0-discontinuity": the naive field jumps across
+        # the isovalue 0.5 (0.45 to 0.54 in one step of 0.006); the conditional one is
+        # continuous.
+        for blending, most in (("naive", None), ("conditional", 0.005)):
+            v = self.row(blending)
+            jumps = [abs(b - a) for a, b in zip(v, v[1:])]
+            k = max(range(len(jumps)), key=jumps.__getitem__)
+            with self.subTest(blending=blending):
+                if most is None:
+                    self.assertGreater(jumps[k], 0.05)
+                    self.assertLess(min(v[k], v[k + 1]), 0.5)
+                    self.assertGreater(max(v[k], v[k + 1]), 0.5)
+                else:
+                    self.assertLess(jumps[k], most)
 
 
 class Motion(Case):
