@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Figs 3.26-3.28: coherence within a component (firmness 0.9/0.5) for three networks of connections.
+# Figs 3.26-3.28: coherence within a component (firmness 0.9/0.5) for three networks of
+# connections, each "shown in the first frame": the network as Clay makes it
+# (network_frames.py, from the motion cache) before the rendered frames.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 for net in chain star neighbours; do
-  strip "fig-3.2x-$net" "$EX/clay-chunk.model" "$EX/chunk-pull-$net.anim" "0 2 4 6 8 10"
+  "$PYTHON" "$here/network_frames.py" "$EX/clay-chunk.model" "$EX/chunk-pull-$net.anim" \
+    "$tmp/network-$net.png" 0
+  oiiotool "$tmp/network-$net.png" --ch R,G,B -o "$tmp/network-$net.jpg"
+  FIRST_PANEL="$tmp/network-$net.jpg" \
+    strip "fig-3.2x-$net" "$EX/clay-chunk.model" "$EX/chunk-pull-$net.anim" "0 2 4 6 8 10"
 done

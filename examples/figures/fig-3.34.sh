@@ -1,5 +1,12 @@
 #!/usr/bin/env bash
-# Fig 3.34: Tripod jumping (z is up in this model).
+# Fig 3.34: Tripod jumping (z is up in this model): at rest, lifting its legs (10), the
+# crouch (15), the jump up and right (25, 40), the legs coming down (50, 60), and
+# standing again (75). A fixed camera from the right and above, so that all three legs
+# show (from the front the trunkhead hides the back leg), close on the surface over the
+# whole jump: the default camera (decision 68) fits the areas of influence, half as wide
+# again as the surface, and left the Tripod a third of the panel's height. The target is
+# the middle of the surface's box over frames 0-75 (x -2.7..3.9, y -2.1..2.7, z 0..6.2);
+# every frame stays inside the panel (figures_test checks it). clay render draws no floor.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-strip fig-3.34 "$EX/tripod.model" "$EX/tripod.anim" "0 10 20 30 40 50 60 75" \
-  --view -7,9,-2 --up 0,0,1 --fov 40
+strip fig-3.34 "$EX/tripod.model" "$EX/tripod.anim" "0 10 15 25 40 50 60 75" \
+  --eye 9.696,-3.338,7.603 --target 0.6,0.3,2.6 --up 0,0,1 --fov 40

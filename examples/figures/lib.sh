@@ -42,7 +42,8 @@ still() {
 
 # strip NAME MODEL ANIM "F1 F2 ..." [RENDER OPTIONS...]: frames of an animation rendered
 # with the exact method, side by side in one row, as OUT/NAME.png. ANIM is an animation
-# script, or a motion cache (.jsonl) that a figure's Python wrote.
+# script, or a motion cache (.jsonl) that a figure's Python wrote. FIRST_PANEL=PNG puts a
+# picture of one frame's size (W/2 x H/2, e.g. a network diagram) before the frames.
 strip() {
   local name="$1" model="$2" anim="$3" frames="$4"
   shift 4
@@ -55,6 +56,7 @@ strip() {
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
   local panels=()
+  [[ -n "${FIRST_PANEL:-}" ]] && panels+=("$FIRST_PANEL")
   for f in $frames; do panels+=("$(printf '%s/%s.%04d.jpg' "$tmp" "$name" "$f")"); done
   oiiotool "${panels[@]}" --mosaic "${#panels[@]}x1" -o "$OUT/$name.png"
   echo "$OUT/$name.png"

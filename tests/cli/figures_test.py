@@ -53,15 +53,18 @@ FIGURES = {
     "fig-3.20": (FULL, STILL),
     "fig-3.21-top": (FULL, STILL),
     "fig-3.21-bottom": (FULL, STILL),
-    "fig-3.2x-chain": (HALF, frames(0, 2, 4, 6, 8, 10)),
-    "fig-3.2x-star": (HALF, frames(0, 2, 4, 6, 8, 10)),
-    "fig-3.2x-neighbours": (HALF, frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.2x-chain": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.2x-star": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
+    "fig-3.2x-neighbours": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
     "fig-3.29": (HALF, frames(0, 2, 4, 6, 8, 10)),
     "fig-3.30": (HALF, frames(0, 2, 4, 6, 8, 10)),
-    "fig-3.31": (HALF, frames(0, 4, 8, 12, 16, 20, 24)),
+    "fig-3.31-1": (HALF, frames(0, 2, 4, 6, 8)),  # one row per motion
+    "fig-3.31-2": (HALF, frames(8, 10, 12, 14, 16)),
+    "fig-3.31-3": (HALF, frames(16, 18, 20, 22, 24)),
+    "fig-3.31-network": (HALF, tuple(f"network at {n}" for n in (16, 18, 20, 22, 24))),
     "fig-3.32": (HALF, frames(0, 2, 4, 6, 8)),
     "fig-3.33": (FULL, ("3D", "connection network")),
-    "fig-3.34": (HALF, frames(0, 10, 20, 30, 40, 50, 60, 75)),
+    "fig-3.34": (HALF, frames(0, 10, 15, 25, 40, 50, 60, 75)),
     "fig-4.01": (FULL, ("layers", "skin")),
     "fig-4.02": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.03": (FULL, ("components", "flesh primitives", "blended with flesh")),
@@ -99,7 +102,8 @@ SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
 CLOSE_UPS = {"fig-4.06"}
 
 # Figures of one thesis figure, or of one model under different settings: each pair differs
-# in every panel but a strip's first frame, the rest pose the runs may share.
+# in every panel but a strip's first frame, the rest pose the runs may share (Fig 3.31's
+# last rendered row and its network: the same frames as pictures and as diagrams).
 VARIANTS = [
     ("fig-2.3", "fig-2.4", "fig-2.5"),
     ("fig-3.08-top", "fig-3.08-bottom"),
@@ -109,6 +113,7 @@ VARIANTS = [
     ("fig-3.21-top", "fig-3.21-bottom"),
     ("fig-3.2x-chain", "fig-3.2x-star", "fig-3.2x-neighbours"),
     ("fig-3.29", "fig-3.30"),
+    ("fig-3.31-3", "fig-3.31-network"),  # the same frames, rendered and as a network
     ("fig-4.02", "fig-4.03"),
     ("fig-4.14a", "fig-4.14b"),
     ("fig-4.18a", "fig-4.18b"),
@@ -225,8 +230,10 @@ class Figures(Case):
             for x, y in itertools.combinations(group, 2):
                 px, py = list(self.panels(x).items()), list(self.panels(y).items())
                 self.assertEqual(len(px), len(py), (x, y))
-                for i, ((label, a), (_, b)) in enumerate(zip(px, py)):
-                    if i == 0 and FIGURES[x][0] == HALF:
+                # A strip's first frame (after a network drawn before it, Figs 3.26-3.28).
+                first = next((label for label, _ in px if label.startswith("frame ")), None)
+                for (label, a), (_, b) in zip(px, py):
+                    if label == first and FIGURES[x][0] == HALF:
                         continue
                     with self.subTest(figures=(x, y), panel=label):
                         self.assertGreater(differing(a, b), 0,
