@@ -85,6 +85,10 @@ FIGURES = {
     "fig-4.19b": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
     "fig-4.19c": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
     "fig-4.19d": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
+    "fig-4.22": (FULL, ("a) components", "b) with flesh", "c) cross-section",
+                        "d) cross-section with flesh")),
+    "fig-4.25": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
+    "fig-4.26": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
     "fig-b.3": (FULL, STILL),
     "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
     "fig-b.5": (HALF, frames(0, 2, 4, 6, 8, 10)),
@@ -118,6 +122,7 @@ VARIANTS = [
     ("fig-4.14a", "fig-4.14b"),
     ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
+    ("fig-4.25", "fig-4.26"),  # the Dino without and with flesh
     ("fig-b.6", "fig-b.7"),
 ]
 
