@@ -99,7 +99,9 @@ FIGURES = {
 # Frames of a strip that show the same picture, rightly: in Fig 4.14a the motion of
 # stickleg-jump.anim ends at frame 14 and geometrically restricted flesh has no inertia,
 # so Stickleg stands still from there (with Lennard-Jones forces, Fig 4.14b, it jiggles on).
-SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}}
+# The Dino's dance ends at frame 12: without flesh (Fig 4.25) frame 14 is frame 12 again,
+# with flesh (Fig 4.26) the flesh moves on.
+SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}, "fig-4.25": {("frame 12", "frame 14")}}
 
 # Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
 # the head turning, the Dancer's shoulders cut by the panel's edges.
