@@ -1,5 +1,5 @@
 """What the thesis's figures show happens in the models and motions the figure scripts use
-(issue 17; docs/figures.md, decisions 90-91), as the thesis's text tells it: read from
+(issue 17; docs/figures.md, decisions 70-71), as the thesis's text tells it: read from
 `clay field` values and the motion caches of `clay animate`, not from pictures.
 
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.
@@ -66,7 +66,7 @@ class Motion(Case):
 
 
 class Samba(Motion):
-    """4.10.1-4.10.2, Fig 4.17 (decision 90)."""
+    """4.10.1-4.10.2, Fig 4.17 (decision 70)."""
 
     @classmethod
     def setUpClass(cls):
@@ -111,7 +111,7 @@ class Samba(Motion):
 
 
 class JumpWithHair(Motion):
-    """4.10.3, Fig 4.19 (decision 91): the hair, relative to the head."""
+    """4.10.3, Fig 4.19 (decision 71): the hair, relative to the head."""
 
     @classmethod
     def setUpClass(cls):

@@ -12,7 +12,7 @@ from clay_support import EXAMPLES, Case, png_pixels, png_size
 TWO = os.path.join(EXAMPLES, "collision-two.model")
 STICKLEG = os.path.join(EXAMPLES, "stickleg.model")
 SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
-# The earlier samba (decision 90), whose volume drifts furthest in its first frames; the
+# The earlier samba (decision 70), whose volume drifts furthest in its first frames; the
 # measurements of docs/benchmarks/volume.md were made on it.
 SAMBA_EXTREMES = os.path.join(EXAMPLES, "stickleg-samba-extremes.anim")
 CHUNK = os.path.join(EXAMPLES, "clay-chunk.model")
