@@ -108,6 +108,15 @@ const SceneComponent& componentAt(const Scene& scene, int c, const std::string& 
   return scene.components[c];
 }
 
+// The radius of a flesh primitive's own isosurface, which gives its mass, or nullopt when it
+// has none: a strength below iso, or equal to it (r_iso = 0, so no mass, and the physics'
+// accelerations would be infinite).
+std::optional<double> fleshIsoRadius(const Potential& pot, double iso) {
+  const std::optional<double> r = pot.isoRadius(iso);
+  if (!r || !(*r > 0.0)) return std::nullopt;
+  return r;
+}
+
 void generateCoat(Context& ctx, const CoatDef& coat) {
   const std::string what = "coat of " + componentAt(ctx.scene, coat.component, "coat").name;
   const SceneComponent& comp = ctx.scene.components[coat.component];
@@ -141,12 +150,12 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
     const int pi = static_cast<int>(comp.firstPrimitive + k);
     const Primitive& parent = ctx.scene.primitives[pi];
     const Potential pot = fleshPotential(parent, coat.radius, coat.strength, what);
-    const std::optional<double> rIso = pot.isoRadius(iso);
+    const std::optional<double> rIso = fleshIsoRadius(pot, iso);
     if (!rIso) {
       // A flesh primitive with no surface of its own has no r_iso, hence no mass.
       if (!warned) {
         ctx.layer.warnings.push_back(what + ": flesh strength " + std::to_string(pot.strength()) +
-                                     " below iso; primitives with it get no flesh");
+                                     " not above iso; primitives with it get no flesh");
       }
       warned = true;
       continue;
@@ -174,6 +183,7 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
     }
   }
   if (ctx.layer.primitives.size() == before) {
+    if (warned) return;  // said above: the strength, not the surface
     ctx.layer.warnings.push_back(what +
                                  ": no sample reached the component's own isosurface "
                                  "(hidden inside another component?); no coat");
@@ -232,9 +242,9 @@ void generateStrand(Context& ctx, const StrandDef& def, int number) {
   const Primitive& parent = ctx.scene.primitives[parentIndex];
   const double iso = ctx.scene.iso;
   const Potential pot = fleshPotential(parent, def.radius, def.strength, what);
-  const std::optional<double> r0 = pot.isoRadius(iso);
+  const std::optional<double> r0 = fleshIsoRadius(pot, iso);
   if (!r0) {
-    ctx.layer.warnings.push_back(what + ": flesh strength below iso (no surface); no strand");
+    ctx.layer.warnings.push_back(what + ": flesh strength not above iso (no surface); no strand");
     return;
   }
   Potential tip = pot;
@@ -243,9 +253,9 @@ void generateStrand(Context& ctx, const StrandDef& def, int number) {
     tip = Potential(pot.kind(), def.tipRadius.value_or(pot.radius()),
                     def.tipStrength.value_or(pot.strength()), pot.blobbiness());
     if (auto problem = tip.problem()) throw ModelError(what + " tip: " + problem->message);
-    tipIso = tip.isoRadius(iso);
+    tipIso = fleshIsoRadius(tip, iso);
     if (!tipIso) {
-      ctx.layer.warnings.push_back(what + ": tip strength below iso; tip ignored");
+      ctx.layer.warnings.push_back(what + ": tip strength not above iso; tip ignored");
       tip = pot;
       tipIso = r0;
     }

@@ -166,6 +166,28 @@ StrandDef strandOn(int component, Vec3 at, Vec3 direction, int count) {
   return s;
 }
 
+// A flesh strength equal to iso has r_iso = 0, hence no mass: such flesh is refused like a
+// strength below iso (a Dino's `coat trunk strength 0.5` at iso 0.5 once gave flesh of
+// zero mass, whose infinite accelerations made positions NaN at the first frame).
+TEST(Flesh, FleshOfStrengthEqualToIsoIsNotMade) {
+  const Scene scene = loneSphere("(0,0,0)");
+  CoatDef coat;
+  coat.strength = 0.5;
+  const FleshLayer coated = generateFlesh(scene, {coat}, {}, Firmness{0.5, 0.9}, 1.0);
+  EXPECT_TRUE(coated.primitives.empty());
+  ASSERT_EQ(coated.warnings.size(), 1u);
+  EXPECT_NE(coated.warnings[0].find("not above iso"), std::string::npos) << coated.warnings[0];
+  StrandDef strand = strandOn(0, Vec3(0, 5, 0), Vec3(0, 1, 0), 3);
+  strand.strength = 0.5;
+  const FleshLayer stranded = generateFlesh(scene, {}, {strand}, Firmness{0.5, 0.9}, 1.0);
+  EXPECT_TRUE(stranded.primitives.empty());
+  strand.strength.reset();
+  strand.tipStrength = 0.5;  // the tip falls back to the strand's own potential
+  const FleshLayer tipped = generateFlesh(scene, {}, {strand}, Firmness{0.5, 0.9}, 1.0);
+  ASSERT_EQ(tipped.primitives.size(), 3u);
+  for (const FleshPrimitive& f : tipped.primitives) EXPECT_GT(f.mass, 0.0);
+}
+
 TEST(Flesh, StrandGrowsFromTheIsosurfaceOneIsoRadiusApart) {
   const Scene scene = loneSphere("(0,10,0)");
   const double rIso = povIso(4, 1, 0.5);
