@@ -2,6 +2,7 @@
 // regions, the isocontour, contact lines, areas of influence, axes, scale bar and legend.
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -36,6 +37,33 @@ struct SliceCommandOptions {
   int threads = 0;
   bool quiet = false;
 };
+
+// The plot's window in the plane: --region if given, else the first frame's box (its areas
+// of influence, or the active voxels of its field or fog) extended by every other frame's
+// subject (FrameInputs::subjectBounds), so that a sequence keeps one framing that shows
+// every frame whole. Frames then line up for a flip-book.
+vdb::SliceWindow sliceWindow(const SliceCommandOptions& opt, const InputFrame& first,
+                             FrameInputs& inputs, const FrameRange& range, const SlicePlane& plane,
+                             const std::array<int, 2>& plot) {
+  if (!opt.region.empty()) {
+    vdb::SliceWindow w;
+    w.width = plot[0];
+    w.height = plot[1];
+    w.pixel = std::max((opt.region[1] - opt.region[0]) / plot[0],
+                       (opt.region[3] - opt.region[2]) / plot[1]);
+    w.aMin = 0.5 * (opt.region[0] + opt.region[1]) - 0.5 * w.pixel * plot[0];
+    w.bMax = 0.5 * (opt.region[2] + opt.region[3]) + 0.5 * w.pixel * plot[1];
+    return w;
+  }
+  Aabb box = first.scene
+                 ? first.scene->influenceBounds()
+                 : vdb::activeBounds(first.grids.field ? *first.grids.field : *first.grids.density);
+  if (range.count() > 1) {
+    for (int f = range.first; f <= range.last; ++f) box.extend(inputs.subjectBounds(f));
+  }
+  if (box.empty()) box.extend(Vec3::Zero());
+  return vdb::fitWindow(box, plane, plot[0], plot[1]);
+}
 
 int slice(const SliceCommandOptions& opt) {
   const ThreadLimit threads(opt.threads);
@@ -93,7 +121,7 @@ int slice(const SliceCommandOptions& opt) {
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay slice: warning: " + w);
   installInterruptHandlers();
-  std::optional<vdb::SliceWindow> window;  // fixed over a sequence, so frames line up
+  std::optional<vdb::SliceWindow> window;  // one over a sequence (sliceWindow)
   const auto plot = viewer::plotSize(style);
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
@@ -101,22 +129,7 @@ int slice(const SliceCommandOptions& opt) {
     if (!frame.scene && !frame.grids.field && !frame.grids.density) {
       throw IoError(fmt::format("{}: no 'field' or fog 'density' grid to slice", frame.source));
     }
-    if (!window) {
-      if (!opt.region.empty()) {
-        vdb::SliceWindow w;
-        w.width = plot[0];
-        w.height = plot[1];
-        w.pixel = std::max((opt.region[1] - opt.region[0]) / plot[0],
-                           (opt.region[3] - opt.region[2]) / plot[1]);
-        w.aMin = 0.5 * (opt.region[0] + opt.region[1]) - 0.5 * w.pixel * plot[0];
-        w.bMax = 0.5 * (opt.region[2] + opt.region[3]) + 0.5 * w.pixel * plot[1];
-        window = w;
-      } else {
-        Aabb box = frame.scene ? frame.scene->influenceBounds() : vdb::activeBounds(frame.grids.field ? *frame.grids.field : *frame.grids.density);
-        if (box.empty()) box.extend(Vec3::Zero());
-        window = vdb::fitWindow(box, plane, plot[0], plot[1]);
-      }
-    }
+    if (!window) window = sliceWindow(opt, frame, inputs, range, plane, plot);
     const vdb::SliceRaster raster =
         frame.scene ? vdb::sliceScene(*frame.scene, fieldOptions, plane, *window)
                     : vdb::sliceGrids(frame.grids, plane, *window);
@@ -137,11 +150,11 @@ int slice(const SliceCommandOptions& opt) {
     for (std::size_t q = 0; q < raster.contactPairs.size(); ++q) {
       contacts += viewer::contactSegments(raster, q).empty() ? 0 : 1;
     }
-    progress.step(f - range.first + 1,
-                  fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
-                              frame.number, path, contacts, contacts == 1 ? "" : "s",
-                              raster.sections.size(),
-                              raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
+    progress.step(
+        f - range.first + 1,
+        fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
+                    frame.number, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
+                    raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
   }
   return kExitOk;
 }

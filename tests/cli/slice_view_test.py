@@ -92,6 +92,36 @@ class Slice(Case):
                 "0.2,0.4", "-o", self.path("vdb.png"), "--size", "300x240", "-q")
         self.assertEqual(png_pixels(self.path("vdb.png"))[:2], (300, 240))
 
+    def plot_frame(self, w, h, rows):
+        """(left, top, right, bottom) of the plot's frame: the columns and rows that are dark
+        over more than half the picture (the axes box)."""
+        dark = lambda p: max(p) < 180
+        cols = [x for x in range(w) if sum(dark(rows[y][x]) for y in range(h)) > h // 2]
+        lines = [y for y in range(h) if sum(dark(rows[y][x]) for x in range(w)) > w // 2]
+        self.assertEqual((len(cols), len(lines)), (2, 2), "the plot's frame")
+        return cols[0], lines[0], cols[1], lines[1]
+
+    def test_a_sequence_is_framed_over_all_its_frames(self):
+        # Issue 17: a slice sequence kept the first frame's window, so the chunk's pulled
+        # primitive left the picture. Every frame's inside (the chunk's fill) now stays off
+        # the plot's frame, and one window serves all frames (the frame is the same).
+        model = os.path.join(EXAMPLES, "clay-chunk.model")
+        anim = os.path.join(EXAMPLES, "chunk-pull-chain.anim")
+        self.ok("slice", model, "--anim", anim, "--frames", "0-10", "--axis", "z", "--at", "0",
+                "--no-legend", "--size", "400x300", "-o", self.path("s.####.png"), "-q")
+        frames = set()
+        for f in (0, 5, 10):
+            w, h, rows = png_pixels(self.path(f"s.{f:04d}.png"))
+            left, top, right, bottom = self.plot_frame(w, h, rows)
+            frames.add((left, top, right, bottom))
+            fill = [(x, y) for y in range(h) for x in range(w) if rows[y][x] == (237, 237, 224)]
+            self.assertGreater(len(fill), 1000, f)
+            self.assertGreater(min(x for x, _ in fill), left + 2, f)
+            self.assertLess(max(x for x, _ in fill), right - 2, f)
+            self.assertGreater(min(y for _, y in fill), top + 2, f)
+            self.assertLess(max(y for _, y in fill), bottom - 2, f)
+        self.assertEqual(len(frames), 1)
+
     def test_bad_planes_are_usage_errors(self):
         r = self.fails(2, "slice", TWO, "--axis", "w", "-o", self.path("x.png"))
         self.assertIn("expected x, y or z", r.stderr)
