@@ -33,9 +33,26 @@ cmake --build "$build" --parallel "$(nproc)" >&2
 # Leaks are not checked: OpenVDB, TBB and VTK keep registries alive until exit.
 export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-cd "$build"
 status=0
-xvfb-run -a "$build/tests/clay_tests" --gtest_filter="$filter" --gtest_brief=1 || status=1
+# One gtest shard a core, from the source directory as ctest runs them.
+shards="$(nproc)"
+pids=()
+for ((i = 0; i < shards; i++)); do
+  (cd "$root" && GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i xvfb-run -a \
+    "$build/tests/clay_tests" --gtest_filter="$filter" --gtest_brief=1 \
+    >"$build/sanitize-shard$i.log" 2>&1) &
+  pids+=($!)
+done
+for ((i = 0; i < shards; i++)); do
+  if wait "${pids[$i]}"; then
+    tail -n 2 "$build/sanitize-shard$i.log" >&2
+  else
+    echo "clay: shard $i FAILED ($build/sanitize-shard$i.log):" >&2
+    grep -E "FAILED|ERROR|runtime error|SUMMARY" "$build/sanitize-shard$i.log" | head -20 >&2
+    status=1
+  fi
+done
+cd "$build"
 if [ $cli -eq 1 ]; then
   xvfb-run -a ctest --output-on-failure --parallel "$(nproc)" -R '^py\.' || status=1
 fi
