@@ -54,7 +54,8 @@ for ((i = 0; i < shards; i++)); do
 done
 cd "$build"
 if [ $cli -eq 1 ]; then
-  xvfb-run -a ctest --output-on-failure --parallel "$(nproc)" -R '^py\.' || status=1
+  CLAY_SANITIZED=1 xvfb-run -a ctest --output-on-failure --parallel "$(nproc)" -R '^py\.' ||
+    status=1
 fi
 if [ $status -eq 0 ]; then
   echo "clay: the sanitized suite passed with no report" >&2

@@ -32,7 +32,11 @@ def limited(*args, file_size=None, memory=8 << 30, timeout=120):
     FILE_SIZE bytes (SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk).
     Returns (completed process, seconds)."""
     def limits():
-        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+        # AddressSanitizer reserves terabytes of shadow address space at start-up, so a
+        # sanitized clay (scripts/sanitize.sh --cli sets CLAY_SANITIZED) runs without the
+        # address-space cap; ASan's own allocator reports runaway allocations instead.
+        if not os.environ.get("CLAY_SANITIZED"):
+            resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
         if file_size is not None:
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (file_size, file_size))
