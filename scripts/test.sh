@@ -4,7 +4,7 @@
 # hang fails its test after --timeout seconds (the slowest test takes under a minute).
 # Then, unless CTest arguments were given or CLAY_FUZZ_CI=0, the short sanitized fuzz run:
 # a clang build of the fuzz targets, a replay of every seed, reproducer and committed corpus
-# input under ASan+UBSan, and 30 s of fuzzing a target (scripts/fuzz.sh ci, about 10 min).
+# input under ASan+UBSan, and 30 s of fuzzing a target (scripts/fuzz.sh ci, about 7 min).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
