@@ -12,15 +12,12 @@ the two primitives stay joined at, is r_max at f_max = 0, i.e. at k = 1.
 
   knob_curves.py MODEL ANIM OUT_PREFIX    writes OUT_PREFIX-fmin.png, OUT_PREFIX-fmax.png
 """
-import json
-import os
 import sys
-import tempfile
 
 import numpy as np
 
 import clay
-from plotting import figure, save
+from plotting import animate, figure, primitive_index, save
 
 KS = np.linspace(-1.0, 1.0, 21)
 # Initial firmness values (p_init) to draw, with the other value of the pair held fixed:
@@ -30,30 +27,23 @@ F_MAX_INITS = (0.8, 0.5, 0.2)
 COLOURS = ("tab:blue", "tab:green", "tab:red")
 
 
-def connection(model, anim, firmness, k, tmp):
+def connection(model, anim, firmness, k):
     """(r_min, r_max, d) of the cache's first connection for `firmness f_min f_max` and
     squash_stretch = k; d is its primitives' distance in the rest model."""
-    path = os.path.join(tmp, "knob.jsonl")
-    clay.animate(model, anim, frames=(0, 0), output=path, quiet=True,
-                 set=[f"firmness {firmness[0]} {firmness[1]}"], knob={"squash_stretch": k})
-    with open(path) as f:
-        c = json.loads(f.readline())["connections"][0]
+    header = animate(model, anim, (0, 0), set=[f"firmness {firmness[0]} {firmness[1]}"],
+                     knob={"squash_stretch": k})[0]
+    c = header["connections"][0]
     scene = clay.load_model(model)
-    centres = scene.primitives.center
-
-    def centre(end):
-        name, index = end
-        return centres[scene.components[scene.component_index(name)].first_primitive + index]
-
-    return c["r_min"], c["r_max"], float(np.linalg.norm(centre(c["a"]) - centre(c["b"])))
+    a, b = (scene.primitives.center[primitive_index(scene, end)] for end in (c["a"], c["b"]))
+    return c["r_min"], c["r_max"], float(np.linalg.norm(a - b))
 
 
-def curves(model, anim, which, inits, fixed, tmp):
+def curves(model, anim, which, inits, fixed):
     """{p_init: [firmness at each k]} of f_min (which = 0) or f_max (which = 1)."""
     out = {}
     for p in inits:
         firmness = (p, fixed) if which == 0 else (fixed, p)
-        ranges = [connection(model, anim, firmness, k, tmp) for k in KS]
+        ranges = [connection(model, anim, firmness, k) for k in KS]
         if which == 0:
             out[p] = [r_min / d for r_min, _, d in ranges]
         else:
@@ -83,9 +73,8 @@ def main(argv):
     if len(argv) != 3:
         sys.exit(__doc__)
     model, anim, prefix = argv
-    with tempfile.TemporaryDirectory() as tmp:
-        plot(curves(model, anim, 0, F_MIN_INITS, 0.5, tmp), "f_min", f"{prefix}-fmin.png")
-        plot(curves(model, anim, 1, F_MAX_INITS, 0.9, tmp), "f_max", f"{prefix}-fmax.png")
+    plot(curves(model, anim, 0, F_MIN_INITS, 0.5), "f_min", f"{prefix}-fmin.png")
+    plot(curves(model, anim, 1, F_MAX_INITS, 0.9), "f_max", f"{prefix}-fmax.png")
 
 
 if __name__ == "__main__":

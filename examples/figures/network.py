@@ -12,34 +12,18 @@ rest positions are the model's as `clay.load_model` places them.
 VIEW is the direction the camera looks along, z up (as `clay render --view ... --up
 0,0,1`), so the diagram can stand beside the render from the same side.
 """
-import json
 import math
-import os
 import sys
-import tempfile
-
-import numpy as np
 
 import clay
-from plotting import figure, save
-
+from plotting import animate, figure, primitive_index, save
 
 def network(model, anim):
     """(scene, [(i, j, r_min, r_max)]) with i, j indices into scene.primitives."""
     scene = clay.load_model(model)
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "network.jsonl")
-        clay.animate(model, anim, frames=(0, 0), output=path, quiet=True)
-        with open(path) as f:
-            header = json.loads(f.readline())
-
-    def index(end):
-        name, i = end
-        return scene.components[scene.component_index(name)].first_primitive + i
-
-    return scene, [(index(c["a"]), index(c["b"]), c["r_min"], c["r_max"])
-                   for c in header.get("connections", [])]
-
+    header = animate(model, anim, (0, 0))[0]
+    return scene, [(primitive_index(scene, c["a"]), primitive_index(scene, c["b"]),
+                    c["r_min"], c["r_max"]) for c in header.get("connections", [])]
 
 def main(argv):
     if len(argv) != 4:
@@ -80,7 +64,6 @@ def main(argv):
     ax.set_zlabel("z")
     ax.set_title(f"{len(connections)} connections, {len(centres)} primitives", y=0.95)
     save(fig, out)
-
 
 if __name__ == "__main__":
     main(sys.argv[1:])

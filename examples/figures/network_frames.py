@@ -13,16 +13,12 @@ where the chunk of examples/clay-chunk.model lies, with one scale for every fram
 
 Writes one panel of half the figure size (a strip's frame) per frame, side by side.
 """
-import json
 import math
-import os
 import sys
-import tempfile
 
 from matplotlib.patches import Circle
 
-import clay
-from plotting import figure, panel_size, save
+from plotting import animate, figure, panel_size, save
 
 # A connection is breached when its primitives are further apart than R_max, or closer
 # than R_min, by more than rounding.
@@ -31,11 +27,7 @@ SLACK = 1e-6
 
 def frames_of(model, anim, last):
     """(header, {frame: [(component, index, centre, radius)]}) of frames 0..LAST."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "motion.jsonl")
-        clay.animate(model, anim, frames=(0, last), output=path, quiet=True)
-        with open(path) as f:
-            lines = [json.loads(line) for line in f if line.strip()]
+    lines = animate(model, anim, (0, last))
     out = {}
     for frame in lines[1:]:
         out[frame["frame"]] = [(p["component"], p["index"], p["center"], p["radius"])

@@ -1,12 +1,17 @@
 """Shared by the figure plots of examples/figures/*.py: a matplotlib figure of exactly one
 panel's size (SIZE of make-all.sh), so that oiiotool can put plots beside Clay's renders
-and slices, and the test can cut the panels out of the mosaic."""
+and slices, and the test can cut the panels out of the mosaic; and the motion cache
+`clay animate` writes, for the plots drawn from it."""
+import json
 import os
+import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")  # no display: the scripts run under xvfb-run or none at all
 import matplotlib.pyplot as plt  # noqa: E402
+
+import clay  # noqa: E402
 
 DPI = 100
 
@@ -33,3 +38,20 @@ def save(fig, path):
     it) with an opaque white background, like the renders' --background 1,1,1."""
     fig.savefig(path, dpi=DPI, facecolor="white")
     plt.close(fig)
+
+
+def animate(model, anim, frames, **options):
+    """The lines of the motion cache `clay animate` (the module's in-process command) writes
+    for FRAMES, (A, B) or N, with its --set/--knob OPTIONS: the header (which lists the
+    coherence connections) first, then one dict a frame (docs/motion-cache.md)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "motion.jsonl")
+        clay.animate(model, anim, frames=frames, output=path, quiet=True, **options)
+        with open(path) as f:
+            return [json.loads(line) for line in f if line.strip()]
+
+
+def primitive_index(scene, end):
+    """The index into scene.primitives of a connection's end [component name, index]."""
+    name, index = end
+    return scene.components[scene.component_index(name)].first_primitive + index
