@@ -7,13 +7,17 @@ set(clay_fuzz_model_parser_LIBS clay_core)
 set(clay_fuzz_anim_parser_LIBS clay_anim)
 set(clay_fuzz_motion_cache_LIBS clay_anim)
 set(clay_fuzz_vdb_frame_LIBS clay_vdb)
-# The seeds of each target, as scripts/fuzz.sh lists them.
+# The seeds of each target (fuzz/seeds.txt, which scripts/fuzz.sh reads too).
 set(src ${PROJECT_SOURCE_DIR})
-file(GLOB clay_fuzz_model_parser_SEEDS ${src}/examples/*.model ${src}/tests/data/bad_scripts/*
-     ${src}/tests/data/reliability/*.model)
-file(GLOB clay_fuzz_anim_parser_SEEDS ${src}/examples/*.anim ${src}/tests/data/reliability/*.anim)
-file(GLOB clay_fuzz_motion_cache_SEEDS ${src}/examples/*.jsonl)
-file(GLOB clay_fuzz_vdb_frame_SEEDS ${src}/tests/data/reliability/*.vdb)
+file(STRINGS ${src}/fuzz/seeds.txt seed_lines REGEX "^[a-z_]+ ")
+foreach(line IN LISTS seed_lines)
+  string(REGEX REPLACE "^([a-z_]+) +(.*)$" "\\1;\\2" pair "${line}")
+  list(GET pair 0 target)
+  list(GET pair 1 pattern)
+  file(GLOB matched ${src}/${pattern})
+  list(APPEND clay_fuzz_${target}_SEEDS ${matched})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src}/fuzz/seeds.txt)
 
 foreach(target model_parser anim_parser motion_cache vdb_frame)
   if(CLAY_FUZZ)

@@ -22,14 +22,12 @@ targets=(model_parser anim_parser motion_cache vdb_frame)
 rss_mb=2048
 timeout_s=10
 
-seeds() {  # the seed files of target $1, from examples/ and tests/data/
-  case "$1" in
-    model_parser) ls "$root"/examples/*.model "$root"/tests/data/bad_scripts/* \
-                     "$root"/tests/data/reliability/*.model ;;
-    anim_parser) ls "$root"/examples/*.anim "$root"/tests/data/reliability/*.anim ;;
-    motion_cache) ls "$root"/examples/*.jsonl ;;
-    vdb_frame) ls "$root"/tests/data/reliability/*.vdb ;;
-  esac
+seeds() {  # the seed files of target $1 (fuzz/seeds.txt: TARGET GLOB lines)
+  local pattern
+  while read -r target pattern; do
+    [[ "$target" == "$1" ]] || continue
+    compgen -G "$root/$pattern" || true
+  done < <(grep -v '^#' "$root/fuzz/seeds.txt")
 }
 
 dict() {
