@@ -19,7 +19,9 @@ using parser_test::dancer;
 using parser_test::parse;
 
 // Opens the animation (the budget is checked in the constructor, before frame 0).
-void open(const std::string& text) { AnimationSource source(dancer(), parse(text)); }
+void openAnimation(const std::string& text) {
+  AnimationSource source(dancer(), parse(text));
+}
 
 TEST(FleshBudget, ACoatTooFineToAnimateIsRefusedBeforeTheFirstFrame) {
   // The fault run's `coat torso steps 1 1` took over 300 s for two frames.
@@ -35,12 +37,13 @@ TEST(FleshBudget, ACoatTooFineToAnimateIsRefusedBeforeTheFirstFrame) {
 }
 
 TEST(FleshBudget, GeometricFleshAndModerateCoatsAreWithinIt) {
-  EXPECT_NO_THROW(open("object Dancer\ncoat torso steps 30 30\nend\n"));
-  EXPECT_NO_THROW(open("flesh motion geometric\nobject Dancer\ncoat torso steps 2 2\nend\n"));
+  EXPECT_NO_THROW(openAnimation("object Dancer\ncoat torso steps 30 30\nend\n"));
+  EXPECT_NO_THROW(
+      openAnimation("flesh motion geometric\nobject Dancer\ncoat torso steps 2 2\nend\n"));
 }
 
 TEST(FleshBudget, SettlingIsBoundedToo) {
-  EXPECT_THROW(open("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
+  EXPECT_THROW(openAnimation("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
                LimitError);
 }
 
