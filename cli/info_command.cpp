@@ -70,8 +70,9 @@ void printText(const Scene& scene, const std::string& file) {
   if (scene.contact != ContactOptions{}) {
     std::cout << fmt::format(
         "\ncontact {}{}\n",
-        scene.contact.rule == ContactRule::Max ? "max (the largest unblendable field)"
-                                               : "sum (the thesis's collision term)",
+        scene.contact.rule == ContactRule::Max       ? "max (the largest unblendable field)"
+        : scene.contact.rule == ContactRule::Overlap ? "overlap (objects superimposed, no contact)"
+                                                     : "sum (the thesis's collision term)",
         scene.contact.smooth > 0 ? fmt::format(", rims blended over {:g}", scene.contact.smooth)
                                  : std::string());
   }

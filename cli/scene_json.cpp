@@ -51,7 +51,7 @@ json sceneJson(const Scene& scene) {
               {"bounds", {{"min", vecJson(box.min)}, {"max", vecJson(box.max)}}}};
   // Only where the script chose a contact rule, so the thesis's scripts print as before.
   if (scene.contact != ContactOptions{}) {
-    out["contact"] = {{"rule", scene.contact.rule == ContactRule::Max ? "max" : "sum"},
+    out["contact"] = {{"rule", contactRuleName(scene.contact.rule)},
                       {"smooth", scene.contact.smooth}};
   }
   return out;

@@ -12,6 +12,12 @@
 // - `smooth R` adds, around every exterior rim where two unblendable components meet, a
 //   local blend of range R (world units) that makes the surface tangent-continuous there and
 //   leaves the contact surface exact farther than R from the rim (core/rim_blend.h).
+// - `overlap` is the older approach the thesis argues against (3.3, Fig 3.7; [Wyvi89,
+//   Beie90]): no collision term, so unblendable objects are superimposed. F >= Iso is the
+//   union of their volumes (the 3D view is the same as with `sum` for two objects), and
+//   inside an overlap the later component in the script covers the earlier one: it is the
+//   winner wherever its own blended field reaches Iso (the painter's winner, decision 72),
+//   which is what a cross-section shows. There is no contact surface.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +29,19 @@ enum class ContactRule : std::uint8_t {
   Sum,
   /// Subtract only the largest unblendable field: no cavities where three or more meet.
   Max,
+  /// No collision term: objects superimposed, the later one on top (Fig 3.7, left).
+  Overlap,
 };
+
+/// The rule's word in the modelling language ("sum", "max", "overlap").
+inline const char* contactRuleName(ContactRule r) {
+  switch (r) {
+    case ContactRule::Max: return "max";
+    case ContactRule::Overlap: return "overlap";
+    case ContactRule::Sum: break;
+  }
+  return "sum";
+}
 
 struct ContactOptions {
   ContactRule rule = ContactRule::Sum;

@@ -95,6 +95,24 @@ void addRimBlend(FieldSample& out, const ComponentTerm* terms, size_t n,
   if constexpr (WithGradient) out.gradient += r.gradient;
 }
 
+// Under `contact overlap` (core/contact.h): the last component, in component order, whose
+// own blended field F_C + B_C reaches iso covers the others; where none does, the
+// largest field `fallback` wins as under the other rules.
+size_t paintersWinner(const ComponentTerm* terms, size_t n, const BlendingGraph& blending,
+                      double iso, BlendingRule rule, size_t fallback) {
+  for (size_t k = n; k-- > 0;) {
+    double own = terms[k].f;
+    for (size_t b = 0; b < n; ++b) {
+      if (b != k && blending.blendable(terms[k].component, terms[b].component) &&
+          countsInBlendingTerm(terms, n, b, blending, rule)) {
+        own += terms[b].f;
+      }
+    }
+    if (own >= iso) return k;
+  }
+  return fallback;
+}
+
 }  // namespace
 
 template <bool WithGradient>
@@ -111,8 +129,10 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
   for (size_t k = 1; k < n; ++k) {
     if (beats(terms[k], terms[w])) w = k;
   }
+  if (!(terms[w].f > 0.0)) return out;
+  const bool overlap = contact.rule == ContactRule::Overlap;
+  if (overlap) w = paintersWinner(terms, n, blending, iso, rule, w);
   const ComponentTerm& win = terms[w];
-  if (!(win.f > 0.0)) return out;
   if (group && group->members) group->members[w] = 1;
   const int wc = win.component;
   out.component = wc;
@@ -128,6 +148,7 @@ FieldSample combineTerms(const ComponentTerm* terms, size_t n, const BlendingGra
     if (b == w) continue;
     const int bc = terms[b].component;
     if (!blending.blendable(wc, bc)) {
+      if (overlap) continue;  // superimposed: no collision term
       // The collision term: the sum of the unblendable fields (3.3.2), or under `contact
       // max` only the largest (ties to the lower index, as for the winner).
       if (!largestOnly) {

@@ -83,7 +83,9 @@ struct TermGroup {
 /// a point, in increasing component order (n may be 0). The one place the rule lives: the
 /// SceneField and the grid sampler (which sums F_C its own way) both call it. The gradient
 /// is filled only when WithGradient; `group`, when given, receives the union value and the
-/// winner's members. `contact` is the scene's contact rule (Scene::contact). Preconditions:
+/// winner's members. `contact` is the scene's contact rule (Scene::contact); under
+/// `contact overlap` the winner is the painter's (core/contact.h) and there is no collision
+/// term. Preconditions:
 /// component indices < blending.size(); when contact.smooth > 0 the terms' g and
 /// rimGradient are filled whatever WithGradient is (the rim blend's range is a distance).
 template <bool WithGradient>

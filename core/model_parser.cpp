@@ -91,7 +91,8 @@ class ModelParser {
                             hint));
   }
 
-  // `contact sum|max [smooth R]`, once, at the top level (core/contact.h).
+  // `contact sum|max [smooth R]` or `contact overlap`, once, at the top level
+  // (core/contact.h).
   void contact(ModelDef& model) {
     Token kw = ts_.take();
     if (model.contactLocation) {
@@ -103,12 +104,19 @@ class ModelParser {
       model.contact.rule = ContactRule::Sum;
     } else if (ts_.acceptWord("max")) {
       model.contact.rule = ContactRule::Max;
+    } else if (ts_.acceptWord("overlap")) {
+      model.contact.rule = ContactRule::Overlap;
     } else {
       std::string hint;
-      if (how.kind == TokenKind::Word) hint = didYouMean(how.text, {"sum", "max"});
-      ts_.fail(how, fmt::format("expected `sum` (the thesis's collision term) or `max` (the "
-                                "largest unblendable field only) after `contact`, found {}{}",
+      if (how.kind == TokenKind::Word) hint = didYouMean(how.text, {"sum", "max", "overlap"});
+      ts_.fail(how, fmt::format("expected `sum` (the thesis's collision term), `max` (the "
+                                "largest unblendable field only) or `overlap` (no contact "
+                                "surface) after `contact`, found {}{}",
                                 describe(how), hint));
+    }
+    if (model.contact.rule == ContactRule::Overlap && ts_.atWord("smooth")) {
+      ts_.fail(ts_.peek(), "`contact overlap` has no contact surface whose rims `smooth` "
+                           "could blend");
     }
     if (ts_.acceptWord("smooth")) {
       SourceLocation where;

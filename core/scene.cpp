@@ -52,6 +52,9 @@ void Scene::validate() const {
     throw ModelError(
         fmt::format("the contact blend's range must be >= 0 and finite, got {}", contact.smooth));
   }
+  if (contact.rule == ContactRule::Overlap && contact.smooth > 0.0) {
+    throw ModelError("`contact overlap` has no contact surface whose rims `smooth` could blend");
+  }
   if (blending.size() != components.size()) {
     throw ModelError(fmt::format("blending graph has {} components, scene has {}", blending.size(),
                                  components.size()));

@@ -73,6 +73,24 @@ void gatherCallback(const RTCIntersectFunctionNArguments* args) {
   reinterpret_cast<GatherContext*>(args->context)->ids->push_back(args->primID);
 }
 
+// Where each component's field plus those of every component it blends with, F_C + B_C,
+// crosses iso on [ua, ub]: all blendable fields are summed, and where the conditional rule
+// drops one from B_C the pieces are already cut (F_A = F_B).
+void addOwnFieldCuts(const std::vector<Polynomial>& polys, const std::vector<ComponentTerm>& terms,
+                     const BlendingGraph& blending, double iso, double ua, double ub,
+                     std::vector<double>& cuts) {
+  for (size_t a = 0; a < polys.size(); ++a) {
+    Polynomial own = polys[a];
+    for (size_t b = 0; b < polys.size(); ++b) {
+      if (b != a && blending.blendable(terms[a].component, terms[b].component)) {
+        own.addScaled(polys[b], 1.0);
+      }
+    }
+    own.c[0] -= iso;
+    signChanges(own, ua, ub, cuts);
+  }
+}
+
 }  // namespace
 
 struct ExactSurface::Impl {
@@ -269,6 +287,11 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, dou
       diff.addScaled(polys[b], -1.0);
       signChanges(diff, ua, ub, cuts);
     }
+  }
+  // Under `contact overlap` the painter's winner changes where a component's own blended
+  // field F_C + B_C crosses iso (core/field.cpp paintersWinner).
+  if (field.contact().rule == ContactRule::Overlap) {
+    addOwnFieldCuts(polys, terms, field.blending(), iso, ua, ub, cuts);
   }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());

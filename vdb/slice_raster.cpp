@@ -103,6 +103,7 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
   for (std::size_t k = 0; k < n; ++k) {
     const int a = r.winner[k], b = second[k];
     if (a < 0 || b < 0 || scene.blending.blendable(a, b)) continue;
+    if (scene.contact.rule == ContactRule::Overlap) break;  // superimposed: no contacts
     pairs.insert({std::min(a, b), std::max(a, b)});
   }
   r.contactPairs.assign(pairs.begin(), pairs.end());

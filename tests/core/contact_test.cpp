@@ -1,6 +1,7 @@
 // The contact rules of core/contact.h: `contact sum` (the thesis's collision term, the
-// default) and `contact max` (the largest unblendable field only). Two components meet
-// alike under both; where three or more meet, max leaves no cavity in the union.
+// default), `contact max` (the largest unblendable field only) and `contact overlap` (no
+// contact surface). Two components meet alike under sum and max; where three or more
+// meet, max leaves no cavity in the union.
 #include "core/contact.h"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,16 @@ TEST(Contact, TheScriptChoosesTheRuleAndTheThesisSumIsTheDefault) {
   EXPECT_EQ(smooth.contact.rule, ContactRule::Sum);
   EXPECT_EQ(smooth.contact.smooth, 0.25);
   EXPECT_THROW(test::sceneFromText("iso 0.5\ncontact most\n" + body), ScriptError);
+  EXPECT_EQ(test::sceneFromText("iso 0.5\ncontact overlap\n" + body).contact.rule,
+            ContactRule::Overlap);
+  // Overlapping objects have no contact surface, so no rim to blend.
+  EXPECT_THROW(test::sceneFromText("iso 0.5\ncontact overlap smooth 1\n" + body), ScriptError);
+  try {
+    test::sceneFromText("iso 0.5\ncontact overlp\n" + body);
+    FAIL() << "a misspelt rule parsed";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+  }
 }
 
 // Wherever the winner has at most one influencing unblendable component the two rules are
@@ -153,6 +164,66 @@ TEST(Contact, MaxIsContinuousAcrossTheTripleLineAndTheContactSurfaces) {
       previous = v;
     }
   }
+}
+
+// Fig 3.7, left: under `contact overlap` objects are superimposed. The inside is the union
+// of the objects' own volumes, and the later object is the winner wherever it is inside
+// (it covers the earlier one in a cross-section), with its undeformed field as the value.
+TEST(Contact, UnderOverlapTheLaterObjectCoversTheEarlierAndTheInsideIsTheUnion) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene scene = withContact(randomCluster(seed), ContactRule::Overlap);
+    const SceneField field(scene);
+    const Aabb box = scene.influenceBounds();
+    std::mt19937 rng(seed);
+    int covered = 0;
+    for (int i = 0; i < 20000; ++i) {
+      Vec3 p;
+      for (int a = 0; a < 3; ++a) {
+        p[a] = std::uniform_real_distribution<double>(box.min[a], box.max[a])(rng);
+      }
+      int top = -1;
+      double largest = 0.0;
+      for (const ComponentTerm& c : field.componentValues(p)) {
+        largest = std::max(largest, c.f);
+        if (c.f >= scene.iso) top = c.component;  // increasing component order
+      }
+      const FieldSample s = field.sample(p);
+      ASSERT_EQ(s.value >= scene.iso, largest >= scene.iso) << p.transpose();
+      if (top < 0) continue;
+      ASSERT_EQ(s.component, top) << p.transpose();
+      for (const ComponentTerm& c : field.componentValues(p)) {
+        if (c.component == top) {
+          ASSERT_EQ(s.value, c.f);
+        }
+        covered += c.component != top && c.f > s.value;  // a larger field painted over
+      }
+    }
+    EXPECT_GT(covered, 100);
+  }
+}
+
+// For two objects the union's outer surface is the same under overlap as under the
+// thesis's contact: "no difference can be seen in 3D" (3.3, Fig 3.7's top row).
+TEST(Contact, TwoObjectsLookTheSameIn3DOverlappingAndInContact) {
+  const Scene scene = test::loadExample("collision-two.model");
+  const SceneField sum(scene), overlap(withContact(scene, ContactRule::Overlap));
+  EXPECT_EQ(overlap.sample(Vec3::Zero()).component, 1);  // Right covers Left
+  const Aabb box = scene.influenceBounds();
+  std::mt19937 rng(5);
+  int inside = 0, differ = 0;
+  for (int i = 0; i < 40000; ++i) {
+    Vec3 p;
+    for (int a = 0; a < 3; ++a) {
+      p[a] = std::uniform_real_distribution<double>(box.min[a], box.max[a])(rng);
+    }
+    const bool in = sum.value(p) >= scene.iso;
+    ASSERT_EQ(in, overlap.value(p) >= scene.iso) << p.transpose();
+    inside += in;
+    differ += in && sum.sample(p).component != overlap.sample(p).component;
+  }
+  EXPECT_GT(inside, 2000);
+  EXPECT_GT(differ, 100);  // but inside, Left's half of the lens is Right's
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ class FieldOnExample : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FieldOnExample, AgreesWithTheFormalDefinitionEvaluatedPlainly) {
   Scene scene = test::loadExample(GetParam());
-  for (auto contact : {ContactRule::Sum, ContactRule::Max}) {
+  for (auto contact : {ContactRule::Sum, ContactRule::Max, ContactRule::Overlap}) {
     scene.contact.rule = contact;
     for (auto rule : {BlendingRule::Conditional, BlendingRule::Naive}) {
       const SceneField field(scene, {rule});

@@ -1,7 +1,8 @@
 // A deliberately plain evaluation of the ABC field straight from thesis 3.3.2's formal
 // definition: every primitive of the scene is visited (no spatial index) and the sets
 // M(C), B(C), U(C) are built explicitly. The library's SceneField must agree with it.
-// `contact max` (core/contact.h) takes the largest field of U(C) for the collision term.
+// `contact max` (core/contact.h) takes the largest field of U(C) for the collision term;
+// `contact overlap` has none and paints the later component over the earlier.
 #pragma once
 
 #include <set>
@@ -38,6 +39,25 @@ inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
     if (winner < 0 || beats(c, winner)) winner = c;
   }
   if (winner < 0 || !(F[winner] > 0.0)) return out;  // P outside every M(C)
+  // "b counts in the blending term of the components it blends with" (3.3.2).
+  auto counts = [&](int b) {
+    if (rule == BlendingRule::Naive) return true;
+    for (int u : influencing) {
+      if (u != b && !scene.blending.blendable(b, u) && !beats(b, u)) return false;
+    }
+    return true;
+  };
+  if (contact == ContactRule::Overlap) {
+    // Superimposed objects: the last component whose own blended field reaches iso is
+    // painted over the others (core/contact.h); no collision term.
+    for (int c : influencing) {
+      double own = F[c];
+      for (int b : influencing) {
+        if (b != c && scene.blending.blendable(c, b) && counts(b)) own += F[b];
+      }
+      if (own >= scene.iso) winner = c;
+    }
+  }
   std::set<int> B, U;
   for (int c : influencing) {
     if (c == winner) continue;
@@ -46,13 +66,7 @@ inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
   double blendTerm = 0.0, collisionTerm = 0.0;
   Vec3 blendGrad = Vec3::Zero(), collisionGrad = Vec3::Zero();
   for (int b : B) {
-    bool greaterThanAllItsUnblendables = true;
-    for (int u : influencing) {
-      if (u != b && !scene.blending.blendable(b, u) && !beats(b, u)) {
-        greaterThanAllItsUnblendables = false;
-      }
-    }
-    if (rule == BlendingRule::Naive || greaterThanAllItsUnblendables) {
+    if (counts(b)) {
       blendTerm += F[b];
       blendGrad += G[b];
     }
@@ -70,7 +84,7 @@ inline FieldSample referenceSample(const Scene& scene, const Vec3& p,
     collisionGrad = G[largest];
   }
   out.component = winner;
-  if (someUnblendableAboveIso && F[winner] >= scene.iso) {
+  if (someUnblendableAboveIso && F[winner] >= scene.iso && contact != ContactRule::Overlap) {
     out.value = F[winner] + blendTerm - collisionTerm + scene.iso;
     out.gradient = G[winner] + blendGrad - collisionGrad;
   } else {

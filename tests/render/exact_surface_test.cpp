@@ -137,5 +137,17 @@ TEST(ExactSurface, FirstCrossingMatchesMarchingUnderMaxAndTheRimBlend) {
   }
 }
 
+// Under `contact overlap` the pieces are also cut where a component's own blended field
+// crosses iso, where the painter's winner changes hands.
+TEST(ExactSurface, FirstCrossingMatchesMarchingUnderOverlap) {
+  for (const char* name : {"collision-three.model", "self-collision.model",
+                           "two-objects-self-collision.model"}) {
+    SCOPED_TRACE(name);
+    Scene scene = test::loadExample(name);
+    scene.contact = {ContactRule::Overlap, 0.0};
+    expectAgreementWithMarching(scene, 120, 23);
+  }
+}
+
 }  // namespace
 }  // namespace clay::render

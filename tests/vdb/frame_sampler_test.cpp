@@ -99,6 +99,7 @@ TEST(SamplerContact, VoxelsHoldTheSceneFieldUnderMaxAndTheRimBlend) {
   for (const char* name : {"collision-three.model", "collision-four.model", "self-collision.model"}) {
     for (const ContactOptions contact : {ContactOptions{ContactRule::Max, 0.0},
                                          ContactOptions{ContactRule::Max, 0.5},
+                                         ContactOptions{ContactRule::Overlap, 0.0},
                                          ContactOptions{ContactRule::Sum, 0.5}}) {
       SCOPED_TRACE(std::string(name) + " smooth " + std::to_string(contact.smooth));
       Scene scene = test::loadExample(name);

@@ -48,6 +48,29 @@ TEST(SliceRaster, CollidingBallsMeetOnTheBisector) {
   EXPECT_GT(rows, 20);
 }
 
+// Fig 3.7's bottom left: overlapping balls have no contact line, and the later (Right)
+// covers the whole lens, its round outline reaching into Left's half: a row passes from
+// Left into Right left of the bisector, at Right's undeformed edge x = 1.5 - r_iso.
+TEST(SliceRaster, OverlappingBallsShowTheLaterOneWhole) {
+  Scene scene = test::loadExample("collision-two.model");
+  scene.contact.rule = ContactRule::Overlap;
+  const SlicePlane plane = axisPlane(2, 0);
+  const SliceRaster r =
+      sliceScene(scene, {}, plane, fitWindow(scene.influenceBounds(), plane, 240, 200));
+  const int left = componentNamed(r, "Left/ball"), right = componentNamed(r, "Right/ball");
+  EXPECT_TRUE(r.contactPairs.empty());
+  const double rIso = *scene.primitives[0].potential.isoRadius(scene.iso);
+  const int mid = r.window.height / 2;
+  int edges = 0;
+  for (int i = 0; i + 1 < r.window.width; ++i) {
+    if (r.winner[r.index(i, mid)] == left && r.winner[r.index(i + 1, mid)] == right) {
+      ++edges;
+      EXPECT_NEAR(r.window.aMin + (i + 1) * r.window.pixel, 1.5 - rIso, r.window.pixel);
+    }
+  }
+  EXPECT_EQ(edges, 1);
+}
+
 TEST(SliceRaster, SelfCollisionShowsTheJointBetweenTheLinks) {
   const Scene scene = test::loadExample("self-collision.model");
   const SlicePlane plane = axisPlane(2, 0);
