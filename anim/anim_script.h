@@ -124,11 +124,7 @@ struct PhysicsParameters {
   double velocityAdjust = 0.0;  ///< c of 4.9.2, world units per time unit.
 };
 
-/// A plane n . p = offset; primitives keep n . p >= offset + r_iso (3.5).
-struct FloorPlane {
-  Vec3 normal = Vec3::UnitY();  ///< Unit length.
-  double offset = 0.0;
-};
+// The floor (core/math.h FloorPlane): primitives keep n . p >= offset + r_iso (3.5).
 
 enum class Knob { SquashStretch, FollowThrough, Exaggeration };
 

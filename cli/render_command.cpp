@@ -28,7 +28,7 @@ struct RenderCommandOptions {
   FrameInputOptions input;
   std::string output;
   std::string method = "mesh";
-  std::vector<double> eye, target, up, view, background;
+  std::vector<double> eye, target, up, view, background, floor;
   std::vector<std::string> lights;
   double fov = 40.0;
   int width = 640, height = 480, spp = 1;
@@ -68,6 +68,18 @@ render::Light parseLight(const std::string& text) {
 Vec3 vec(const std::vector<double>& v, const char* option) {
   if (v.size() != 3) throw UsageError(fmt::format("{}: expected X,Y,Z", option));
   return Vec3(v[0], v[1], v[2]);
+}
+
+// --floor NX,NY,NZ,OFFSET: the plane n . p = offset, as an animation script's `floor`
+// statement gives it (the normal need not be unit: it is normalised as the script's is).
+std::optional<FloorPlane> floorPlane(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  const Vec3 n(v[0], v[1], v[2]);
+  const double scale = n.cwiseAbs().maxCoeff();
+  if (v.size() != 4 || !isFinite(n) || !(scale > 0.0) || !std::isfinite(v[3])) {
+    throw UsageError("--floor: expected a non-zero normal and an offset NX,NY,NZ,OFFSET");
+  }
+  return FloorPlane{(n / scale).normalized(), v[3]};
 }
 
 // The camera, fixed over the sequence: --eye/--target as given, else framing the box of the
@@ -133,6 +145,7 @@ int render(const RenderCommandOptions& opt) {
   if (!opt.up.empty()) vec(opt.up, "--up");
   if (!opt.view.empty()) vec(opt.view, "--view");
   if (!opt.background.empty()) vec(opt.background, "--background");
+  const std::optional<FloorPlane> floor = floorPlane(opt.floor);
   std::vector<render::Light> lights;
   for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
   Progress progress("frames", range.count(), opt.quiet);
@@ -151,6 +164,7 @@ int render(const RenderCommandOptions& opt) {
     ro.camera = camera;
     ro.spp = opt.spp;
     ro.shadows = !opt.noShadows;
+    ro.floor = floor;
     if (!lights.empty()) ro.lights = lights;
     if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
     render::RenderStats stats;
@@ -234,6 +248,13 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
                   "JPEG pictures are composited over")
       ->delimiter(',')
       ->expected(3);
+  cmd->add_option("--floor", opt->floor,
+                  "Draw a floor, the plane NX*x + NY*y + NZ*z = OFFSET seen from the side the "
+                  "normal points to (NX,NY,NZ,OFFSET, world units: an animation script's "
+                  "`floor (NX,NY,NZ) OFFSET`, e.g. 0,1,0,0), lit and shadowed like the "
+                  "subject. It does not change the default camera's framing")
+      ->delimiter(',')
+      ->expected(4);
   cmd->add_flag("--alpha", opt->alpha,
                 "PNG: keep the alpha channel (coverage; transparent background) instead of "
                 "compositing over --background. EXR always has alpha, JPEG never");

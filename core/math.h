@@ -38,6 +38,13 @@ inline bool isFinite(const Vec3& v) {
   return v.allFinite();
 }
 
+/// A floor: the plane n . p = offset (world), above it the side n points to. The
+/// animation keeps primitives above it (anim/coherence.h), `clay render --floor` draws it.
+struct FloorPlane {
+  Vec3 normal = Vec3::UnitY();  ///< Unit length.
+  double offset = 0.0;
+};
+
 /// An axis-aligned box; empty when min > max on some axis.
 struct Aabb {
   Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());

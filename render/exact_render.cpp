@@ -33,6 +33,7 @@ class Shader {
     Vec3 n = hit.normal.squaredNorm() > 0 ? hit.normal : view;
     if (n.dot(view) < 0) n = -n;  // seen from inside: light the side facing the camera
     const Vec3 colour = lightPoint(options_, lightDirs_, n, view, hit.colour, [&](const Vec3& l) {
+      if (floorBlocks(options_, l)) return true;
       Ray shadow;
       shadow.origin = hit.point + shadowOffset_ * n;
       shadow.direction = l;
@@ -41,6 +42,9 @@ class Shader {
     });
     return {colour, n, hit.component};
   }
+
+  const std::vector<Vec3>& lightDirs() const { return lightDirs_; }
+  double shadowOffset() const { return shadowOffset_; }
 
  private:
   const ExactSurface& surface_;
@@ -74,6 +78,13 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
       options,
       [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
         const SurfaceHit hit = surface.intersect(ray);
+        auto occluded = [&](const Ray& r) {
+          return surface.occluded(r, std::numeric_limits<double>::infinity());
+        };
+        if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t,
+                                     shader.shadowOffset(), occluded, shadowRays)) {
+          return floor;
+        }
         if (!hit.hit) return std::nullopt;
         const Shaded shaded = shader.shade(ray, hit, shadowRays);
         return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};

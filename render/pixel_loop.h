@@ -57,6 +57,12 @@ Vec3 lightPoint(const RenderOptions& options, const std::vector<Vec3>& lightDirs
   return colour;
 }
 
+/// Whether options.floor hides the light towards l from points above it: a light below
+/// the floor's horizon shines from behind the (infinite) plane.
+inline bool floorBlocks(const RenderOptions& options, const Vec3& l) {
+  return options.floor && l.dot(options.floor->normal) < 0;
+}
+
 /// A hit's shading: linear colour, the normal facing the camera, the component.
 struct Shaded {
   Vec3 colour;
@@ -72,6 +78,33 @@ struct PixelSample {
   Vec3 normal = Vec3::Zero();  ///< World unit normal facing the camera.
   std::int32_t component = -1;
 };
+
+/// The sample of options.floor for a primary ray whose nearest surface hit is at tSurface
+/// (+inf for none): nullopt when there is no floor, the ray starts below it, misses it or
+/// meets the surface first. Its shadow rays start shadowOffset above the floor and ask
+/// `occluded(ray)` (the renderer's surface); the floor's component is -1.
+template <class Occluded>
+std::optional<PixelSample> floorSample(const RenderOptions& options,
+                                       const std::vector<Vec3>& lightDirs, const Ray& ray,
+                                       double tSurface, double shadowOffset, Occluded&& occluded,
+                                       std::uint64_t& shadowRays) {
+  if (!options.floor) return std::nullopt;
+  const Vec3& n = options.floor->normal;
+  const double height = n.dot(ray.origin) - options.floor->offset, rate = n.dot(ray.direction);
+  if (!(height > 0) || !(rate < 0)) return std::nullopt;
+  const double t = -height / rate;
+  if (!(t > ray.tMin) || !(t < tSurface)) return std::nullopt;
+  const Vec3 p = ray.origin + t * ray.direction;
+  const Vec3 colour = lightPoint(options, lightDirs, n, -ray.direction.normalized(),
+                                 options.floorColour, [&](const Vec3& l) {
+                                   Ray shadow;
+                                   shadow.origin = p + shadowOffset * n;
+                                   shadow.direction = l;
+                                   ++shadowRays;
+                                   return occluded(shadow);
+                                 });
+  return PixelSample{t, colour, n, -1};
+}
 
 /// Renders options.camera's image: `trace(ray, shadowRays)` returns the sample of one
 /// primary ray (nullopt for a miss) and adds the shadow rays it cast to `shadowRays`. Fills

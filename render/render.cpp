@@ -57,6 +57,7 @@ class Shader {
     }
 
     const Vec3 colour = lightPoint(options_, lightDirs_, n, view, base, [&](const Vec3& l) {
+      if (floorBlocks(options_, l)) return true;
       Ray shadow;
       shadow.origin = p + shadowOffset_ * ng;
       shadow.direction = l;
@@ -74,6 +75,9 @@ class Shader {
     }
     return {colour, n, component};
   }
+
+  const std::vector<Vec3>& lightDirs() const { return lightDirs_; }
+  double shadowOffset() const { return shadowOffset_; }
 
  private:
   const EmbreeMesh& scene_;
@@ -117,6 +121,10 @@ void validateRenderOptions(const RenderOptions& options) {
   if (!(options.specular >= 0) || !(options.shininess > 0)) {
     throw ModelError("render: specular must be >= 0 and shininess > 0");
   }
+  if (options.floor && (!isFinite(options.floor->normal) || !std::isfinite(options.floor->offset) ||
+                        std::abs(options.floor->normal.norm() - 1) > 1e-9)) {
+    throw ModelError("render: the floor needs a finite unit normal and a finite offset");
+  }
   for (const Light& light : options.lights) {
     if (!isFinite(light.direction) || light.direction.squaredNorm() == 0 ||
         !isFinite(light.colour)) {
@@ -147,6 +155,14 @@ RenderedImage renderMesh(const EmbreeMesh& scene, const TriangleMesh& mesh,
       options,
       [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
         const Hit hit = scene.intersect(ray);
+        const double tHit = hit.hit() ? hit.t : std::numeric_limits<double>::infinity();
+        auto occluded = [&](const Ray& r) {
+          return scene.occluded(r, std::numeric_limits<double>::infinity());
+        };
+        if (auto floor = floorSample(options, shader.lightDirs(), ray, tHit,
+                                     shader.shadowOffset(), occluded, shadowRays)) {
+          return floor;
+        }
         if (!hit.hit()) return std::nullopt;
         const Shaded shaded = shader.shade(ray, hit, shadowRays);
         return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};

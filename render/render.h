@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/math.h"
@@ -35,6 +36,10 @@ struct RenderOptions {
   bool shadows = true;                ///< Cast shadow rays towards every light.
   double specular = 0.3;              ///< Blinn-Phong weight (white highlights), >= 0.
   double shininess = 32;              ///< Blinn-Phong exponent, > 0.
+  /// A floor to draw (seen from above only), lit and shadowed like the surface, which it
+  /// shadows in turn from lights below its horizon. Normal of unit length.
+  std::optional<FloorPlane> floor;
+  Vec3 floorColour{0.6, 0.6, 0.6};  ///< Linear RGB.
 };
 
 /// Pixel arrays are row-major with row 0 at the top of the image.

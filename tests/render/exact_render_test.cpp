@@ -87,6 +87,70 @@ TEST_F(LoneSphere, HitDiscHasTheProjectedArea) {
   EXPECT_NEAR(covered, expected, 0.01 * expected);
 }
 
+// `clay render --floor`: a sphere above the floor y = h under one light from straight
+// above. Floor pixels lie on the plane (depth = the ray's distance to it), have no
+// component and are lit fully except in the sphere's shadow, the disc of radius r_iso
+// under its centre, where only the ambient light is left.
+TEST_F(LoneSphere, TheFloorIsDrawnWhereRaysMeetItAndTheSphereShadowsIt) {
+  const double h = centre.y() - rIso - 0.5;
+  RenderOptions options;
+  options.camera.eye = centre + Vec3(0, 6, 9);
+  options.camera.target = centre + Vec3(0, -2, 0);
+  options.camera.width = 96;
+  options.camera.height = 72;
+  options.lights = {{Vec3(0, 1, 0), Vec3::Ones()}};
+  options.specular = 0;
+  options.floor = FloorPlane{Vec3::UnitY(), h};
+  const RenderedImage image = renderExact(scene, options);
+  const CameraBasis frame = options.camera.basis();
+  int shadowed = 0, lit = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(image.width) + std::size_t(x);
+      const Ray ray = options.camera.primaryRay(frame, x + 0.5, y + 0.5);
+      if (image.component[i] >= 0 || image.rgba[4 * i + 3] == 0) continue;
+      ASSERT_LT(ray.direction.y(), 0);
+      const double t = (h - ray.origin.y()) / ray.direction.y();
+      ASSERT_NEAR(image.depth[i], t, 1e-4 * t);
+      const Vec3 p = ray.origin + t * ray.direction;
+      const double fromAxis = std::hypot(p.x() - centre.x(), p.z() - centre.z());
+      const double want = options.floorColour.x() * (fromAxis < rIso ? 0.15 : 1.15);
+      if (std::abs(fromAxis - rIso) < 0.05) continue;  // the shadow's edge
+      ASSERT_NEAR(image.rgba[4 * i], want, 1e-6) << x << "," << y;
+      (fromAxis < rIso ? shadowed : lit) += 1;
+    }
+  }
+  EXPECT_GT(shadowed, 50);
+  EXPECT_GT(lit, 500);
+  // Without the floor those pixels are background.
+  options.floor.reset();
+  const RenderedImage bare = renderExact(scene, options);
+  int background = 0;
+  for (std::size_t i = 0; i < bare.component.size(); ++i) background += bare.rgba[4 * i + 3] == 0;
+  EXPECT_GE(background, shadowed + lit);
+}
+
+// A light below the floor's horizon is behind the floor: with the floor, the sphere's
+// underside gets only the ambient light; without it, that light reaches it.
+TEST_F(LoneSphere, TheFloorHidesLightsBelowItsHorizon) {
+  RenderOptions options;
+  options.camera = framing(scene.influenceBounds(), 128, 96, 40);
+  options.lights = {{Vec3(0, -1, 0.2), Vec3::Ones()}};
+  options.specular = 0;
+  const RenderedImage open = renderExact(scene, options);
+  options.floor = FloorPlane{Vec3::UnitY(), centre.y() - 10};
+  const RenderedImage floored = renderExact(scene, options);
+  const double ambient = 0.15 * scene.components[0].colour.r;
+  int litBelow = 0;
+  for (std::size_t i = 0; i < open.component.size(); ++i) {
+    if (open.component[i] != 0 || open.rgba[4 * i + 3] < 1) continue;
+    ASSERT_EQ(floored.component[i], 0);
+    ASSERT_NEAR(floored.rgba[4 * i], ambient, 1e-6);
+    litBelow += double(open.rgba[4 * i]) > ambient + 0.05;
+  }
+  EXPECT_GT(litBelow, 100);
+}
+
 TEST(ExactSurface, CapsuleHitsAtTheIsoRadiusFromItsAxis) {
   const Potential pov(PotentialKind::Pov, 1.5, 1.0);
   const Scene scene =
