@@ -7,11 +7,14 @@
 #include <nanobind/stl/vector.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 
 #include "anim/animation.h"
+#include "anim/flesh_motion.h"
 #include "anim/motion_cache.h"
 #include "cli/anim_inputs.h"
 #include "cli/cli_support.h"
@@ -205,11 +208,46 @@ void bindMotionCacheClass(nb::module_& m) {
       .def_prop_ro("iso", [](PyMotionCache& c) { return c.locked([](auto& s) { return s.iso(); }); });
 }
 
+// The flesh's pair force (thesis 4.9.2, Fig 4.13) as the simulator applies it, for plots.
+double lennardJones(double distance, double equilibrium, double b1, int n, int m, double cutoff) {
+  if (!(distance >= 0.0) || !std::isfinite(distance) || !(equilibrium > 0.0) ||
+      !std::isfinite(equilibrium)) {
+    throw std::invalid_argument("lennard_jones_force: the distance must be finite and >= 0 and "
+                                "the equilibrium distance finite and > 0");
+  }
+  if (!(n > m) || m < 1 || n > 64 || !(b1 >= 0.0) || !(cutoff > 1.0) || !std::isfinite(b1) ||
+      !std::isfinite(cutoff)) {
+    throw std::invalid_argument("lennard_jones_force: needs 64 >= n > m >= 1, b1 >= 0 and "
+                                "cutoff > 1 "
+                                "(as the script's `lennard_jones` statement)");
+  }
+  anim::PhysicsParameters p;
+  p.ljB1 = b1;
+  p.ljN = n;
+  p.ljM = m;
+  p.ljCutoff = cutoff;
+  return anim::lennardJonesForce(Vec3::Zero(), Vec3(distance, 0, 0), equilibrium, p).x();
+}
+
+void bindLennardJones(nb::module_& m) {
+  const anim::PhysicsParameters d;
+  m.def("lennard_jones_force", &lennardJones, "distance"_a, "equilibrium"_a, "b1"_a = d.ljB1,
+        "n"_a = d.ljN, "m"_a = d.ljM, "cutoff"_a = d.ljCutoff,
+        "The Lennard-Jones force between two flesh primitives `distance` apart (world units) "
+        "whose equilibrium distance is `equilibrium`, as the flesh simulator applies it "
+        "(thesis 4.9.2, Fig 4.13; anim/flesh_motion.h): the component along the line from "
+        "the first to the second, positive when it attracts, negative when it repels, 0 at "
+        "the equilibrium and beyond cutoff * equilibrium. The defaults are the script's "
+        "(`lennard_jones b1 B n N m M cutoff C`). Raises ValueError for parameters the "
+        "script refuses.");
+}
+
 }  // namespace
 
 void bindAnimation(nb::module_& m) {
   bindAnimationClass(m);
   bindMotionCacheClass(m);
+  bindLennardJones(m);
 }
 
 }  // namespace clay::python
