@@ -5,7 +5,8 @@
   field over an (N, 3) NumPy array in parallel without the GIL; ``Scene.components`` and
   ``Scene.primitives`` describe it.
 - ``clay.Animation(model, anim, sets=[...], knobs={...})`` and ``clay.MotionCache(path)``:
-  frame sources whose ``.scene(t)`` is a Scene.
+  frame sources whose ``.scene(t)`` is a Scene; ``clay.lennard_jones_force(d, r)`` the
+  flesh's pair force (Fig 4.13).
 - ``clay.bake(...)``, ``clay.mesh(...)``, ... and ``clay.run(...)``: the command line's own
   commands, in-process, with its options as keyword arguments (clay.commands).
 - ``clay.usd(...)`` / ``clay.stage.write_stage``: USD stages of baked frames (usd-core).
@@ -27,7 +28,7 @@ _core._register_errors({c.__name__: c for c in (Error, InputError, ScriptError, 
                                                   IoError, RefusedError, InternalError)})
 
 from ._core import (Animation, Component, FramePattern, MotionCache, Primitives,  # noqa: E402
-                    ProgressLine, Scene, load_model)
+                    ProgressLine, Scene, lennard_jones_force, load_model)
 from . import commands as _commands  # noqa: E402
 from .commands import run, usd  # noqa: E402
 
@@ -40,4 +41,4 @@ __version__ = _core.__version__
 
 __all__ = ["Animation", "Component", "Error", "FramePattern", "InputError", "InternalError",
            "IoError", "MotionCache", "Primitives", "ProgressLine", "RefusedError", "Scene",
-           "ScriptError", "UsageError", "load_model", *_command_names]
+           "ScriptError", "UsageError", "lennard_jones_force", "load_model", *_command_names]

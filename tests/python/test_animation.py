@@ -103,3 +103,22 @@ def _has_grid(path, name):
         return True
     except (KeyError, ValueError, RuntimeError, TypeError):
         return False
+
+
+def test_lennard_jones_force_is_the_simulators():
+    """Fig 4.13's curve: a(D) (b1/D^m - b2/D^n) D with b2 = b1 r^(n-m), a(D) = (1 -
+    (D/Dc)^2)^2 (anim/flesh_motion.h): zero at the equilibrium and beyond the cut-off,
+    repelling closer, attracting farther."""
+    r = 2.0
+    assert clay.lennard_jones_force(r, r) == pytest.approx(0.0, abs=1e-12)
+    for d in (1.2, 1.6, 3.0, 4.5):
+        a = (1 - (d / (2.5 * r)) ** 2) ** 2
+        want = a * (10 / d ** 2 - 10 * r ** 2 / d ** 4) * d
+        assert clay.lennard_jones_force(d, r) == pytest.approx(want, rel=1e-12)
+    assert clay.lennard_jones_force(1.5, r) < 0 < clay.lennard_jones_force(2.5, r)
+    assert clay.lennard_jones_force(5.0, r) == 0.0
+    assert clay.lennard_jones_force(5.5, r, n=12, m=6, cutoff=3) != 0.0
+    with pytest.raises(ValueError):
+        clay.lennard_jones_force(1.0, r, n=2, m=2)
+    with pytest.raises(ValueError):
+        clay.lennard_jones_force(-1.0, r)
