@@ -1,6 +1,7 @@
-"""A script file as a picture, for figures that print a script beside its model (Fig 4.4):
+"""A script file as a picture, for figures that print a script (Figs 4.4, 4.12, 4.21, 4.24):
 the file's own words, flowed into lines of monospace text as the thesis prints its scripts
-(newlines mean nothing in the modelling language), on one panel of SIZE=WxH.
+(newlines mean nothing in the modelling or the animation language, and `#` starts a
+comment in both), on one panel of SIZE=WxH.
 
   script_text.py FILE OUT.png
 
