@@ -69,11 +69,16 @@ FIGURES = {
     "fig-4.02": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.03": (FULL, ("components", "flesh primitives", "blended with flesh")),
     "fig-4.04": (FULL, ("script", "Dancer")),
+    "fig-4.05": (FULL, ("arm", "head")),
     "fig-4.06": (HALF, frames(0, 2, 4, 6)),
     "fig-4.07": (HALF, frames(6, 8, 10, 12)),
     "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
     "fig-4.09": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
+    "fig-4.10-1": (HALF, frames(0, 1, 2, 3, 4, 5)),  # one row per variation
+    "fig-4.10-2": (HALF, frames(0, 1, 2, 3, 4, 5)),
+    "fig-4.10-3": (HALF, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
+    "fig-4.12": (FULL, ("script", "components", "with flesh")),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
@@ -85,8 +90,11 @@ FIGURES = {
     "fig-4.19b": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
     "fig-4.19c": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
     "fig-4.19d": (HALF, frames(0, 2, 6, 9, 12, 18, 22, 26)),
+    "fig-4.20": (FULL, ("appearance graph",)),
+    "fig-4.21": (FULL, ("script",)),
     "fig-4.22": (FULL, ("a) components", "b) with flesh", "c) cross-section",
                         "d) cross-section with flesh")),
+    "fig-4.24": (FULL, ("script",)),
     "fig-4.25": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
     "fig-4.26": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
     "fig-b.3": (FULL, STILL),
@@ -121,12 +129,18 @@ VARIANTS = [
     ("fig-3.29", "fig-3.30"),
     ("fig-3.31-3", "fig-3.31-network"),  # the same frames, rendered and as a network
     ("fig-4.02", "fig-4.03"),
+    ("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"),
     ("fig-4.14a", "fig-4.14b"),
     ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
     ("fig-4.25", "fig-4.26"),  # the Dino without and with flesh
     ("fig-b.6", "fig-b.7"),
 ]
+
+# Frames that variants share on purpose, beyond the first: Fig 4.10's variations differ
+# only from their second motion element on (frame 2); under one camera, frames 0-1 of the
+# common first element are one picture in all three.
+SHARED_FRAMES = {("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"): set(frames(0, 1))}
 
 # A panel shows something: more than this fraction of it is not its dominant (background)
 # colour, in more than this many colours. The emptiest panels at 240x180 cover about 9 %
@@ -234,13 +248,14 @@ class Figures(Case):
 
     def test_variants_of_a_figure_differ(self):
         for group in VARIANTS:
+            shared = SHARED_FRAMES.get(group, set())
             for x, y in itertools.combinations(group, 2):
                 px, py = list(self.panels(x).items()), list(self.panels(y).items())
                 self.assertEqual(len(px), len(py), (x, y))
                 # A strip's first frame (after a network drawn before it, Figs 3.26-3.28).
                 first = next((label for label, _ in px if label.startswith("frame ")), None)
                 for (label, a), (_, b) in zip(px, py):
-                    if label == first and FIGURES[x][0] == HALF:
+                    if (label == first and FIGURES[x][0] == HALF) or label in shared:
                         continue
                     with self.subTest(figures=(x, y), panel=label):
                         self.assertGreater(differing(a, b), 0,
