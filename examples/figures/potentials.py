@@ -4,6 +4,8 @@ point primitive, R = 1, s = 1, along a ray), not by re-typing the formulas.
 
   potentials.py curve POTENTIAL OUT.png   one curve (the left half of Figs 2.3-2.5)
   potentials.py compare OUT.png           every potential of Clay in one plot (Fig 2.6)
+  potentials.py segment POTENTIAL OUT.png a line segment generator's field against the
+                                          distance from it (the left half of Fig 2.10)
 
 The panel size is SIZE=WxH (as for the other figure scripts).
 """
@@ -73,9 +75,36 @@ def plot_all(out):
     save(fig, out)
 
 
+def plot_segment(potential, out):
+    """Fig 2.10's field of a distance: a segment (0,0,0)-(2,0,0), R = 1, s = 1, sampled by
+    Clay across its middle and along its axis past its end. The two rays give one curve,
+    the potential of the distance to the segment, which is what the figure shows."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "segment.model")
+        with open(path, "w") as f:
+            f.write(f"iso 0.5\nobject One\n  component c\n"
+                    f"    segment (0,0,0) (2,0,0) {potential} 1 1\nend\n")
+        scene = clay.load_model(path)
+    r = np.linspace(0.0, R_MAX, 501)
+    zero = np.zeros_like(r)
+    across = scene.field(np.stack([np.full_like(r, 1.0), r, zero], axis=1))[0]
+    along = scene.field(np.stack([2.0 + r, zero, zero], axis=1))[0]
+    fig, ax = figure()
+    ax.plot(r, across, color=COLOURS[potential], label="across the middle")
+    ax.plot(r, along, "k:", label="along the axis, past the end")
+    axes_style(ax)
+    ax.set_xlabel("distance r from the segment (R = 1)")
+    ax.set_title(f"A line segment's field: {NAMES[potential]}'s potential of r")
+    ax.legend()
+    fig.tight_layout()
+    save(fig, out)
+
+
 def main(argv):
     if len(argv) == 3 and argv[0] == "curve" and argv[1] in NAMES:
         plot_one(argv[1], argv[2])
+    elif len(argv) == 3 and argv[0] == "segment" and argv[1] in NAMES:
+        plot_segment(argv[1], argv[2])
     elif len(argv) == 2 and argv[0] == "compare":
         plot_all(argv[1])
     else:
