@@ -159,8 +159,8 @@ def pushpull(kind, out):
     plane_axes(ax, box)
     for (c, shade, label) in ((f0, "0.8", "P_f0"), (m0, "0.8", "P_m0"),
                               (f1, "0.35", "P_f1"), (m1, "0.35", "P_m1")):
-        ax.add_patch(Circle(c, 0.15, color=shade, alpha=0.9, lw=0))
-        ax.text(c[0], c[1] - 0.2, label, ha="center", va="top", fontsize="small")
+        ax.add_patch(Circle(c, 0.2, color=shade, alpha=0.9, lw=0))
+        ax.text(c[0], c[1] - 0.25, label, ha="center", va="top", fontsize="small")
     ax.add_patch(Circle(m1, limit, fill=False, ls="--", lw=0.8))
     ax.annotate("", m1, m0, arrowprops=dict(arrowstyle="->", lw=1.5, color="tab:red"))
     ax.text(*(m0 + m1) / 2, " M", color="tab:red", va="bottom")

@@ -31,10 +31,18 @@ def frames(*numbers):
 
 
 FIGURES = {
+    "fig-2.01": (FULL, ("field map",)),
+    "fig-2.02": (FULL, ("elements", "field along the generators")),
+    "fig-2.10": (FULL, ("segment's curve", "segment's isosurfaces")),
     "fig-2.3": (FULL, ("Blinn's curve", "Blinn's isosurfaces")),
     "fig-2.4": (FULL, ("Nishimura's curve", "Nishimura's isosurfaces")),
     "fig-2.5": (FULL, ("Wyvill's curve", "Wyvill's isosurfaces")),
     "fig-2.6": (FULL, ("the potentials",)),
+    "fig-3.01": (FULL, ("undesired", "corrected")),
+    "fig-3.02": (FULL, ("undesired", "corrected")),
+    "fig-3.03": (FULL, ("a) spheres", "a) model", "b) unwanted blending", "c) coherence loss")),
+    "fig-3.04": (FULL, ("one primitive", "three primitives")),
+    "fig-3.05": (FULL, ("script", "appearance graph", "model")),
     "fig-3.06": (HALF, frames(0, 1, 2, 3)),
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
@@ -53,6 +61,10 @@ FIGURES = {
     "fig-3.20": (FULL, STILL),
     "fig-3.21-top": (FULL, STILL),
     "fig-3.21-bottom": (FULL, STILL),
+    "fig-3.22": (FULL, ("diagram",)),
+    "fig-3.23": (FULL, ("diagram",)),
+    "fig-3.24": (FULL, ("diagram",)),
+    "fig-3.25": (FULL, ("push", "pull")),
     "fig-3.2x-chain": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
     "fig-3.2x-star": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
     "fig-3.2x-neighbours": (HALF, ("network",) + frames(0, 2, 4, 6, 8, 10)),
@@ -89,6 +101,8 @@ FIGURES = {
                         "d) cross-section with flesh")),
     "fig-4.25": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
     "fig-4.26": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
+    "fig-b.1": (FULL, ("diagram", "3D")),
+    "fig-b.2": (FULL, ("grid",)),
     "fig-b.3": (FULL, STILL),
     "fig-b.4": (FULL, ("32 primitives", "128 primitives")),
     "fig-b.5": (HALF, frames(0, 2, 4, 6, 8, 10)),
@@ -111,7 +125,9 @@ CLOSE_UPS = {"fig-4.06"}
 # in every panel but a strip's first frame, the rest pose the runs may share (Fig 3.31's
 # last rendered row and its network: the same frames as pictures and as diagrams).
 VARIANTS = [
-    ("fig-2.3", "fig-2.4", "fig-2.5"),
+    ("fig-2.3", "fig-2.4", "fig-2.5", "fig-2.10"),  # a curve beside a field map
+    ("fig-3.01", "fig-3.02"),  # the Dancer, undesired beside corrected
+    ("fig-3.23", "fig-3.24"),  # one pair of primitives at d_max
     ("fig-3.08-top", "fig-3.08-bottom"),
     ("fig-3.10", "fig-3.11"),  # the same two balls, blending and colliding
     ("fig-3.12", "fig-3.14", "fig-3.17", "fig-3.18"),  # diagrams of the same kind
