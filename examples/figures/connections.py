@@ -81,7 +81,7 @@ def plane_axes(ax, box):
 
 def dimension(ax, a, b, y, text):
     ax.annotate("", (b, y), (a, y), arrowprops=dict(arrowstyle="<->", lw=0.8))
-    ax.text((a + b) / 2, y, text, ha="center", va="bottom")
+    ax.text((a + b) / 2, y + 0.05, text, ha="center", va="bottom")
 
 
 def d_max(tmp):
@@ -121,7 +121,7 @@ def approx(out):
         scene = clay.load_model(pair_model(tmp, d))
         iso_r = [radius_at(tmp, ISO, i) for i in (0, 1)]
         half_r = [radius_at(tmp, ISO / 2, i) for i in (0, 1)]
-    box = (-1.6, d + 1.2, -1.3, 1.3)
+    box = (-1.6, d + 1.2, -1.5, 1.3)
     fig, ax = figure()
     plane_axes(ax, box)
     field_map(ax, scene)
@@ -132,7 +132,7 @@ def approx(out):
     ax.plot([iso_r[0], d - iso_r[1]], [0, 0], color="tab:red", lw=2)
     ax.text((iso_r[0] + d - iso_r[1]) / 2, 0.06, "x", color="tab:red", ha="center", va="bottom")
     printed = min(half_r) + sum(iso_r)
-    dimension(ax, 0, d, -1.05, f"exact d_max = {d:.3f}; printed approximation {printed:.3f}")
+    dimension(ax, 0, d, -1.35, f"exact d_max = {d:.3f}; printed approximation {printed:.3f}")
     ax.set_title("dotted: r_iso, dashed: r_Iso/2 (Clay's field alone)", fontsize="small")
     save(fig, out)
 
