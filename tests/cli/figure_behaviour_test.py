@@ -15,6 +15,7 @@ SAMBA = os.path.join(EXAMPLES, "stickleg-samba.anim")
 DANCER = os.path.join(EXAMPLES, "dancer.model")
 HAIR = os.path.join(EXAMPLES, "dancer-jump-hair.anim")
 SELF_COLLISION = os.path.join(EXAMPLES, "self-collision.model")
+HAND_PULL = os.path.join(EXAMPLES, "dancer-hand-pull.anim")
 
 
 def centres(frame, component):
@@ -155,6 +156,41 @@ class JumpWithHair(Motion):
         self.assertLess(looser[12], t[12] - 5)
         # d: "hair staying above the head, not falling flatly on it"
         self.assertGreater(sum(suspended[24:31]) / 7, sum(t[24:31]) / 7 + 1)
+
+
+class CoherenceLoss(Motion):
+    """Fig 3.2 (fig-3.01-3.02.sh): the Dancer's hand pulled away, without and with
+    connections."""
+
+    def test_without_connections_the_hand_comes_away_and_with_them_the_arm_follows(self):
+        loose = self.animate(DANCER, HAND_PULL, "network none", "adjacent off")
+        coherent = self.animate(DANCER, HAND_PULL)
+        for frames, follows in ((loose, False), (coherent, True)):
+            moved = math.dist(centres(frames[0], "Dancer/l_forearm")[2],
+                              centres(frames[4], "Dancer/l_forearm")[2])
+            with self.subTest(coherence=follows):
+                if follows:
+                    self.assertGreater(moved, 2.0)
+                else:
+                    self.assertEqual(moved, 0.0)
+
+
+class MaximumCoherenceDistance(Motion):
+    """Fig 3.23 (connections.py): two primitives d_max apart touch at one point, the
+    field's minimum between them being the isovalue (3.4.2)."""
+
+    def test_the_field_between_two_primitives_at_d_max_just_reaches_the_iso(self):
+        pair = "iso 0.5\nobject Pair\n  component c\n    point (0,0,0) POV 1.5 1\n" \
+               "    point ({},0,0) POV 1 1\nend\n"
+        anim = self.write("pair.anim", "object Pair\nframes 0 1\nfirmness 0 0\n"
+                                       "times 1 1\n  move c 1 (0,0,0)\nend\n")
+        r = self.ok("animate", self.write("rest.model", pair.format(1.2)), anim, "-q")
+        d = parse_cache(r.stdout)[0]["connections"][0]["r_max"]  # R_max = d_max at f_max 0
+        pts = self.write("line.txt", "".join(f"{d * i / 400} 0 0\n" for i in range(401)))
+        r = self.ok("field", self.write("apart.model", pair.format(d)), "--points", pts)
+        low = min(float(line.split()[3]) for line in r.stdout.splitlines()
+                  if not line.startswith("#"))
+        self.assertAlmostEqual(low, 0.5, delta=1e-3)
 
 
 if __name__ == "__main__":
