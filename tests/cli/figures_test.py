@@ -277,6 +277,14 @@ class Figures(Case):
                         self.assertGreater(differing(a, b), 0,
                                            f"{x} and {y} show the same {label}")
 
+    def test_overlapping_and_contacting_objects_differ_only_in_the_cross_section(self):
+        # Fig 3.7: "no difference can be seen in 3D (top row)", while the cross-section
+        # shows the later object covering the earlier under `contact overlap`.
+        left, right = self.panels("fig-3.07-left"), self.panels("fig-3.07-right")
+        h, w = len(left["3D"]), len(left["3D"][0])
+        self.assertLess(differing(left["3D"], right["3D"]), 0.005 * w * h)
+        self.assertGreater(differing(left["cross-section"], right["cross-section"]), 0.01 * w * h)
+
 
 if __name__ == "__main__":
     unittest.main()
