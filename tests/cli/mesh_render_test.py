@@ -194,6 +194,27 @@ class Render(Case):
         self.fails(2, "render", TWO, "--voxel", "0.3", "-o", self.path("c.png"), "--light",
                    "0,0,0")
 
+    def test_a_floor_is_drawn_below_the_subject_by_both_methods(self):
+        # The two balls are centred on y = 0 with r_iso 2.17: a floor at y = -2.5 seen from
+        # the front and above fills the bottom rows, opaque grey, where the bare picture
+        # has the background; it is refused without a normal or with a zero one.
+        view = ("--view", "0,-0.5,-1", "--width", "48", "--height", "36", "--background",
+                "1,1,1", "-q")
+        for method in ("exact", "mesh"):
+            with self.subTest(method=method):
+                bare, floored = self.path(f"bare-{method}.png"), self.path(f"floor-{method}.png")
+                common = ("render", TWO, "--method", method, "--voxel", "0.2")
+                self.ok(*common, "-o", bare, *view)
+                self.ok(*common, "-o", floored, "--floor", "0,1,0,-2.5", *view)
+                bottom_bare, bottom = png_pixels(bare)[2][-1], png_pixels(floored)[2][-1]
+                self.assertTrue(all(p == (255, 255, 255) for p in bottom_bare))
+                self.assertTrue(all(p != (255, 255, 255) and max(p) - min(p) < 3
+                                    for p in bottom), bottom[:4])
+        for bad in ("0,0,0,1", "0,1,0"):
+            self.fails(2, "render", TWO, "--method", "exact", "-o", self.path("f.png"),
+                       "--floor", bad)
+        self.assertFalse(os.path.exists(self.path("f.png")))
+
     def test_bad_camera_is_a_usage_error(self):
         self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye",
                    "0,0,0", "--target", "0,0,0")
