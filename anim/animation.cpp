@@ -331,6 +331,15 @@ std::vector<MotionConnection> AnimationSource::connections() const {
   return out;
 }
 
+std::vector<FleshSample> AnimationSource::fleshSamples() const {
+  std::vector<FleshSample> samples;
+  const std::vector<CoatDef> coats = coatsOf(rest_, script_);
+  if (coats.empty() && script_.strands.empty()) return samples;
+  const AnimParameters& p = script_.parameters;
+  generateFlesh(rest_, coats, script_.strands, p.fleshFirmness, p.physics.massScale, &samples);
+  return samples;
+}
+
 int AnimationSource::fleshCount() const {
   return state_->restFlesh ? static_cast<int>(state_->restFlesh->primitives.size()) : 0;
 }

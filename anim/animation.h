@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "anim/anim_script.h"
+#include "anim/flesh.h"
 #include "anim/frame_source.h"
 #include "anim/motion_cache.h"
 #include "anim/volume_keeper.h"
@@ -65,6 +66,9 @@ class AnimationSource : public FrameSource {
   std::vector<MotionConnection> connections() const;
   /// How many flesh primitives there are.
   int fleshCount() const;
+  /// Every sample of the flesh's generation at rest, kept or not (Figs 4.2-4.3's top
+  /// rows): the generation run again with a trace, the same layer bit for bit.
+  std::vector<FleshSample> fleshSamples() const;
   double iso() const { return rest_.iso; }
   /// Under `preserve volume`, what keeps the volumes (its rest volumes and spacing).
   const VolumeKeeper* volumeKeeper() const;

@@ -68,6 +68,11 @@ struct Context {
   double massScale;
   MaxDistanceCache dMax;
   FleshLayer& layer;
+  std::vector<FleshSample>* trace;
+
+  void record(const Vec3& start, const Vec3& end, int parent, bool strand, SampleOutcome o) {
+    if (trace) trace->push_back({start, end, parent, strand, o});
+  }
 };
 
 // The flesh potential for a parent: its kind and blobbiness, the given or default
@@ -165,7 +170,10 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
     const double h = r / kSearchSteps;
     for (const Vec3& u : dirs) {
       const Vec3 start = g + r * u;
-      if (ctx.field.value(start) >= iso) continue;
+      if (ctx.field.value(start) >= iso) {
+        ctx.record(start, start, pi, false, SampleOutcome::StartsInside);
+        continue;
+      }
       std::optional<Vec3> crossing;
       Vec3 prev = start;
       for (int s = 1; s <= kSearchSteps; ++s) {
@@ -176,7 +184,15 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
         }
         prev = x;
       }
-      if (!crossing || ctx.field.sample(*crossing).component != coat.component) continue;
+      if (!crossing) {
+        ctx.record(start, g, pi, false, SampleOutcome::NoCrossing);
+        continue;
+      }
+      if (ctx.field.sample(*crossing).component != coat.component) {
+        ctx.record(start, *crossing, pi, false, SampleOutcome::OtherComponent);
+        continue;
+      }
+      ctx.record(start, *crossing, pi, false, SampleOutcome::Kept);
       FleshPrimitive f = makeFlesh(ctx, *crossing, pot, *rIso, group);
       attachToComponent(ctx, f, pi);
       ctx.layer.primitives.push_back(f);
@@ -229,6 +245,29 @@ std::optional<Vec3> strandRoot(const Context& ctx, const Primitive& parent, cons
   return std::nullopt;
 }
 
+// The centres of a strand's count primitives r0 apart from the root along d, cut at the
+// first one inside the isovolume (4.5.2's suppressed primitives, with those after it).
+std::vector<Vec3> strandCentres(Context& ctx, const Vec3& root, const Vec3& d, double r0,
+                                int count, int parentIndex, const std::string& what) {
+  std::vector<Vec3> centres{root};
+  for (int i = 1; i < count; ++i) {
+    const Vec3 p = root + (i * r0) * d;
+    if (ctx.field.value(p) >= ctx.scene.iso) {
+      for (int j = i; j < count; ++j) {
+        const Vec3 q = root + (j * r0) * d;
+        ctx.record(q, q, parentIndex, true, SampleOutcome::Suppressed);
+      }
+      ctx.layer.warnings.push_back(what + ": " + std::to_string(count - i) + " of " +
+                                   std::to_string(count) +
+                                   " primitives suppressed (inside the isovolume)");
+      break;
+    }
+    ctx.record(p, p, parentIndex, true, SampleOutcome::Kept);
+    centres.push_back(p);
+  }
+  return centres;
+}
+
 void generateStrand(Context& ctx, const StrandDef& def, int number) {
   const SceneComponent& comp = componentAt(ctx.scene, def.component, "strand");
   const std::string what = "strand#" + std::to_string(number) + " of " + comp.name;
@@ -267,23 +306,16 @@ void generateStrand(Context& ctx, const StrandDef& def, int number) {
   }
   const Vec3 d = growth.normalized();
   std::string why;
-  const std::optional<Vec3> root =
-      strandRoot(ctx, parent, transformPoint(def.attachment, comp.world), d, &why);
+  const Vec3 attachment = transformPoint(def.attachment, comp.world);
+  const std::optional<Vec3> root = strandRoot(ctx, parent, attachment, d, &why);
   if (!root) {
+    ctx.record(attachment, parentAnchor(parent, parent.closestParameter(attachment)), parentIndex,
+               true, SampleOutcome::NoCrossing);
     ctx.layer.warnings.push_back(what + ": invalid, " + why + "; no strand");
     return;
   }
-  std::vector<Vec3> centres{*root};
-  for (int i = 1; i < def.count; ++i) {
-    const Vec3 p = *root + (i * *r0) * d;
-    if (ctx.field.value(p) >= iso) {
-      ctx.layer.warnings.push_back(what + ": " + std::to_string(def.count - i) + " of " +
-                                   std::to_string(def.count) +
-                                   " primitives suppressed (inside the isovolume)");
-      break;
-    }
-    centres.push_back(p);
-  }
+  ctx.record(attachment, *root, parentIndex, true, SampleOutcome::Kept);
+  const std::vector<Vec3> centres = strandCentres(ctx, *root, d, *r0, def.count, parentIndex, what);
   const int group = static_cast<int>(ctx.layer.groups.size());
   ctx.layer.groups.push_back({def.component, "strand#" + std::to_string(number)});
   const int rootIndex = static_cast<int>(ctx.layer.primitives.size());
@@ -319,14 +351,14 @@ int coatSampleCount(double dPhi, double dPsi) {
 
 FleshLayer generateFlesh(const Scene& rest, const std::vector<CoatDef>& coats,
                          const std::vector<StrandDef>& strands, Firmness fleshFirmness,
-                         double massScale) {
+                         double massScale, std::vector<FleshSample>* trace) {
   if (!(massScale > 0.0) || !std::isfinite(massScale)) {
     throw ModelError("flesh mass scale must be positive, got " + std::to_string(massScale));
   }
   FleshLayer layer;
   layer.iso = rest.iso;
   const SceneField field(rest);
-  Context ctx{rest, field, fleshFirmness, massScale, MaxDistanceCache(rest.iso), layer};
+  Context ctx{rest, field, fleshFirmness, massScale, MaxDistanceCache(rest.iso), layer, trace};
 
   // A component coated twice keeps its last coat (the script's "last setting wins").
   std::vector<const CoatDef*> chosen;

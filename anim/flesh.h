@@ -5,6 +5,7 @@
 // Everything is in world coordinates (world units) of the component layer at rest.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,26 @@ struct FleshLayer {
   std::vector<std::string> warnings;  ///< For the caller to print.
 };
 
+/// How the search of one sample of the generation ended (Figs 4.2 and 4.3, top rows).
+enum class SampleOutcome : std::uint8_t {
+  Kept,            ///< Reached the isosurface: a flesh primitive there.
+  StartsInside,    ///< A coat sample whose start is already inside the isovolume.
+  NoCrossing,      ///< Reached the parent (or left its area) without crossing: a cross.
+  OtherComponent,  ///< Crossed where another component wins.
+  Suppressed,      ///< A strand primitive inside the isovolume, with those after it: a square.
+};
+
+/// One sample of the generation, world coordinates: a coat sample's search from its start
+/// at the parent's radius of influence towards the parent, a strand root's from its
+/// attachment point, or a strand primitive placed along the strand.
+struct FleshSample {
+  Vec3 start = Vec3::Zero();
+  Vec3 end = Vec3::Zero();  ///< The crossing when kept; where the search stopped otherwise.
+  int parent = -1;          ///< Scene primitive index of the parent.
+  bool strand = false;      ///< A strand's sample (else a coat's).
+  SampleOutcome outcome = SampleOutcome::Kept;
+};
+
 /// The point of a component parent the connection of `flesh` attaches to: the centre of a
 /// point generator, a + anchor (b - a) of a segment. `parent` is the parent's primitive in
 /// the pose wanted (world).
@@ -71,9 +92,10 @@ Vec3 parentAnchor(const Primitive& parent, double anchor);
 /// dropped with a warning. Deterministic.
 /// Throws ModelError for a component or primitive index out of range, an invalid flesh
 /// potential, a strand count < 1, or massScale <= 0. Precondition: rest.validate() passes.
+/// With `trace`, every sample's search is appended to it, kept or not, in generation order.
 FleshLayer generateFlesh(const Scene& rest, const std::vector<CoatDef>& coats,
                          const std::vector<StrandDef>& strands, Firmness fleshFirmness,
-                         double massScale);
+                         double massScale, std::vector<FleshSample>* trace = nullptr);
 
 /// Number of samples a coat takes around one primitive with steps dPhi, dPsi (degrees):
 /// (phi steps below 180) * (psi steps up to 360), plus one for the pole phi = 180 when

@@ -136,6 +136,22 @@ nb::dict reportOf(const anim::AnimationFrameReport& r) {
   return d;
 }
 
+nb::list samplesOf(const std::vector<anim::FleshSample>& samples) {
+  static const char* const kOutcomes[] = {"kept", "starts inside", "no crossing",
+                                          "other component", "suppressed"};
+  nb::list out;
+  for (const anim::FleshSample& s : samples) {
+    nb::dict d;
+    d["start"] = nb::make_tuple(s.start.x(), s.start.y(), s.start.z());
+    d["end"] = nb::make_tuple(s.end.x(), s.end.y(), s.end.z());
+    d["parent"] = s.parent;
+    d["strand"] = s.strand;
+    d["outcome"] = kOutcomes[static_cast<int>(s.outcome)];
+    out.append(d);
+  }
+  return out;
+}
+
 constexpr const char* kModelDoc =
     "model: a clay.Scene from load_model, or the path of a modelling script.";
 
@@ -174,6 +190,16 @@ void bindAnimationClass(nb::module_& m) {
       .def_prop_ro("flesh_count",
                    [](PyAnimation& a) { return a.locked([](auto& s) { return s.fleshCount(); }); },
                    "How many flesh primitives the animation adds.")
+      .def("flesh_samples",
+           [](PyAnimation& a) {
+             return samplesOf(a.locked([](auto& s) { return s.fleshSamples(); }));
+           },
+           nb::sig("def flesh_samples(self) -> list[dict[str, typing.Any]]"),
+           "Every sample of the flesh's generation at rest, kept or not (thesis 4.5, Figs "
+           "4.2-4.3's top rows), in generation order: start and end (world; end is the "
+           "isosurface crossing when kept), parent (the model's primitive index), strand "
+           "(bool) and outcome: 'kept', 'starts inside', 'no crossing' (the thesis's "
+           "crosses), 'other component', 'suppressed' (a strand's squares).")
       .def_prop_ro("last_report",
                    [](PyAnimation& a) {
                      return reportOf(a.locked([](auto& s) { return s.lastReport(); }));

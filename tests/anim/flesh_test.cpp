@@ -282,6 +282,47 @@ TEST(Flesh, StrandThatNeverCrossesIsInvalid) {
   EXPECT_NE(layer.warnings[0].find("Ball/small"), std::string::npos) << layer.warnings[0];
 }
 
+// The trace of Figs 4.2-4.3's top rows: every coat sample starts at its parent's radius of
+// influence (coatSampleCount of them per primitive), the kept ones end where the layer's
+// primitives are, in the layer's order, and the others say why; a strand pointing into
+// the body records its root and its suppressed primitives.
+TEST(Flesh, TheTraceRecordsEverySampleAndTheKeptOnesAreTheLayer) {
+  const Scene scene = test::loadExample("dancer.model");
+  CoatDef coat;
+  coat.component = scene.findComponent("Dancer/torso");
+  const SceneComponent& torso = scene.components[static_cast<size_t>(coat.component)];
+  std::vector<FleshSample> trace;
+  const FleshLayer layer = generateFlesh(scene, {coat}, {}, Firmness{0.5, 0.9}, 1.0, &trace);
+  ASSERT_EQ(trace.size(), torso.primitiveCount * size_t(coatSampleCount(coat.dPhi, coat.dPsi)));
+  size_t kept = 0, dropped = 0;
+  for (const FleshSample& t : trace) {
+    const Primitive& parent = scene.primitives[static_cast<size_t>(t.parent)];
+    EXPECT_NEAR((t.start - reference(parent)).norm(), parent.radius(), 1e-9);
+    EXPECT_FALSE(t.strand);
+    if (t.outcome != SampleOutcome::Kept) {
+      ++dropped;
+      continue;
+    }
+    ASSERT_LT(kept, layer.primitives.size());
+    EXPECT_EQ(t.end, layer.primitives[kept].restPosition);
+    EXPECT_EQ(t.parent, layer.primitives[kept].parent);
+    ++kept;
+  }
+  EXPECT_EQ(kept, layer.primitives.size());
+  EXPECT_GT(dropped, 0u);  // samples starting inside the neighbours or hidden by them
+  const FleshLayer untraced = generateFlesh(scene, {coat}, {}, Firmness{0.5, 0.9}, 1.0);
+  EXPECT_EQ(untraced.primitives.size(), layer.primitives.size());
+
+  trace.clear();
+  generateFlesh(loneSphere(), {}, {strandOn(0, Vec3(0, 5, 0), Vec3(0, -1, 0), 5)}, {}, 1.0,
+                &trace);
+  ASSERT_EQ(trace.size(), 5u);  // the root, then 4 suppressed
+  EXPECT_TRUE(trace[0].strand);
+  EXPECT_EQ(trace[0].outcome, SampleOutcome::Kept);
+  EXPECT_EQ(trace[0].start, Vec3(0, 5, 0));
+  for (size_t i = 1; i < 5; ++i) EXPECT_EQ(trace[i].outcome, SampleOutcome::Suppressed);
+}
+
 TEST(Flesh, BadIndicesThrow) {
   const Scene scene = loneSphere();
   StrandDef def = strandOn(0, Vec3(0, 5, 0), Vec3(0, 1, 0), 3);
