@@ -43,20 +43,22 @@ def main(argv):
     ax.set_aspect("equal")
     for joint, link in edges:
         (x0, y0, _), (x1, y1, _) = nodes[joint], nodes[link]
-        ax.plot([x0, x1], [y0, y1], color="k", lw=0.8, zorder=1)
+        ax.plot([x0, x1], [y0, y1], color="k", lw=2, zorder=1)
     for name, (x, y, joint) in nodes.items():
         label = name.split("/", 1)[1]
         if joint:
-            ax.plot(x, y, "o", color="k", ms=3, zorder=2)
+            ax.plot(x, y, "o", color="k", ms=7, zorder=2)
             ax.annotate(label, (x, y), xytext=(2, 2), textcoords="offset points",
-                        fontsize="x-small", color="0.35", zorder=3)
+                        fontsize="small", color="0.35", zorder=3)
         else:
-            ax.text(x, y, label, ha="center", va="center", fontsize="x-small", zorder=3,
-                    bbox=dict(boxstyle="round,pad=0.2", fc="wheat", ec="k", lw=0.6))
+            ax.text(x, y, label, ha="center", va="center", fontsize="small", zorder=3,
+                    bbox=dict(boxstyle="round,pad=0.45", fc="wheat", ec="k", lw=1))
     xs = [x for x, _, _ in nodes.values()]
     ys = [y for _, y, _ in nodes.values()]
-    ax.set_xlim(min(xs) - 2, max(xs) + 2)
-    ax.set_ylim(min(ys) - 1.5, max(ys) + 1.5)
+    # Margins for the labels, in proportion to the graph's size (a 3-node arm or a Dino).
+    pad = 0.12 * max(max(xs) - min(xs), max(ys) - min(ys)) + 0.5
+    ax.set_xlim(min(xs) - pad, max(xs) + pad)
+    ax.set_ylim(min(ys) - pad, max(ys) + pad)
     joints = sum(j for _, _, j in nodes.values())
     ax.set_title(f"{len(nodes) - joints} links, {joints} joints", fontsize="small", y=0.93)
     save(fig, argv[1])

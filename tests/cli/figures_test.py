@@ -44,6 +44,8 @@ FIGURES = {
     "fig-3.04": (FULL, ("one primitive", "three primitives")),
     "fig-3.05": (FULL, ("script", "appearance graph", "model")),
     "fig-3.06": (HALF, frames(0, 1, 2, 3)),
+    "fig-3.07-left": (FULL, STILL),  # overlapping objects
+    "fig-3.07-right": (FULL, STILL),  # precise contact
     "fig-3.08-top": (FULL, STILL),
     "fig-3.08-bottom": (FULL, STILL),
     "fig-3.09": (FULL, ("a) components", "b) restricted to M(C)", "c) deformed", "d) union")),
@@ -90,7 +92,10 @@ FIGURES = {
     "fig-4.10-2": (HALF, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.10-3": (HALF, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
+    "fig-4.02-top": (FULL, ("creating flesh primitives",)),
+    "fig-4.03-top": (FULL, ("creating strand primitives",)),
     "fig-4.12": (FULL, ("script", "components", "with flesh")),
+    "fig-4.13": (FULL, ("the force",)),
     "fig-4.14a": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
@@ -128,6 +133,10 @@ SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}, "fig-4.25": {("frame 12"
 # Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
 # the head turning, the Dancer's shoulders cut by the panel's edges.
 CLOSE_UPS = {"fig-4.06"}
+
+# Strips drawn with a floor (`clay render --floor`), which reaches the panels' borders: there
+# only coloured pixels count as the subject, the floor and its shadows being grey.
+FLOORED = {"fig-3.34", "fig-4.18a", "fig-4.18b"}
 
 # Figures of one thesis figure, or of one model under different settings: each pair differs
 # in every panel but a strip's first frame, the rest pose the runs may share (Fig 3.31's
@@ -247,7 +256,9 @@ class Figures(Case):
                 h, w = len(rows), len(rows[0])
                 border = [rows[y][x] for y in range(h) for x in range(w)
                           if x in (0, w - 1) or y in (0, h - 1)]
-                cut = sum(min(p) < 200 for p in border)
+                grey_floor = name in FLOORED
+                cut = sum(min(p) < 200 and not (grey_floor and max(p) - min(p) < 24)
+                          for p in border)
                 with self.subTest(figure=name, panel=label):
                     self.assertEqual(cut, 0, f"{cut} subject pixels on the border")
 
@@ -283,7 +294,14 @@ class Figures(Case):
         left, right = self.panels("fig-3.07-left"), self.panels("fig-3.07-right")
         h, w = len(left["3D"]), len(left["3D"][0])
         self.assertLess(differing(left["3D"], right["3D"]), 0.005 * w * h)
-        self.assertGreater(differing(left["cross-section"], right["cross-section"]), 0.01 * w * h)
+
+        def fills(rows):  # pixels of the red (earlier) and blue (later) regions
+            red = sum(r > 200 and g < 60 and b < 60 for row in rows for r, g, b in row)
+            blue = sum(b > 200 and r < 60 and g < 60 for row in rows for r, g, b in row)
+            return red, blue
+        (red_o, blue_o), (red_c, blue_c) = fills(left["cross-section"]), fills(right["cross-section"])
+        self.assertGreater(blue_o - blue_c, 20)  # blue covers red's half of the lens
+        self.assertGreater(red_c - red_o, 20)
 
 
 if __name__ == "__main__":

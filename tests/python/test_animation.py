@@ -122,3 +122,24 @@ def test_lennard_jones_force_is_the_simulators():
         clay.lennard_jones_force(1.0, r, n=2, m=2)
     with pytest.raises(ValueError):
         clay.lennard_jones_force(-1.0, r)
+
+
+def test_flesh_samples_trace_the_generation_and_the_kept_ones_are_the_flesh():
+    """Figs 4.2-4.3's top rows: every sample of the generation; the kept ones are exactly
+    the flesh primitives the animation makes, and each coat sample starts on its parent's
+    area of influence."""
+    rest = clay.load_model(example("stickleg.model"))
+    a = clay.Animation(rest, example("stickleg-jump.anim"))
+    samples = a.flesh_samples()
+    kept = [s for s in samples if s["outcome"] == "kept"]
+    assert len(kept) == a.flesh_count
+    assert len(samples) > len(kept)
+    assert {s["outcome"] for s in samples} <= {"kept", "starts inside", "no crossing",
+                                               "other component", "suppressed"}
+    p = rest.primitives
+    for s in samples:
+        assert not s["strand"]
+        c = p.center[s["parent"]]
+        if p.segment[s["parent"]]:
+            c = (c + p.end[s["parent"]]) / 2
+        assert np.linalg.norm(np.subtract(s["start"], c)) == pytest.approx(p.radius[s["parent"]])
