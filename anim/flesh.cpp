@@ -122,22 +122,13 @@ std::optional<double> fleshIsoRadius(const Potential& pot, double iso) {
   return r;
 }
 
-void generateCoat(Context& ctx, const CoatDef& coat) {
-  const std::string what = "coat of " + componentAt(ctx.scene, coat.component, "coat").name;
-  const SceneComponent& comp = ctx.scene.components[coat.component];
-  if (!(coat.dPhi > 0.0) || !(coat.dPsi > 0.0) || !std::isfinite(coat.dPhi) ||
-      !std::isfinite(coat.dPsi)) {
-    throw ModelError(what + ": sampling steps must be positive");
-  }
-  const double iso = ctx.scene.iso;
-  const int group = static_cast<int>(ctx.layer.groups.size());
-  const size_t before = ctx.layer.primitives.size();
+// The coat's sample directions (world), from the component's local axes, ring by ring,
+// the pole last.
+std::vector<Vec3> coatDirections(const CoatDef& coat, const SceneComponent& comp) {
   const int nPhi = static_cast<int>(std::floor(180.0 / coat.dPhi + kAngleSlack));
   const bool pole = std::abs(nPhi * coat.dPhi - 180.0) <= kAngleSlack * coat.dPhi;
   const int rings = pole ? nPhi - 1 : nPhi;
   const int nPsi = static_cast<int>(std::floor(360.0 / coat.dPsi + kAngleSlack));
-
-  // Sample directions in the component's local axes, ring by ring, the pole last.
   std::vector<Vec3> dirs;
   for (int k = 1; k <= rings; ++k) {
     const double phi = radians(k * coat.dPhi);
@@ -149,6 +140,35 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
   }
   if (pole) dirs.emplace_back(0.0, 0.0, -1.0);
   for (Vec3& d : dirs) d = rotateVector(d, comp.world).normalized();
+  return dirs;
+}
+
+// One coat sample's linear search from `start` along -u towards the parent's reference
+// point g (at distance R = kSearchSteps h): the isosurface crossing, or nullopt when it
+// reaches g without one.
+std::optional<Vec3> coatCrossing(const Context& ctx, const Vec3& start, const Vec3& u, double h,
+                                 const Vec3& g) {
+  const double iso = ctx.scene.iso;
+  Vec3 prev = start;
+  for (int s = 1; s <= kSearchSteps; ++s) {
+    const Vec3 x = s == kSearchSteps ? g : Vec3(start - (s * h) * u);
+    if (ctx.field.value(x) >= iso) return bisect(ctx.field, prev, x, iso);
+    prev = x;
+  }
+  return std::nullopt;
+}
+
+void generateCoat(Context& ctx, const CoatDef& coat) {
+  const std::string what = "coat of " + componentAt(ctx.scene, coat.component, "coat").name;
+  const SceneComponent& comp = ctx.scene.components[coat.component];
+  if (!(coat.dPhi > 0.0) || !(coat.dPsi > 0.0) || !std::isfinite(coat.dPhi) ||
+      !std::isfinite(coat.dPsi)) {
+    throw ModelError(what + ": sampling steps must be positive");
+  }
+  const double iso = ctx.scene.iso;
+  const int group = static_cast<int>(ctx.layer.groups.size());
+  const size_t before = ctx.layer.primitives.size();
+  const std::vector<Vec3> dirs = coatDirections(coat, comp);
 
   bool warned = false;
   for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
@@ -174,16 +194,7 @@ void generateCoat(Context& ctx, const CoatDef& coat) {
         ctx.record(start, start, pi, false, SampleOutcome::StartsInside);
         continue;
       }
-      std::optional<Vec3> crossing;
-      Vec3 prev = start;
-      for (int s = 1; s <= kSearchSteps; ++s) {
-        const Vec3 x = s == kSearchSteps ? g : Vec3(start - (s * h) * u);
-        if (ctx.field.value(x) >= iso) {
-          crossing = bisect(ctx.field, prev, x, iso);
-          break;
-        }
-        prev = x;
-      }
+      const std::optional<Vec3> crossing = coatCrossing(ctx, start, u, h, g);
       if (!crossing) {
         ctx.record(start, g, pi, false, SampleOutcome::NoCrossing);
         continue;
