@@ -7,6 +7,7 @@
 #include "core/field.h"
 #include "anim/motion_cache.h"
 #include "core/scene_builder.h"
+#include "core/surface_bounds.h"
 #include "vdb/frame_reader.h"
 #include "vdb/mesh.h"
 #include "vdb/voxel_budget.h"
@@ -166,6 +167,11 @@ SceneMotion FrameInputs::motionAt(int f, const Scene& scene) {
 Aabb FrameInputs::subjectBounds(int f) {
   if (pattern_) return vdb::readFrameBounds(pattern_->path(f));
   return source_->sceneAt(f).influenceBounds();
+}
+
+Aabb FrameInputs::surfaceBounds(int f) {
+  if (pattern_) return subjectBounds(f);
+  return clay::surfaceBounds(source_->sceneAt(f));
 }
 
 InputFrame FrameInputs::frame(int f) {

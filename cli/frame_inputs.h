@@ -85,6 +85,10 @@ class FrameInputs {
   /// (vdb::readFrameBounds). Empty when the frame has nothing. For framing a sequence;
   /// frame() may be called afterwards from any frame.
   Aabb subjectBounds(int frame);
+  /// A tighter box: a model frame's isosurface (core/surface_bounds.h, a lattice of 64
+  /// cells a side over the areas of influence); for .vdb frames subjectBounds, which
+  /// their active voxels already make tight.
+  Aabb surfaceBounds(int frame);
   /// What sampling the last model frame did (zero for .vdb inputs).
   const vdb::SampleStats& lastStats() const { return stats_; }
 

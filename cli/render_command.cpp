@@ -28,6 +28,7 @@ struct RenderCommandOptions {
   FrameInputOptions input;
   std::string output;
   std::string method = "mesh";
+  std::string fit = "influence";
   std::vector<double> eye, target, up, view, background, floor;
   std::vector<std::string> lights;
   double fov = 40.0;
@@ -83,8 +84,9 @@ std::optional<FloorPlane> floorPlane(const std::vector<double>& v) {
 }
 
 // The camera, fixed over the sequence: --eye/--target as given, else framing the box of the
-// subject over every frame rendered (FrameInputs::subjectBounds), so that no frame is
-// cropped however far the subject moves. Both methods frame a model alike.
+// subject over every frame rendered (FrameInputs::subjectBounds, or with --fit surface
+// the tighter surfaceBounds), so that no frame is cropped however far the subject moves.
+// Both methods frame a model alike.
 render::Camera sequenceCamera(const RenderCommandOptions& opt, FrameInputs& inputs,
                               const FrameRange& range) {
   render::Camera c;
@@ -98,7 +100,10 @@ render::Camera sequenceCamera(const RenderCommandOptions& opt, FrameInputs& inpu
   }
   if (opt.target.empty()) {
     Aabb bounds;
-    for (int f = range.first; f <= range.last; ++f) bounds.extend(inputs.subjectBounds(f));
+    const bool surface = opt.fit == "surface";
+    for (int f = range.first; f <= range.last; ++f) {
+      bounds.extend(surface ? inputs.surfaceBounds(f) : inputs.subjectBounds(f));
+    }
     if (bounds.empty()) bounds.extend(Vec3::Zero());
     if (!opt.eye.empty()) {
       c.target = Vec3(0.5 * (bounds.min + bounds.max));
@@ -226,6 +231,14 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       ->expected(3)
       ->excludes(cmd->get_option("--eye"))
       ->excludes(cmd->get_option("--target"));
+  cmd->add_option("--fit", opt->fit,
+                  "What the default camera frames over every frame: influence, the areas of "
+                  "influence around the surface (safe: the surface is inside them), or "
+                  "surface, the isosurface's box from a lattice of 64 cells a side over "
+                  "them (a larger subject; parts thinner than a cell may be cut). .vdb "
+                  "frames are framed on their active voxels either way")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"influence", "surface"}));
   cmd->add_option("--fov", opt->fov, "Vertical field of view, degrees")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 170.0));

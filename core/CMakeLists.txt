@@ -19,6 +19,7 @@ add_library(clay_core STATIC
   script_lexer.cpp
   source.cpp
   spatial_index.cpp
+  surface_bounds.cpp
   suggest.cpp
   token_stream.cpp
 )

@@ -215,6 +215,28 @@ class Render(Case):
                        "--floor", bad)
         self.assertFalse(os.path.exists(self.path("f.png")))
 
+    def test_fit_surface_frames_the_subject_larger_and_every_frame_still_fits(self):
+        # --fit surface frames the isosurface's box instead of the areas of influence: the
+        # balls cover more of the picture, and Stickleg's jump stays inside every frame.
+        def covered(path):
+            rows = png_pixels(path)[2]
+            return sum(min(p) < 250 for row in rows for p in row)
+        size = ("--width", "64", "--height", "48", "--background", "1,1,1", "-q")
+        for fit in ("influence", "surface"):
+            self.ok("render", TWO, "--method", "exact", "--fit", fit, "-o",
+                    self.path(f"{fit}.png"), *size)
+        self.assertGreater(covered(self.path("surface.png")),
+                           1.3 * covered(self.path("influence.png")))
+        self.ok("render", os.path.join(EXAMPLES, "stickleg.model"), "--anim",
+                os.path.join(EXAMPLES, "stickleg-jump.anim"), "--frames", "0-20", "--method",
+                "exact", "--fit", "surface", "-o", self.path("jump.####.png"), *size)
+        for f in range(21):
+            rows = png_pixels(self.path(f"jump.{f:04d}.png"))[2]
+            border = rows[0] + rows[-1] + [row[0] for row in rows] + [row[-1] for row in rows]
+            self.assertTrue(all(min(p) >= 250 for p in border), f"frame {f} is cut")
+        self.fails(2, "render", TWO, "--method", "exact", "--fit", "tight", "-o",
+                   self.path("x.png"))
+
     def test_bad_camera_is_a_usage_error(self):
         self.fails(2, "render", TWO, "--voxel", "0.15", "-o", self.path("x.png"), "--eye",
                    "0,0,0", "--target", "0,0,0")
