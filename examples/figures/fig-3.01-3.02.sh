@@ -9,7 +9,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 render() {  # render OUT.jpg MODEL [OPTIONS...]
   local out="$1" model="$2"
   shift 2
-  "$CLAY" render "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
+  "$CLAY" render --fit surface "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
     --spp "$SPP" -o "$out" -q "$@"
 }
 sed 's/^end$/blendable all\nend/' "$EX/dancer.model" > "$tmp/dancer-blend-all.model"

@@ -10,7 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$PYTHON" "$here/dali.py" scaled "$EX/dali.model" 0.6 "$tmp/closer.model"
 "$PYTHON" "$here/dali.py" scaled "$EX/dali.model" 1.6 "$tmp/apart.model"
 for m in "$EX/dali.model" "$tmp/closer.model" "$tmp/apart.model"; do
-  "$CLAY" render "$m" --method exact --width "$W" --height "$H" --background 1,1,1 \
+  "$CLAY" render --fit surface "$m" --method exact --width "$W" --height "$H" --background 1,1,1 \
     --spp "$SPP" --view -0.3,-0.2,-1 -o "$tmp/$(basename "$m" .model).jpg" -q
 done
 oiiotool "$tmp/spheres.png" --ch R,G,B "$tmp/dali.jpg" "$tmp/closer.jpg" "$tmp/apart.jpg" \

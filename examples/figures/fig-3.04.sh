@@ -6,7 +6,7 @@
 # lengths compare.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 for m in stretch stretch-long; do
-  "$CLAY" render "$EX/$m.model" --method exact --width "$W" --height "$H" --background 1,1,1 \
+  "$CLAY" render --fit surface "$EX/$m.model" --method exact --width "$W" --height "$H" --background 1,1,1 \
     --spp "$SPP" --eye 3.2,2,13 --target 3.2,0,0 -o "$tmp/$m.jpg" -q
 done
 oiiotool "$tmp/stretch.jpg" "$tmp/stretch-long.jpg" --mosaic 2x1 -o "$OUT/fig-3.04.png"

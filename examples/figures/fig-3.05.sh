@@ -5,7 +5,7 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$PYTHON" "$here/script_text.py" "$EX/arm.model" "$tmp/script.png"
 "$PYTHON" "$here/appearance_graph.py" "$EX/arm.model" "$tmp/graph.png"
-"$CLAY" render "$EX/arm.model" --method exact --width "$W" --height "$H" \
+"$CLAY" render --fit surface "$EX/arm.model" --method exact --width "$W" --height "$H" \
   --background 1,1,1 --spp "$SPP" -o "$tmp/arm.jpg" -q
 oiiotool "$tmp/script.png" --ch R,G,B "$tmp/graph.png" --ch R,G,B "$tmp/arm.jpg" --mosaic 3x1 \
   -o "$OUT/fig-3.05.png"

@@ -5,7 +5,7 @@
 # the motion table numbers), seen from the same side.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 view=-7,9,-2
-"$CLAY" render "$EX/tripod.model" --method exact --width "$W" --height "$H" \
+"$CLAY" render --fit surface "$EX/tripod.model" --method exact --width "$W" --height "$H" \
   --background 1,1,1 --spp "$SPP" --view "$view" --up 0,0,1 --fov 40 -o "$tmp/tripod.jpg" -q
 "$PYTHON" "$here/network.py" "$EX/tripod.model" "$EX/tripod.anim" "$tmp/network.png" "$view"
 oiiotool "$tmp/tripod.jpg" "$tmp/network.png" --ch R,G,B --mosaic 2x1 -o "$OUT/fig-3.33.png"

@@ -6,7 +6,7 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$PYTHON" "$here/flesh_spheres.py" "$EX/stickleg.model" "$EX/stickleg-jump.anim" \
   "$tmp/layers.png" section
-"$CLAY" render "$EX/stickleg.model" --anim "$EX/stickleg-jump.anim" --frames 0 --method exact \
+"$CLAY" render --fit surface "$EX/stickleg.model" --anim "$EX/stickleg-jump.anim" --frames 0 --method exact \
   --width "$W" --height "$H" --background 1,1,1 --spp "$SPP" -o "$tmp/skin.jpg" -q
 oiiotool "$tmp/layers.png" --ch R,G,B "$tmp/skin.jpg" --mosaic 2x1 -o "$OUT/fig-4.01.png"
 echo "$OUT/fig-4.01.png"

@@ -8,10 +8,10 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 for spec in 4.02:stickleg:stickleg-jump 4.03:dancer:dancer-lean-hair; do
   IFS=: read -r fig model anim <<< "$spec"
-  "$CLAY" render "$EX/$model.model" --method exact --width "$W" --height "$H" \
+  "$CLAY" render --fit surface "$EX/$model.model" --method exact --width "$W" --height "$H" \
     --background 1,1,1 --spp "$SPP" -o "$tmp/$fig-bare.jpg" -q
   "$PYTHON" "$here/flesh_spheres.py" "$EX/$model.model" "$EX/$anim.anim" "$tmp/$fig-spheres.png"
-  "$CLAY" render "$EX/$model.model" --anim "$EX/$anim.anim" --frames 0 --method exact \
+  "$CLAY" render --fit surface "$EX/$model.model" --anim "$EX/$anim.anim" --frames 0 --method exact \
     --width "$W" --height "$H" --background 1,1,1 --spp "$SPP" -o "$tmp/$fig-flesh.jpg" -q
   oiiotool "$tmp/$fig-bare.jpg" "$tmp/$fig-spheres.png" --ch R,G,B "$tmp/$fig-flesh.jpg" \
     --mosaic 3x1 -o "$OUT/fig-$fig.png"

@@ -7,8 +7,8 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$PYTHON" "$here/script_text.py" "$EX/stickleg.model" "$tmp/script.png"
 render=(--method exact --width "$W" --height "$H" --background 1,1,1 --spp "$SPP" -q)
-"$CLAY" render "$EX/stickleg.model" "${render[@]}" -o "$tmp/bare.jpg"
-"$CLAY" render "$EX/stickleg.model" --anim "$EX/stickleg-jump.anim" --frames 0 \
+"$CLAY" render --fit surface "$EX/stickleg.model" "${render[@]}" -o "$tmp/bare.jpg"
+"$CLAY" render --fit surface "$EX/stickleg.model" --anim "$EX/stickleg-jump.anim" --frames 0 \
   "${render[@]}" -o "$tmp/flesh.jpg"
 oiiotool "$tmp/script.png" --ch R,G,B "$tmp/bare.jpg" "$tmp/flesh.jpg" --mosaic 3x1 \
   -o "$OUT/fig-4.12.png"

@@ -8,9 +8,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 sed '/^skin/d' "$EX/dino.model" >"$tmp/dino-bare.model"
 view=0.3,-0.3,-1
 anim=(--anim "$EX/dino-dance.anim" --frames 0)
-"$CLAY" render "$tmp/dino-bare.model" --method exact --width "$W" --height "$H" \
+"$CLAY" render --fit surface "$tmp/dino-bare.model" --method exact --width "$W" --height "$H" \
   --background 1,1,1 --spp "$SPP" --view "$view" -o "$tmp/a.jpg" -q
-"$CLAY" render "$EX/dino.model" "${anim[@]}" --method exact --width "$W" --height "$H" \
+"$CLAY" render --fit surface "$EX/dino.model" "${anim[@]}" --method exact --width "$W" --height "$H" \
   --background 1,1,1 --spp "$SPP" --view "$view" -o "$tmp/b.####.jpg" -q
 "$CLAY" slice "$tmp/dino-bare.model" --axis z --at 0 --size "$SIZE" --no-legend -q \
   -o "$tmp/c.png"

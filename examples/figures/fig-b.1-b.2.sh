@@ -8,7 +8,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 printf 'iso 0.5\nobject AB\n  component c\n    point (-0.55,0,0) POV 1 1\n    point (0.55,0,0) POV 1 1\nend\n' \
   > "$tmp/ab.model"
 "$PYTHON" "$here/elements.py" ab "$tmp/ab.model" "$tmp/ab.png"
-"$CLAY" render "$tmp/ab.model" --method exact --width "$W" --height "$H" --background 1,1,1 \
+"$CLAY" render --fit surface "$tmp/ab.model" --method exact --width "$W" --height "$H" --background 1,1,1 \
   --spp "$SPP" -o "$tmp/ab-3d.jpg" -q
 oiiotool "$tmp/ab.png" --ch R,G,B "$tmp/ab-3d.jpg" --mosaic 2x1 -o "$OUT/fig-b.1.png"
 echo "$OUT/fig-b.1.png"

@@ -20,7 +20,8 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
 # The 3D pictures are framed by `clay render`'s default camera, which covers the subject
-# over every frame rendered (pass --view to turn it, not --eye, which would fix it).
+# over every frame rendered (pass --view to turn it, not --eye, which would fix it), fitted
+# to the isosurface (--fit surface) rather than the areas of influence around it.
 
 # still NAME MODEL [SLICE OPTIONS...] [-- RENDER OPTIONS...]: the exact 3D picture of the
 # model beside its cross-section (`clay slice`), as OUT/NAME.png.
@@ -33,7 +34,7 @@ still() {
     slice+=("$1")
     shift
   done
-  "$CLAY" render "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
+  "$CLAY" render --fit surface "$model" --method exact --width "$W" --height "$H" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name-3d.jpg" -q "${render[@]+"${render[@]}"}"
   "$CLAY" slice "$model" --size "$SIZE" -o "$tmp/$name-slice.png" -q "${slice[@]}"
   oiiotool "$tmp/$name-3d.jpg" "$tmp/$name-slice.png" --ch R,G,B --mosaic 2x1 -o "$OUT/$name.png"
@@ -52,7 +53,7 @@ strip() {
   last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
   local input=(--anim "$anim")
   [[ "$anim" == *.jsonl ]] && input=(--motion "$anim")
-  "$CLAY" render "$model" "${input[@]}" --frames "$first-$last" --method exact \
+  "$CLAY" render --fit surface "$model" "${input[@]}" --frames "$first-$last" --method exact \
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
   local panels=()
