@@ -25,6 +25,7 @@
 //   clay_appendix_b_bench [--quick] [--mode blob|abc|both] [--tables static,animation]
 //                         [--repeat N] [--budget SECONDS] [--max-gb GB] [--frames N]
 //                         [--count N] [--radius R] [--moved M] [--no-naive]
+//   clay_appendix_b_bench --write-scene DIR [--count N] [--radius R] [--moved M] [--frames N]
 //
 // --budget (default 12 s) is a soft limit per configuration: repetitions stop when the next
 // one would exceed it, and in the animation a method is averaged over fewer frames (at least
@@ -33,10 +34,14 @@
 // hardly depends on which frame it is. --max-gb skips the sparse
 // methods of a configuration whose estimated sampler memory exceeds it. --count, --radius,
 // --moved run only the configurations with that value, and --no-naive skips the naive
-// method (both for profiling).
+// method (both for profiling). --write-scene writes the blob-mode animation of one
+// configuration (default 128 primitives, R = 25, 100 moved, 10 frames: Figs B.3 and B.5) as
+// DIR/scene.model and DIR/scene.motion.jsonl for clay render, and times nothing.
 //
 // Markdown tables on stdout, progress on stderr. docs/benchmarks/appendix-b.md records a
 // full run.
+#include "bench/appendix_b_options.h"
+#include "bench/appendix_b_scene.h"
 #include "bench/appendix_b_support.h"
 
 namespace {
@@ -157,19 +162,7 @@ struct AnimResult {
 AnimResult runAnimation(const Options& opt, Mode mode, int count, double radius, int moved) {
   AnimResult res;
   res.moved = moved;
-  const auto centres = randomCentres(count, kSceneSeed + std::uint64_t(count));
-  const auto positions = animate(centres, moved, opt.frames,
-                                 kMoveSeed + std::uint64_t(count) * 1000 + std::uint64_t(moved));
-  std::vector<Scene> frames;
-  frames.push_back(makeScene(positions[0], radius, mode));
-  for (size_t f = 1; f < positions.size(); ++f) {
-    Scene s = frames.back();
-    for (size_t i = 0; i < positions[f].size(); ++i) {
-      if (positions[f][i] != positions[f - 1][i]) movePrimitive(s, i, positions[f][i]);
-    }
-    s.validate();
-    frames.push_back(std::move(s));
-  }
+  const std::vector<Scene> frames = animationScenes(count, radius, moved, opt.frames, mode);
   // Two samplers live at once (plus a transient copy of the full one's sums).
   res.skipped = 3.0 * samplerBytes(frames[0]) / 1e9 > opt.maxGb;
   if (res.skipped) {
@@ -330,93 +323,23 @@ void printAnimation(const Options& opt, Mode mode, int count, double radius,
 
 // ---------------------------------------------------------------------------------------
 
-int usage(const char* argv0, int status) {
-  std::fprintf(status ? stderr : stdout,
-               "usage: %s [--quick] [--mode blob|abc|both] [--tables static,animation]\n"
-               "          [--repeat N] [--frames N] [--budget SECONDS] [--max-gb GB]\n"
-               "          [--count N] [--radius R] [--moved M]   (run only those)\n"
-               "          [--no-naive]   (sparse methods only, for profiling)\n",
-               argv0);
-  return status;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Options opt;
-  opt.command = "clay_appendix_b_bench";
-  for (int i = 1; i < argc; ++i) {
-    opt.command += " ";
-    opt.command += argv[i];
-  }
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto value = [&](std::string_view name) -> std::optional<std::string> {
-      if (a == name) {
-        if (i + 1 >= argc) return std::nullopt;
-        return std::string(argv[++i]);
-      }
-      return std::nullopt;
-    };
+  if (const std::optional<int> status = parseOptions(argc, argv, opt)) return *status;
+  if (!opt.writeScene.empty()) {
+    const int count = opt.onlyCount ? opt.onlyCount : 128;
+    const double radius = opt.onlyRadius != 0 ? opt.onlyRadius : 25.0;
+    if (count < 1 || !(radius > 0) || opt.onlyMoved < 0) return usage(argv[0], 2);
     try {
-      if (a == "--quick") {
-        opt.quick = true;
-      } else if (a == "--no-naive") {
-        opt.naive = false;
-      } else if (a == "--help" || a == "-h") {
-        return usage(argv[0], 0);
-      } else if (a == "--mode") {
-        const auto v = value("--mode");
-        if (!v) return usage(argv[0], 2);
-        opt.blob = *v == "blob" || *v == "both";
-        opt.abc = *v == "abc" || *v == "both";
-        if (!opt.blob && !opt.abc) return usage(argv[0], 2);
-      } else if (a == "--tables") {
-        const auto v = value("--tables");
-        if (!v) return usage(argv[0], 2);
-        opt.staticTables = v->find("static") != std::string::npos;
-        opt.animationTables = v->find("animation") != std::string::npos;
-        if (!opt.staticTables && !opt.animationTables) return usage(argv[0], 2);
-      } else if (a == "--repeat") {
-        const auto v = value("--repeat");
-        if (!v) return usage(argv[0], 2);
-        opt.repeat = std::stoi(*v);
-        if (opt.repeat < 1) return usage(argv[0], 2);
-      } else if (a == "--frames") {
-        const auto v = value("--frames");
-        if (!v) return usage(argv[0], 2);
-        opt.frames = std::stoi(*v);
-        if (opt.frames < 1) return usage(argv[0], 2);
-      } else if (a == "--budget") {
-        const auto v = value("--budget");
-        if (!v) return usage(argv[0], 2);
-        opt.budget = std::stod(*v);
-      } else if (a == "--count") {
-        const auto v = value("--count");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyCount = std::stoi(*v);
-      } else if (a == "--radius") {
-        const auto v = value("--radius");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyRadius = std::stod(*v);
-      } else if (a == "--moved") {
-        const auto v = value("--moved");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyMoved = std::stoi(*v);
-      } else if (a == "--max-gb") {
-        const auto v = value("--max-gb");
-        if (!v) return usage(argv[0], 2);
-        opt.maxGb = std::stod(*v);
-      } else {
-        std::fprintf(stderr, "clay_appendix_b_bench: unknown option %s\n", argv[i]);
-        return usage(argv[0], 2);
-      }
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "clay_appendix_b_bench: bad value for %s\n", argv[i]);
-      return 2;
+      writeScene(opt.writeScene, count, radius, opt.onlyMoved ? opt.onlyMoved : 100, opt.frames);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "clay_appendix_b_bench: %s\n", e.what());
+      return 1;
     }
+    return 0;
   }
-
   openvdb::initialize();
 
   std::vector<int> staticCounts{32, 128};

@@ -183,6 +183,27 @@ std::vector<std::vector<Vec3>> animate(const std::vector<Vec3>& centres, int mov
   return out;
 }
 
+/// The scenes of one animation configuration, frames 0..frames: the scene of `count`
+/// primitives of radius `radius` (world units) drawn with the static experiment's seed, then
+/// `moved` of them moved a frame (animate's move seed for count and moved). Frame 0 is also
+/// the static experiment's scene of that count.
+std::vector<Scene> animationScenes(int count, double radius, int moved, int frames, Mode mode) {
+  const auto centres = randomCentres(count, kSceneSeed + std::uint64_t(count));
+  const auto positions = animate(centres, moved, frames,
+                                 kMoveSeed + std::uint64_t(count) * 1000 + std::uint64_t(moved));
+  std::vector<Scene> out;
+  out.push_back(makeScene(positions[0], radius, mode));
+  for (size_t f = 1; f < positions.size(); ++f) {
+    Scene s = out.back();
+    for (size_t i = 0; i < positions[f].size(); ++i) {
+      if (positions[f][i] != positions[f - 1][i]) movePrimitive(s, i, positions[f][i]);
+    }
+    s.validate();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------
 // The naive method
 
@@ -335,6 +356,7 @@ struct Options {
   int onlyCount = 0;
   double onlyRadius = 0.0;
   int onlyMoved = 0;
+  std::string writeScene;  // --write-scene DIR: write that configuration out, time nothing
   std::string command;
 };
 
