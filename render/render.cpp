@@ -32,6 +32,21 @@ class Shader {
     shadowOffset_ = 1e-4 * sceneExtent(box);
   }
 
+  // The colour at barycentric weights w of triangle tri, whose corner `nearest` is nearest.
+  // A triangle whose corners have different winners straddles a contact (or a seam between
+  // blendable components, whose corners' colours are already nearly equal): interpolating
+  // would mix two objects' colours, so it takes its nearest corner's, as the exact method
+  // changes colour crisply at the contact surface.
+  Vec3 surfaceColour(const std::array<std::uint32_t, 3>& tri, const double w[3],
+                     int nearest) const {
+    if (mesh_.colours.empty()) return Vec3::Constant(kDefaultGrey);
+    const auto& c = mesh_.components;
+    const bool seam = !c.empty() && (c[tri[0]] != c[tri[1]] || c[tri[1]] != c[tri[2]]);
+    if (seam) return mesh_.colours[tri[size_t(nearest)]];
+    return w[0] * mesh_.colours[tri[0]] + w[1] * mesh_.colours[tri[1]] +
+           w[2] * mesh_.colours[tri[2]];
+  }
+
   // Shading of a hit of `ray`; counts the shadow rays it casts.
   Shaded shade(const Ray& ray, const Hit& hit, std::uint64_t& shadowRays) const {
     const auto& tri = mesh_.triangles[hit.primId];
@@ -50,11 +65,12 @@ class Shader {
                      w[2] * mesh_.normals[tri[2]];
       if (s.squaredNorm() > 0) n = side * s.normalized();
     }
-    Vec3 base = Vec3::Constant(kDefaultGrey);
-    if (!mesh_.colours.empty()) {
-      base = w[0] * mesh_.colours[tri[0]] + w[1] * mesh_.colours[tri[1]] +
-             w[2] * mesh_.colours[tri[2]];
+    // The corner nearest the hit (largest barycentric weight).
+    int nearest = 0;
+    for (int k = 1; k < 3; ++k) {
+      if (w[k] > w[nearest]) nearest = k;
     }
+    const Vec3 base = surfaceColour(tri, w, nearest);
 
     const Vec3 colour = lightPoint(options_, lightDirs_, n, view, base, [&](const Vec3& l) {
       if (floorBlocks(options_, l)) return true;
@@ -65,14 +81,8 @@ class Shader {
       return scene_.occluded(shadow, std::numeric_limits<double>::infinity());
     });
 
-    std::int32_t component = -1;
-    if (!mesh_.components.empty()) {
-      int best = 0;
-      for (int k = 1; k < 3; ++k) {
-        if (w[k] > w[best]) best = k;
-      }
-      component = mesh_.components[tri[best]];
-    }
+    const std::int32_t component =
+        mesh_.components.empty() ? -1 : mesh_.components[tri[size_t(nearest)]];
     return {colour, n, component};
   }
 

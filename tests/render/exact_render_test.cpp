@@ -231,10 +231,31 @@ TEST(ExactSurface, CollisionHitsLieOnTheSurfaceAndSplitAtTheContactPlane) {
   }
 }
 
+// Pixels of a render of red (1, 0, 0) and blue (0, 0, 1) objects, by colour. Lights are
+// white, so a pixel's green is its specular part alone; a mixed colour shows both red and
+// blue above it. The fill light is not pure white, so a red surface's specular has a little
+// more blue than green (b - g about a tenth of g): each channel's excess is judged against
+// the other.
+struct RedBlueCount {
+  int red = 0, blue = 0, mixed = 0;
+};
+
+RedBlueCount countRedBlue(const RenderedImage& image) {
+  RedBlueCount n;
+  for (int i = 0; i < image.width * image.height; ++i) {
+    const float* p = image.rgba.data() + 4 * i;
+    if (p[3] == 0) continue;
+    const float r = p[0] - p[1], b = p[2] - p[1];
+    n.red += r > 1e-3f && b < 0.05f * r;
+    n.blue += b > 1e-3f && r < 0.05f * b;
+    n.mixed += std::min(r, b) > 1e-4f && std::min(r, b) >= 0.05f * std::max(r, b);
+  }
+  return n;
+}
+
 // Colours blend only within the winner's blending group (issue 17): across the contact of
-// two unblendable objects, red (1, 0, 0) and blue (0, 0, 1), no pixel mixes the two. Lights
-// are white, so a pixel's green is its specular part alone; a mixed colour would show both
-// red and blue above it. Right at the contact plane each side is its own object's colour.
+// two unblendable objects, red and blue, no pixel mixes the two. Right at the contact plane
+// each side is its own object's colour.
 TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
   const Scene scene = test::loadExample("collision-two.model");
   const ExactSurface surface(scene);
@@ -246,21 +267,28 @@ TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
   RenderOptions options;
   options.camera = framing(scene.influenceBounds(), 320, 240, 40);
   options.shadows = false;
-  const RenderedImage image = renderExact(surface, options);
-  int red = 0, blue = 0, mixed = 0;
-  for (int i = 0; i < image.width * image.height; ++i) {
-    const float* p = image.rgba.data() + 4 * i;
-    if (p[3] == 0) continue;
-    const float r = p[0] - p[1], b = p[2] - p[1];
-    // The fill light is not pure white, so a red surface's specular has a little more blue
-    // than green (b - g about a tenth of g): judge each channel's excess against the other.
-    red += r > 1e-3f && b < 0.05f * r;
-    blue += b > 1e-3f && r < 0.05f * b;
-    mixed += std::min(r, b) > 1e-4f && std::min(r, b) >= 0.05f * std::max(r, b);
-  }
-  EXPECT_GT(red, 1000);
-  EXPECT_GT(blue, 1000);
-  EXPECT_EQ(mixed, 0);
+  const RedBlueCount n = countRedBlue(renderExact(surface, options));
+  EXPECT_GT(n.red, 1000);
+  EXPECT_GT(n.blue, 1000);
+  EXPECT_EQ(n.mixed, 0);
+}
+
+// The mesh method too: the triangles that straddle the contact seam (their corners won by
+// different components) take their nearest corner's colour instead of mixing the two.
+TEST(MeshRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
+  const Scene scene = test::loadExample("collision-two.model");
+  const SceneField field(scene);
+  vdb::FrameSampler sampler{vdb::SamplerOptions(0.1)};
+  sampler.sampleFull(scene);
+  TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().field, scene.iso, 0.0);
+  vdb::addFieldAttributes(mesh, field, scene);
+  RenderOptions options;
+  options.camera = framing(scene.influenceBounds(), 320, 240, 40);
+  options.shadows = false;
+  const RedBlueCount n = countRedBlue(renderMesh(mesh, options));
+  EXPECT_GT(n.red, 1000);
+  EXPECT_GT(n.blue, 1000);
+  EXPECT_EQ(n.mixed, 0);
 }
 
 // Hit/miss agreement of the exact method with the mesh method at a fine voxel.

@@ -200,6 +200,46 @@ TEST(RenderMesh, LambertAndColourAtTheCentre) {
   EXPECT_NEAR(im.rgba[4 * c + 0], 0.2 + 0.3, 2e-3);
 }
 
+// A square facing the camera, split along its diagonal (0, 2): corners 0 and 3 on the left
+// red, 1 and 2 on the right blue, with the given winning components.
+TriangleMesh twoColourSquare(std::int32_t left, std::int32_t right) {
+  TriangleMesh mesh;
+  mesh.points = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.normals.assign(4, Vec3(0, 0, 1));
+  mesh.colours = {{1, 0, 0}, {0, 0, 1}, {0, 0, 1}, {1, 0, 0}};
+  mesh.components = {left, right, right, left};
+  return mesh;
+}
+
+// Across a change of winner (a contact) a triangle takes its nearest corner's colour, so no
+// pixel mixes red and blue; within one winner (blendable colours) colours interpolate.
+TEST(RenderMesh, ColoursChangeCrisplyWhereTheCornersHaveDifferentWinners) {
+  RenderOptions o = sphereView(101, 40);
+  o.lights = {{Vec3(0, 0, 1), Vec3(1, 1, 1)}};
+  o.ambient = Vec3::Zero();
+  o.specular = 0;
+  o.shadows = false;
+  int red = 0, blue = 0, mixed = 0;
+  const RenderedImage crisp = renderMesh(twoColourSquare(0, 1), o);
+  for (int i = 0; i < crisp.width * crisp.height; ++i) {
+    const float* p = crisp.rgba.data() + 4 * i;
+    if (p[3] == 0) continue;
+    red += p[0] > 0.5f && p[2] == 0;
+    blue += p[2] > 0.5f && p[0] == 0;
+    mixed += p[0] > 0 && p[2] > 0;
+  }
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 1000);
+  EXPECT_EQ(mixed, 0);
+  // The centre pixel is (0, 0) of the square, weights about a half on corners 0 and 2 of
+  // either triangle: interpolated it is half red, half blue.
+  const RenderedImage blended = renderMesh(twoColourSquare(0, 0), o);
+  const std::size_t c = at(blended, 50, 50);
+  EXPECT_NEAR(blended.rgba[4 * c + 0], 0.5, 0.05);
+  EXPECT_NEAR(blended.rgba[4 * c + 2], 0.5, 0.05);
+}
+
 TEST(RenderMesh, SmallSphereShadowsTheBigOne) {
   TriangleMesh mesh = icosphere(Vec3::Zero(), 1, 4, 0);
   append(mesh, icosphere(Vec3(0, 2.2, 0), 0.4, 3, 1));
