@@ -16,6 +16,8 @@ DANCER = os.path.join(EXAMPLES, "dancer.model")
 HAIR = os.path.join(EXAMPLES, "dancer-jump-hair.anim")
 SELF_COLLISION = os.path.join(EXAMPLES, "self-collision.model")
 HAND_PULL = os.path.join(EXAMPLES, "dancer-hand-pull.anim")
+JUMP = os.path.join(EXAMPLES, "dancer-jump.anim")
+JUMP_SECOND = os.path.join(EXAMPLES, "dancer-jump-second.anim")
 
 
 def centres(frame, component):
@@ -191,6 +193,42 @@ class MaximumCoherenceDistance(Motion):
         low = min(float(line.split()[3]) for line in r.stdout.splitlines()
                   if not line.startswith("#"))
         self.assertAlmostEqual(low, 0.5, delta=1e-3)
+
+
+class JumpLanding(Motion):
+    """4.8.3, Fig 4.11 (decision 74): "landing in the second dance position (feet outwards,
+    legs apart, knees bent, body resting along its axis) with arms open and chest facing
+    the ceiling". The Dancer's left is -x, her front -z."""
+
+    def landing(self, anim):
+        last = self.animate(DANCER, anim)[-1]
+        return lambda component: centres(last, "Dancer/" + component)
+
+    def test_the_reading_of_the_text_lands_in_second(self):
+        at = self.landing(JUMP_SECOND)
+        shoulders = at("r_upper_arm")[0][0] - at("l_upper_arm")[0][0]
+        self.assertGreater(at("r_hand")[-1][0] - at("l_hand")[-1][0], shoulders + 20)  # open
+        hips = at("r_thigh")[0][0] - at("l_thigh")[0][0]
+        self.assertGreater(at("r_lower_leg")[0][0] - at("l_lower_leg")[0][0], hips + 4)  # apart
+        for side, out in (("l", -1), ("r", 1)):
+            thigh, shin, foot = at(side + "_thigh"), at(side + "_lower_leg"), at(side + "_foot")
+            with self.subTest(leg=side):
+                bend = math.degrees(math.acos(
+                    sum((t1 - t0) * (s1 - s0) for t0, t1, s0, s1 in
+                        zip(thigh[0], thigh[-1], shin[0], shin[-1]))
+                    / math.dist(thigh[0], thigh[-1]) / math.dist(shin[0], shin[-1])))
+                self.assertGreater(bend, 20)  # knees bent
+                self.assertGreater(out * (foot[-1][0] - foot[0][0]), 1)  # toes outwards
+        # the chest to the ceiling: the head leans back (+z) over the hips
+        self.assertGreater(at("head")[-1][2] - at("pelvis")[0][2], 3)
+
+    def test_the_transcription_crosses_arms_and_legs(self):
+        # What the figure's first row shows and its note says: both hands end on her right,
+        # and each foot on the other's side.
+        at = self.landing(JUMP)
+        self.assertGreater(at("l_hand")[-1][0], 0)
+        self.assertGreater(at("l_foot")[-1][0], 0)
+        self.assertLess(at("r_foot")[-1][0], 0)
 
 
 if __name__ == "__main__":

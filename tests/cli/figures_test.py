@@ -92,6 +92,7 @@ FIGURES = {
     "fig-4.10-2": (HALF, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.10-3": (HALF, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
+    "fig-4.11-second": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),  # the text's landing
     "fig-4.02-top": (FULL, ("creating flesh primitives",)),
     "fig-4.03-top": (FULL, ("creating strand primitives",)),
     "fig-4.12": (FULL, ("script", "components", "with flesh")),
@@ -155,6 +156,7 @@ VARIANTS = [
     ("fig-3.31-3", "fig-3.31-network"),  # the same frames, rendered and as a network
     ("fig-4.02", "fig-4.03"),
     ("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"),
+    ("fig-4.11", "fig-4.11-second"),
     ("fig-4.14a", "fig-4.14b"),
     ("fig-4.18a", "fig-4.18b"),
     ("fig-4.19a", "fig-4.19b", "fig-4.19c", "fig-4.19d"),
@@ -165,7 +167,10 @@ VARIANTS = [
 # Frames that variants share on purpose, beyond the first: Fig 4.10's variations differ
 # only from their second motion element on (frame 2); under one camera, frames 0-1 of the
 # common first element are one picture in all three.
-SHARED_FRAMES = {("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"): set(frames(0, 1))}
+# Fig 4.11's two landings share the transcription's crouch, jump and fall (frames 0-4):
+# only the landing (5-7) must differ.
+SHARED_FRAMES = {("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"): set(frames(0, 1)),
+                 ("fig-4.11", "fig-4.11-second"): set(frames(1, 2, 3, 4))}
 
 # A panel shows something: more than this fraction of it is not its dominant (background)
 # colour, in more than this many colours. The emptiest panels at 240x180 cover about 9 %
