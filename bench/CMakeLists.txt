@@ -13,7 +13,7 @@ endif()
 # incremental update (docs/benchmarks/appendix-b.md). A plain program, std::chrono timing.
 add_executable(clay_appendix_b_bench appendix_b_bench.cpp)
 target_link_libraries(clay_appendix_b_bench PRIVATE clay_vdb clay_anim clay_io clay_core TBB::tbb
-  clay_warnings)
+  CLI11::CLI11 clay_warnings)
 
 # A smoke test, not a timing: tiny sizes, and the incremental grids are checked bit for bit.
 if(CLAY_BUILD_TESTS)

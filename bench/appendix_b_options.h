@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
-#include <string_view>
+
+#include <CLI/CLI.hpp>
 
 #include "bench/appendix_b_support.h"
 
@@ -23,86 +25,44 @@ int usage(const char* argv0, int status) {
   return status;
 }
 
-/// Fills `opt` from the command line. Returns the exit status when the program should stop
-/// here (--help: 0, a usage error: 2), else nullopt.
+/// Fills `opt` from the command line (CLI11). Returns the exit status when the program
+/// should stop here (--help: 0, a usage error: 2), else nullopt.
 std::optional<int> parseOptions(int argc, char** argv, Options& opt) {
   opt.command = "clay_appendix_b_bench";
   for (int i = 1; i < argc; ++i) {
     opt.command += " ";
     opt.command += argv[i];
   }
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto value = [&](std::string_view name) -> std::optional<std::string> {
-      if (a == name) {
-        if (i + 1 >= argc) return std::nullopt;
-        return std::string(argv[++i]);
-      }
-      return std::nullopt;
-    };
-    try {
-      if (a == "--quick") {
-        opt.quick = true;
-      } else if (a == "--no-naive") {
-        opt.naive = false;
-      } else if (a == "--help" || a == "-h") {
-        return usage(argv[0], 0);
-      } else if (a == "--mode") {
-        const auto v = value("--mode");
-        if (!v) return usage(argv[0], 2);
-        opt.blob = *v == "blob" || *v == "both";
-        opt.abc = *v == "abc" || *v == "both";
-        if (!opt.blob && !opt.abc) return usage(argv[0], 2);
-      } else if (a == "--tables") {
-        const auto v = value("--tables");
-        if (!v) return usage(argv[0], 2);
-        opt.staticTables = v->find("static") != std::string::npos;
-        opt.animationTables = v->find("animation") != std::string::npos;
-        if (!opt.staticTables && !opt.animationTables) return usage(argv[0], 2);
-      } else if (a == "--repeat") {
-        const auto v = value("--repeat");
-        if (!v) return usage(argv[0], 2);
-        opt.repeat = std::stoi(*v);
-        if (opt.repeat < 1) return usage(argv[0], 2);
-      } else if (a == "--frames") {
-        const auto v = value("--frames");
-        if (!v) return usage(argv[0], 2);
-        opt.frames = std::stoi(*v);
-        if (opt.frames < 1) return usage(argv[0], 2);
-      } else if (a == "--budget") {
-        const auto v = value("--budget");
-        if (!v) return usage(argv[0], 2);
-        opt.budget = std::stod(*v);
-      } else if (a == "--count") {
-        const auto v = value("--count");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyCount = std::stoi(*v);
-      } else if (a == "--radius") {
-        const auto v = value("--radius");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyRadius = std::stod(*v);
-      } else if (a == "--moved") {
-        const auto v = value("--moved");
-        if (!v) return usage(argv[0], 2);
-        opt.onlyMoved = std::stoi(*v);
-      } else if (a == "--write-scene") {
-        const auto v = value("--write-scene");
-        if (!v) return usage(argv[0], 2);
-        opt.writeScene = *v;
-      } else if (a == "--max-gb") {
-        const auto v = value("--max-gb");
-        if (!v) return usage(argv[0], 2);
-        opt.maxGb = std::stod(*v);
-      } else {
-        std::fprintf(stderr, "clay_appendix_b_bench: unknown option %s\n", argv[i]);
-        return usage(argv[0], 2);
-      }
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "clay_appendix_b_bench: bad value for %s\n", argv[i]);
-      return 2;
-    }
+  CLI::App app;
+  app.set_help_flag();  // usage() is the help, printed below
+  bool help = false, noNaive = false;
+  std::string mode = "both", tables = "static,animation";
+  app.add_flag("-h,--help", help);
+  app.add_flag("--quick", opt.quick);
+  app.add_flag("--no-naive", noNaive);
+  app.add_option("--mode", mode)->check(CLI::IsMember({"blob", "abc", "both"}));
+  app.add_option("--tables", tables);
+  app.add_option("--repeat", opt.repeat)->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  app.add_option("--frames", opt.frames)->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  app.add_option("--budget", opt.budget);
+  app.add_option("--count", opt.onlyCount);
+  app.add_option("--radius", opt.onlyRadius);
+  app.add_option("--moved", opt.onlyMoved);
+  app.add_option("--write-scene", opt.writeScene);
+  app.add_option("--max-gb", opt.maxGb);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "clay_appendix_b_bench: %s\n", e.what());
+    return usage(argv[0], 2);
   }
-
+  if (help) return usage(argv[0], 0);
+  opt.naive = !noNaive;
+  opt.blob = mode != "abc";
+  opt.abc = mode != "blob";
+  opt.staticTables = tables.find("static") != std::string::npos;
+  opt.animationTables = tables.find("animation") != std::string::npos;
+  if (!opt.staticTables && !opt.animationTables) return usage(argv[0], 2);
   return std::nullopt;
 }
 
