@@ -231,26 +231,31 @@ TEST(ExactSurface, CollisionHitsLieOnTheSurfaceAndSplitAtTheContactPlane) {
   }
 }
 
-// Pixels of a render of red (1, 0, 0) and blue (0, 0, 1) objects, by colour. Lights are
-// white, so a pixel's green is its specular part alone; a mixed colour shows both red and
-// blue above it. The fill light is not pure white, so a red surface's specular has a little
-// more blue than green (b - g about a tenth of g): each channel's excess is judged against
-// the other.
-struct RedBlueCount {
+// A render of Fig 3.11's red (1, 0, 0) and blue (0, 0, 1) balls in contact: both colours
+// cover much of the picture and no pixel mixes them. Lights are white, so a pixel's green
+// is its specular part alone; a mixed colour shows both red and blue above it. The fill
+// light is not pure white, so a red surface's specular has a little more blue than green
+// (b - g about a tenth of g): each channel's excess is judged against the other.
+void expectRedAndBlueNeverMix(const RenderedImage& image) {
   int red = 0, blue = 0, mixed = 0;
-};
-
-RedBlueCount countRedBlue(const RenderedImage& image) {
-  RedBlueCount n;
   for (int i = 0; i < image.width * image.height; ++i) {
     const float* p = image.rgba.data() + 4 * i;
     if (p[3] == 0) continue;
     const float r = p[0] - p[1], b = p[2] - p[1];
-    n.red += r > 1e-3f && b < 0.05f * r;
-    n.blue += b > 1e-3f && r < 0.05f * b;
-    n.mixed += std::min(r, b) > 1e-4f && std::min(r, b) >= 0.05f * std::max(r, b);
+    red += r > 1e-3f && b < 0.05f * r;
+    blue += b > 1e-3f && r < 0.05f * b;
+    mixed += std::min(r, b) > 1e-4f && std::min(r, b) >= 0.05f * std::max(r, b);
   }
-  return n;
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 1000);
+  EXPECT_EQ(mixed, 0);
+}
+
+RenderOptions contactView(const Scene& scene) {
+  RenderOptions options;
+  options.camera = framing(scene.influenceBounds(), 320, 240, 40);
+  options.shadows = false;
+  return options;
 }
 
 // Colours blend only within the winner's blending group (issue 17): across the contact of
@@ -264,13 +269,7 @@ TEST(ExactRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
     ASSERT_TRUE(hit.hit);
     EXPECT_EQ(hit.colour, x < 0 ? Vec3(1, 0, 0) : Vec3(0, 0, 1)) << x;
   }
-  RenderOptions options;
-  options.camera = framing(scene.influenceBounds(), 320, 240, 40);
-  options.shadows = false;
-  const RedBlueCount n = countRedBlue(renderExact(surface, options));
-  EXPECT_GT(n.red, 1000);
-  EXPECT_GT(n.blue, 1000);
-  EXPECT_EQ(n.mixed, 0);
+  expectRedAndBlueNeverMix(renderExact(surface, contactView(scene)));
 }
 
 // The mesh method too: the triangles that straddle the contact seam (their corners won by
@@ -282,13 +281,7 @@ TEST(MeshRender, NoPixelMixesTheColoursOfTwoCollidingObjects) {
   sampler.sampleFull(scene);
   TriangleMesh mesh = vdb::meshFromDensity(*sampler.frame().field, scene.iso, 0.0);
   vdb::addFieldAttributes(mesh, field, scene);
-  RenderOptions options;
-  options.camera = framing(scene.influenceBounds(), 320, 240, 40);
-  options.shadows = false;
-  const RedBlueCount n = countRedBlue(renderMesh(mesh, options));
-  EXPECT_GT(n.red, 1000);
-  EXPECT_GT(n.blue, 1000);
-  EXPECT_EQ(n.mixed, 0);
+  expectRedAndBlueNeverMix(renderMesh(mesh, contactView(scene)));
 }
 
 // Hit/miss agreement of the exact method with the mesh method at a fine voxel.
