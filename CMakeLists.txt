@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.18)
 # C as well as CXX: VTK's VTK::mpi target needs MPI::MPI_C.
 project(Clay VERSION 0.1.0 LANGUAGES C CXX)
@@ -36,7 +37,8 @@ if(CLAY_WERROR)
   target_compile_options(clay_warnings INTERFACE -Werror)
 endif()
 
-# --- The design's dependencies, found once here (see ../shared/BUILD-NOTES.md). ---
+# --- The design's dependencies, found once here (Debian packages: scripts/install-deps.sh;
+# the pitfalls met: docs/building.md). ---
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(Threads REQUIRED)
 # TBB before OpenVDB, or VTK's own TBB lookup later fails on duplicate targets.
@@ -62,9 +64,11 @@ target_link_libraries(clay_tetgen INTERFACE ${TET_LIB})
 add_subdirectory(core)
 add_subdirectory(anim)
 add_subdirectory(io)
+add_subdirectory(frames)
 add_subdirectory(vdb)
 add_subdirectory(render)
 add_subdirectory(tet)
+add_subdirectory(pipeline)
 add_subdirectory(viewer)
 add_subdirectory(cli)
 if(CLAY_BUILD_PYTHON OR SKBUILD)

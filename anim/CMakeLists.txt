@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # anim/: the animation of thesis chapter 4 (dance notation, coherence, flesh, knobs, motion
 # caches). Depends on the model (core/) only.
 add_library(clay_anim STATIC

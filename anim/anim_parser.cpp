@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation parser's statement loop, value readers, motion elements and the flesh and
 // connection statements; names are resolved in anim_parser_names.cpp and the parameter
 // statements read in anim_parser_parameters.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation language (thesis 4.8, Fig 4.11, with Clay's parameter statements): motion
 // elements of dance-notation movements, primitive-level moves and the parameters of
 // coherence, flesh and knobs. The grammar is in docs/animation-language.md.

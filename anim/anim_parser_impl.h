@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Private to the animation parser (core/anim_parser*.cpp): the parser class shared by its
 // translation units. anim_parser.cpp has the statement loop, the value readers, the motion
 // elements, connect, coat and strand; anim_parser_names.cpp the name resolution and its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Name resolution for the animation parser: objects, components and their joint instances,
 // primitive indices, with the nearest known name suggested for a misspelt one.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parameter statements of the animation language (docs/animation-language.md):
 // coherence, physical flesh and knobs. The last setting of each wins.
 #include <fmt/format.h>

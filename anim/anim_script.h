@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An animation script (thesis 4.8, with Clay's extensions; docs/animation-language.md):
 // motion elements of dance-notation movements and primitive-level moves, plus the
 // parameters of coherence (3.4), flesh (4.5, 4.9) and the knobs (4.10). Names are already

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/animation.h"
 
 #include <fmt/format.h>
@@ -82,7 +83,7 @@ void checkFleshBudget(const Scene& rest, const std::vector<CoatDef>& coats,
   }
   for (const StrandDef& s : strands) most += s.count;
   if (most > kMaxFleshPrimitives) {
-    throw LimitError(fmt::format(
+    throw RefusedError(fmt::format(
         "the flesh would have up to {} primitives (coats sample {} points per primitive at "
         "the steps given), over the limit of {}; use larger coat steps",
         most, coats.empty() ? 0 : coatSampleCount(coats.front().dPhi, coats.front().dPsi),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation engine: a FrameSource that animates a model by an animation script. Each
 // frame, in this order:
 //   1. the dance-notation pose of the frame (4.8, anim/dance.h) places the components by

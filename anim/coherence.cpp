@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/coherence.h"
 
 #include <fmt/format.h>
@@ -78,14 +79,6 @@ std::vector<Vec3> referencePoints(const std::vector<Primitive>& prims) {
   out.reserve(prims.size());
   for (const auto& p : prims) out.push_back(p.referencePoint());
   return out;
-}
-
-void moveToReferencePoints(std::vector<Primitive>& prims, const std::vector<Vec3>& positions) {
-  for (std::size_t i = 0; i < prims.size(); ++i) {
-    const Vec3 shift = positions[i] - prims[i].referencePoint();
-    prims[i].center += shift;
-    prims[i].end += shift;
-  }
 }
 
 std::vector<double> isoRadii(const std::vector<Primitive>& prims, double iso) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The coherence network of thesis 3.4: distance constraints (connections) between the
 // primitives of a scene, within components (3.4.3) and between adjacent components
 // (3.4.4), and the propagation of one primitive's motion through them (push-pull of
@@ -22,10 +23,6 @@ namespace clay::anim {
 /// order. A segment follows its reference point by translation, so its length and direction
 /// never change under coherence.
 std::vector<Vec3> referencePoints(const std::vector<Primitive>& prims);
-
-/// Translates every primitive so that its reference point becomes positions[i] (world
-/// units). Precondition: positions.size() == prims.size().
-void moveToReferencePoints(std::vector<Primitive>& prims, const std::vector<Vec3>& positions);
 
 /// r_iso = f^-1(iso) of every primitive (A.2.2), 0 for one that never reaches iso alone
 /// (s < iso): such a primitive only keeps its generator above the floor.

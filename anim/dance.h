@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Eshkol-Wachmann dance notation of thesis 4.8: elementary movements (4.8.1) as
 // matrices, motion elements applied by fractions (4.8.2, READING-NOTES 11), location change
 // (4.8.3) and the forward kinematics that poses a scene.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Derived flesh components (docs/motion-cache.md): a coat or strand of flesh is its own
 // component named `<model component>/<suffix>`, with the parent's object and colour, that
 // blends with its parent, with everything the parent blends with in the model and with the

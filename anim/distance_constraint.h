@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Distance constraints between two primitives (thesis 3.4.2): the maximum coherence
 // distance d_max, firmness and the push-pull action. Shared by the coherence network
 // (anim/coherence.h) and the flesh layer (anim/flesh_motion.h). Distances are world units.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generation of the flesh layer (thesis 4.4, 4.5): coats of flesh sampled around a
 // component's primitives and migrated onto its isosurface, and strands of flesh grown from
 // an attachment point. Each flesh primitive remembers its parent and the distance range

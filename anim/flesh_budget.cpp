@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/flesh_budget.h"
 
 #include <fmt/format.h>
@@ -15,7 +16,7 @@ void checkFleshWork(const FleshSimulator& flesh, int substeps, int settleFrames)
   const std::uint64_t frame = pairs * steps;
   const std::size_t n = flesh.primitives().size();
   if (frame > kMaxFleshPairsPerFrame) {
-    throw LimitError(fmt::format(
+    throw RefusedError(fmt::format(
         "the physical flesh ({} primitives, over {} pairs within the Lennard-Jones cut-off) "
         "would evaluate over {} pair forces a frame ({} substeps), over the limit of {} (a few "
         "seconds); "
@@ -23,7 +24,7 @@ void checkFleshWork(const FleshSimulator& flesh, int substeps, int settleFrames)
         n, pairs, frame, substeps, kMaxFleshPairsPerFrame));
   }
   if (frame * static_cast<std::uint64_t>(settleFrames) > kMaxSettlePairs) {
-    throw LimitError(fmt::format(
+    throw RefusedError(fmt::format(
         "settling the flesh for {} frames would evaluate {} pair forces, over the limit of {} "
         "(about a minute); settle for at most {} frames",
         settleFrames, frame * static_cast<std::uint64_t>(settleFrames), kMaxSettlePairs,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/flesh_motion.h"
 
 #include <algorithm>
@@ -287,13 +288,6 @@ void FleshSimulator::step(const std::vector<Primitive>& componentsBefore,
     applyFloor(d);
     ++steps_;
   }
-}
-
-std::vector<Primitive> FleshSimulator::worldPrimitives() const {
-  std::vector<Primitive> out;
-  out.reserve(flesh_.primitives.size());
-  for (const FleshPrimitive& f : flesh_.primitives) out.push_back(f.primitive);
-  return out;
 }
 
 double FleshSimulator::kineticEnergy() const {

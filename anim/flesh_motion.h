@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Motion of the flesh layer (thesis 4.9): each flesh primitive follows its parent through
 // the distance constraint of its connection (the geometric restriction, 4.9.1), optionally
 // combined with gravity, Lennard-Jones interaction between flesh primitives and damping
@@ -54,8 +55,6 @@ class FleshSimulator {
 
   /// The flesh primitives now (world), in the layer's order; velocity is current.
   const std::vector<FleshPrimitive>& primitives() const { return flesh_.primitives; }
-  /// The world primitives alone, in the layer's order.
-  std::vector<Primitive> worldPrimitives() const;
   const FleshLayer& layer() const { return flesh_; }
   /// Sum of 1/2 m |v|^2 (0 under geometric motion, which carries no velocity).
   double kineticEnergy() const;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The seam between animation and baking: a source of "the scene at frame t". A static
 // model, a motion cache (anim/motion_cache.h) and the animation engine (anim/animation.h)
 // all look the same to the sampler, which finds out itself what changed between two frames.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/json_lines.h"
 
 #include <fmt/format.h>

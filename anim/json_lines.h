@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checked reading of JSON Lines files (one JSON value per line) with file:line:column
 // diagnostics. LineReader splits a file into lines; LineCheck and Fields check the JSON of
 // one line and throw ScriptError at the column where the offending key or element is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/knobs.h"
 
 #include <algorithm>
@@ -78,14 +79,6 @@ std::optional<Knob> knobFromName(std::string_view name) {
     if (kKnobNames[i] == name) return static_cast<Knob>(i);
   }
   return std::nullopt;
-}
-
-std::string_view knobName(Knob knob) {
-  return kKnobNames[static_cast<size_t>(knob)];
-}
-
-std::vector<std::string> knobNames() {
-  return {kKnobNames.begin(), kKnobNames.end()};
 }
 
 }  // namespace clay::anim

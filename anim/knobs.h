@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // "Knob" control of thesis 4.10: an abstract quality k in [-1, 1] (0 = the animator's
 // "normal" parameters) mapped onto the low-level parameters of coherence and flesh.
 //
@@ -51,11 +52,5 @@ AnimParameters applyKnobs(const AnimParameters& p);
 
 /// The knob named `name` (squash_stretch, follow_through, exaggeration), or nullopt.
 std::optional<Knob> knobFromName(std::string_view name);
-
-/// The script name of `knob`.
-std::string_view knobName(Knob knob);
-
-/// Every knob name, in Knob order (for suggestions).
-std::vector<std::string> knobNames();
 
 }  // namespace clay::anim

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A motion cache: the world-space primitives of every frame of an animation, written by an
 // animation tool as JSON Lines, read back as a FrameSource for baking (docs/motion-cache.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing motion caches (docs/motion-cache.md), the format MotionCache reads: a header line
 // then one line per frame with every world primitive. Numbers are written with the shortest
 // text that reads back to the same double, so a cache reproduces its frames bit for bit.

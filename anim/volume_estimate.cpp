@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/volume_estimate.h"
 
 #include <tbb/blocked_range.h>
@@ -370,27 +371,6 @@ VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand
     e.points += r.points;
   }
   return e;
-}
-
-std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
-                                const std::vector<double>& scale) {
-  CLAY_CHECK(scale.size() == scene.primitives.size() && !e.bandStart.empty());
-  const Context c = makeContext(scene, e.spacing, false);
-  const size_t points = e.bandStart.size() - 1;
-  constexpr size_t kChunk = 1024;
-  const size_t chunks = (points + kChunk - 1) / kChunk;
-  std::vector<std::vector<double>> sums(chunks, std::vector<double>(scene.objects.size(), 0.0));
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks), [&](const auto& r) {
-    std::vector<ComponentTerm> terms;
-    for (size_t k = r.begin(); k != r.end(); ++k) {
-      for (size_t p = k * kChunk; p < std::min(points, (k + 1) * kChunk); ++p) {
-        buildTerms(c, e.band.data() + e.bandStart[p], e.band.data() + e.bandStart[p + 1],
-                   scale.data(), terms);
-        addBandPoint(c, terms, pointVolume(c, terms), c.h * c.h * c.h, sums[k]);
-      }
-    }
-  });
-  return withInterior(e, sums);
 }
 
 LinearBand linearBand(const Scene& scene, const VolumeEstimate& e, const std::vector<double>& w) {

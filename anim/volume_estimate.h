@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Each object's volume estimated from the ABC field on a lattice, cheaply enough to run at
 // every frame of an animation (`preserve volume`, anim/volume_keeper.h), and measured the
 // way `clay volume` measures it (tet/object_volumes.h): the inside of the scene field,
@@ -52,12 +53,6 @@ struct VolumeEstimate {
 /// Preconditions: scene.validate() passes; spacing > 0. Deterministic whatever the number
 /// of threads (blocks of the lattice are summed in order).
 VolumeEstimate estimateVolumes(const Scene& scene, double spacing, bool keepBand = false);
-
-/// The objects' volumes again from e's band (and interior) after scaling each primitive's
-/// strength by scale[i]. `scene` is the scene e was estimated from. Precondition: e kept
-/// its band; scale.size() == scene.primitives.size().
-std::vector<double> bandVolumes(const Scene& scene, const VolumeEstimate& e,
-                                const std::vector<double>& scale);
 
 /// A component's term at a band point split by a strength scaling 1 + lambda w_i of its
 /// primitives (lambda per object): f + lambda df, and likewise its gradients. The field

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `preserve volume [TOLERANCE]` (docs/animation-language.md; thesis 5.2.2, where volume
 // conservation is named as missing): each frame's primitives' strengths are adjusted so
 // that every object keeps its rest volume within the tolerance, the way Desbrun and
@@ -50,7 +51,6 @@ class VolumeKeeper {
 
   double spacing() const { return spacing_; }
   double tolerance() const { return tolerance_; }
-  const std::vector<double>& restVolumes() const { return rest_; }
 
  private:
   double tolerance_;

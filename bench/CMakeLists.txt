@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Field benchmarks (Google Benchmark). Built when CLAY_BUILD_BENCH is ON; run in Release.
 add_executable(clay_field_bench field_bench.cpp)
 target_link_libraries(clay_field_bench PRIVATE clay_core benchmark::benchmark clay_warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Animation benchmark: frames per second of the animation engine (what `clay animate`
 // spends its time on) on the thesis's flesh examples, Stickleg with its coat of about 200
 // flesh primitives (Figs 4.14, 4.17) and the Dancer with hair strands (Fig 4.19a), with

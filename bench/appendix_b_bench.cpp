@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Thesis Appendix B, "Speeding Up Grid-Data Generation for Polygonisation of Implicit
 // Surfaces", re-run on Clay's sparse grids, and taken beyond it.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command line of clay_appendix_b_bench (its header comment explains each option).
 #pragma once
 

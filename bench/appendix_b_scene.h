@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bench's own Appendix B scene written out for Clay to render (thesis Figs B.3 and B.5):
 // the very primitives and moves that the animation experiment times, not a look-alike drawn
 // by another generator. Blob mode: all primitives are one component, as in the thesis.

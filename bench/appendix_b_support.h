@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pieces of the Appendix B benchmark (bench/appendix_b_bench.cpp) that are not the
 // experiment itself: the world and its random scenes, the naive dense method, timing,
 // grid comparison and Markdown tables. Private to that one program, hence the unnamed
@@ -319,8 +320,8 @@ std::optional<std::string> gridDifference(const GridT& a, const GridT& b) {
   return std::nullopt;
 }
 
-std::optional<std::string> frameDifference(const clay::vdb::Frame& a,
-                                           const clay::vdb::Frame& b) {
+std::optional<std::string> frameDifference(const clay::frames::Frame& a,
+                                           const clay::frames::Frame& b) {
   if (auto d = gridDifference(*a.field, *b.field)) return *d + " (field)";
   if (a.density && b.density) {
     if (auto d = gridDifference(*a.density, *b.density)) return *d + " (density)";

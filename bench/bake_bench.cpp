@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a bake costs, frame by frame, the way `clay bake` spends it: each frame's motion from
 // its neighbours, the sampler (sums, combine, union band) and the .vdb file written with
 // Blosc. Ratios are measured in one run (docs/benchmarks/bake.md).
@@ -28,7 +29,7 @@
 #include "bench/appendix_b_support.h"
 #include "core/scene_builder.h"
 #include "core/scene_motion.h"
-#include "vdb/frame_writer.h"
+#include "frames/frame_writer.h"
 
 namespace {
 
@@ -67,9 +68,9 @@ FrameCost bake(const std::vector<Scene>& scenes, double voxel, GridSet grids, Up
     const double motionMs = msSince(t0);
     const SampleStats st = sampler.update(scenes[size_t(f)], &motion);
     const auto t1 = Clock::now();
-    clay::vdb::Frame out = sampler.frame();
-    out.meta.frame = f;
-    clay::vdb::writeFrame((dir / ("f." + std::to_string(f) + ".vdb")).string(), out, {});
+    clay::frames::Frame out = sampler.frame();
+    out.meta.fileNumber = f;
+    clay::frames::writeFrame((dir / ("f." + std::to_string(f) + ".vdb")).string(), out, {});
     const double writeMs = msSince(t1);
     if (f == 0) continue;  // the first frame is a full sample whatever the policy
     cost.motion += motionMs;

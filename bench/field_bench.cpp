@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Field benchmark: evaluations per second of the ABC scene field (core/field.h) on the
 // Dancer, against a plain blob sum of the same primitives, a brute-force sum without the
 // spatial index, and a scaling series of k Dancers side by side.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Meshing and rendering benchmark (issue 5): OpenVDB meshing throughput against OpenVDB's
 // own `vdb_tool -ls2mesh` on the same grid, and rays per second of the mesh method on the
 // Dancer and a 200-primitive blob, with POV-Ray rendering the same blob (`blob { threshold
@@ -28,7 +29,7 @@
 #include "render/embree_mesh.h"
 #include "render/exact_render.h"
 #include "vdb/frame_sampler.h"
-#include "vdb/frame_writer.h"
+#include "frames/frame_writer.h"
 #include "vdb/mesh.h"
 #include "io/mesh_io.h"
 #include "render/render.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The crease at contact rims and what `contact ... smooth R` does to it (issue 18, part 3;
 // docs/benchmarks/rim-angle.md). For each model and each range R (0 = the thesis's field):
 //   - rim points: points of the surface F = iso where the winner switches between two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The lattice estimator of anim/volume_estimate.h against the voxel volumes of `clay
 // volume` (tet/object_volumes.cpp: voxels with density > iso that an object's components
 // win), frame by frame, and its cost against the animation's (docs/benchmarks/volume.md).

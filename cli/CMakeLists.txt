@@ -1,13 +1,13 @@
+# SPDX-License-Identifier: Apache-2.0
 # cli/: the `clay` command (CLI11). The commands are the clay_cli library, run through
 # runClay (cli/run.h) by the `clay` executable and, in-process, by the Python module.
 add_library(clay_cli STATIC
-  anim_inputs.cpp
   animate_command.cpp
   bake_command.cpp
   cli_support.cpp
   external_command.cpp
   field_command.cpp
-  frame_inputs.cpp
+  input_options.cpp
   info_command.cpp
   interrupt.cpp
   mesh_command.cpp
@@ -16,7 +16,6 @@ add_library(clay_cli STATIC
   progress.cpp
   render_command.cpp
   run.cpp
-  scene_json.cpp
   slice_command.cpp
   tet_command.cpp
   usd_stage.cpp
@@ -24,7 +23,7 @@ add_library(clay_cli STATIC
   volume_command.cpp
 )
 target_link_libraries(clay_cli
-  PUBLIC clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core CLI11::CLI11
+  PUBLIC clay_pipeline clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core CLI11::CLI11
   nlohmann_json::nlohmann_json
   PRIVATE clay_warnings)
 # Where `clay NAME` looks for clay-NAME besides its own directory and PATH: the source

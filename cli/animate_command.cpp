@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay animate MODEL ANIM --frames A-B -o CACHE.jsonl`: runs an animation script
 // (dance notation, coherence, flesh, knobs) and writes the motion cache that
 // `clay bake --motion` reads (docs/motion-cache.md).
@@ -7,8 +8,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/anim_inputs.h"
+#include "pipeline/anim_inputs.h"
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/interrupt.h"
@@ -25,7 +27,7 @@ struct AnimateOptions {
   std::string anim;
   std::string frames;
   std::string output = "-";
-  AnimInputs inputs;
+  pipeline::AnimInputs inputs;
   bool quiet = false;
 };
 
@@ -44,9 +46,9 @@ int animate(const AnimateOptions& opt) {
   const FrameSelection selection(opt.frames);
   std::optional<FrameRange> range;
   if (selection.given()) range = selection.within(anim::kAnimationFrames);
-  overrideTexts(opt.inputs);  // a malformed --knob is a usage error before any work
+  pipeline::overrideTexts(opt.inputs);  // a malformed --knob is a usage error before any work
   const Scene model = loadScene(opt.model);
-  std::unique_ptr<anim::AnimationSource> source = openAnimation(model, opt.anim, opt.inputs, range);
+  std::unique_ptr<anim::AnimationSource> source = pipeline::openAnimation(model, opt.anim, opt.inputs, range);
   const FrameRange frames = source->frames();
 
   Progress progress("frames", frames.count(), opt.quiet);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay` subcommands. Each add*Command registers its options on `app` and, when the
 // subcommand is chosen, sets `run` to the work to do once parsing has finished.
 #pragma once

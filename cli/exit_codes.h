@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What `clay`'s exit status means; documented in `clay --help` and the README.
 #pragma once
 

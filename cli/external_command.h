@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // External subcommands, as git has them: `clay NAME ARGS...` for a NAME that is none of
 // clay's own runs the program `clay-NAME ARGS...`. That is how tools in other languages
 // join the command line; Clay's own is `clay-usd` (Python, usd-core: python/clay/usd/).

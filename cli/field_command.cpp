@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay field FILE --at x,y,z`: the ABC scene field, winning component and gradient at
 // points.
 #include <fmt/format.h>
@@ -8,7 +9,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/points_file.h"
-#include "cli/scene_json.h"
+#include "pipeline/scene_json.h"
 #include "core/error.h"
 #include "core/field.h"
 #include "core/scene_builder.h"
@@ -39,7 +40,7 @@ int runField(const FieldCommandOptions& opt) {
     // Streamed element by element: a million points need no million-node JSON tree.
     std::cout << "[";
     for (size_t i = 0; i < points.size(); ++i) {
-      std::string item = sampleJson(scene, points[i], field.sample(points[i])).dump(2);
+      std::string item = pipeline::sampleJson(scene, points[i], field.sample(points[i])).dump(2);
       for (size_t k = item.find('\n'); k != std::string::npos; k = item.find('\n', k + 3)) {
         item.replace(k, 1, "\n  ");
       }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay info FILE`: what a modelling script defines, as text or JSON.
 #include <fmt/format.h>
 
@@ -8,9 +9,9 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/scene_json.h"
+#include "pipeline/scene_json.h"
 #include "core/scene_builder.h"
-#include "vdb/vdb_info.h"
+#include "frames/vdb_info.h"
 
 namespace clay::cli {
 namespace {
@@ -101,7 +102,7 @@ bool isVdb(const std::string& path) {
 }
 
 int runVdbInfo(const InfoOptions& opt) {
-  const vdb::VdbFileSummary s = vdb::readVdbSummary(opt.file);
+  const frames::VdbFileSummary s = frames::readVdbSummary(opt.file);
   if (opt.json) {
     nlohmann::ordered_json j;
     j["file"] = s.path;
@@ -159,7 +160,7 @@ int runInfo(const InfoOptions& opt) {
   if (isVdb(opt.file)) return runVdbInfo(opt);
   const Scene scene = loadScene(opt.file);
   if (opt.json) {
-    std::cout << sceneJson(scene).dump(2) << "\n";
+    std::cout << pipeline::sceneJson(scene).dump(2) << "\n";
   } else {
     printText(scene, opt.file);
   }

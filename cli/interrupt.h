@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Output files are written whole or not at all (io/atomic_file.h); if clay is interrupted
 // (SIGINT, SIGTERM, SIGHUP) while one is being written, its temporary is removed so no
 // partial output is left behind.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay mesh INPUT -o OUT.####.ply`: triangle meshes of frames' isosurfaces (OpenVDB's
 // volumeToMesh), as OBJ or binary PLY with normals, colours and component indices.
 #include <fmt/format.h>
@@ -6,9 +7,10 @@
 #include <memory>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "vdb/mesh.h"
@@ -18,7 +20,7 @@ namespace clay::cli {
 namespace {
 
 struct MeshOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string output;
   double adaptivity = 0.0;
   std::string from = "auto";
@@ -28,13 +30,13 @@ struct MeshOptions {
 
 int mesh(const MeshOptions& opt) {
   const ThreadLimit threads(opt.threads);
-  const std::optional<vdb::MeshSource> from = parseMeshSource(opt.from);
-  FrameInputOptions in = opt.input;
+  const std::optional<vdb::MeshSource> from = pipeline::parseMeshSource(opt.from);
+  pipeline::FrameInputOptions in = opt.input;
   // A model's frames: the grid meshed and the velocities; normals, colours and components
   // come from the analytic field.
   in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, true, false, false, true};
   in.sampler.grids.density = from == vdb::MeshSource::Density;
-  FrameInputs inputs(in);
+  pipeline::FrameInputs inputs(in);
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
@@ -44,21 +46,18 @@ int mesh(const MeshOptions& opt) {
   installInterruptHandlers();
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    const InputFrame frame = inputs.frame(f);
-    const TriangleMesh m = frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
-    const std::string path = pattern.path(frame.number);
+    const pipeline::InputFrame frame = inputs.frame(f);
+    const TriangleMesh m = pipeline::frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
+    const std::string path = pattern.path(frame.fileNumber);
     createParentDirectories(path);
-    if (io::meshFormatFor(path) == "obj")
-      io::writeObj(path, m);
-    else
-      io::writePly(path, m);
+    io::writeMesh(path, m);
     const vdb::MeshStats s = vdb::meshStats(m);
     progress.step(
         f - range.first + 1,
         fmt::format(
             "frame {}: {}: {} vertices, {} triangles, {} piece{}, {}, Euler "
             "characteristic {}, area {:.6g}, volume {:.6g} ({:.2f} s)",
-            frame.number, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
+            frame.fileNumber, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
             s.closed && s.consistentlyOriented ? "closed and oriented" : "NOT closed/oriented",
             s.eulerCharacteristic, s.area, s.enclosedVolume, progress.elapsed() - t0));
   }

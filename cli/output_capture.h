@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a run writes on std::cout (`clay info`, `clay field`, --help), sent to a stream of
 // the caller's for the duration of one run on one thread (cli/run.h: RunHooks::out), so a
 // host such as the Python module gets the data back as text. Other threads keep writing to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Point lists for `clay field`: "x,y,z" on the command line, or a text file with one
 // "x y z" per line (commas allowed between numbers, `#` comments, blank lines skipped).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Progress of long work on stderr: a redrawn bar on a terminal, plain lines otherwise (so
 // that logs of farm jobs stay readable). A host running clay in-process (cli/run.h) gets the
 // lines through RunHooks::lines instead, and no bar.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay render INPUT -o OUT.####.png`: raytraced images of frames with Embree, written
 // through OpenImageIO (PNG, JPEG, EXR with depth, normal and component AOVs).
 #include <fmt/format.h>
@@ -10,14 +11,15 @@
 #include <optional>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "render/camera.h"
 #include "render/exact_render.h"
-#include "vdb/frame_writer.h"
+#include "frames/frame_writer.h"
 #include "render/image_plugin.h"
 #include "render/render.h"
 
@@ -25,7 +27,7 @@ namespace clay::cli {
 namespace {
 
 struct RenderCommandOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string output;
   std::string method = "mesh";
   std::string fit = "influence";
@@ -84,10 +86,10 @@ std::optional<FloorPlane> floorPlane(const std::vector<double>& v) {
 }
 
 // The camera, fixed over the sequence: --eye/--target as given, else framing the box of the
-// subject over every frame rendered (FrameInputs::subjectBounds, or with --fit surface
+// subject over every frame rendered (pipeline::FrameInputs::subjectBounds, or with --fit surface
 // the tighter surfaceBounds), so that no frame is cropped however far the subject moves.
 // Both methods frame a model alike.
-render::Camera sequenceCamera(const RenderCommandOptions& opt, FrameInputs& inputs,
+render::Camera sequenceCamera(const RenderCommandOptions& opt, pipeline::FrameInputs& inputs,
                               const FrameRange& range) {
   render::Camera c;
   if (!opt.eye.empty() || !opt.target.empty()) {
@@ -121,13 +123,13 @@ render::Camera sequenceCamera(const RenderCommandOptions& opt, FrameInputs& inpu
 }
 
 int render(const RenderCommandOptions& opt) {
-  if (opt.method == "exact" && isVdbInput(opt.input.input)) {
+  if (opt.method == "exact" && pipeline::isVdbInput(opt.input.input)) {
     throw UsageError(
         "--method exact traces the implicit surface of a model: give a .model (with --anim or "
         "--motion), or use --method mesh for .vdb frames");
   }
   const ThreadLimit threads(opt.threads);
-  FrameInputOptions inputOptions = opt.input;
+  pipeline::FrameInputOptions inputOptions = opt.input;
   inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
   // The exact method traces the model's own field: no grid to sample.
   const bool exactMethod = opt.method == "exact";
@@ -140,7 +142,7 @@ int render(const RenderCommandOptions& opt) {
           "the implicit surface itself");
     }
   }
-  FrameInputs inputs(inputOptions);
+  pipeline::FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
@@ -161,10 +163,10 @@ int render(const RenderCommandOptions& opt) {
   render::RenderStats total;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    const InputFrame frame = inputs.frame(f);
+    const pipeline::InputFrame frame = inputs.frame(f);
     const bool exact = exactMethod;
     const TriangleMesh mesh =
-        exact ? TriangleMesh{} : frameMesh(frame, opt.adaptivity, std::nullopt, true);
+        exact ? TriangleMesh{} : pipeline::frameMesh(frame, opt.adaptivity, std::nullopt, true);
     render::RenderOptions ro;
     ro.camera = camera;
     ro.spp = opt.spp;
@@ -178,14 +180,14 @@ int render(const RenderCommandOptions& opt) {
     total.primaryRays += stats.primaryRays;
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
-    const std::string path = pattern.path(frame.number);
+    const std::string path = pattern.path(frame.fileNumber);
     createParentDirectories(path);
     render::ImageWriteOptions wo;
     wo.opaque = !opt.alpha;  // PNG; JPEG is always opaque, EXR always keeps alpha
     render::writeImage(path, image, wo);
     progress.step(
         f - range.first + 1,
-        fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", frame.number, path,
+        fmt::format("frame {}: {}: {}, {} rays, {:.2f} Mrays/s ({:.2f} s)", frame.fileNumber, path,
                     exact ? fmt::format("{} primitives, exact", frame.scene->primitives.size())
                           : fmt::format("{} triangles", mesh.triangles.size()),
                     stats.rays(), stats.raysPerSecond() / 1e6, progress.elapsed() - t0));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cli/run.h"
 
 #include <fmt/format.h>
@@ -135,7 +136,7 @@ RunError describeError(const std::exception_ptr& error, const std::string& subco
   } catch (const ScriptError& e) {
     set(kExitInputError, "", e.message());
     r.text = e.what();
-  } catch (const LimitError& e) {
+  } catch (const RefusedError& e) {
     set(kExitResourceLimit, "clay: ", e.what());
   } catch (const IoError& e) {
     set(kExitIoError, "clay: ", e.what());

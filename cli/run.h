@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One run of the `clay` command line: what `clay ARGS...` does, callable in-process so that
 // the Python module runs the CLI's own commands (same options, checks, messages and
 // outputs) rather than a second implementation. main() is runClay with no hooks.

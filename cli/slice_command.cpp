@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay slice`: 2D cross-sections like the thesis's figures (VTK, off screen): component
 // regions, the isocontour, contact lines, areas of influence, axes, scale bar and legend.
 #include <fmt/format.h>
@@ -8,9 +9,10 @@
 #include <optional>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "core/plane_section.h"
@@ -22,7 +24,7 @@ namespace clay::cli {
 namespace {
 
 struct SliceCommandOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string frame;
   std::string output;
   std::string axis;
@@ -40,10 +42,10 @@ struct SliceCommandOptions {
 
 // The plot's window in the plane: --region if given, else the first frame's box (its areas
 // of influence, or the active voxels of its field or fog) extended by every other frame's
-// subject (FrameInputs::subjectBounds), so that a sequence keeps one framing that shows
+// subject (pipeline::FrameInputs::subjectBounds), so that a sequence keeps one framing that shows
 // every frame whole. Frames then line up for a flip-book.
-vdb::SliceWindow sliceWindow(const SliceCommandOptions& opt, const InputFrame& first,
-                             FrameInputs& inputs, const FrameRange& range, const SlicePlane& plane,
+vdb::SliceWindow sliceWindow(const SliceCommandOptions& opt, const pipeline::InputFrame& first,
+                             pipeline::FrameInputs& inputs, const FrameRange& range, const SlicePlane& plane,
                              const std::array<int, 2>& plot) {
   if (!opt.region.empty()) {
     vdb::SliceWindow w;
@@ -104,13 +106,13 @@ int slice(const SliceCommandOptions& opt) {
     style.verticalLabel =
         fmt::format("v ({:.3g}, {:.3g}, {:.3g})", plane.v.x(), plane.v.y(), plane.v.z());
   }
-  FrameInputOptions inputOptions = opt.input;
+  pipeline::FrameInputOptions inputOptions = opt.input;
   inputOptions.sampleGrids = false;  // a model's field is sampled on the plane itself
   if (!opt.frame.empty()) {
     if (!inputOptions.frames.empty()) throw UsageError("give --frame or --frames, not both");
     inputOptions.frames = opt.frame;
   }
-  FrameInputs inputs(inputOptions);
+  pipeline::FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
@@ -125,7 +127,7 @@ int slice(const SliceCommandOptions& opt) {
   const auto plot = viewer::plotSize(style);
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    const InputFrame frame = inputs.frame(f);
+    const pipeline::InputFrame frame = inputs.frame(f);
     if (!frame.scene && !frame.grids.field && !frame.grids.density) {
       throw IoError(fmt::format("{}: no 'field' or fog 'density' grid to slice", frame.source));
     }
@@ -138,10 +140,10 @@ int slice(const SliceCommandOptions& opt) {
                                      opt.plane[0], opt.plane[1], opt.plane[2], opt.plane[3],
                                      opt.plane[4], opt.plane[5]);
     if (range.count() > 1 || !inputs.fromModel()) {
-      style.title += fmt::format("   frame {}", frame.number);
+      style.title += fmt::format("   frame {}", frame.fileNumber);
     }
     const render::RenderedImage image = viewer::renderSlice(raster, style);
-    const std::string path = pattern.path(frame.number);
+    const std::string path = pattern.path(frame.fileNumber);
     createParentDirectories(path);
     render::ImageWriteOptions wo;
     wo.opaque = true;
@@ -153,7 +155,7 @@ int slice(const SliceCommandOptions& opt) {
     progress.step(
         f - range.first + 1,
         fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
-                    frame.number, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
+                    frame.fileNumber, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
                     raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
   }
   return kExitOk;

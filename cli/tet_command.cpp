@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay tet INPUT -o OUT.####.vtu`: tetrahedral meshes of frames (TetGen over the closed
 // isosurface mesh), as VTK .vtu and optionally TetGen's .node/.ele, with volume and quality.
 #include <fmt/format.h>
@@ -6,9 +7,10 @@
 #include <memory>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "vdb/mesh.h"
@@ -22,7 +24,7 @@ namespace clay::cli {
 namespace {
 
 struct TetCommandOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string output;
   bool tetgenFiles = false;
   double quality = 2.0;
@@ -36,8 +38,8 @@ struct TetCommandOptions {
 // Each tet's winning component at its centroid (from the analytic field for a model frame,
 // the nearest voxel of `component` for a .vdb one) and that component's object, as cell
 // arrays; none when the frame cannot tell.
-viewer::TetCellData componentArrays(const tet::TetMesh& tets, const InputFrame& frame) {
-  const vdb::Frame& g = frame.grids;
+viewer::TetCellData componentArrays(const tet::TetMesh& tets, const pipeline::InputFrame& frame) {
+  const frames::Frame& g = frame.grids;
   if (!frame.scene && !g.component) return {};
   std::unique_ptr<SceneField> field;
   if (frame.scene) field = std::make_unique<SceneField>(*frame.scene);
@@ -63,14 +65,14 @@ int tet(const TetCommandOptions& opt) {
   const bool plyInput = opt.input.input.size() > 4 &&
                         opt.input.input.compare(opt.input.input.size() - 4, 4, ".ply") == 0;
   const ThreadLimit threads(opt.threads);
-  const std::optional<vdb::MeshSource> from = parseMeshSource(opt.from);
-  std::unique_ptr<FrameInputs> inputs;
+  const std::optional<vdb::MeshSource> from = pipeline::parseMeshSource(opt.from);
+  std::unique_ptr<pipeline::FrameInputs> inputs;
   FrameRange range{1, 1};
   if (!plyInput) {
-    FrameInputOptions in = opt.input;
+    pipeline::FrameInputOptions in = opt.input;
     in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, false, false, false, true};
     in.sampler.grids.density = from == vdb::MeshSource::Density;
-    inputs = std::make_unique<FrameInputs>(in);
+    inputs = std::make_unique<pipeline::FrameInputs>(in);
     range = inputs->frames();
   }
   const io::FramePattern pattern =
@@ -85,11 +87,11 @@ int tet(const TetCommandOptions& opt) {
   installInterruptHandlers();
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    std::optional<InputFrame> frame;
+    std::optional<pipeline::InputFrame> frame;
     if (inputs) frame = inputs->frame(f);
     const int number = frame ? frame->number : f;
     const TriangleMesh surface = plyInput ? io::readPly(opt.input.input)
-                                          : frameMesh(*frame, opt.adaptivity, from, false);
+                                          : pipeline::frameMesh(*frame, opt.adaptivity, from, false);
     const tet::TetMesh tets = tet::tetrahedralize(surface, to);
     const tet::TetStats s = tet::tetStats(tets);
     const std::string path = pattern.path(number);

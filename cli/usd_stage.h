@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay bake --usd STAGE`: once the frames are on disk, the USD stage of the whole sequence
 // is written (or, after a resumed or chunked bake, rewritten from every frame present) by
 // the external command clay-usd (Python, usd-core; docs/pipeline.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay view`: the interactive VTK window (viewer/interactive_view.h) on a model, a model
 // with an animation or motion cache, or .vdb frames.
 #include <fmt/format.h>
@@ -6,9 +7,10 @@
 #include <memory>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/progress.h"
 #include "core/scene_builder.h"
 #include "io/frame_pattern.h"
@@ -18,7 +20,7 @@ namespace clay::cli {
 namespace {
 
 struct ViewCommandOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string size = "1280x800";
   std::string screenshot = "clay-view.####.png";
   std::vector<std::string> keys;
@@ -32,14 +34,14 @@ int view(const ViewCommandOptions& opt) {
   asUsage([&] {
     return io::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   });
-  FrameInputOptions inputOptions = opt.input;
+  pipeline::FrameInputOptions inputOptions = opt.input;
   inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
-  if (!isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
+  if (!pipeline::isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
     // A voxel a 128th of the model's largest extent: a smooth surface in about a second.
     const Aabb box = loadScene(inputOptions.input).influenceBounds();
     inputOptions.voxel = std::max(1e-3, (box.max - box.min).maxCoeff() / 128);
   }
-  FrameInputs inputs(inputOptions);
+  pipeline::FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   for (const std::string& warning : inputs.warnings()) {
     diagnostic("clay view: warning: " + warning);
@@ -56,9 +58,9 @@ int view(const ViewCommandOptions& opt) {
   vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
   viewer::runView(
       [&](int f) {
-        const InputFrame frame = inputs.frame(f);
+        const pipeline::InputFrame frame = inputs.frame(f);
         viewer::ViewFrame out;
-        out.mesh = frameMesh(frame, 0.0, std::nullopt, true);
+        out.mesh = pipeline::frameMesh(frame, 0.0, std::nullopt, true);
         out.scene = frame.scene;
         out.grids = frame.grids;
         return out;

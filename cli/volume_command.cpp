@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay volume INPUT -o volumes.csv [--plot volumes.png]`: each object's volume per frame,
 // from its voxels and from its tetrahedralised surface, to show how far squash and stretch
 // drift from constant volume (thesis 5.2.2).
@@ -11,9 +12,10 @@
 #include <memory>
 
 #include "cli/cli_support.h"
+#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "cli/frame_inputs.h"
+#include "pipeline/frame_inputs.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "io/atomic_file.h"
@@ -24,7 +26,7 @@ namespace clay::cli {
 namespace {
 
 struct VolumeOptions {
-  FrameInputOptions input;
+  pipeline::FrameInputOptions input;
   std::string output = "-";
   std::string plot;
   double quality = 2.0;
@@ -34,9 +36,9 @@ struct VolumeOptions {
 
 int volume(const VolumeOptions& opt) {
   const ThreadLimit threads(opt.threads);
-  FrameInputOptions in = opt.input;
+  pipeline::FrameInputOptions in = opt.input;
   in.sampler.grids = {false, false, false, false, true, true};  // field and component
-  FrameInputs inputs(in);
+  pipeline::FrameInputs inputs(in);
   const FrameRange range = inputs.frames();
   if (!opt.plot.empty()) {
     const std::string ext = std::filesystem::path(opt.plot).extension().string();
@@ -54,23 +56,23 @@ int volume(const VolumeOptions& opt) {
   std::vector<int> frames;
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
-    const InputFrame frame = inputs.frame(f);
-    const vdb::Frame& g = frame.grids;
+    const pipeline::InputFrame frame = inputs.frame(f);
+    const frames::Frame& g = frame.grids;
     if (!g.field || !g.component || !(g.meta.iso > 0.0)) {
       throw IoError(
           fmt::format("{}: frame {} needs the field and component grids and an isovalue (bake "
                       "with --grids field,component or all)",
-                      frame.source, frame.number));
+                      frame.source, frame.fileNumber));
     }
     const auto volumes =
         tet::objectVolumes(*g.field, *g.component, g.meta.components, g.meta.iso, to);
-    frames.push_back(frame.number);
-    std::string line = fmt::format("frame {}:", frame.number);
+    frames.push_back(frame.fileNumber);
+    std::string line = fmt::format("frame {}:", frame.fileNumber);
     for (const tet::ObjectVolume& v : volumes) {
       auto [it, added] = first.emplace(v.object, std::make_pair(v.voxelVolume, v.tetVolume));
       const double dv = it->second.first > 0 ? v.voxelVolume / it->second.first - 1.0 : 0.0;
       const double dt = it->second.second > 0 ? v.tetVolume / it->second.second - 1.0 : 0.0;
-      csv += fmt::format("{},{},{},{:.9g},{:.9g},{},{:.6g},{:.6g}\n", frame.number, v.object, v.voxels,
+      csv += fmt::format("{},{},{},{:.9g},{:.9g},{},{:.6g},{:.6g}\n", frame.fileNumber, v.object, v.voxels,
                          v.voxelVolume, v.tetVolume, v.tets, dv, dt);
       line += fmt::format(" {} {:.6g} (voxels) {:.6g} (tets), {:+.2f}%", v.object, v.voxelVolume,
                           v.tetVolume, 100.0 * dt);

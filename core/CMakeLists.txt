@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # core/: the model of the thesis (chapters 2 and 3): potentials, primitives, modelling
 # scripts, the appearance graph, blending and the ABC field. No OpenVDB, Embree, VTK or OIIO.
 add_library(clay_core STATIC
@@ -6,12 +7,14 @@ add_library(clay_core STATIC
   colour.cpp
   error.cpp
   field.cpp
+  memory_budget.cpp
   math.cpp
   model_parser.cpp
   positioning.cpp
   plane_section.cpp
   potential.cpp
   primitive.cpp
+  printable.cpp
   rim_blend.cpp
   scene.cpp
   scene_builder.cpp

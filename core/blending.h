@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Blending properties (thesis 3.3.2): which pairs of components blend. Every pair not
 // recorded here is unblendable, within an object or across objects.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Preconditions and invariants. A failed check is a bug in Clay, not bad input: it throws
 // InternalError, which the command line reports with the file and line as an internal error
 // (exit 70) rather than as invalid input (exit 1).

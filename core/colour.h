@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Colours of objects and components: POV-Ray colour names (as the thesis's scripts use
 // them) or explicit RGB triples in [0, 1].
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How unblendable components meet: the contact rule of a scene (`contact sum|max [smooth R]`
 // in the modelling language, docs/modelling-language.md; the derivation is in
 // docs/contact.md).

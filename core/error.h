@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Typed exceptions of the Clay library. Library code throws these; only cli/ and viewer/
 // catch them, print them and choose exit codes.
 #pragma once
@@ -38,7 +39,14 @@ class DataError : public Error {
 
 /// Work refused before it starts because it would exceed a limit (memory, voxel count).
 /// The message says what to change.
-class LimitError : public Error {
+class RefusedError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A bad request: an option value (--frames, -o, --grids, --voxel, ...) or an argument
+/// that the caller chose badly. The command line's exit 2, whatever layer noticed it.
+class UsageError : public Error {
  public:
   using Error::Error;
 };
@@ -58,5 +66,17 @@ class ScriptError : public Error {
   SourceLocation location_;
   std::string message_;
 };
+
+/// Runs f, turning any clay::Error it throws into a UsageError.
+template <class F>
+auto asUsage(F&& f) {
+  try {
+    return f();
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
 
 }  // namespace clay

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene field of the ABC model (thesis 3.3.2, READING-NOTES decision 4): each
 // component's field deformed by its blendable and unblendable components, and the scene as
 // the union of deformed components.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Linear algebra conventions of the thesis (3.2.3): points are row vectors in homogeneous
 // coordinates, transformed as [x y z 1] * M, so matrices compose left to right in the
 // order they apply. Eigen holds the numbers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A modelling script as written (thesis 3.2.2): objects, their components in local
 // coordinates, and the lines that form the appearance graph. Names are unresolved here;
 // `buildScene` (scene_builder.h) checks them and positions everything in the world.

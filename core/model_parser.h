@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The modelling language of thesis 3.2.2 (Fig 4.4, Fig 4.21), extended with line segments,
 // the other potentials, colours per component and blending directives. The grammar is in
 // docs/modelling-language.md.

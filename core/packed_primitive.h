@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A world primitive laid out for evaluation. The scene field, the grid sampler and the
 // exact ray tracer all read primitives in this form and measure distances with the same
 // arithmetic, so the voxels the sampler counts as influenced are exactly the points where

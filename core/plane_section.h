@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plane sections of the scene, the thesis's 2D cross-sections (Figs 3.3a, 3.7, 3.10-3.21):
 // a plane with in-plane axes, and where it cuts a primitive's area of influence.
 #pragma once

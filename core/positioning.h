@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Positioning a model in the world (thesis 3.2.3): a breadth-first traversal of each
 // object's appearance graph from its anchor, composing row-vector matrices.
 #pragma once

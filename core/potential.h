@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Potential functions of thesis 2.3.1: the field of a primitive as a function of the
 // distance r from its generator. Every potential here has the form s * g(r / R) with
 // g(0) = 1 and is zero from the radius of influence R outwards.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A primitive (thesis 2.2): a generator (a point or a line segment), its area of influence
 // (the set of points closer than R to the generator) and a potential function of the
 // distance to it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `smooth R` contact option (core/contact.h): a local blend of range R around the
 // exterior rims where two unblendable components meet, so that the surface is tangent-
 // continuous there (thesis 5.2, Fig 5.1 c-d; the derivation is in docs/contact.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unsigned arithmetic that sticks at the largest value instead of wrapping: for counts
 // computed from untrusted sizes (voxel estimates, a file's declared tiles), where a wrapped
 // count would pass a limit it far exceeds.

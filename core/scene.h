@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A scene in the world: component instances of every object with their world transforms,
 // the primitives in world coordinates, the appearance graph and the blending properties.
 // Built from a script by `buildScene` or assembled by code (tests, animation, flesh).

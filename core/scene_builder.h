@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // From a parsed modelling script to a positioned scene: resolves names, builds the
 // appearance graph (READING-NOTES decisions 1-3), positions the components (3.2.3) and
 // derives the default blending properties, plus the script's blending directives.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The motion of a scene at one frame, as a velocity field per primitive: what the `vel`
 // grid and mesh velocities are weighted from (docs/baking.md, decision 52).
 //

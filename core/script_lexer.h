@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tokens of Clay's script languages (the thesis's modelling language and the animation
 // language of anim/): words, numbers, parentheses and commas. Newlines are not significant;
 // `#` at the start of a word begins a comment to the end of the line (so instance names

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Positions in script files and the text behind them, for diagnostics.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A uniform grid over boxes, so that the primitives that may influence a point are found
 // without looking at all of them. Each cell lists, in increasing order, the items whose
 // box overlaps it; a point's query touches one cell.

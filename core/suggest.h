@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // "Did you mean" suggestions for unknown names in scripts and on the command line.
 #pragma once
 

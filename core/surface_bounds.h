@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A tight box around a scene's isosurface, for framing pictures on the surface itself
 // rather than on the areas of influence around it (`clay render --fit surface`).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A cursor over script tokens with the "expected X, found Y" helpers shared by Clay's
 // script parsers. Every failure throws ScriptError at the offending token.
 #pragma once

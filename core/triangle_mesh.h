@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A triangle mesh in world coordinates with optional per-vertex attributes: what `clay mesh`
 // extracts from a frame (vdb/mesh.h), writes (OBJ, PLY), renders (Embree) and
 // tetrahedralises (TetGen). Triangles are counter-clockwise seen from outside, so their

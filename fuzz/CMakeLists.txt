@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # fuzz/: libFuzzer targets for the inputs Clay reads (docs/reliability.md). Configured by
 # scripts/fuzz.sh with clang and -DCLAY_FUZZ=ON, which builds the libraries they link with
 # -fsanitize=address,undefined and -fsanitize=fuzzer-no-link. Without CLAY_FUZZ, the same

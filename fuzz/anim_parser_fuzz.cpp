@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the animation language (anim/anim_parser.h) against the Dancer, and the
 // engine's set-up from the script (coherence, flesh budget). Any input must give a script or
 // a clay::Error.

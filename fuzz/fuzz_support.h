@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by the libFuzzer targets (fuzz/*_fuzz.cpp): the bundled Dancer as the model the
 // animation inputs refer to, and a scratch file for readers that take a path.
 #pragma once

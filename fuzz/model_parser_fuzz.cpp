@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the modelling language (core/model_parser.h) and the scene built from
 // it. Any input must give a scene or a clay::Error, never a crash, a hang or UB.
 #include <cstdint>

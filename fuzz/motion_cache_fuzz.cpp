@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: motion caches (anim/motion_cache.h) for the Dancer: opening checks every
 // line, then the first and last frames are read back as scenes.
 #include <cstdint>

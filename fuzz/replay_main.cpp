@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A main for the fuzz targets without libFuzzer: runs LLVMFuzzerTestOneInput once on every
 // file named (a directory stands for the files in it, recursively). The CI form of the fuzz
 // run (docs/reliability.md): the normal build replays the committed corpus, the seeds and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: .vdb frames through the checks `clay info` and the frame commands use
 // (vdb/file_check.h, vdb/frame_check.h): the summary, then the frame read under limits
 // small enough for the fuzzer's memory (-rss_limit_mb), then, for a frame that passes, its
@@ -7,19 +8,19 @@
 
 #include "core/error.h"
 #include "fuzz/fuzz_support.h"
-#include "vdb/frame_reader.h"
+#include "frames/frame_reader.h"
 #include "vdb/mesh.h"
-#include "vdb/vdb_info.h"
+#include "frames/vdb_info.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = clay::fuzz::scratchFile(data, size, ".vdb");
   try {
-    (void)clay::vdb::readVdbSummary(path);
+    (void)clay::frames::readVdbSummary(path);
   } catch (const clay::Error&) {
   }
   try {
     // 2^20 active voxels and 256 MB of trees: what a fuzzing process can afford.
-    const clay::vdb::Frame f = clay::vdb::readFrame(path, {1u << 20, 256u << 20});
+    const clay::frames::Frame f = clay::frames::readFrame(path, {1u << 20, 256u << 20});
     // Then a mesh with its attributes, from the grid the frame has (as clay mesh chooses).
     using clay::vdb::MeshSource;
     const auto small = [](const auto& g) { return g && g->activeVoxelCount() < (1u << 16); };

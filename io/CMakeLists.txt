@@ -1,9 +1,11 @@
+# SPDX-License-Identifier: Apache-2.0
 # io/: files: sequences of frame files, meshes as OBJ/PLY, and the atomic writer every
 # output goes through. Depends on the model (core/) only.
 add_library(clay_io STATIC
   atomic_file.cpp
   frame_pattern.cpp
   mesh_io.cpp
+  parent_directories.cpp
   stale_temporaries.cpp
 )
 target_link_libraries(clay_io PUBLIC clay_core PRIVATE clay_warnings)

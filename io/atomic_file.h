@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every file Clay writes is written whole or not at all: the bytes go to a temporary beside
 // the target, which is flushed to disk (fsync) and only then renamed over it, so a reader,
 // a crash, a full disk or an interrupt leaves the previous file or nothing — never a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // File names of a frame sequence: `out/dancer.####.vdb`, `dancer_#.vdb`, `dancer.%04d.vdb`,
 // with the frame number right before the extension as Blender and Houdini expect.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Triangle meshes on disk: Wavefront OBJ and binary PLY, as MeshLab, Blender and Houdini
 // read them. Writes go to a temporary file beside the target and are renamed over it, so a
 // failed or interrupted write never leaves a partial file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "io/stale_temporaries.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Temporaries of writers that were killed. An interrupt (SIGINT, SIGTERM, SIGHUP) removes
 // the atomic writer's temporaries, but SIGKILL, a crash or a power cut leaves a hidden
 // `.NAME.clay-PID-XXXXXX` beside NAME. A later run writing NAME removes it, once it is sure

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # python/: the `clay` Python package. clay._core is a nanobind module over the very libraries
 # the clay executable links (clay_cli and below: one build serves both); python/clay/ is the
 # pure-Python part (commands as functions, errors, USD stages). scripts/build.sh builds it
@@ -21,6 +22,7 @@ nanobind_add_module(clay_python NB_STATIC NB_SUPPRESS_WARNINGS
   run_bindings.cpp
   scene_bindings.cpp
   vdb_bindings.cpp
+  vocabulary_bindings.cpp
 )
 set_target_properties(clay_python PROPERTIES
   OUTPUT_NAME _core

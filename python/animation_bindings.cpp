@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // clay.Animation (an animation script run by Clay's engine, as `clay animate` runs it) and
 // clay.MotionCache (a motion cache read back): frame sources whose .scene(t) is a clay.Scene.
 #include <nanobind/stl/filesystem.h>
@@ -16,8 +17,8 @@
 #include "anim/animation.h"
 #include "anim/flesh_motion.h"
 #include "anim/motion_cache.h"
-#include "cli/anim_inputs.h"
-#include "cli/cli_support.h"
+#include "pipeline/anim_inputs.h"
+#include "pipeline/frame_selection.h"
 #include "core/error.h"
 #include "python/bindings.h"
 
@@ -79,19 +80,19 @@ std::string framesText(nb::handle frames) {
 std::unique_ptr<anim::AnimationSource> makeAnimation(nb::handle model, const fs::path& anim,
                            const std::vector<std::string>& sets, nb::dict knobs,
                            nb::handle frames) {
-  cli::AnimInputs inputs;
+  pipeline::AnimInputs inputs;
   inputs.sets = sets;
   for (auto [name, value] : knobs) {
     inputs.knobs.push_back(nb::cast<std::string>(nb::str(name)) + "=" +
                            nb::cast<std::string>(nb::str(value)));
   }
-  const cli::FrameSelection selection(framesText(frames));
+  const pipeline::FrameSelection selection(framesText(frames));
   std::shared_ptr<const Scene> scene = sceneArgument(model);
   nb::gil_scoped_release nogil;
   std::optional<anim::FrameRange> range;
   if (selection.given()) range = selection.within(anim::kAnimationFrames);
-  cli::overrideTexts(inputs);  // a malformed --knob, before any work
-  return cli::openAnimation(*scene, anim.string(), inputs, range);
+  pipeline::overrideTexts(inputs);  // a malformed --knob, before any work
+  return pipeline::openAnimation(*scene, anim.string(), inputs, range);
 }
 
 // The model a motion cache names in its header: as written (relative to the working

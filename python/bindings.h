@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `clay._core` extension module (nanobind): each file binds one concept over Clay's own
 // libraries, the same ones the clay command runs. python/clay/ is the package around it.
 #pragma once
@@ -39,5 +40,8 @@ void bindVdb(nb::module_& m);
 /// run (the clay command line in-process), commands (its options), FramePattern
 /// (run_bindings.cpp).
 void bindRun(nb::module_& m);
+
+/// clay._core.file_number, EXIT_STATUS, FRAME_PROGRESS_PATTERN, GRIDS, METADATA_KEYS.
+void bindVocabulary(nb::module_& m);
 
 }  // namespace clay::python

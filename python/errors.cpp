@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // C++ exceptions as clay.Error subclasses. The classes are Python (clay/errors.py, so they
 // subclass OSError and carry docstrings naturally); clay/__init__.py hands them over with
 // _register_errors. The exit status decides the class, by the CLI's own rule
@@ -8,6 +9,7 @@
 #include <new>
 #include <string>
 
+#include "cli/exit_codes.h"
 #include "core/check.h"
 #include "core/error.h"
 #include "python/bindings.h"
@@ -26,11 +28,11 @@ void registerErrors(nb::dict classes) {
     h.inc_ref();
     return h.ptr();
   };
-  errorClasses[1] = keep(classes["InputError"]);
-  errorClasses[2] = keep(classes["UsageError"]);
-  errorClasses[3] = keep(classes["IoError"]);
-  errorClasses[4] = keep(classes["RefusedError"]);
-  errorClasses[70] = keep(classes["InternalError"]);
+  errorClasses[cli::kExitInputError] = keep(classes["InputError"]);
+  errorClasses[cli::kExitUsage] = keep(classes["UsageError"]);
+  errorClasses[cli::kExitIoError] = keep(classes["IoError"]);
+  errorClasses[cli::kExitResourceLimit] = keep(classes["RefusedError"]);
+  errorClasses[cli::kExitInternal] = keep(classes["InternalError"]);
   scriptErrorClass = keep(classes["ScriptError"]);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NB_MODULE for `clay._core`; python/clay/__init__.py re-exports what users call.
 #include "python/bindings.h"
 
@@ -11,4 +12,5 @@ NB_MODULE(_core, m) {
   clay::python::bindAnimation(m);
   clay::python::bindRun(m);
   clay::python::bindVdb(m);
+  clay::python::bindVocabulary(m);
 }

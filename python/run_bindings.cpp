@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The clay command line in-process (cli::runClay): `clay._core.run(args, lines)` runs any
 // subcommand with the CLI's own code, its progress lines going to a Python callable and its
 // data (stdout) coming back as text; `commands()` lists every option so that python/clay/

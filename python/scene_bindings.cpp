@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // clay.Scene: a positioned scene (a model, or one frame of an animation or motion cache),
 // its components and primitives as NumPy arrays, and its ABC field evaluated over NumPy
 // arrays of points in parallel, without the GIL.
@@ -16,7 +17,7 @@
 #include <mutex>
 #include <string>
 
-#include "cli/scene_json.h"
+#include "pipeline/scene_json.h"
 #include "core/field.h"
 #include "core/scene_builder.h"
 #include "python/bindings.h"
@@ -184,7 +185,7 @@ void bindPrimitives(nb::module_& m) {
 }
 
 nb::object sceneJsonObject(const Scene& scene) {
-  return nb::module_::import_("json").attr("loads")(cli::sceneJson(scene).dump());
+  return nb::module_::import_("json").attr("loads")(pipeline::sceneJson(scene).dump());
 }
 
 nb::object loadModel(const std::filesystem::path& path) {

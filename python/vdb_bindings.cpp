@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // clay._core.read_vdb_header(path): what a .vdb file's grids are (names, value types,
 // classes, transforms, active bounds and metadata) from the file's grid descriptors alone,
 // without reading voxels, for the USD stage writer (clay/stage.py). Through OpenVDB itself:
@@ -13,7 +14,7 @@
 
 #include "core/error.h"
 #include "python/bindings.h"
-#include "vdb/file_check.h"
+#include "frames/file_check.h"
 
 using namespace nanobind::literals;
 
@@ -71,7 +72,7 @@ nb::dict readHeader(const std::string& path) {
   {
     nb::gil_scoped_release nogil;
     try {
-      (void)vdb::checkVdbFile(path);
+      (void)frames::checkVdbFile(path);
     } catch (const DataError& e) {
       throw IoError(std::string(e.what()));  // a file the stage cannot use, like a missing one
     }

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # render/: ray tracing and images: cameras, Embree on meshes, the exact method of
 # Appendix A, and image files through OpenImageIO (in a plugin loaded on demand).
 add_library(clay_render STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A pinhole camera for the mesh renderer: primary rays through pixels and a framing that
 // fits a box in view. Image coordinates are continuous pixels with x to the right and y
 // down (row 0 at the top, as images are stored); pixel (x, y) covers [x, x+1) x [y, y+1),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "render/embree_mesh.h"
 
 #include <embree3/rtcore.h>
@@ -34,7 +35,7 @@ const char* errorName(RTCError code) {
 
 [[noreturn]] void throwEmbree(RTCError code, const std::string& what) {
   const std::string message = std::string("Embree: ") + what + ": " + errorName(code);
-  if (code == RTC_ERROR_OUT_OF_MEMORY) throw LimitError(message);
+  if (code == RTC_ERROR_OUT_OF_MEMORY) throw RefusedError(message);
   throw ModelError(message);
 }
 
@@ -76,7 +77,7 @@ EmbreeMesh::EmbreeMesh(const TriangleMesh& mesh) {
     }
   }
   if (nPoints > 0xffffffffu || mesh.triangles.size() > 0xffffffffu) {
-    throw LimitError("ray tracing: the mesh has more than 2^32 points or triangles");
+    throw RefusedError("ray tracing: the mesh has more than 2^32 points or triangles");
   }
 
   device_ = rtcNewDevice(nullptr);
@@ -96,7 +97,7 @@ EmbreeMesh::EmbreeMesh(const TriangleMesh& mesh) {
       if (!v || !idx) {
         rtcReleaseGeometry(geometry);
         check(device_, "cannot allocate the mesh buffers");
-        throw LimitError("Embree: cannot allocate the mesh buffers");
+        throw RefusedError("Embree: cannot allocate the mesh buffers");
       }
       for (std::size_t i = 0; i < nPoints; ++i) {
         for (int a = 0; a < 3; ++a) v[3 * i + a] = float(mesh.points[i][a]);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A TriangleMesh as an Embree 3 scene for ray queries: the renderer's (and any other
 // ray caster's) only contact with Embree. The scene is immutable after construction, so
 // queries may run concurrently from any number of threads.
@@ -36,7 +37,7 @@ class EmbreeMesh {
  public:
   /// Builds the scene (BVH) of `mesh`'s points and triangles, copied as floats; attributes
   /// are not used. An empty mesh gives a scene every ray misses. Throws ModelError for
-  /// indices out of range or non-finite points, LimitError when Embree runs out of memory
+  /// indices out of range or non-finite points, RefusedError when Embree runs out of memory
   /// or the mesh exceeds Embree's 32-bit counts, ModelError for other Embree errors (the
   /// message has Embree's error code and text).
   explicit EmbreeMesh(const TriangleMesh& mesh);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "render/exact_render.h"
 #include "render/pixel_loop.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ray-traced images of the ABC isosurface itself (the `exact` method of `clay render`,
 // thesis Appendix A): the shading, shadows, sampling, AOVs and determinism of renderMesh
 // (render/render.h), with hits, normals, colours and components from render/exact_surface.h.
@@ -15,7 +16,7 @@ namespace clay::render {
 /// the side facing the camera. Colour = the field-weighted component colour, normal =
 /// -grad F (facing the camera), component = the winner. Multithreaded (TBB); bitwise
 /// identical for any thread count. Throws ModelError for an invalid camera or options,
-/// LimitError for an image above kMaxRenderPixels. Precondition: scene.validate() passes.
+/// RefusedError for an image above kMaxRenderPixels. Precondition: scene.validate() passes.
 /// `stats`, when given, is overwritten (buildSeconds = building the ExactSurface).
 RenderedImage renderExact(const Scene& scene, const RenderOptions& options,
                           RenderStats* stats = nullptr);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "render/exact_surface.h"
 
 #include <embree3/rtcore.h>
@@ -23,7 +24,7 @@ constexpr double kSamplesPerRadius = 64;
 [[noreturn]] void throwEmbree(RTCError code, const std::string& what) {
   const std::string message =
       std::string("Embree: ") + what + ": error code " + std::to_string(static_cast<int>(code));
-  if (code == RTC_ERROR_OUT_OF_MEMORY) throw LimitError(message);
+  if (code == RTC_ERROR_OUT_OF_MEMORY) throw RefusedError(message);
   throw ModelError(message);
 }
 
@@ -356,7 +357,7 @@ ExactSurface::ExactSurface(const Scene& scene, FieldOptions options)
     : impl_(std::make_unique<Impl>(scene, options)) {
   Impl& m = *impl_;
   if (scene.primitives.size() >= 0xffffffffu) {
-    throw LimitError("exact surface: more than 2^32 - 1 primitives");
+    throw RefusedError("exact surface: more than 2^32 - 1 primitives");
   }
   m.colours = scene.componentColours();
   for (const SceneComponent& c : scene.components) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ABC isosurface F_Wdef = iso itself as a ray-traceable object (thesis Appendix A, the
 // `exact` method of `clay render`), with no grid or mesh in between.
 //
@@ -54,7 +55,7 @@ class ExactSurface {
  public:
   /// Builds the influence BVH of `scene`'s world primitives and its SceneField. The scene
   /// may change or go away afterwards. Precondition: scene.validate() passes. Throws
-  /// LimitError when Embree runs out of memory or there are more than 2^32 - 1 primitives,
+  /// RefusedError when Embree runs out of memory or there are more than 2^32 - 1 primitives,
   /// ModelError for other Embree errors.
   explicit ExactSurface(const Scene& scene, FieldOptions options = {});
   ~ExactSurface();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "render/image_output.h"
 
 #include <OpenImageIO/filesystem.h>

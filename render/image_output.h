@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendered images encoded with OpenImageIO. Built into the plugin libclay_image.so, never
 // into `clay` itself; the rest of Clay calls render/image_plugin.h's writeImage instead,
 // which writes the bytes through the atomic writer.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing rendered images through the OpenImageIO plugin. OpenImageIO loads some 260
 // shared libraries, which would make every `clay` command start slowly (docs/decisions.md,
 // Command line 13), so it lives in libclay_image.so (render/image_output.cpp), loaded with

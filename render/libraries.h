@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Versions of the libraries render/ is built on, for `clay --version` and bug reports.
 #pragma once
 

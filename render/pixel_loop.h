@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pixel loop both renderers share (mesh and exact): every pixel's samples at the same
 // sub-pixel positions, averaged colour and coverage, the nearest sample's depth, normal and
 // component, rows in parallel. Every pixel depends only on its own samples, so any split of

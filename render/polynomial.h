@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Real polynomials of low degree in one variable and their sign changes in an interval:
 // the root finder of the `exact` ray tracer (thesis A.3.2 solves a quartic per interval;
 // the Wyvill potential gives degree 6). Roots are isolated by recursion on the derivative

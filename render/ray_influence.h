@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A primitive's area of influence and field along a ray, for the exact ray tracer
 // (render/exact_surface.h): where the ray is inside the area (a ball or a capsule), the field
 // there as a polynomial in the ray parameter, and an upper bound of it used to skip the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "render/render.h"
 
 #include <tbb/blocked_range.h>
@@ -123,7 +124,7 @@ void validateRenderOptions(const RenderOptions& options) {
   options.camera.validate();
   const long long pixels = static_cast<long long>(options.camera.width) * options.camera.height;
   if (pixels > kMaxRenderPixels) {
-    throw LimitError("render: " + std::to_string(options.camera.width) + "x" +
+    throw RefusedError("render: " + std::to_string(options.camera.width) + "x" +
                      std::to_string(options.camera.height) + " exceeds the limit of " +
                      std::to_string(kMaxRenderPixels) + " pixels; render a smaller image");
   }

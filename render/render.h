@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ray-traced images of a TriangleMesh (the `mesh` method of `clay render`): Lambert +
 // Blinn-Phong shading under directional lights with shadow rays, per-vertex colours and
 // normals, and per-pixel AOVs (depth, normal, component) for compositing. Embree finds
@@ -78,7 +79,7 @@ struct RenderStats {
 inline constexpr long long kMaxRenderPixels = 1LL << 26;
 
 /// Checks what every renderer needs of `options`: a valid camera, an image of at most
-/// kMaxRenderPixels (LimitError), spp >= 1, specular >= 0, shininess > 0, finite non-zero
+/// kMaxRenderPixels (RefusedError), spp >= 1, specular >= 0, shininess > 0, finite non-zero
 /// lights (ModelError).
 void validateRenderOptions(const RenderOptions& options);
 
@@ -87,7 +88,7 @@ void validateRenderOptions(const RenderOptions& options);
 /// without normals flat shaded. Triangles are lit on both sides (the side facing the camera).
 /// Multithreaded (TBB); the result is bitwise identical for any thread count. Throws
 /// ModelError for an invalid camera, options or mesh (attribute counts, indices),
-/// LimitError for an image above kMaxRenderPixels. `stats`, when given, is overwritten.
+/// RefusedError for an image above kMaxRenderPixels. `stats`, when given, is overwritten.
 RenderedImage renderMesh(const TriangleMesh& mesh, const RenderOptions& options,
                          RenderStats* stats = nullptr);
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The sub-pixel sample positions both renderers use (mesh and exact): correlated
 // multi-jittered sampling, hashed from the pixel and a fixed seed, so that renders are
 // reproducible whatever the thread count and the two methods sample the same points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small line plot of per-frame values (the objects' volumes of `clay volume`), drawn
 // into an image and written through the image plugin (PNG, JPEG or EXR).
 #pragma once

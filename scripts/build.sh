@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Sets Clay up on this machine and builds it: installs the Debian packages it needs (only
 # those missing) and the Python environment .venv (scripts/setup-python.sh), configures with
 # CMake + Ninja (Release), builds the clay command and the Python module into build/ in one

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Sets Clay up (Debian packages, the .venv with the clay Python module), builds it and runs
 # the main job on the bundled Dancer (thesis Fig 4.4): her jump of Fig 4.11 with hair
 # strands of flesh (Fig 4.19a) animated into a motion cache (dance notation, Lennard-Jones

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer on the inputs Clay reads (fuzz/, docs/reliability.md): the modelling parser, the
 # animation parser, the motion-cache reader and the .vdb frame reader, built with clang and
 # -fsanitize=fuzzer,address,undefined into build-fuzz/ (CLAY_FUZZ_DIR).

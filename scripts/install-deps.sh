@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the Debian packages the whole Clay design needs, only those missing; extra package
 # names given as arguments are installed too (scripts/fuzz.sh and sanitize.sh add clang and
 # its sanitizer runtimes, which the normal build and .ci/run do not need).

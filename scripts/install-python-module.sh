@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the `clay` Python package into .venv from the CMake build directory that
 # scripts/build.sh built (the module clay._core is built there with the clay executable, from
 # the same static libraries): pip only packages what is built, in a second or two. Also puts

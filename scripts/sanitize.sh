@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds Clay with AddressSanitizer and UndefinedBehaviorSanitizer (the default compiler's)
 # into build-asan/ (CLAY_ASAN_DIR) and runs the C++ suite under them; with --cli, the
 # command-line suite too (the clay it runs is the sanitized one). Any report fails the run

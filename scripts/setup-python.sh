@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Sets up Clay's Python environment, idempotently: the virtual environment .venv/ at the
 # repository root, made from Debian's /usr/bin/python3 with --system-site-packages (so
 # Debian's pyopenvdb and numpy stay importable), with the pinned packages of

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Sets Clay up, builds it and runs the whole test suite through CTest. VTK renders through
 # X only, so the suite runs under a virtual display (xvfb-run). Tests assert no timings; a
 # hang fails its test after --timeout seconds (the slowest test takes under a minute).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The test suite: GoogleTest for the libraries, Python (Debian's /usr/bin/python3) for the
 # command line. Run everything with scripts/test.sh, or `ctest --test-dir build`.
 file(GLOB_RECURSE CLAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

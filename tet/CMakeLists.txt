@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # tet/: tetrahedral meshes (TetGen, run in a child process) and the volumes of objects
 # measured from them and from the grids.
 add_library(clay_tet STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "tet/object_volumes.h"
 
 #include <fmt/format.h>

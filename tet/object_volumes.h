@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The volume of each object of a frame, two ways (`clay volume`): from the voxels inside
 // the isosurface that the object wins, and from TetGen's tetrahedralisation of the
 // object's own closed surface. The thesis names volume conservation as missing (5.2.2);

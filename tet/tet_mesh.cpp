@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "tet/tet_mesh.h"
 
 #include <fmt/format.h>
@@ -69,7 +70,7 @@ TriangleMesh weld(const TriangleMesh& surface) {
 void validate(const TriangleMesh& surface) {
   if (surface.empty()) throw ModelError("cannot tetrahedralise an empty surface mesh");
   if (surface.points.size() >= static_cast<size_t>(std::numeric_limits<int>::max()) / 4) {
-    throw LimitError(fmt::format("surface mesh has {} points, more than TetGen can index",
+    throw RefusedError(fmt::format("surface mesh has {} points, more than TetGen can index",
                                  surface.points.size()));
   }
   for (size_t i = 0; i < surface.points.size(); ++i) {
@@ -226,7 +227,7 @@ TetMesh tetrahedralize(const TriangleMesh& surface, const TetOptions& options) {
   requireClosed(mesh);
   const double volume = std::abs(enclosedVolume(mesh));
   if (options.maxVolume > 0 && volume / options.maxVolume > kMaxEstimatedTets) {
-    throw LimitError(fmt::format(
+    throw RefusedError(fmt::format(
         "a maximum tet volume of {} would make about {:.3g} tets for an enclosed volume of {} "
         "(limit {:.0f} million): raise the maximum tet volume to at least {:.3g}",
         options.maxVolume, volume / options.maxVolume, volume, kMaxEstimatedTets / 1e6,

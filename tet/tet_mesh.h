@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tetrahedral meshes of the volume a closed triangle mesh encloses, made with TetGen 1.5:
 // what `clay tet` writes for simulation (TetGen .node/.ele, VTK .vtu through viewer/) and
 // what `clay volume` measures.
@@ -59,7 +60,7 @@ inline constexpr double kMaxEstimatedTets = 50e6;
 /// when quiet. Self-intersections are found first with TetGen's -d.
 /// Throws ModelError for an empty mesh, non-finite points, indices out of range, an open
 /// surface, a self-intersecting one ("TetGen error code 3") or any other TetGen failure;
-/// LimitError before any work when enclosed volume / maxVolume exceeds kMaxEstimatedTets.
+/// RefusedError before any work when enclosed volume / maxVolume exceeds kMaxEstimatedTets.
 TetMesh tetrahedralize(const TriangleMesh& surface, const TetOptions& options);
 
 /// Volume enclosed by a closed triangle mesh (world units cubed) by the divergence theorem:

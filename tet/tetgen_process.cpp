@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TetGen in a child process (see tet/tetgen_process.h for why).
 #include "tet/tetgen_process.h"
 
@@ -120,7 +121,7 @@ TetMesh runTetGen(tetgenio& in, tetgenbehavior& behaviour, bool quiet) {
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    throw LimitError("cannot start TetGen: fork failed (out of memory or processes)");
+    throw RefusedError("cannot start TetGen: fork failed (out of memory or processes)");
   }
   if (pid == 0) {
     ::close(fds[0]);
@@ -156,7 +157,7 @@ TetMesh runTetGen(tetgenio& in, tetgenbehavior& behaviour, bool quiet) {
   }
   if (header.kind == 2) {
     if (header.value == 1)
-      throw LimitError("TetGen ran out of memory: raise the maximum tet volume");
+      throw RefusedError("TetGen ran out of memory: raise the maximum tet volume");
     throw ModelError(fmt::format(
         "TetGen cannot tetrahedralise the surface mesh: {} (TetGen error code {}); the surface "
         "must be closed and must not self-intersect",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running TetGen in a child process. Debian's TetGen 1.5.0 frees its memory twice when it
 // reports an error (terminatetetgen frees it, then the unwinding destructor again), so an
 // error (self-intersection, nearly touching facets, out of memory) would crash clay instead

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/component_sums.h"
 
 #include <fmt/format.h>
@@ -209,7 +210,7 @@ int ComponentSums::fractionBitsFor(const std::vector<double>& strengthSums,
                                    const std::vector<std::uint32_t>& primitiveCounts) {
   for (size_t c = 0; c < primitiveCounts.size(); ++c) {
     if (primitiveCounts[c] > kMaxPrimitivesPerComponent) {
-      throw LimitError(fmt::format(
+      throw RefusedError(fmt::format(
           "component {} has {} primitives; the grid sampler takes at most {} per component "
           "(split it into components)",
           c, primitiveCounts[c], kMaxPrimitivesPerComponent));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-component accumulators of the undeformed fields F_C on the voxel lattice: the
 // "influence lists" of the thesis's update method (Appendix B, 2.2) in sparse OpenVDB trees.
 //
@@ -96,7 +97,6 @@ class ComponentSums {
   const VelocityLeaf* velocityLeaf(size_t c, const openvdb::Coord& origin) const;
   /// Converts a fixed-point velocity sum to f w (field units times world units per second).
   double toVelocity(std::int64_t sum) const { return static_cast<double>(sum) * velocityUnit_; }
-  int velocityBits() const { return velocityBits_; }
   size_t componentCount() const { return trees_.size(); }
   int fractionBits() const { return fractionBits_; }
   double voxelSize() const { return voxelSize_; }
@@ -110,7 +110,7 @@ class ComponentSums {
   /// The largest fixed-point scale at which no accumulator of these components can
   /// overflow: sum over a component of |strength| * 2^bits < 2^46. At most 32 bits (a
   /// resolution of 2.3e-10 field units). Throws ModelError when strengths are so large that
-  /// fewer than 8 bits would remain; LimitError when a component has more than
+  /// fewer than 8 bits would remain; RefusedError when a component has more than
   /// kMaxPrimitivesPerComponent primitives. `strengthSums[c]` = sum of |s| over c.
   static int fractionBitsFor(const std::vector<double>& strengthSums,
                              const std::vector<std::uint32_t>& primitiveCounts);

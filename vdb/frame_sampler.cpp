@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/frame_sampler.h"
 
 #include <openvdb/tools/Morphology.h>
@@ -156,9 +157,7 @@ void FrameSampler::remember(const Scene& scene, const SceneMotion& motion) {
   }
   p->componentIndex.build(boxes);
   previous_ = std::move(p);
-  frame_.meta.iso = scene.iso;
-  frame_.meta.components = previous_->names;
-  frame_.meta.blendable = scene.blending.pairs();
+  frame_.meta = frames::sceneMetadata(scene);
 }
 
 void FrameSampler::resetGrids() {

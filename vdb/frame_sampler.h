@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ABC field of a frame sampled on a sparse voxel lattice (thesis 5.2.3 and Appendix B),
 // and kept up to date from frame to frame by re-evaluating only where primitives changed.
 //
@@ -27,7 +28,7 @@
 #include "core/scene_motion.h"
 #include "core/spatial_index.h"
 #include "vdb/component_sums.h"
-#include "vdb/frame.h"
+#include "frames/frame.h"
 
 namespace clay::vdb {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The isosurface of a frame as a closed, consistently oriented triangle mesh (OpenVDB's
 // volumeToMesh), its per-vertex attributes (normals, colours, winning components) taken
 // from the analytic ABC field or from a frame's grids, and the checks `clay mesh` reports.
@@ -11,7 +12,7 @@
 #include "core/field.h"
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
-#include "vdb/frame.h"
+#include "frames/frame.h"
 
 namespace clay::vdb {
 

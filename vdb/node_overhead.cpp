@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/node_overhead.h"
 
 #include <openvdb/openvdb.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The memory of the internal nodes above a tree's leaves, for the voxel budget
 // (vdb/voxel_budget.h). Every OpenVDB tree holding a leaf also holds its lower and upper
 // internal nodes, whatever the leaf holds: in the frame's grids 16³ leaves (34 KB) and 32³
@@ -11,10 +12,9 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace clay::vdb {
+#include "core/memory_budget.h"
 
-/// Bytes of memory the voxel budget counts as one voxel (defaultMaxVoxels).
-inline constexpr std::uint64_t kBudgetBytesPerVoxel = 48;
+namespace clay::vdb {
 
 /// What one lower and one upper internal node cost, in bytes, for a kind of tree (or for
 /// several trees sharing one topology), and how many children each has along an axis

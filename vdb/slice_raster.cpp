@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/slice_raster.h"
 
 #include <openvdb/tools/Interpolation.h>
@@ -23,7 +24,7 @@ void checkWindow(const SliceWindow& w) {
     throw ModelError("slice: the image size and pixel size must be positive");
   }
   if (std::uint64_t(w.width) * std::uint64_t(w.height) > kMaxPixels) {
-    throw LimitError("slice: " + std::to_string(w.width) + "x" + std::to_string(w.height) +
+    throw RefusedError("slice: " + std::to_string(w.width) + "x" + std::to_string(w.height) +
                      " pixels is over the limit of 2^26; ask for a smaller --size");
   }
 }
@@ -176,7 +177,7 @@ SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceW
       pixelColour[k] = Vec3(double(v.x()), double(v.y()), double(v.z()));
     }
   });
-  // The winners are indices the reader checked (vdb::checkFrameValues): sizes from them are
+  // The winners are indices the reader checked (frames::checkFrameValues): sizes from them are
   // bounded.
   int count = int(names.size());
   for (const std::int32_t w : r.winner) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The field on a plane, pixel by pixel: what `clay slice` and `clay view` draw (regions of
 // the winning components, the isocontour, contact surfaces, primitives' areas of
 // influence). From a scene (the ABC field itself, so contact lines can be located where
@@ -14,8 +15,8 @@
 #include "core/field.h"
 #include "core/plane_section.h"
 #include "core/scene.h"
-#include "vdb/frame.h"
-#include "vdb/frame_check.h"
+#include "frames/frame.h"
+#include "frames/frame_check.h"
 
 namespace clay::vdb {
 
@@ -66,7 +67,7 @@ struct SliceRaster {
 
 /// Samples the ABC field of `scene` (with `options`) on the window's pixel centres, in
 /// parallel over rows. Contact pairs are the unblendable pairs that are the top two
-/// undeformed component fields at some inside pixel. Throws LimitError when the window has
+/// undeformed component fields at some inside pixel. Throws RefusedError when the window has
 /// more than 2^26 pixels.
 SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const SlicePlane& plane,
                        const SliceWindow& window);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The isosurface F = Iso of a sampled density as a narrow-band level set: what Houdini's
 // VDB nodes, Blender and `vdb_tool -ls2mesh` take as a surface.
 #pragma once

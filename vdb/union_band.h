@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stage 3 of a frame (vdb/frame_sampler.h): from the union field U (F_W plus the blending
 // term, vdb/voxel_combine.h) at a voxel and its six neighbours, the narrow-band level set
 // `surface`, the fog `density`, and where `vel` is active (decisions 51 and 53).

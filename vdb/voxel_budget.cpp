@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/voxel_budget.h"
 
 #include <fmt/format.h>
@@ -123,12 +124,6 @@ std::uint64_t VoxelEstimate::total() const {
   return saturatingAdd(saturatingAdd(densityVoxels, componentVoxels), nodeVoxels);
 }
 
-std::uint64_t defaultMaxVoxels() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-  const double bytes = pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : 8e9;
-  return static_cast<std::uint64_t>(bytes * 0.5 / 48.0);
-}
-
 double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels) {
   const auto twoDigits = [](double h) {
     const double scale = std::pow(10.0, std::floor(std::log10(h)) - 1.0);
@@ -171,7 +166,7 @@ void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVox
                  : fmt::format("no voxel size fits: the trees of its {} components take more at "
                                "any voxel size; raise --max-voxels",
                                scene.components.size());
-  throw LimitError(fmt::format("frame {} would need up to {} voxels at voxel size {:g}, over "
+  throw RefusedError(fmt::format("frame {} would need up to {} voxels at voxel size {:g}, over "
                                "--max-voxels {}; {}",
                                frame, estimate.total(), voxelSize, maxVoxels, advice));
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How many voxels a frame's grids will hold, estimated before anything is allocated, so
 // that work which would exhaust memory is refused with a voxel size that would fit.
 #pragma once
@@ -27,10 +28,6 @@ struct VoxelEstimate {
 /// the union box. Throws ModelError if the scene does not fit OpenVDB's index space.
 VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize);
 
-/// The default --max-voxels: what fits in half of this machine's memory at about 48 bytes
-/// a voxel (grids, accumulators and the level set together).
-std::uint64_t defaultMaxVoxels();
-
 /// The smallest voxel size >= `voxelSize` (world units, two significant digits, found to
 /// within 5% by doubling from the 1/h³ guess, then bisecting) at which
 /// estimateVoxels(scene, ·) fits in `maxVoxels`. Voxel counts go roughly as 1/h³, less
@@ -40,7 +37,7 @@ std::uint64_t defaultMaxVoxels();
 double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVoxels);
 
 /// Refuses frame `frame` of `scene` at `voxelSize` before anything is allocated when its
-/// estimate exceeds `maxVoxels`: throws LimitError saying a voxel size that would fit.
+/// estimate exceeds `maxVoxels`: throws RefusedError saying a voxel size that would fit.
 void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame);
 
 }  // namespace clay::vdb

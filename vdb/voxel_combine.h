@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stage 2 of a frame (vdb/frame_sampler.h): each voxel's values from the component sums at
 // that voxel alone — the ABC field, the winner, the colour and the velocity weighted over the
 // components that make the winner's value, and the union field.

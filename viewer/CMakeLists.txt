@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # viewer/: slices and cross-sections in VTK (renders through X: use xvfb-run off screen).
 add_library(clay_viewer STATIC
   libraries.cpp

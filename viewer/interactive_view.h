@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `clay view`: an interactive VTK window on a frame or a sequence. The surface (meshed
 // from the frame, in component colours), a slice plane to drag that shows the same
 // cross-section as `clay slice`, primitives as spheres and capsules (toggle), the flesh
@@ -16,7 +17,7 @@
 #include "core/field.h"
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
-#include "vdb/frame.h"
+#include "frames/frame.h"
 
 namespace clay::viewer {
 
@@ -25,7 +26,7 @@ struct ViewFrame {
   TriangleMesh mesh;                   ///< With colours and components.
   std::shared_ptr<const Scene> scene;  ///< The model's frame; null for .vdb frames.
   /// The grids (slices of .vdb frames come from them) and metadata (component names).
-  vdb::Frame grids;
+  frames::Frame grids;
 };
 
 struct ViewOptions {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The version of VTK the viewer is built against, for `clay --version`.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The VTK side of viewer/ shared by its files: slice actors and reading a
 // window back (the public headers keep VTK out of their includers' way).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "viewer/slice_view.h"
 #include "viewer/slice_props.h"
 

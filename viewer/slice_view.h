@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drawing a SliceRaster (vdb/slice_raster.h) with VTK, as the thesis draws its 2D
 // cross-sections: each component's inside region filled in its colour, the isocontour,
 // contact lines between unblendable components, the primitives' areas of influence cut

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tet meshes as VTK XML unstructured grids (.vtu): what ParaView, Houdini (through its VTK
 // importers) and simulation tools read for `clay tet --vtu` and `clay volume`.
 #pragma once

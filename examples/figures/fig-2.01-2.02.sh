@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 2.1, "An isosurface of equal temperature around two heat sources (solid line)", and
 # Fig 2.2, "Basic elements of implicit surfaces", on one model of two point generators
 # (POV, R = 1, 1.1 apart, iso 0.5), drawn from Clay's field at z = 0 (elements.py). Fig

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 2.10, "Left: Distance as field function; Right: isosurfaces created by one line
 # segment generator at isovalues (from the outside inwards): .2, .3, .4, .5, .6, .7, .8".
 # Left: Clay's field of one segment generator (Wyvill et al.'s potential, R = 1, s = 1)

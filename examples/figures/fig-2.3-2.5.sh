@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 2.3-2.5 for Blinn's, Nishimura et al.'s and Wyvill et al.'s potentials. Left: the
 # potential against distance (R = 1, s = 1; Blinn's k = 12 is the thesis's a = 12, b = 1),
 # evaluated by Clay's field on a one-primitive model (potentials.py). Right: isosurfaces of

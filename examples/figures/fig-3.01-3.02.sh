@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.1, "An example of unwanted blending, Left: undesired situation, Right: corrected":
 # the Dancer with `blendable all` added (every pair of components blends: arms and legs
 # melt into the body) beside examples/dancer.model's default blending properties.

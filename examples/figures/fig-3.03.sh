@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.3, "a) A model inspired by the work of Salvador Dali: Lighter spheres represent
 # positive primitives, darker spheres represent negative primitives, the radius of each
 # sphere is proportional to the radius of influence of the corresponding primitive. b)

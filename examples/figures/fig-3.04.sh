@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.4, "The flexibility of appearance specification: the number of primitives or their
 # spacial relationship are not fixed, which is useful for "squash and stretch" effects":
 # one appearance graph (link1 - joint - link2), link2 of one primitive (examples/

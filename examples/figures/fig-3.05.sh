@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.5, "Specifying a model for a simplified arm: script, appearance graph and model":
 # the words of examples/arm.model flowed as the thesis prints scripts (script_text.py),
 # its appearance graph as Clay reads it (appearance_graph.py), and the arm rendered.

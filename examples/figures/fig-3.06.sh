@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.6, "A model of Pinocchio's head: Pinocchio's nose grows when he lies - extra
 # primitives were added to the nose model to achieve the growing effect. The script gives
 # the top left version of the model": examples/pinocchio.model (the first frame), then

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.7, "Two approaches to unwanted blending (3D and 2D cross sections): overlapping
 # objects (left column) and precise contact surface between objects (right column)":
 # Fig 3.11's two balls under `contact overlap` (examples/collision-two-overlap.model) and

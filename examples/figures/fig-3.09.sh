@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.9, "Implicit surfaces with blending properties: stages of the algorithm", on the
 # cross-section z = 0 of Fig 3.21's two self-colliding objects (stages.py): a) the
 # components undeformed, b) restricted to their maximal influence areas, c) deformed,

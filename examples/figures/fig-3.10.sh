@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.10: an object built of two blendable components (a joint and its link), 3D and a
 # 2D cross-section; the balls of Fig 3.11, blending where those collide.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The diagrams of 3.3 (diagram.py): Fig 3.12 (two colliding objects, for the left one),
 # Fig 3.14 (three, for the top one), Figs 3.17 and 3.18 (self-collision, for the joint and
 # for a link): M(C) dashed, the collision and blending areas hatched, the areas of

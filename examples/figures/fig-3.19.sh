@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.19: the naive blending term (all blendable components added) is C0-discontinuous
 # (left); the proposed conditional term is continuous (right). Field colour maps with
 # contour lines, on Fig 3.16's hinge and links. The plane z = 2 and the close-up are chosen

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.21: two objects, each in self-collision. Top: no self-collision calculated; bottom: with self-collisions.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 still fig-3.21-top "$EX/two-objects-blend-all.model" --axis z --at 0

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 3.22-3.25, the coherence diagrams of 3.4.1-3.4.2, from the connections and frames of
 # `clay animate` (connections.py): 3.22 the arm's network (examples/arm.model, chains in
 # each link, `adjacent on` between each joint and its links); 3.23 two primitives at

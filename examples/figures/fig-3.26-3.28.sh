@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 3.26-3.28: coherence within a component (firmness 0.9/0.5) for three networks of
 # connections, each "shown in the first frame": the network as Clay makes it
 # (network_frames.py, from the motion cache) before the rendered frames.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.31: a component deformed by three consecutive motions, "each row in the figure
 # corresponds to one primitive being translated" (one strip per motion: frames 0-8, 8-16,
 # 16-24 of chunk-three-pulls.anim), and a last row of the network during the third motion

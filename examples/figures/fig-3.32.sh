@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.32, "Propagation of motion in a graph": one translation given to one primitive
 # (the Tripod's right foot, examples/tripod-pull.anim) pulls the knee, the trunkhead and
 # through it the other two legs: the whole model moves up and to the right (seen from the

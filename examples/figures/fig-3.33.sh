@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.33, "A model of Tripod with a connection network": the Tripod at rest (the view of
 # Fig 3.34, z up) beside its coherence connections as Clay makes them for tripod.anim
 # (network.py: the motion cache header's connections between the primitives p0..p6 that

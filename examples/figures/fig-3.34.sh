@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 3.34: Tripod jumping (z is up in this model): at rest, lifting its legs (10), the
 # crouch (15), the jump up and right (25, 40), the legs coming down (50, 60), and
 # standing again (75). A fixed camera from the right and above, so that all three legs

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.1, "Three layers in the new model: object components, flesh and skin": Stickleg's
 # components and the coat of flesh generated for them, cut by z = 0, with the skin (the
 # isosurface over both) as Clay's field draws it (flesh_spheres.py section), beside the

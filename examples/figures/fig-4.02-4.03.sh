@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 4.2 and 4.3 (bottom rows): a model's components, the flesh primitives generated for
 # them "represented by spheres" (flesh_spheres.py, frame 0 of the animation as Clay makes
 # it), and the components blended with their flesh (the render of that frame). 4.2: the

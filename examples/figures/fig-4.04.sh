@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.4, "A script file and a model of a dancer": the words of examples/dancer.model
 # flowed as the thesis prints them (script_text.py), beside the Dancer rendered in its
 # neutral position.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.5, "Designing a limb in local coordinates: the longitudinal axis is aligned with the
 # Y-axis, the top of the limb lies at the origin and its front is the negative Z-axis": the
 # two sample limbs of the text, an "arm" and a "head", the Dancer's r_upper_arm and head

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 4.6-4.8, the elementary movements of dance notation on the Dancer
 # (examples/dancer-movements.anim, one movement after another): 4.6 the head's rotatory
 # movement (alpha = -pi/3), the head and shoulders from above and in front (a camera fixed

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.10, "Choreography using dance notation: three variations of a dance movement": one
 # strip a variation (examples/dancer-variation-1..3.anim), frames 0-5, a row each as the
 # thesis stacks them. Frames 0-1 are the shared first motion element; from frame 2 the

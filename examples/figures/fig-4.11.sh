@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.11, 'A jump in "first" landing in "second" specified using dance notation with
 # location change': every frame of examples/dancer-jump.anim (the script of the figure),
 # 0 the rest pose to 7 the landing; then the same jump landing as 4.8.3's text tells it,

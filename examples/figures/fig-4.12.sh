@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.12, "A model of Stickleg" (the list of figures' caption; the OCR lost the figure's
 # own): the words of examples/stickleg.model as the thesis prints its scripts
 # (script_text.py), beside Stickleg's two links and hip joint alone (the model rendered:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.16, "Knob control of animation parameters": the squash_stretch knob against the
 # component firmness f_min (left) and f_max (right) it sets, for three initial values
 # each, as Clay computes them (knob_curves.py reads them back from `clay animate`'s

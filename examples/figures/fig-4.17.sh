@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.17: Stickleg dancing a samba: stretch at the hip's middle point (frames 3, 9, 14), squash at
 # its extremes (6, 12, 16), the flesh following the hip and coming to rest by frame 19.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"

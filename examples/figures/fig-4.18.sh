@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.18: Stickleg jumping with a) firm flesh and b) very loose flesh "that drops on the
 # floor before following the motion". a) sets the flesh firmness to 0.9 / 0.9; b) turns
 # the follow_through knob to 1 (4.10: looser and heavier flesh, stronger gravity, more

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.19: tuning the effects on the Dancer's hair: a) reference, b) lighter, c) looser,
 # d) suspended. Frames 0 (strands grown outwards), 2-6 (crouch, the hair falls), 9-12 (up,
 # it hangs), 18 (down, it lifts slightly), 22-26 (landed, it bounces on).

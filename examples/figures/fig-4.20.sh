@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.20, "Initial sketches and the designed appearance graph": the appearance graph of
 # examples/dino.model as Clay loads it (appearance_graph.py). The charcoal sketches are
 # drawings and are not made.

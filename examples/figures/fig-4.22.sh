@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.22: modelling the Dino (examples/dino.model): a) its components, b) with flesh,
 # c) a 2D cross-section (z = 0) with the primitives of the components marked (their areas
 # of influence), d) the same with the flesh. "Without flesh" is the model without its

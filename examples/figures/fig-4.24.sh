@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Fig 4.24, "The animation script for Dino": the words of examples/dino-dance.anim (the
 # "dinotation" that Figs 4.25-4.26 render) flowed as the thesis prints its scripts
 # (script_text.py; newlines mean nothing in the animation language either). Clay's

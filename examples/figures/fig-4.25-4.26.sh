@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Figs 4.25-4.26: a dancing dinosaur (examples/dino-dance.anim), without flesh (the model
 # without its skin line) and with flesh (the coats of examples/dino.model's skin).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Appendix B, Fig 1, "An implicit surface around two skeletal elements, or primitives, A
 # and B": the diagram at z = 0 beside the 3D surface; Fig 2, "(2D case) Three primitives
 # A, B and C defining an implicit surface in a 2D grid …": Clay's field at the corners of a

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Appendix B, Fig 3 ("Static image test: 128 primitives, radius 25": 3D and the field on
 # the cross-section z = 50, the middle of the 100³ world) and Fig 5 ("Animation test: 128
 # primitives, radius 25, randomly moving 100 primitives": frames 0, 2, ..., 10). The scene

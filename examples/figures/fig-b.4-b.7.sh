@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Appendix B, Figs 4, 6 and 7: the plots of its Tables 1-8 (grid-data time against the
 # primitives' radius, static scene; time per frame against the number of primitives moved,
 # animation), drawn from bench/appendix_b_bench.cpp's own Markdown output beside the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Shared by the figure scripts: source it, then call `still` or `strip`.
 # CLAY (the binary), PYTHON (an interpreter that imports clay, for the plots), OUT (the
 # output directory), SIZE (WxH of each panel) and SPP (samples per pixel of the 3D

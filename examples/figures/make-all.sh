@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Makes every figure of examples/figures/ into out/figures/ (or $OUT) with Clay's own
 # commands. Usage: examples/figures/make-all.sh [OUT] (CLAY= the binary, SIZE= WxH per
 # panel, default 640x480, SPP= samples per pixel of the 3D pictures, default 4). Without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation language's diagnostics (docs/animation-language.md, Errors): the exact
 // message and location of each error, and no crash on truncated or garbled input.
 #include "anim/anim_parser.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation language (docs/animation-language.md): the thesis's Fig 4.11 on the Dancer,
 // every statement into the AST, overrides, exact diagnostics, and no crash on any input.
 #include "anim/anim_parser.h"
@@ -21,11 +22,6 @@ using parser_test::kDancerJump;
 using parser_test::parse;
 
 TEST(AnimParser, ParsesTheThesisJumpOnTheDancer) {
-  const std::string shared =
-      std::string(CLAY_SOURCE_DIR) + "/../shared/thesis/models/dancer-jump.anim";
-  if (std::ifstream(shared)) {
-    EXPECT_EQ(SourceText::fromFile(shared).text(), kDancerJump);
-  }
   EXPECT_EQ(SourceText::fromFile(test::sourcePath("examples/dancer-jump.anim")).text(),
             kDancerJump);
   const AnimScript s = parseAnimation(SourceText("dancer-jump.anim", kDancerJump), dancer());

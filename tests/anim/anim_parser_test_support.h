@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by the animation-parser tests (anim_parser_test.cpp, anim_parser_errors_test.cpp):
 // the thesis's Fig 4.11 script, the Dancer model and a parse shortcut.
 #pragma once

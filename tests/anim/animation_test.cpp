@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The animation engine (anim/animation.h): determinism, frame order independence, the
 // motion cache round trip, and the thesis examples' invariants.
 #include "anim/animation.h"
@@ -345,7 +346,7 @@ TEST(Animation, RefusesAFleshLayerTooLargeToAnimateBeforeBuildingIt) {
   // 1 degree steps on every primitive of the torso and pelvis: 64,981 samples each.
   EXPECT_THROW(AnimationSource(model, script(model, "dancer-jump.anim",
                                              {"coat torso steps 1 1", "coat pelvis steps 1 1"})),
-               LimitError);
+               RefusedError);
 }
 
 TEST(Animation, RefusesFramesBeforeZero) {

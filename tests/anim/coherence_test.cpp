@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "anim/coherence.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,19 @@
 #include "tests/core/test_support.h"
 
 namespace clay::anim {
+namespace {
+
+// Translates every primitive so that its reference point becomes positions[i] (world
+// units), as a simulation step would place them.
+void moveToReferencePoints(std::vector<Primitive>& prims, const std::vector<Vec3>& positions) {
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    const Vec3 shift = positions[i] - prims[i].referencePoint();
+    prims[i].center += shift;
+    prims[i].end += shift;
+  }
+}
+
+}  // namespace
 namespace {
 
 using test::sceneFromText;

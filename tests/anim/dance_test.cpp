@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The dance notation of thesis 4.8: matrices against hand-computed entries, fractions of
 // READING-NOTES 11, and forward kinematics on the Dancer (Fig 4.4).
 #include "anim/dance.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The flesh work budget (anim/flesh_budget.h): a coat too fine to animate in useful time is
 // refused before frame 0, in seconds, with what to change; the bundled flesh stays far
 // inside the budget; settling is bounded too.
@@ -31,7 +32,7 @@ TEST(FleshBudget, ACoatTooFineToAnimateIsRefusedBeforeTheFirstFrame) {
   try {
     AnimationSource source(dancer(), parse(text.str()));
     FAIL() << "accepted";
-  } catch (const LimitError& e) {
+  } catch (const RefusedError& e) {
     EXPECT_NE(std::string(e.what()).find("use larger coat steps"), std::string::npos) << e.what();
   }
 }
@@ -44,7 +45,7 @@ TEST(FleshBudget, GeometricFleshAndModerateCoatsAreWithinIt) {
 
 TEST(FleshBudget, SettlingIsBoundedToo) {
   EXPECT_THROW(openAnimation("settle 100000\nobject Dancer\ncoat torso steps 10 10\nend\n"),
-               LimitError);
+               RefusedError);
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared scenes of the flesh tests.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Knob control of thesis 4.10 (READING-NOTES 8): the quadratic mappings and the table of
 // parameters each knob turns.
 #include "anim/knobs.h"
@@ -161,11 +162,6 @@ TEST(Knobs, Names) {
   EXPECT_EQ(knobFromName("follow_through"), Knob::FollowThrough);
   EXPECT_EQ(knobFromName("exaggeration"), Knob::Exaggeration);
   EXPECT_EQ(knobFromName("squash"), std::nullopt);
-  for (Knob k : {Knob::SquashStretch, Knob::FollowThrough, Knob::Exaggeration}) {
-    EXPECT_EQ(knobFromName(knobName(k)), k);
-  }
-  EXPECT_EQ(knobNames(),
-            (std::vector<std::string>{"squash_stretch", "follow_through", "exaggeration"}));
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Motion caches (anim/motion_cache.h, docs/motion-cache.md): round trips on the Dancer,
 // complete-state frames, derived flesh components, random access, and the diagnostics of
 // malformed caches.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The corpus of bad modelling scripts (tests/data/bad_scripts): each file is one mistake a
 // user can make, and its first line states the diagnostic Clay must give,
 // `# expect: LINE:COLUMN: MESSAGE-SUBSTRING`. Each file is its own test.

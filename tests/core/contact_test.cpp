@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contact rules of core/contact.h: `contact sum` (the thesis's collision term, the
 // default), `contact max` (the largest unblendable field only) and `contact overlap` (no
 // contact surface). Two components meet alike under sum and max; where three or more

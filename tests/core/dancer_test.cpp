@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Dancer of thesis Fig 4.4 in its neutral pose: positions worked out by hand from the
 // script with READING-NOTES decisions 1-2, and the shape properties they imply.
 #include <gtest/gtest.h>

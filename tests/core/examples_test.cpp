@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every bundled example loads, and says which figure of the thesis it stands for.
 #include <gtest/gtest.h>
 

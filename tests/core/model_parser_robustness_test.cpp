@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // No input crashes or hangs the modelling-script parser and the scene builder: truncated
 // examples, random mutations of the examples and pathological files either load or throw a
 // ScriptError located inside the text (anything else is a failure).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "core/model_parser.h"
 
 #include <gtest/gtest.h>
@@ -32,19 +33,6 @@ TEST(ModelParser, ParsesTheThesisDancerAsIs) {
   EXPECT_EQ(d.articulations[3].joint.name, "low_neck");
   EXPECT_EQ(d.articulations[3].tB, Vec3(-6, 7, 0));
   EXPECT_EQ(d.anchor->component.name, "waist");
-  // The literal copy is the shared transcription, unchanged but for its opening comment
-  // (where the shared folder is there to compare with: CI machines have only the
-  // repository); examples/dancer.model differs from it in two readings (decision 65).
-  const std::string shared = std::string(CLAY_SOURCE_DIR) + "/../shared/thesis/models/dancer.model";
-  if (std::ifstream(shared)) {
-    const auto body = [](const std::string& text) {
-      size_t start = 0;
-      while (start < text.size() && text[start] == '#') start = text.find('\n', start) + 1;
-      return text.substr(start);
-    };
-    const SourceText literal = SourceText::fromFile(test::sourcePath("examples/dancer-literal.model"));
-    EXPECT_EQ(body(literal.text()), body(SourceText::fromFile(shared).text()));
-  }
 }
 
 TEST(ModelParser, AcceptsTheLanguagesSynonymsAndExtensions) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plane sections (core/plane_section.h): axis planes label world coordinates, arbitrary
 // planes are orthonormal, and the cut of an area of influence is a circle of radius
 // sqrt(R² - d²) for a point and lies exactly at distance R from a segment.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A deliberately plain evaluation of the ABC field straight from thesis 3.3.2's formal
 // definition: every primitive of the scene is visited (no spatial index) and the sets
 // M(C), B(C), U(C) are built explicitly. The library's SceneField must agree with it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rim blend of `contact ... smooth R` (core/rim_blend.h): the surface's normal is
 // continuous across the rims where unblendable components meet (it jumps by the crease's
 // angle without it), the contact surface keeps the thesis's F = iso farther than R from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "core/scene_motion.h"
 
 #include <gtest/gtest.h>

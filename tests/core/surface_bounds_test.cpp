@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // core/surface_bounds.h: the isosurface's box from a lattice, against the closed forms of a
 // lone sphere and of two balls, and empty where nothing reaches iso.
 #include "core/surface_bounds.h"

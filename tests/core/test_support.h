@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helpers of the core tests: paths of bundled files, scripts from strings, scenes
 // assembled by code.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Temporaries of killed writers (io/stale_temporaries.h): removed when their process is gone
 // and no one holds them, left (and said) when the PID runs, never touched while a writer
 // holds them, and only those of the target being written.

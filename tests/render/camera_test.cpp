@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera: projection conventions (centre, top row, y down) and framing.
 #include "render/camera.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exact method: rays against the ABC isosurface itself (render/exact_surface.h) checked
 // against closed forms (a lone sphere's and capsule's iso radius, the projected disc), the
 // field value at every hit, the mesh method's silhouettes, and determinism.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exact method's first crossing against an independent reference: marching the ABC
 // field (SceneField::value) in small steps with bisection. The exact tracer skips pieces
 // by a field bound and settles others by Bernstein coefficients, so this checks that no

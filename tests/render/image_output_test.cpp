@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Image files through OpenImageIO: PNG/JPEG 8-bit sRGB, EXR with AOV channels, atomic
 // writes, and the dlopen()ed plugin (libclay_image.so) that keeps OIIO out of `clay`.
 #include "render/image_output.h"

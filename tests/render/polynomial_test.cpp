@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exact renderer's root finder (render/polynomial.h): every sign change of low-degree
 // polynomials, including close pairs that a Bernstein exclusion with too little margin
 // would hide, checked against closed forms and against dense sampling.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // POV-Ray 3.7 as an independent reference renderer: for scenes where every component
 // blends with every other the ABC field is the plain sum of the primitives, which is
 // POV-Ray's `blob` (s (1 - r²/R²)² per sphere). POV-Ray renders the blob with a camera

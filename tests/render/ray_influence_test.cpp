@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A primitive along a ray (render/ray_influence.h): the influence interval against the
 // distance to the generator, the field polynomial against the potential, and the field
 // bound never below the field it bounds.

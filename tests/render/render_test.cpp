@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mesh ray tracing: Embree queries and renderMesh's images checked against closed forms
 // (projected sphere area, depths, normals, Lambert), shadows and determinism.
 #include "render/render.h"
@@ -360,7 +361,7 @@ TEST(RenderMesh, InvalidInputsAreRejected) {
   mesh.colours.clear();
   o.camera.width = 1 << 14;
   o.camera.height = 1 << 14;
-  EXPECT_THROW(renderMesh(mesh, o), LimitError);
+  EXPECT_THROW(renderMesh(mesh, o), RefusedError);
   o = sphereView(10);
   o.lights = {{Vec3::Zero(), Vec3(1, 1, 1)}};
   EXPECT_THROW(renderMesh(mesh, o), ModelError);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TetGen tetrahedralisation of closed triangle meshes: volumes against closed forms and the
 // divergence theorem, orientation, the quality bound, error handling and the .node/.ele files.
 #include "tet/tet_mesh.h"
@@ -205,11 +206,11 @@ TEST(TetMesh, AbsurdMaxVolumeIsALimitErrorBeforeWork) {
   try {
     tetrahedralize(unitCube(), options);
     FAIL() << "no exception";
-  } catch (const LimitError& e) {
+  } catch (const RefusedError& e) {
     EXPECT_NE(std::string(e.what()).find("raise the maximum tet volume"), std::string::npos);
   }
   options.maxVolume = 1.0 / (kMaxEstimatedTets * 2);
-  EXPECT_THROW(tetrahedralize(unitCube(), options), LimitError);
+  EXPECT_THROW(tetrahedralize(unitCube(), options), RefusedError);
 }
 
 TEST(TetMesh, StatsOfAKnownTet) {

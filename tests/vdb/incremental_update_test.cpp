@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The incremental update against a full resample of the same frame, on random animations
 // that move, resize, add and remove primitives, split regions and merge them.
 #include <gtest/gtest.h>

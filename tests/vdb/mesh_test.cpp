@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/mesh.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,7 @@ double isoRadius(double R, double s, double iso) {
   return R * std::sqrt(1.0 - std::sqrt(iso / s));
 }
 
-vdb::Frame sample(const Scene& scene, double voxel) {
+frames::Frame sample(const Scene& scene, double voxel) {
   vdb::FrameSampler sampler{vdb::SamplerOptions(voxel)};
   sampler.sampleFull(scene);
   return sampler.frame();
@@ -40,7 +41,7 @@ class SphereMesh : public ::testing::Test {
   const Vec3 centre{0.3, -0.2, 0.1};
   const Scene scene =
       test::assembleScene({{Primitive::point(centre, {PotentialKind::Pov, kR, kS})}}, {}, kIso);
-  const vdb::Frame grids = sample(scene, kVoxel);
+  const frames::Frame grids = sample(scene, kVoxel);
   const double r = isoRadius(kR, kS, kIso);
 };
 
@@ -89,7 +90,7 @@ TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
   TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
   const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.field, kIso);
   for (int which = 0; which < 2; ++which) {
-    vdb::Frame g;
+    frames::Frame g;
     (which == 0 ? g.field : g.surface) = which == 0 ? grids.field : surface;
     g.colour = grids.colour;
     g.component = grids.component;
@@ -135,7 +136,7 @@ TEST(Mesh, AdaptivityKeepsTheVolumeOfALargeSphere) {
   // Radius 43 voxels: the merged facets follow the sphere to within 2.5% in volume.
   const Scene scene =
       test::assembleScene({{Primitive::point({0, 0, 0}, {PotentialKind::Pov, 4, 1})}});
-  const vdb::Frame grids = sample(scene, 0.05);
+  const frames::Frame grids = sample(scene, 0.05);
   const vdb::MeshStats uniform = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.0));
   const vdb::MeshStats half = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.5));
   EXPECT_TRUE(closedAndOriented(half));
@@ -178,7 +179,7 @@ TEST(Mesh, TwoSeparatedSpheresAreTwoPieces) {
   const Potential pot(PotentialKind::Pov, 1.0, 1.0);
   const Scene scene = test::assembleScene(
       {{Primitive::point({-2, 0, 0}, pot)}, {Primitive::point({2, 0, 0}, pot)}});
-  const vdb::Frame grids = sample(scene, 0.05);
+  const frames::Frame grids = sample(scene, 0.05);
   const vdb::MeshStats s = vdb::meshStats(vdb::meshFromDensity(*grids.field, 0.5, 0.0));
   EXPECT_TRUE(closedAndOriented(s));
   EXPECT_EQ(s.components, 2);
@@ -197,7 +198,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
         Primitive::point({3 * std::cos(a), 3 * std::sin(a), 0}, {PotentialKind::Pov, 1.2, 1.0}));
   }
   const Scene scene = test::assembleScene({ring});
-  const vdb::Frame grids = sample(scene, 0.05);
+  const frames::Frame grids = sample(scene, 0.05);
   const TriangleMesh mesh = vdb::meshFromDensity(*grids.field, 0.5, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));
@@ -208,7 +209,7 @@ TEST(Mesh, RingOfPrimitivesIsATorus) {
 
 TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
   const Scene scene = test::loadExample("collision-two.model");
-  const vdb::Frame grids = sample(scene, 0.05);
+  const frames::Frame grids = sample(scene, 0.05);
   TriangleMesh mesh = vdb::meshFromDensity(*grids.field, scene.iso, 0.0);
   const vdb::MeshStats s = vdb::meshStats(mesh);
   EXPECT_TRUE(closedAndOriented(s));

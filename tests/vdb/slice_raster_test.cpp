@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Slices of the field (vdb/slice_raster.h): two colliding balls give two regions meeting
 // on the bisector, a self-collision shows the joint between its two links, contacts are
 // found only between unblendable components, and a baked frame's slice agrees with the
@@ -10,9 +11,9 @@
 #include "core/error.h"
 #include "tests/core/test_support.h"
 
-#include "vdb/frame_reader.h"
+#include "frames/frame_reader.h"
 #include "vdb/frame_sampler.h"
-#include "vdb/frame_writer.h"
+#include "frames/frame_writer.h"
 
 namespace clay::vdb {
 namespace {
@@ -146,7 +147,7 @@ TEST(SliceRaster, RefusesHugeWindows) {
   const Scene scene = test::loadExample("collision-two.model");
   SliceWindow w;
   w.width = w.height = 20000;
-  EXPECT_THROW(sliceScene(scene, {}, axisPlane(2, 0), w), LimitError);
+  EXPECT_THROW(sliceScene(scene, {}, axisPlane(2, 0), w), RefusedError);
 }
 
 }  // namespace

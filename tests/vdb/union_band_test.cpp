@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/union_band.h"
 
 #include <gtest/gtest.h>
@@ -114,7 +115,7 @@ TEST(UnionBand, ThreeCollidingBallsAreOneSphereLikePieceWithoutTheFieldsCavity) 
   ASSERT_LT(field.value({0, 0, 0}), s.iso);
   vdb::FrameSampler sampler{vdb::SamplerOptions(0.08)};
   sampler.sampleFull(s);
-  const vdb::Frame& f = sampler.frame();
+  const frames::Frame& f = sampler.frame();
   EXPECT_LT(f.surface->tree().getValue(openvdb::Coord(0, 0, 0)), 0.0f);
   EXPECT_EQ(f.density->tree().getValue(openvdb::Coord(0, 0, 0)), 1.0f);
   const vdb::MeshStats fromSurface =
@@ -145,7 +146,7 @@ TEST(UnionBand, VelOfATranslatingBallIsItsStepTimesTheFrameRate) {
   const SceneMotion motion = estimateMotion(&before, now, &after, 24.0);
   vdb::FrameSampler sampler{vdb::SamplerOptions(0.05)};
   sampler.sampleFull(now, &motion);
-  const vdb::Frame& f = sampler.frame();
+  const frames::Frame& f = sampler.frame();
   const openvdb::Vec3s expected(0.48f, 0.0f, -0.24f);
   EXPECT_EQ(f.velocity->getVectorType(), openvdb::VEC_CONTRAVARIANT_RELATIVE);
   ASSERT_GT(f.velocity->activeVoxelCount(), 1000u);

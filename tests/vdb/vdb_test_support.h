@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helpers of the vdb tests: scenes assembled by code, and grid comparisons.
 #pragma once
 
@@ -61,7 +62,7 @@ template <class GridT>
 }
 
 /// Every grid of two frames is the same (sameGrid).
-inline ::testing::AssertionResult sameFrame(const vdb::Frame& a, const vdb::Frame& b) {
+inline ::testing::AssertionResult sameFrame(const frames::Frame& a, const frames::Frame& b) {
   if (auto r = sameGrid(a.field, b.field); !r) return r << " (field)";
   if (auto r = sameGrid(a.density, b.density); !r) return r << " (density)";
   if (auto r = sameGrid(a.surface, b.surface); !r) return r << " (surface)";

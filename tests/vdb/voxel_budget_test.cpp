@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vdb/voxel_budget.h"
 
 #include <gtest/gtest.h>
@@ -53,7 +54,7 @@ TEST(VoxelBudget, EstimatesTooLargeToCountSaturateAndAreRefused) {
       "end\n");
   const auto estimate = vdb::estimateVoxels(s, 1.0);
   EXPECT_EQ(estimate.total(), ~std::uint64_t{0});
-  EXPECT_THROW(vdb::checkVoxelBudget(s, 1.0, vdb::defaultMaxVoxels(), 1), LimitError);
+  EXPECT_THROW(vdb::checkVoxelBudget(s, 1.0, clay::defaultMaxVoxels(), 1), RefusedError);
 }
 
 // Components of a few voxels straddling the origin each hold four lower and four upper
@@ -81,20 +82,20 @@ TEST(VoxelBudget, ManyComponentsCountTheirTreesInternalNodes) {
   for (size_t c = 0; c < sums.componentCount(); ++c) bytes += sums.tree(c).memUsage();
   vdb::FrameSampler sampler(vdb::SamplerOptions{h});
   sampler.sampleFull(s);
-  const vdb::Frame& f = sampler.frame();
+  const frames::Frame& f = sampler.frame();
   for (const openvdb::GridBase::ConstPtr& g :
        {openvdb::GridBase::ConstPtr(f.field), openvdb::GridBase::ConstPtr(f.density),
         openvdb::GridBase::ConstPtr(f.surface), openvdb::GridBase::ConstPtr(f.velocity),
         openvdb::GridBase::ConstPtr(f.component), openvdb::GridBase::ConstPtr(f.colour)}) {
     if (g) bytes += g->memUsage();
   }
-  const std::uint64_t estimated = vdb::estimateVoxels(s, h).total() * vdb::kBudgetBytesPerVoxel;
+  const std::uint64_t estimated = vdb::estimateVoxels(s, h).total() * clay::kBudgetBytesPerVoxel;
   EXPECT_GE(estimated, bytes);
   EXPECT_LE(estimated, 3 * bytes);
 }
 
 TEST(VoxelBudget, DefaultLimitIsSizedForThisMachine) {
-  EXPECT_GT(vdb::defaultMaxVoxels(), std::uint64_t{10'000'000});
+  EXPECT_GT(clay::defaultMaxVoxels(), std::uint64_t{10'000'000});
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drawing slices (viewer/slice_view.h): the contact line's points lie where F1 = F2 within
 // a pixel, and the rendered picture (under Xvfb) fills each ball's region in its colour
 // with the dashed contact line between them.

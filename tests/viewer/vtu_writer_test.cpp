@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // .vtu writing: exact round trip of points and tets through VTK's XML reader, cell data by
 // name, validation, and atomic failure in a missing directory.
 #include "viewer/vtu_writer.h"

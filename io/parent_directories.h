@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: Apache-2.0
+// Output files go where their names say, directories included.
+#pragma once
+
+#include <string>
+
+namespace clay::io {
+
+/// Creates the directories the file `path` will go in (nothing for a bare name). A failure
+/// is not reported here: it shows when the file itself is written.
+void createParentDirectories(const std::string& path);
+
+}  // namespace clay::io
