@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The pieces of the Appendix B benchmark (bench/appendix_b_bench.cpp) that are not the
 // experiment itself: the world and its random scenes, the naive dense method, timing,
-// grid comparison and Markdown tables. Private to that one program, hence the unnamed
-// namespace.
+// grid comparison and Markdown tables. Shared by that program and bench/bake_bench.cpp
+// (which times the same scenes); each includes it once, in an unnamed namespace, so each
+// program has its own copy and no library is needed.
 #pragma once
 
 #include <openvdb/openvdb.h>

@@ -6,7 +6,7 @@
 // against the bytes that are there: the header, the file's and each grid's metadata, the
 // grid descriptors, the transforms, and the trees (node masks, tiles, compressed blocks),
 // and counts what the trees hold. Only a file that passes is handed to OpenVDB, and only
-// after its counts were held to the limits (vdb/frame_check.h). See docs/reliability.md.
+// after its counts were held to the limits (frames/frame_check.h). See docs/reliability.md.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // What a frame read from a .vdb file is held to, beyond the file's structure
-// (vdb/file_check.h): the grids clay reads have the right types and linear transforms, fit
+// (frames/file_check.h): the grids clay reads have the right types and linear transforms, fit
 // the voxel and memory limits before OpenVDB allocates them, and hold valid values once
 // read. Frames from outside are input like scripts.
 #pragma once

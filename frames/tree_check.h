@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The tree part of the .vdb file check (vdb/file_check.h): the topology and buffers of a
+// The tree part of the .vdb file check (frames/file_check.h): the topology and buffers of a
 // standard 5-4-3 tree walked as OpenVDB 10 reads them, every count and block size checked
 // against the bytes there, and what the tree holds counted.
 #pragma once

@@ -33,7 +33,7 @@ struct VdbFileSummary {
   std::vector<GridSummary> grids;
 };
 
-/// Summarises `path`: checks its structure (vdb/file_check.h, which counts the active
+/// Summarises `path`: checks its structure (frames/file_check.h, which counts the active
 /// voxels), then has OpenVDB read its metadata and transforms, not its trees. Throws
 /// IoError if it cannot be read, DataError if it is not a valid VDB file.
 VdbFileSummary readVdbSummary(const std::string& path);

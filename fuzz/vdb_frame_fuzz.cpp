@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: .vdb frames through the checks `clay info` and the frame commands use
-// (vdb/file_check.h, vdb/frame_check.h): the summary, then the frame read under limits
+// (frames/file_check.h, frames/frame_check.h): the summary, then the frame read under limits
 // small enough for the fuzzer's memory (-rss_limit_mb), then, for a frame that passes, its
 // mesh and its attributes. Any input must be refused with a clay::Error or read whole.
 #include <cstdint>

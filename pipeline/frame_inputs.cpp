@@ -103,7 +103,7 @@ vdb::MeshSource meshSourceOf(const InputFrame& frame, std::optional<vdb::MeshSou
     if (g.density) return vdb::MeshSource::Density;
     if (field) return vdb::MeshSource::Field;
     throw IoError(fmt::format("{}: frame {} has no 'surface', 'density' or 'field' to mesh",
-                              frame.source, frame.number));
+                              frame.source, frame.fileNumber));
   }
   const bool has = *from == vdb::MeshSource::Surface   ? bool(g.surface)
                    : *from == vdb::MeshSource::Density ? bool(g.density)
@@ -112,7 +112,7 @@ vdb::MeshSource meshSourceOf(const InputFrame& frame, std::optional<vdb::MeshSou
     const char* name = *from == vdb::MeshSource::Surface   ? "level set 'surface'"
                        : *from == vdb::MeshSource::Density ? "fog 'density'"
                                                            : "'field' with an isovalue";
-    throw IoError(fmt::format("{}: frame {} has no {}", frame.source, frame.number, name));
+    throw IoError(fmt::format("{}: frame {} has no {}", frame.source, frame.fileNumber, name));
   }
   return *from;
 }

@@ -3,7 +3,7 @@
 // classes, transforms, active bounds and metadata) from the file's grid descriptors alone,
 // without reading voxels, for the USD stage writer (clay/stage.py). Through OpenVDB itself:
 // Debian's pyopenvdb cannot open the int32 `component` grid every bake writes. The file's
-// structure is checked first (vdb/file_check.h), as for every .vdb clay reads: OpenVDB
+// structure is checked first (frames/file_check.h), as for every .vdb clay reads: OpenVDB
 // believes the sizes a file declares.
 #include <nanobind/stl/string.h>
 #include <openvdb/io/File.h>

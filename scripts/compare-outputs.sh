@@ -25,7 +25,7 @@ mkdir -p "$work/old" "$work/new"
 sides=(old new)
 [[ $old == - ]] && sides=(new)
 [[ $new == - ]] && sides=(old)  # the old side's outputs alone, to compare later
-venv_python="$root/.venv/bin/python"
+venv_python="${CLAY_VENV:-$root/.venv}/bin/python"
 differ=0
 compare() {  # NAME: compares work/old/NAME with work/new/NAME
   [[ ${#sides[@]} == 1 ]] && return 0
@@ -103,7 +103,7 @@ done
 # A slice through each collision, and the USD stage of a baked sequence (relative paths,
 # so that the two sides' stages can be the same bytes).
 for name in collision-three collision-four; do
-  run "$name.slice" slice "$ex/$name.model" --voxel 0.1 --axis z --size 400x300 -o @OUT@.png -q
+  run "$name.slice" slice "$ex/$name.model" --axis z --size 400x300 -o @OUT@.png -q
   compare "$name.slice.png"
 done
 for side in "${sides[@]}"; do

@@ -6,7 +6,7 @@ add_executable(clay_tests ${CLAY_TEST_SOURCES})
 # The image plugin's code is compiled in for its own tests, which also load the built
 # plugin from its directory (never the test binary's: one test checks a missing plugin).
 target_sources(clay_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/image_output.cpp)
-target_link_libraries(clay_tests PRIVATE clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io
+target_link_libraries(clay_tests PRIVATE clay_pipeline clay_frames clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io
   clay_core OpenImageIO::OpenImageIO
   GTest::gtest_main clay_warnings)
 target_compile_definitions(clay_tests PRIVATE

@@ -92,7 +92,7 @@ class FrameSampler {
   /// The current frame: the grids of options().grids and the metadata the scene gives
   /// (isovalue, component names, blendable pairs; the frame number, fps and model path are
   /// the caller's). The grids are shared with the sampler: copy before modifying.
-  const Frame& frame() const { return frame_; }
+  const frames::Frame& frame() const { return frame_; }
   const SamplerOptions& options() const { return options_; }
   /// The index-to-world transform of every grid: voxel (i,j,k) centred at (i,j,k)·h.
   openvdb::math::Transform::Ptr transform() const;
@@ -111,7 +111,7 @@ class FrameSampler {
   void resetGrids();
 
   SamplerOptions options_;
-  Frame frame_;
+  frames::Frame frame_;
   openvdb::FloatGrid::Ptr union_;  // F_W plus the blending term (TermGroup::unionValue)
   std::unique_ptr<ComponentSums> sums_;
   std::unique_ptr<Previous> previous_;  // what the previous frame was made of

@@ -193,7 +193,7 @@ void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene
   fillMissingNormals(mesh, missing);
 }
 
-void addGridAttributes(TriangleMesh& mesh, const Frame& grids, MeshSource from) {
+void addGridAttributes(TriangleMesh& mesh, const frames::Frame& grids, MeshSource from) {
   const size_t n = mesh.points.size();
   const openvdb::FloatGrid* scalar = from == MeshSource::Surface   ? grids.surface.get()
                                      : from == MeshSource::Density ? grids.density.get()
@@ -258,14 +258,14 @@ void addVelocities(TriangleMesh& mesh, const openvdb::Vec3SGrid& velocity) {
   });
 }
 
-TriangleMesh meshFromFrame(const Frame& frame, MeshSource from, double adaptivity) {
+TriangleMesh meshFromFrame(const frames::Frame& frame, MeshSource from, double adaptivity) {
   switch (from) {
     case MeshSource::Surface:
       CLAY_CHECK(frame.surface);
       return meshFromLevelSet(*frame.surface, adaptivity);
     case MeshSource::Density:
       CLAY_CHECK(frame.density);
-      return meshFromDensity(*frame.density, kFogIso, adaptivity);
+      return meshFromDensity(*frame.density, frames::kFogIso, adaptivity);
     case MeshSource::Field:
       CLAY_CHECK(frame.field);
       return meshFromDensity(*frame.field, frame.meta.iso, adaptivity);

@@ -49,7 +49,7 @@ enum class MeshSource : std::uint8_t { Surface, Density, Field };
 
 /// The isosurface of the frame's `from` grid (meshFromLevelSet or meshFromDensity), no
 /// attributes. Precondition: that grid is not null.
-TriangleMesh meshFromFrame(const Frame& frame, MeshSource from, double adaptivity);
+TriangleMesh meshFromFrame(const frames::Frame& frame, MeshSource from, double adaptivity);
 
 /// Fills attributes from a frame's grids (any may be null), sampling at the vertices (world
 /// coordinates, mapped by each grid's own transform):
@@ -61,7 +61,7 @@ TriangleMesh meshFromFrame(const Frame& frame, MeshSource from, double adaptivit
 ///  - components (if `component`) from the nearest voxel;
 ///  - velocities (if `vel`) as addVelocities.
 /// Attributes whose grid is missing are left as they are. Parallel over vertices.
-void addGridAttributes(TriangleMesh& mesh, const Frame& grids, MeshSource from);
+void addGridAttributes(TriangleMesh& mesh, const frames::Frame& grids, MeshSource from);
 
 /// Sets every vertex's velocity (world units per second) trilinearly from the active voxels
 /// of `velocity` around it; zero where none is active. Parallel over vertices.

@@ -142,13 +142,13 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
   return r;
 }
 
-SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window) {
+SliceRaster sliceGrids(const frames::Frame& frame, const SlicePlane& plane, const SliceWindow& window) {
   CLAY_CHECK(frame.field || frame.density);
   // The raw field where the frame has it (contact surfaces show), else the union's fog.
   const openvdb::FloatGrid& density = frame.field ? *frame.field : *frame.density;
   const openvdb::Int32Grid* component = frame.component.get();
   const openvdb::Vec3SGrid* colour = frame.colour.get();
-  const double iso = frame.field ? frame.meta.iso : kFogIso;
+  const double iso = frame.field ? frame.meta.iso : frames::kFogIso;
   const std::vector<std::string>& names = frame.meta.components;
   const std::vector<std::pair<int, int>>* blendable =
       frame.meta.blendable ? &*frame.meta.blendable : nullptr;
@@ -181,7 +181,7 @@ SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceW
   // bounded.
   int count = int(names.size());
   for (const std::int32_t w : r.winner) {
-    CLAY_CHECK(w < kMaxUnnamedComponents);
+    CLAY_CHECK(w < frames::kMaxUnnamedComponents);
     count = std::max(count, w + 1);
   }
   std::vector<Vec3> sum(std::size_t(count), Vec3::Zero());

@@ -80,7 +80,7 @@ SliceRaster sliceScene(const Scene& scene, const FieldOptions& options, const Sl
 /// blendable pairs (when it records them) list them. Same limit as sliceScene.
 /// Preconditions: frame.field or frame.density is not null; component labels are below
 /// kMaxUnnamedComponents (as readFrame checks them).
-SliceRaster sliceGrids(const Frame& frame, const SlicePlane& plane, const SliceWindow& window);
+SliceRaster sliceGrids(const frames::Frame& frame, const SlicePlane& plane, const SliceWindow& window);
 
 /// The box where a grid's active voxels lie (world), for fitWindow.
 Aabb activeBounds(const openvdb::FloatGrid& grid);

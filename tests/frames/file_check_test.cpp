@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The .vdb file check (vdb/file_check.h) against OpenVDB itself: on files OpenVDB writes,
+// The .vdb file check (frames/file_check.h) against OpenVDB itself: on files OpenVDB writes,
 // in every compression and precision, the check passes and counts what OpenVDB counts once
 // it has read the trees; every truncation and a few thousand corruptions of a real frame are
 // refused or read without harm; the hostile files of the fault run are refused quickly.

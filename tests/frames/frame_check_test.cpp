@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// What frames read from files are held to (vdb/frame_check.h): finite values, component
+// What frames read from files are held to (frames/frame_check.h): finite values, component
 // indices the file names, the voxel and memory limits, and whole files for --skip-existing.
 #include "frames/frame_check.h"
 

@@ -15,27 +15,14 @@
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/mesh.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temporary directory, removed afterwards.
-class MeshIo : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("clay-mesh-io-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-
-  fs::path dir;
-};
+class MeshIo : public test::TempDirTest {};
 
 // A sphere mesh with every attribute, colours on the 1/255 lattice so they survive PLY.
 TriangleMesh sphereWithAttributes() {
@@ -61,17 +48,11 @@ size_t countLines(const std::string& path, const std::string& prefix) {
   return n;
 }
 
-std::vector<std::string> entries(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  return names;
-}
-
 TEST_F(MeshIo, PlyRoundTripIsExactToFloatPrecision) {
   const TriangleMesh mesh = sphereWithAttributes();
   ASSERT_GT(mesh.triangles.size(), 100u);
-  io::writePly(file("a.ply"), mesh);
-  const TriangleMesh back = io::readPly(file("a.ply"));
+  io::writePly(path("a.ply"), mesh);
+  const TriangleMesh back = io::readPly(path("a.ply"));
   ASSERT_EQ(back.points.size(), mesh.points.size());
   ASSERT_EQ(back.normals.size(), mesh.points.size());
   ASSERT_EQ(back.colours.size(), mesh.points.size());
@@ -89,18 +70,18 @@ TEST_F(MeshIo, PlyRoundTripIsExactToFloatPrecision) {
   }
   EXPECT_EQ(back.triangles, mesh.triangles);
   // Header, then 3 + 3 floats, 3 bytes and an int per vertex, 1 + 3 ints per face.
-  const auto size = fs::file_size(file("a.ply"));
+  const auto size = fs::file_size(path("a.ply"));
   EXPECT_GT(size, 31 * mesh.points.size() + 13 * mesh.triangles.size());
   EXPECT_LT(size, 31 * mesh.points.size() + 13 * mesh.triangles.size() + 1000);
-  EXPECT_EQ(entries(dir), std::vector<std::string>{"a.ply"});  // no temporary left
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.ply"});  // no temporary left
 }
 
 TEST_F(MeshIo, PlyWithoutAttributesRoundTrips) {
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  io::writePly(file("t.ply"), mesh);
-  const TriangleMesh back = io::readPly(file("t.ply"));
+  io::writePly(path("t.ply"), mesh);
+  const TriangleMesh back = io::readPly(path("t.ply"));
   EXPECT_EQ(back.points, mesh.points);
   EXPECT_EQ(back.triangles, mesh.triangles);
   EXPECT_TRUE(back.normals.empty());
@@ -109,34 +90,34 @@ TEST_F(MeshIo, PlyWithoutAttributesRoundTrips) {
 }
 
 TEST_F(MeshIo, ReadPlyRejectsAsciiTruncatedAndBadIndices) {
-  { std::ofstream(file("ascii.ply")) << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n"; }
-  EXPECT_THROW(io::readPly(file("ascii.ply")), IoError);
-  EXPECT_THROW(io::readPly(file("missing.ply")), IoError);
+  { std::ofstream(path("ascii.ply")) << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n"; }
+  EXPECT_THROW(io::readPly(path("ascii.ply")), IoError);
+  EXPECT_THROW(io::readPly(path("missing.ply")), IoError);
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 2}};
-  io::writePly(file("t.ply"), mesh);
-  fs::resize_file(file("t.ply"), fs::file_size(file("t.ply")) - 1);
-  EXPECT_THROW(io::readPly(file("t.ply")), IoError);
+  io::writePly(path("t.ply"), mesh);
+  fs::resize_file(path("t.ply"), fs::file_size(path("t.ply")) - 1);
+  EXPECT_THROW(io::readPly(path("t.ply")), IoError);
   // An index out of range: patch the last index (the file's last 4 bytes) to 7.
-  io::writePly(file("t.ply"), mesh);
+  io::writePly(path("t.ply"), mesh);
   {
-    std::fstream f(file("t.ply"), std::ios::in | std::ios::out | std::ios::binary);
+    std::fstream f(path("t.ply"), std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(-4, std::ios::end);
     const char seven[4] = {7, 0, 0, 0};
     f.write(seven, 4);
   }
-  EXPECT_THROW(io::readPly(file("t.ply")), IoError);
+  EXPECT_THROW(io::readPly(path("t.ply")), IoError);
 }
 
 TEST_F(MeshIo, ObjHasOneLinePerVertexNormalAndFace) {
   const TriangleMesh mesh = sphereWithAttributes();
-  io::writeObj(file("a.obj"), mesh);
-  EXPECT_EQ(countLines(file("a.obj"), "v "), mesh.points.size());
-  EXPECT_EQ(countLines(file("a.obj"), "vn "), mesh.points.size());
-  EXPECT_EQ(countLines(file("a.obj"), "f "), mesh.triangles.size());
+  io::writeObj(path("a.obj"), mesh);
+  EXPECT_EQ(countLines(path("a.obj"), "v "), mesh.points.size());
+  EXPECT_EQ(countLines(path("a.obj"), "vn "), mesh.points.size());
+  EXPECT_EQ(countLines(path("a.obj"), "f "), mesh.triangles.size());
   // The first face, 1-based, with normal indices equal to the vertex indices.
-  std::ifstream in(file("a.obj"));
+  std::ifstream in(path("a.obj"));
   std::string line;
   while (std::getline(in, line) && line.rfind("f ", 0) != 0) {
   }
@@ -145,7 +126,7 @@ TEST_F(MeshIo, ObjHasOneLinePerVertexNormalAndFace) {
                       std::to_string(t[1] + 1) + "//" + std::to_string(t[1] + 1) + " " +
                       std::to_string(t[2] + 1) + "//" + std::to_string(t[2] + 1));
   // Vertex lines carry x y z r g b.
-  std::ifstream again(file("a.obj"));
+  std::ifstream again(path("a.obj"));
   while (std::getline(again, line) && line.rfind("v ", 0) != 0) {
   }
   std::istringstream words(line.substr(2));
@@ -159,39 +140,39 @@ TEST_F(MeshIo, ObjWithoutNormalsHasPlainFaces) {
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 2}};
-  io::writeObj(file("t.obj"), mesh);
-  EXPECT_EQ(countLines(file("t.obj"), "vn "), 0u);
-  EXPECT_EQ(countLines(file("t.obj"), "f 1 2 3"), 1u);
-  EXPECT_EQ(countLines(file("t.obj"), "v 1 0 0"), 1u);
+  io::writeObj(path("t.obj"), mesh);
+  EXPECT_EQ(countLines(path("t.obj"), "vn "), 0u);
+  EXPECT_EQ(countLines(path("t.obj"), "f 1 2 3"), 1u);
+  EXPECT_EQ(countLines(path("t.obj"), "v 1 0 0"), 1u);
 }
 
 TEST_F(MeshIo, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
   const TriangleMesh mesh = sphereWithAttributes();
-  EXPECT_THROW(io::writePly(file("nowhere/a.ply"), mesh), IoError);
-  EXPECT_THROW(io::writeObj(file("nowhere/a.obj"), mesh), IoError);
-  EXPECT_FALSE(fs::exists(dir / "nowhere"));
-  EXPECT_TRUE(entries(dir).empty());
+  EXPECT_THROW(io::writePly(path("nowhere/a.ply"), mesh), IoError);
+  EXPECT_THROW(io::writeObj(path("nowhere/a.obj"), mesh), IoError);
+  EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
+  EXPECT_TRUE(entries().empty());
 }
 
 TEST_F(MeshIo, ReplacesAnExistingFileWhole) {
-  { std::ofstream(file("a.ply")) << "old"; }
+  { std::ofstream(path("a.ply")) << "old"; }
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 2}};
-  io::writeMesh(file("a.ply"), mesh);
-  EXPECT_EQ(io::readPly(file("a.ply")).triangles, mesh.triangles);
-  EXPECT_EQ(entries(dir), std::vector<std::string>{"a.ply"});
+  io::writeMesh(path("a.ply"), mesh);
+  EXPECT_EQ(io::readPly(path("a.ply")).triangles, mesh.triangles);
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.ply"});
 }
 
 TEST_F(MeshIo, InconsistentMeshesAreInternalErrorsBeforeWriting) {
   TriangleMesh mesh;
   mesh.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 3}};
-  EXPECT_THROW(io::writePly(file("a.ply"), mesh), InternalError);
+  EXPECT_THROW(io::writePly(path("a.ply"), mesh), InternalError);
   mesh.triangles = {{0, 1, 2}};
   mesh.normals = {{0, 0, 1}};
-  EXPECT_THROW(io::writeObj(file("a.obj"), mesh), InternalError);
-  EXPECT_TRUE(entries(dir).empty());
+  EXPECT_THROW(io::writeObj(path("a.obj"), mesh), InternalError);
+  EXPECT_TRUE(entries().empty());
 }
 
 TEST(MeshFormat, FromTheExtension) {

@@ -13,28 +13,19 @@
 #include <string>
 
 #include "io/atomic_file.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StaleTemporariesTest : public ::testing::Test {
+class StaleTemporariesTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("clay-stale-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string plant(const std::string& name) const {
     std::ofstream(path(name)) << "half a frame";
     return path(name);
   }
-  fs::path dir_;
 };
 
 // A PID that ran and no longer does.

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "render/image_plugin.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay::render {
 namespace {
@@ -30,23 +31,8 @@ void writeImageOiio(const std::string& path, const RenderedImage& image,
   io::writeFileAtomically(path, encodeImageOiio(path, image, options));
 }
 
-class ImageOutputTest : public ::testing::Test {
+class ImageOutputTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("clay-image-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    return names;
-  }
-  fs::path dir_;
 };
 
 // 4x3 pixels: background, full coverage and partial coverage, assorted AOVs.
@@ -113,7 +99,7 @@ TEST_F(ImageOutputTest, PngHoldsSrgbOfStraightColourAndAlpha) {
   const RenderedImage im = sampleImage();
   const std::string file = path("frame.png");
   writeImageOiio(file, im);
-  EXPECT_EQ(files(), std::vector<std::string>{"frame.png"});  // no temporary left
+  EXPECT_EQ(entries(), std::vector<std::string>{"frame.png"});  // no temporary left
   OIIO::ImageSpec spec;
   const std::vector<float> px = readBack(file, spec, true);
   ASSERT_EQ(spec.width, 4);
@@ -161,7 +147,7 @@ TEST_F(ImageOutputTest, ExrHasColourAndAovChannels) {
   const RenderedImage im = sampleImage();
   const std::string file = path("frame.exr");
   writeImageOiio(file, im);
-  EXPECT_EQ(files(), std::vector<std::string>{"frame.exr"});
+  EXPECT_EQ(entries(), std::vector<std::string>{"frame.exr"});
   OIIO::ImageSpec spec;
   const std::vector<float> px = readBack(file, spec, false);
   // OpenEXR stores channels sorted by name and readers order them as they like: look
@@ -200,11 +186,11 @@ TEST_F(ImageOutputTest, FailuresThrowIoErrorAndLeaveNoFile) {
   EXPECT_THROW(writeImageOiio(path("frame.tif"), im), IoError);
   EXPECT_THROW(writeImageOiio(path("missing-dir/frame.png"), im), IoError);
   EXPECT_THROW(writeImageOiio(path("empty.png"), RenderedImage{}), IoError);
-  EXPECT_TRUE(files().empty());
+  EXPECT_TRUE(entries().empty());
   // An existing file is replaced whole.
   writeImageOiio(path("frame.png"), im);
   writeImageOiio(path("frame.png"), im);
-  EXPECT_EQ(files(), std::vector<std::string>{"frame.png"});
+  EXPECT_EQ(entries(), std::vector<std::string>{"frame.png"});
 }
 
 // The plugin tests need libclay_image.so: the build passes its directory as
@@ -224,7 +210,7 @@ TEST_F(ImageOutputTest, PluginMissingIsAnIoError) {
     EXPECT_NE(what.find(dir_.string()), std::string::npos) << what;
     EXPECT_NE(what.find("set CLAY_IMAGE_PLUGIN_DIR"), std::string::npos) << what;
   }
-  EXPECT_TRUE(files().empty());
+  EXPECT_TRUE(entries().empty());
   ::unsetenv("CLAY_IMAGE_PLUGIN_DIR");
 }
 
