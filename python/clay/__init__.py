@@ -21,16 +21,33 @@ import os as _os
 _os.environ.setdefault("CLAY_IMAGE_PLUGIN_DIR", _os.path.dirname(__file__))
 
 from . import _core  # noqa: E402
-from .errors import (Error, InputError, InternalError, IoError, RefusedError,  # noqa: E402
-                     ScriptError, UsageError)
+from .errors import (  # noqa: E402
+    Error,
+    InputError,
+    InternalError,
+    IoError,
+    RefusedError,
+    ScriptError,
+    UsageError,
+)
 
 _core._register_errors({c.__name__: c for c in (Error, InputError, ScriptError, UsageError,
                                                   IoError, RefusedError, InternalError)})
 
-from ._core import (Animation, Component, FramePattern, MotionCache, Primitives,  # noqa: E402
-                    ProgressLine, Scene, lennard_jones_force, load_model)
 from . import commands as _commands  # noqa: E402
-from .commands import run, usd  # noqa: E402
+from ._core import (  # noqa: E402
+    Animation,
+    Component,
+    FramePattern,
+    MotionCache,
+    Primitives,
+    ProgressLine,
+    Scene,
+    lennard_jones_force,
+    load_model,
+)
+from .commands import run as run  # noqa: E402  (in __all__ through _command_names)
+from .commands import usd as usd  # noqa: E402
 
 # bake, mesh, info, field, ...: every subcommand (clay.slice too, though `import *` leaves
 # it out, as it would shadow the builtin).

@@ -14,8 +14,9 @@ import keyword
 import os
 import re
 import textwrap
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 # The keyword arguments every command function takes besides the CLI's options.
 PROGRESS_DOC = (

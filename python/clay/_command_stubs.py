@@ -32,8 +32,8 @@ def usd(pattern: str | os.PathLike[str], /, *, output: str | os.PathLike[str],
 def main() -> None:
     core_dir, output = sys.argv[1], sys.argv[2]
     sys.path.insert(0, core_dir)
-    import _core  # noqa: E402  (the module just built)
     import _command_specs  # noqa: E402  (beside this script)
+    import _core  # noqa: E402  (the module just built)
 
     commands = _command_specs.load(_core.commands())
     text = HEADER + "\n".join(c.stub() for c in commands.values())

@@ -19,7 +19,8 @@ import builtins
 import logging
 import os
 import sys
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from . import _command_specs, _core
 

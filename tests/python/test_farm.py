@@ -271,7 +271,7 @@ def test_command_line_errors(reference, tmp_path):
 
 
 def test_the_default_chunk_fills_every_worker_to_the_end():
-    from clay.farm_chunks import Chunk, default_chunk, split
+    from clay.farm.chunks import Chunk, default_chunk, split
     assert default_chunk(24, 1) == 8       # three chunks of the most, 8
     assert default_chunk(24, 2) == 6       # two rounds of 2 chunks, not 8 8 8
     assert default_chunk(500, 50) == 5     # 100 chunks: 2 full rounds, not 63 of 8

@@ -10,10 +10,17 @@ import logging
 import os
 import shutil
 import signal
-from typing import Iterator
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
 
-from .errors import IoError, UsageError
-from .farm_task import check_program
+from ..errors import IoError, UsageError
+from .task import check_program
+
+if TYPE_CHECKING:
+    from distributed import Client
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay farm"
 
 #: Seconds to wait for a scheduler to answer, and for the first worker to join it.
 CONNECT_TIMEOUT = 30.0
@@ -24,8 +31,8 @@ def machine_cores() -> int:
 
 
 @contextlib.contextmanager
-def connect(scheduler: str | None, workers: int | None,
-            allowed_failures: int) -> Iterator[tuple[object, str]]:
+def connect(scheduler: str | None, workers: int,
+            allowed_failures: int) -> Iterator[tuple[Client, str]]:
     """A distributed.Client on the given scheduler, or on a LocalCluster of `workers`
     single-threaded processes (on 127.0.0.1, no dashboard) that lives for the block; and a
     description for progress. `allowed_failures` is how many lost workers a local task
@@ -34,7 +41,7 @@ def connect(scheduler: str | None, workers: int | None,
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
-        with _client_of(Client, scheduler) as client:
+        with _client_of(scheduler) as client:
             yield client, f"scheduler {client.scheduler.address}"
         return
     dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures,
@@ -65,38 +72,40 @@ def connect(scheduler: str | None, workers: int | None,
 
 
 @contextlib.contextmanager
-def _client_of(Client, scheduler: str) -> Iterator[object]:
+def _client_of(scheduler: str) -> Iterator[Client]:
+    from distributed import Client
+
+    kwargs: dict[str, str]
     if scheduler.endswith(".json") or os.path.isfile(scheduler):
         # Client(scheduler_file=...) waits for a missing file forever: check it first.
         if not os.path.isfile(scheduler):
-            raise IoError(f"clay farm: --scheduler {scheduler}: no such scheduler file (dask "
-                          "scheduler --scheduler-file writes it)",
-                          message=f"--scheduler {scheduler}: no such file")
+            raise IoError(f"--scheduler {scheduler}: no such scheduler file (dask scheduler "
+                          "--scheduler-file writes it)", program=PROGRAM)
         kwargs = {"scheduler_file": scheduler}
     elif "://" in scheduler or ":" in scheduler:
         kwargs = {"address": scheduler}
     else:
-        raise UsageError(f"clay farm: --scheduler {scheduler}: expected an address such as "
-                         "tcp://host:8786 or a scheduler file (.json)",
-                         message=f"--scheduler {scheduler}: not an address or file")
+        raise UsageError(f"--scheduler {scheduler}: expected an address such as "
+                         "tcp://host:8786 or a scheduler file (.json)", program=PROGRAM)
     try:
         client = Client(timeout=CONNECT_TIMEOUT, **kwargs)
     except OSError as e:
-        raise IoError(f"clay farm: --scheduler {scheduler}: cannot reach the scheduler: {e}",
-                      message=f"cannot reach {scheduler}") from None
+        raise IoError(f"--scheduler {scheduler}: cannot reach the scheduler: {e}",
+                      program=PROGRAM) from None
     with client:
         yield client
 
 
-def wait_for_workers(client, timeout: float = CONNECT_TIMEOUT) -> dict:
+def wait_for_workers(client: Client,
+                     timeout: float = CONNECT_TIMEOUT) -> dict[str, dict[str, Any]]:
     """The scheduler's workers ({address: info}) once at least one has joined."""
     try:
         client.wait_for_workers(1, timeout=timeout)
     except Exception:
-        raise IoError(f"clay farm: no worker joined the scheduler in {timeout:.0f} s "
-                      "(start some with `dask worker ADDRESS`)",
-                      message="no workers") from None
-    return client.scheduler_info()["workers"]
+        raise IoError(f"no worker joined the scheduler in {timeout:.0f} s (start some with "
+                      "`dask worker ADDRESS`)", program=PROGRAM) from None
+    workers: dict[str, dict[str, Any]] = client.scheduler_info()["workers"]
+    return workers
 
 
 def check_here(program: str) -> list[str]:
@@ -108,12 +117,13 @@ def check_here(program: str) -> list[str]:
     return [f"this machine's workers: {program} {where}"]
 
 
-def check_workers(client, program: str) -> tuple[list[str], set[str]]:
+def check_workers(client: Client, program: str) -> tuple[list[str], set[str]]:
     """Runs `program --version` on every worker. Returns the problems, one line per worker
     that cannot run it (naming the worker, its host and why), and the versions found."""
     names = {a: str(w.get("name", a)) for a, w in client.scheduler_info()["workers"].items()}
     reports = client.run(check_program, program, on_error="return")
-    problems, versions = [], set()
+    problems: list[str] = []
+    versions: set[str] = set()
     for address, r in sorted(reports.items(), key=lambda item: names.get(item[0], item[0])):
         if isinstance(r, BaseException):
             problems.append(f"worker {names.get(address, address)} ({address}): the check "

@@ -14,36 +14,24 @@ import argparse
 import json
 import os
 import subprocess
-from dataclasses import dataclass, field
-from typing import Callable
+from typing import Any
 
-from .errors import Error, UsageError
-from .farm_chunks import Chunk, parse_range
-from .farm_outputs import Outputs
+from .. import _command_specs, _core
+from .._core import EXIT_STATUS
+from ..errors import Error, UsageError
+from .chunks import Chunk, parse_range
+from .outputs import Outputs
+from .plan import Plan
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay farm bake"
 
 #: clay bake options that clay farm bake sets or handles itself; the others pass through.
 OWN_OPTIONS = {"model", "anim", "set", "knob", "motion", "frames", "voxel", "output",
                "skip_existing", "usd", "quiet"}
 
 
-@dataclass
-class Plan:
-    """A prepared job: every frame, where its file goes, each chunk's command, and what runs
-    once the chunks are done."""
-
-    frames: Chunk
-    outputs: Outputs | None
-    number: Callable[[int], int]          # frame -> the number in its file name
-    command_for: Callable[[Chunk], list[str]]
-    program: str                          # what every worker must be able to run
-    notes: list[str] = field(default_factory=list)
-    prepare: Callable[[], None] = lambda: None  # before any chunk, when one must run
-    finish: Callable[[], str | None] = lambda: None  # after all chunks
-
-
-def bake_spec():
-    from . import _command_specs, _core
-
+def bake_spec() -> _command_specs.Command:
     return _command_specs.load(_core.commands())["bake"]
 
 
@@ -76,7 +64,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     for o in bake_spec().keywords.values():
         if o.name in OWN_OPTIONS:
             continue
-        kwargs = {"dest": o.name, "help": o.description
+        kwargs: dict[str, Any] = {"dest": o.name, "help": o.description
                   + (f" (clay bake's default {o.default})" if o.default else "")}
         if o.flag:
             kwargs["action"] = "store_true"
@@ -88,7 +76,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def passed_options(args: argparse.Namespace) -> list[str]:
     """The passed-through clay bake options as words, in clay bake's own spelling."""
-    words = []
+    words: list[str] = []
     for o in bake_spec().keywords.values():
         value = getattr(args, o.name, None)
         if o.name in OWN_OPTIONS or value in (None, False, []):
@@ -105,26 +93,31 @@ def plan(args: argparse.Namespace, clay: str, local_clay: str) -> Plan:
     """Checks the options and prepares the job. `clay` is the binary the workers run,
     `local_clay` this machine's (which simulates the animation)."""
     if (args.set or args.knob) and not args.anim:
-        raise UsageError("clay farm bake: --set and --knob change an animation script's "
-                         "parameters: give --anim", message="--set/--knob need --anim")
+        raise UsageError("--set and --knob change an animation script's parameters: give "
+                         "--anim", program=PROGRAM)
     if args.usd:
-        from .stage import STAGE_EXTENSIONS
+        from ..stage import STAGE_EXTENSIONS
 
         if not args.usd.endswith(STAGE_EXTENSIONS):
-            raise UsageError(f"clay farm bake: --usd {args.usd}: expected a .usda, .usdc or "
-                             ".usd file", message=f"--usd {args.usd}: not a USD file")
+            raise UsageError(f"--usd {args.usd}: expected a .usda, .usdc or .usd file",
+                             program=PROGRAM)
     model = os.path.abspath(args.model)
     pattern = os.path.abspath(args.output)
     outputs = Outputs(pattern)
     offset = int(getattr(args, "frame_offset", None) or 0)
     cache = os.path.abspath(args.motion) if args.motion else motion_cache_for(pattern)
     frames = parse_range(args.frames) if args.frames else None
-    result = Plan(frames, outputs, lambda f: f + offset, lambda c: [], clay)
+
+    def file_number(animation_frame: int) -> int:
+        return _core.file_number(animation_frame, offset)
+
+    # Without --frames, the cache's frames, read below once it is there.
+    result = Plan(frames or Chunk(0, 0), outputs, file_number, lambda chunk: [], clay)
 
     def simulate() -> None:
         result.notes.append(animate(local_clay, model, os.path.abspath(args.anim), cache,
                                     args.set, args.knob))
-        check_within(result.frames, cache_frames(cache), cache)
+        check_within(frames, cache_frames(cache), cache)
 
     if frames is None:
         if args.anim:
@@ -145,7 +138,7 @@ def plan(args: argparse.Namespace, clay: str, local_clay: str) -> Plan:
         usd = os.path.abspath(args.usd)
 
         def write_usd() -> str:
-            from .stage import write_stage
+            from ..stage import write_stage
 
             return write_stage(pattern, usd).describe()
 
@@ -156,9 +149,9 @@ def plan(args: argparse.Namespace, clay: str, local_clay: str) -> Plan:
 def motion_cache_for(pattern: str) -> str:
     """Where --anim's motion cache goes: beside the frames, named by the pattern's stem
     (out/dancer.####.vdb -> out/dancer.motion.jsonl)."""
-    from .stage import _stem
+    from ..stage import pattern_stem
 
-    return os.path.join(os.path.dirname(pattern), f"{_stem(pattern)}.motion.jsonl")
+    return os.path.join(os.path.dirname(pattern), f"{pattern_stem(pattern)}.motion.jsonl")
 
 
 def animate(clay: str, model: str, anim: str, cache: str, sets: list[str],
@@ -178,7 +171,8 @@ def animate(clay: str, model: str, anim: str, cache: str, sets: list[str],
         done = subprocess.run(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                               stderr=subprocess.PIPE, text=True)
     except OSError as e:
-        raise Error(f"clay farm: cannot run {clay}: {e.strerror}", exit_code=3) from None
+        raise Error(f"cannot run {clay}: {e.strerror}", exit_code=EXIT_STATUS["io"],
+                    program="clay farm") from None
     if done.returncode != 0:
         raise Error(done.stderr.rstrip(), exit_code=done.returncode)
     lines = done.stderr.strip().splitlines()
@@ -187,24 +181,28 @@ def animate(clay: str, model: str, anim: str, cache: str, sets: list[str],
 
 def check_within(frames: Chunk | None, cached: Chunk, cache: str) -> None:
     if frames is not None and not (cached.first <= frames.first and frames.last <= cached.last):
-        raise UsageError(f"clay farm bake: --frames {frames.frames}: past the frames of "
-                         f"{cache} ({cached.frames})", message=f"--frames past {cached.frames}")
+        raise UsageError(f"--frames {frames.frames}: past the frames of {cache} "
+                         f"({cached.frames})", program=PROGRAM)
 
 
 def cache_frames(cache: str) -> Chunk:
-    """The first and last frame of a motion cache (its frame lines are consecutive)."""
-    first = last = None
+    """The first and last animation frame of a motion cache (its frame lines are
+    consecutive)."""
+    first: int | None = None
+    last: int | None = None
     try:
         with open(cache, encoding="utf-8") as f:
             next(f, None)  # the header
             for line in f:
                 if line.strip():
-                    number = json.loads(line)["frame"]
-                    first = number if first is None else first
-                    last = number
+                    animation_frame: int = json.loads(line)["frame"]
+                    first = animation_frame if first is None else first
+                    last = animation_frame
     except (OSError, ValueError, KeyError, TypeError) as e:
-        raise Error(f"clay farm bake: {cache}: cannot read the motion cache's frames: {e}",
-                    exit_code=3 if isinstance(e, OSError) else 1) from None
-    if first is None:
-        raise Error(f"clay farm bake: {cache}: the motion cache has no frames", exit_code=1)
+        raise Error(f"{cache}: cannot read the motion cache's frames: {e}",
+                    exit_code=EXIT_STATUS["io" if isinstance(e, OSError) else "input"],
+                    program=PROGRAM) from None
+    if first is None or last is None:
+        raise Error(f"{cache}: the motion cache has no frames", exit_code=EXIT_STATUS["input"],
+                    program=PROGRAM)
     return Chunk(first, last)

@@ -15,12 +15,17 @@ import queue
 import time
 import uuid
 from collections import Counter, deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Any
 
-from .farm_chunks import Chunk
-from .farm_progress import Progress
-from .farm_task import ATTEMPT_TOPIC, FINAL_EXIT_CODES, FRAME_TOPIC, run_chunk
+from .._core import EXIT_STATUS
+from .chunks import Chunk
+from .progress import Progress
+from .task import ATTEMPT_TOPIC, FINAL_EXIT_CODES, FRAME_TOPIC, ChunkResult, run_chunk
+
+if TYPE_CHECKING:
+    from distributed import Client, Future
 
 #: Seconds at most between looks at the tasks (and status updates).
 POLL_SECONDS = 0.5
@@ -39,10 +44,10 @@ class Failure:
 class JobResult:
     failure: Failure | None = None
     interrupted: bool = False
-    results: list[dict] = field(default_factory=list)
+    results: list[ChunkResult] = field(default_factory=list)
 
 
-def run_job(client, chunks: list[Chunk], command_for: Callable[[Chunk], list[str]],
+def run_job(client: Client, chunks: list[Chunk], command_for: Callable[[Chunk], list[str]],
             progress: Progress, retries: int, cwd: str) -> JobResult:
     """Runs every chunk's command, in directory `cwd` on the workers, on the cluster;
     returns when all succeeded, one failed for good, or Ctrl-C (KeyboardInterrupt) came."""
@@ -62,18 +67,19 @@ def run_job(client, chunks: list[Chunk], command_for: Callable[[Chunk], list[str
 
 
 class _Job:
-    def __init__(self, client, command_for, progress: Progress, retries: int,
-                 cwd: str) -> None:
+    def __init__(self, client: Client, command_for: Callable[[Chunk], list[str]],
+                 progress: Progress, retries: int, cwd: str) -> None:
         self.client, self.command_for, self.progress = client, command_for, progress
         self.retries, self.cwd = retries, cwd
         self.prefix = f"clay-farm-{uuid.uuid4().hex[:8]}-"
-        self.events: queue.Queue = queue.Queue()  # filled on the client's event-loop thread
-        self.inflight: dict = {}                  # future -> chunk
-        self.tries: Counter = Counter()           # submissions per chunk
-        self.attempts: Counter = Counter()        # runs started per task key
+        # Filled on the client's event-loop thread: (time, event) of the workers.
+        self.events: queue.Queue[tuple[float, dict[str, Any]]] = queue.Queue()
+        self.inflight: dict[Future, Chunk] = {}
+        self.tries: Counter[Chunk] = Counter()    # submissions per chunk
+        self.attempts: Counter[str] = Counter()   # runs started per task key
         self.result = JobResult()
 
-    def run(self, todo: deque) -> None:
+    def run(self, todo: deque[Chunk]) -> None:
         while todo or self.inflight:
             capacity = max(1, sum(w["nthreads"] for w in
                                   self.client.scheduler_info()["workers"].values()))
@@ -110,12 +116,12 @@ class _Job:
                                     pure=False, retries=0)
         self.inflight[future] = chunk
 
-    def settle(self, future, chunk: Chunk) -> bool:
+    def settle(self, future: Future, chunk: Chunk) -> bool:
         """Takes a finished task's outcome; True when the chunk must be submitted again."""
         self.drain()
         self.progress.chunk_ended(future.key)
         if future.status == "finished":
-            r = future.result()
+            r: ChunkResult = future.result()
             status = r["status"]
             if status == "ok":
                 self.result.results.append(r)
@@ -123,7 +129,8 @@ class _Job:
                 return False
             if status == "missing":
                 return self.fail(chunk, f"worker {r['worker']} on {r['host']} "
-                                 f"({r['address']}) cannot run the chunk: {r['output']}", 3)
+                                 f"({r['address']}) cannot run the chunk: {r['output']}",
+                                 EXIT_STATUS["io"])
             if status == "failed" and r["exit_code"] in FINAL_EXIT_CODES:
                 return self.fail(chunk, _clay_message(r["output"]), r["exit_code"])
             reason = (f"frames {chunk.frames} on {r['worker']}: exit status {r['exit_code']}: "
@@ -135,7 +142,8 @@ class _Job:
             e = future.exception()
             reason = f"frames {chunk.frames}: {type(e).__name__}: {e}"
         if self.tries[chunk] > self.retries:
-            return self.fail(chunk, f"{reason} (given up after {self.tries[chunk]} tries)", 1)
+            return self.fail(chunk, f"{reason} (given up after {self.tries[chunk]} tries)",
+                             EXIT_STATUS["input"])
         self.progress.retry(reason)
         return True
 
@@ -153,8 +161,8 @@ class _Job:
             key = msg.get("key") or ""
             if not key.startswith(self.prefix):
                 continue  # another job on the same scheduler
-            if "frame" in msg:
-                self.progress.frame(msg["frame"], msg["skipped"], msg["worker_name"])
+            if "file_number" in msg:
+                self.progress.frame(msg["file_number"], msg["skipped"], msg["worker_name"])
                 continue
             self.attempts[key] += 1
             if self.attempts[key] > 1:  # Dask reran it: the worker running it was lost

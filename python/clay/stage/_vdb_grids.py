@@ -8,8 +8,8 @@ import itertools
 from dataclasses import dataclass, field
 from typing import Any
 
-from . import _core
-from .errors import IoError
+from .. import _core
+from ..errors import IoError
 
 Vec3 = tuple[float, float, float]
 
@@ -63,7 +63,8 @@ def read_frame(path: str, number: int | None) -> FrameGrids:
         raise
     meta = header["metadata"]
     if number is None:
-        number = int(meta["frame"]) if isinstance(meta.get("frame"), int) else 1
+        frame_key = _core.METADATA_KEYS["frame"]  # the file's number
+        number = int(meta[frame_key]) if isinstance(meta.get(frame_key), int) else 1
     frame = FrameGrids(number, path, metadata=meta)
     for g in header["grids"]:
         m = g["metadata"]

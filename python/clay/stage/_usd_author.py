@@ -5,13 +5,14 @@ text is written by hand."""
 from __future__ import annotations
 
 import os
-from typing import Callable
+from collections.abc import Callable
 
 from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdVol, Vt
 
+from .._core import GRIDS
 from ._ply_mesh import read_ply
 from ._vdb_grids import FrameGrids, GridInfo
-from .stage import StageSummary
+from .summary import StageSummary
 
 # OpenVDB value types -> UsdVol fieldDataType tokens.
 DATA_TYPES = {
@@ -23,9 +24,21 @@ DATA_TYPES = {
 # OpenVDB grid classes -> fieldClass; other classes author none.
 CLASSES = {"fog volume": UsdVol.Tokens.fogVolume, "level set": UsdVol.Tokens.levelSet,
            "staggered": UsdVol.Tokens.staggered}
+#: Clay's own grids (clay._core.GRIDS: what clay bake writes), by name.
+CLAY_GRIDS = {g["name"]: g for g in GRIDS}
+
+
+def _clay_grid(name: str) -> str:
+    """`name`, one of Clay's grids: a rename on the C++ side fails here, at import, instead
+    of authoring a stage without the grid's role."""
+    if name not in CLAY_GRIDS:
+        raise ImportError(f"clay._core.GRIDS has no grid {name!r}: {sorted(CLAY_GRIDS)}")
+    return name
+
+
 # Vector roles by the grid names Clay, Houdini and Blender use.
-ROLES = {"vel": UsdVol.Tokens.Vector, "v": UsdVol.Tokens.Vector,
-         "velocity": UsdVol.Tokens.Vector, "Cd": UsdVol.Tokens.Color,
+ROLES = {_clay_grid("vel"): UsdVol.Tokens.Vector, "v": UsdVol.Tokens.Vector,
+         "velocity": UsdVol.Tokens.Vector, _clay_grid("Cd"): UsdVol.Tokens.Color,
          "color": UsdVol.Tokens.Color, "N": UsdVol.Tokens.Normal, "P": UsdVol.Tokens.Point}
 
 
@@ -120,7 +133,7 @@ def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]
     extent = mesh.CreateExtentAttr()
     normals = colours = velocities = None
     orientation_set = False
-    times = []
+    times: list[int] = []
     for number, file in files:
         t_value = number if number is not None else (volume_times[0] if volume_times else 1)
         t = Usd.TimeCode(t_value)

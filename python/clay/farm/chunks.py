@@ -10,7 +10,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from .errors import UsageError
+from ..errors import UsageError
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay farm"
 
 #: The most frames a chunk has when --chunk is not given; docs/farm.md "Chunk size"
 #: measures why.
@@ -49,21 +52,20 @@ def parse_range(text: str, option: str = "--frames") -> Chunk:
     """`A-B` or `N` (frame numbers ≥ 0) as a Chunk; UsageError otherwise."""
     m = _RANGE.match(text)
     if not m:
-        raise UsageError(f"clay farm: {option} {text}: expected a frame range A-B or a frame N",
-                         message=f"{option} {text}: expected A-B or N")
+        raise UsageError(f"{option} {text}: expected a frame range A-B or a frame N",
+                         program=PROGRAM)
     first = int(m.group(1))
     last = int(m.group(2)) if m.group(2) is not None else first
     if last < first:
-        raise UsageError(f"clay farm: {option} {text}: the range is empty ({last} < {first})",
-                         message=f"{option} {text}: empty range")
+        raise UsageError(f"{option} {text}: the range is empty ({last} < {first})",
+                         program=PROGRAM)
     return Chunk(first, last)
 
 
 def split(frames: Chunk, size: int) -> list[Chunk]:
     """The consecutive chunks of at most `size` frames (size ≥ 1) that cover `frames`."""
     if size < 1:
-        raise UsageError(f"clay farm: --chunk {size}: expected at least 1 frame a chunk",
-                         message=f"--chunk {size}: expected ≥ 1")
+        raise UsageError(f"--chunk {size}: expected at least 1 frame a chunk", program=PROGRAM)
     return [Chunk(a, min(a + size - 1, frames.last))
             for a in range(frames.first, frames.last + 1, size)]
 

@@ -1,7 +1,7 @@
 """``clay-farm``, run by ``clay farm`` (an external subcommand, git-style): clay's frame
 work as chunks on a Dask cluster (docs/farm.md). `clay farm bake` splits a bake; `clay farm
 map` runs any frame command over chunks. Both share the cluster, fault, resume and progress
-rules of clay.farm_job."""
+rules of clay.farm.job."""
 
 from __future__ import annotations
 
@@ -10,12 +10,23 @@ import os
 import shutil
 import signal
 import sys
-import traceback
+from types import FrameType
+from typing import TYPE_CHECKING
 
-from . import farm_bake, farm_map
-from .errors import Error, UsageError
-from .farm_chunks import MAX_CHUNK, Chunk, default_chunk, split
-from .farm_progress import Progress
+from .._console import run_guarded
+from .._core import EXIT_STATUS
+from ..errors import Error, UsageError
+from . import bake as farm_bake
+from . import map as farm_map
+from .chunks import MAX_CHUNK, Chunk, default_chunk, split
+from .plan import Plan
+from .progress import Progress
+
+if TYPE_CHECKING:
+    from .job import JobResult
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay farm"
 
 DESCRIPTION = (
     "Run clay's frame work as chunks of frames on a Dask cluster (the distributed scheduler): "
@@ -90,81 +101,68 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     # A farm manager stops a job with SIGTERM: the same as Ctrl-C, whole frames only.
     signal.signal(signal.SIGTERM, _interrupt)
-    try:
-        return run(args)
-    except Error as e:
-        text = str(e)
-        print(text if text.startswith("clay") else f"clay farm: {text}", file=sys.stderr)
-        return e.exit_code
-    except KeyboardInterrupt:
-        print("clay farm: interrupted", file=sys.stderr)
-        return 130
-    except Exception:  # a bug: say so, with where
-        print("clay farm: internal error:", file=sys.stderr)
-        traceback.print_exc()
-        return 70
+    return run_guarded(PROGRAM, lambda: run(args), say_interrupted=True)
 
 
-def _interrupt(signum, frame):
+def _interrupt(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt
 
 
 def run(args: argparse.Namespace) -> int:
     plan = _plan(args)
-    progress = Progress(args.verb, set(plan.frames.numbers()), 0, quiet=args.quiet)
-    numbers = [plan.number(f) for f in plan.frames.numbers()]
+    file_numbers = [plan.file_number(f) for f in plan.frames.numbers()]
+    progress = Progress(args.verb, set(file_numbers), 0, quiet=args.quiet)
     result = None
-    if plan.outputs is None or plan.outputs.missing(numbers):
+    if plan.outputs is None or plan.outputs.missing(file_numbers):
         plan.prepare()
         for note in plan.notes:
             progress.message(note)
         result = _run_on_cluster(args, plan, progress)
         if plan.outputs is not None:
-            removed = plan.outputs.remove_temporaries(numbers)
+            removed = plan.outputs.remove_temporaries(file_numbers)
             if removed:
                 progress.message(f"removed {len(removed)} unfinished temporar"
                                  f"{'ies' if len(removed) != 1 else 'y'} left by lost workers")
     else:
-        for f in plan.frames.numbers():
-            progress.frame(f, True, "")
+        for n in file_numbers:
+            progress.frame(n, True, "")
         progress.message("every frame's file exists: nothing to run", detail=True)
     return _conclude(plan, result, progress, args.verb)
 
 
-def _plan(args: argparse.Namespace):
+def _plan(args: argparse.Namespace) -> Plan:
     local_clay = os.environ.get("CLAY_BINARY") or shutil.which("clay") or ""
     clay = args.clay or local_clay
     if not clay:
-        raise UsageError("clay farm: no clay binary: run it as `clay farm`, put clay on PATH "
-                         "or give --clay PATH", message="no clay binary")
+        raise UsageError("no clay binary: run it as `clay farm`, put clay on PATH or give "
+                         "--clay PATH", program=PROGRAM)
     for option in ("workers", "chunk"):
         value = getattr(args, option)
         if value is not None and value < 1:
-            raise UsageError(f"clay farm: --{option} {value}: expected at least 1",
-                             message=f"--{option} < 1")
+            raise UsageError(f"--{option} {value}: expected at least 1", program=PROGRAM)
     if args.verb == "bake":
         return farm_bake.plan(args, clay, local_clay or clay)
     return farm_map.plan(args, clay)
 
 
-def _run_on_cluster(args: argparse.Namespace, plan, progress: Progress):
-    from .farm_cluster import (check_here, check_workers, connect, machine_cores,
-                                wait_for_workers)
-    from .farm_job import run_job
+def _run_on_cluster(args: argparse.Namespace, plan: Plan, progress: Progress) -> JobResult:
+    from .cluster import check_here, check_workers, connect, machine_cores, wait_for_workers
+    from .job import run_job
 
     workers = args.workers or machine_cores()
     if args.verb == "bake" and args.scheduler is None and getattr(args, "threads", None) is None:
         args.threads = max(1, machine_cores() // workers)
     with connect(args.scheduler, workers, args.retries) as (client, where):
         joined = wait_for_workers(client)
+        versions: set[str] = set()
         if args.scheduler is None:
-            problems, versions = check_here(plan.program), set()
+            problems = check_here(plan.program)
         else:
             problems, versions = check_workers(client, plan.program)
         if problems:
-            raise Error(f"clay farm: {len(problems)} worker{'s' * (len(problems) != 1)} "
-                        f"cannot run {plan.program}:\n  " + "\n  ".join(problems),
-                        exit_code=3)
+            raise Error(f"{len(problems)} worker{'s' * (len(problems) != 1)} cannot run "
+                        f"{plan.program}:\n  " + "\n  ".join(problems),
+                        exit_code=EXIT_STATUS["io"], program=PROGRAM)
         if len(versions) > 1:
             progress.message("warning: the workers run different clay versions: "
                              + ", ".join(sorted(versions)))
@@ -178,28 +176,29 @@ def _run_on_cluster(args: argparse.Namespace, plan, progress: Progress):
         return run_job(client, chunks, plan.command_for, progress, args.retries, os.getcwd())
 
 
-def _still_to_run(plan, chunks: list[Chunk], progress: Progress) -> list[Chunk]:
+def _still_to_run(plan: Plan, chunks: list[Chunk], progress: Progress) -> list[Chunk]:
     """The chunks with frames whose files are missing, each narrowed to start at its first
     missing frame; frames with files count as skipped."""
     if plan.outputs is None:
         return chunks
     todo = []
     for chunk in chunks:
-        missing = [f for f in chunk.numbers() if plan.outputs.missing([plan.number(f)])]
+        missing = [f for f in chunk.numbers()
+                   if plan.outputs.missing([plan.file_number(f)])]
         for f in chunk.numbers():
             if not missing or f < missing[0]:
-                progress.frame(f, True, "")
+                progress.frame(plan.file_number(f), True, "")
         if missing:
             todo.append(Chunk(missing[0], missing[-1]))
     return todo
 
 
-def _conclude(plan, result, progress: Progress, verb: str) -> int:
+def _conclude(plan: Plan, result: JobResult | None, progress: Progress, verb: str) -> int:
     if result is not None and result.interrupted:
         progress.summary("interrupted:")
         progress.message("the running chunks were cancelled; every frame written is whole; "
                          "run the same command again to resume")
-        return 130
+        return EXIT_STATUS["interrupted"]
     if result is not None and result.failure is not None:
         f = result.failure
         progress.summary("failed:")

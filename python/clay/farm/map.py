@@ -1,7 +1,7 @@
 """``clay farm map``: any frame command run over chunks of a frame range, one Dask task a
 chunk: `clay farm map --frames 1-240 --chunk 10 -- clay mesh out/d.####.vdb --frames {frames}
 -o out/d.####.ply`. Each chunk's command is COMMAND with the chunk's range put in place of
-the placeholders (clay.farm_chunks.PLACEHOLDERS); a first word `clay` is the workers' clay
+the placeholders (clay.farm.chunks.PLACEHOLDERS); a first word `clay` is the workers' clay
 binary. With --outputs naming the files the command writes, a rerun only runs the frames
 whose file is missing."""
 
@@ -10,10 +10,13 @@ from __future__ import annotations
 import argparse
 import os
 
-from .errors import UsageError
-from .farm_bake import Plan
-from .farm_chunks import PLACEHOLDERS, has_placeholder, parse_range, substitute
-from .farm_outputs import Outputs
+from ..errors import UsageError
+from .chunks import PLACEHOLDERS, has_placeholder, parse_range, substitute
+from .outputs import Outputs
+from .plan import Plan
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay farm map"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -35,15 +38,15 @@ def plan(args: argparse.Namespace, clay: str) -> Plan:
     if words and words[0] == "--":
         words = words[1:]
     if not words:
-        raise UsageError("clay farm map: no COMMAND: give it after `--`, e.g. -- clay mesh "
-                         "IN.####.vdb --frames {frames} -o OUT.####.ply",
-                         message="no COMMAND")
+        raise UsageError("no COMMAND: give it after `--`, e.g. -- clay mesh IN.####.vdb "
+                         "--frames {frames} -o OUT.####.ply", program=PROGRAM)
     if not has_placeholder(words):
-        raise UsageError("clay farm map: COMMAND has no placeholder: put {frames} (or "
-                         "{first} and {last}) where the chunk's frames go, or every chunk "
-                         "would run the whole range", message="no placeholder in COMMAND")
+        raise UsageError("COMMAND has no placeholder: put {frames} (or {first} and {last}) "
+                         "where the chunk's frames go, or every chunk would run the whole "
+                         "range", program=PROGRAM)
     if words[0] == "clay":
         words[0] = clay
     outputs = Outputs(os.path.abspath(args.outputs), "--outputs") if args.outputs else None
-    return Plan(parse_range(args.frames), outputs, lambda f: f,
+    # --outputs are numbered as --frames: a frame's file number is the frame.
+    return Plan(parse_range(args.frames), outputs, lambda frame: frame,
                 lambda chunk: substitute(words, chunk), words[0])

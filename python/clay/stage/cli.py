@@ -5,9 +5,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-import traceback
 
-from .errors import Error
+from .._console import run_guarded
 
 DESCRIPTION = (
     "Write a USD stage (usd-core) of the .vdb frames of PATTERN on disk: a UsdVol.Volume "
@@ -45,21 +44,14 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    try:
-        from . import stage
+    return run_guarded("clay usd", lambda: _write(args))
 
-        summary = stage.write_stage(args.pattern, args.output, fps=args.fps, name=args.name,
-                                    meters_per_unit=args.meters_per_unit, meshes=args.meshes)
-    except Error as e:
-        text = str(e)
-        print(text if text.startswith("clay") else f"clay usd: {text}", file=sys.stderr)
-        return e.exit_code
-    except KeyboardInterrupt:
-        return 130
-    except Exception:  # a bug: say so, with where
-        print("clay usd: internal error:", file=sys.stderr)
-        traceback.print_exc()
-        return 70
+
+def _write(args: argparse.Namespace) -> int:
+    from .write import write_stage
+
+    summary = write_stage(args.pattern, args.output, fps=args.fps, name=args.name,
+                          meters_per_unit=args.meters_per_unit, meshes=args.meshes)
     for w in summary.warnings:
         print(f"clay usd: warning: {w}", file=sys.stderr)
     if not args.quiet:

@@ -11,34 +11,34 @@ from __future__ import annotations
 
 import glob
 import os
+from collections.abc import Iterable
 
-from .errors import UsageError
+from .. import _core
+from ..errors import UsageError
 
 
 class Outputs:
-    """The files of `pattern` (a frame token before the extension) for frame numbers."""
+    """The files of `pattern` (a frame token before the extension) for file numbers."""
 
     def __init__(self, pattern: str, option: str = "-o") -> None:
-        from . import _core
-
         extension = os.path.splitext(pattern)[1]
         try:
             self._pattern = _core.FramePattern(pattern, False, [extension or ".vdb"])
         except Exception as e:  # clay.InputError from io::FramePattern
-            raise UsageError(f"clay farm: {option} {pattern}: {getattr(e, 'message', e)}",
-                             message=f"{option} {pattern}: {getattr(e, 'message', e)}") from None
+            raise UsageError(f"{option} {pattern}: {getattr(e, 'message', e)}",
+                             program="clay farm") from None
         self.pattern = pattern
 
-    def path(self, number: int) -> str:
-        return self._pattern.path(number)
+    def path(self, file_number: int) -> str:
+        return self._pattern.path(file_number)
 
-    def missing(self, numbers) -> list[int]:
-        return [n for n in numbers if not os.path.exists(self.path(n))]
+    def missing(self, file_numbers: Iterable[int]) -> list[int]:
+        return [n for n in file_numbers if not os.path.exists(self.path(n))]
 
-    def remove_temporaries(self, numbers) -> list[str]:
-        """Removes the clay temporaries of these frames' files; returns their paths."""
+    def remove_temporaries(self, file_numbers: Iterable[int]) -> list[str]:
+        """Removes the clay temporaries of these files; returns their paths."""
         removed = []
-        for n in numbers:
+        for n in file_numbers:
             directory, name = os.path.split(self.path(n))
             for temp in glob.glob(os.path.join(glob.escape(directory or "."),
                                                glob.escape(f".{name}.clay-") + "*")):

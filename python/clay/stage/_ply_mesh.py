@@ -11,7 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 from plyfile import PlyData, PlyParseError
 
-from .errors import IoError
+from ..errors import IoError
+
+#: Who says the errors of this module: what the user ran.
+PROGRAM = "clay usd"
 
 
 @dataclass
@@ -52,12 +55,10 @@ def read_ply(path: str) -> PlyMesh:
         vertex = ply["vertex"].data
         faces = ply["face"].data
     except (OSError, PlyParseError, KeyError, ValueError) as e:
-        raise IoError(f"clay usd: {path}: cannot read as a PLY mesh: {e}",
-                      message=f"{path}: cannot read as a PLY mesh: {e}") from None
+        raise IoError(f"{path}: cannot read as a PLY mesh: {e}", program=PROGRAM) from None
     key = "vertex_indices" if "vertex_indices" in faces.dtype.names else "vertex_index"
     if key not in faces.dtype.names:
-        raise IoError(f"clay usd: {path}: the PLY's faces have no vertex_indices",
-                      message=f"{path}: the PLY's faces have no vertex_indices")
+        raise IoError(f"{path}: the PLY's faces have no vertex_indices", program=PROGRAM)
     lists = faces[key]
     counts = np.fromiter((len(f) for f in lists), dtype=np.int32, count=len(lists))
     indices = (np.concatenate(lists).astype(np.int32) if len(lists)
@@ -66,12 +67,11 @@ def read_ply(path: str) -> PlyMesh:
                    _columns(vertex, ("nx", "ny", "nz")), _columns(vertex, ("red", "green", "blue")),
                    _columns(vertex, ("vx", "vy", "vz")))
     if mesh.points is None:
-        raise IoError(f"clay usd: {path}: the PLY has no x y z", message=f"{path}: no x y z")
+        raise IoError(f"{path}: the PLY has no x y z", program=PROGRAM)
     if mesh.colours is not None:
         if vertex["red"].dtype == np.uint8:
             mesh.colours = mesh.colours / np.float32(255)
         mesh.colours = srgb_to_linear(mesh.colours)
     if len(indices) and (indices.min() < 0 or indices.max() >= len(mesh.points)):
-        raise IoError(f"clay usd: {path}: a face index is out of range",
-                      message=f"{path}: a face index is out of range")
+        raise IoError(f"{path}: a face index is out of range", program=PROGRAM)
     return mesh

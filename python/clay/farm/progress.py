@@ -1,6 +1,7 @@
 """What ``clay farm`` says on stderr while a job runs, and its summary: frames done, chunks
 running, each worker's throughput and the time left, from the events the workers send
-(clay.farm_task) and the chunks' results."""
+(clay.farm.task) and the chunks' results. Frames are counted by their files' numbers,
+which clay's `frame N:` lines carry."""
 
 from __future__ import annotations
 
@@ -8,8 +9,12 @@ import sys
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, TextIO
 
-from .farm_chunks import Chunk
+from .chunks import Chunk
+
+if TYPE_CHECKING:
+    from .task import ChunkResult
 
 #: Seconds between status lines when stderr is not a terminal.
 LINE_INTERVAL = 2.0
@@ -30,13 +35,14 @@ class WorkerTally:
 
 @dataclass
 class Progress:
-    """The tally of one job. `what` names the work (bake, map); `frames` every frame of it."""
+    """The tally of one job. `what` names the work (bake, map); `frames` the file numbers of
+    every frame of it."""
 
     what: str
     frames: set[int]
     chunks: int
     quiet: bool = False
-    stream: object = field(default_factory=lambda: sys.stderr)
+    stream: TextIO = field(default_factory=lambda: sys.stderr)
     start: float = field(default_factory=time.time)
     done: set[int] = field(default_factory=set)
     skipped: int = 0
@@ -44,7 +50,8 @@ class Progress:
     running: set[str] = field(default_factory=set)
     chunks_done: int = 0
     retries: list[str] = field(default_factory=list)
-    workers: dict[str, WorkerTally] = field(default_factory=lambda: defaultdict(WorkerTally))
+    workers: defaultdict[str, WorkerTally] = field(
+        default_factory=lambda: defaultdict(WorkerTally))
     _last_line: float = 0.0
     _status_shown: bool = False
 
@@ -58,17 +65,18 @@ class Progress:
         if tally.first_start is None:
             tally.first_start = t
 
-    def frame(self, frame: int, skipped: bool, worker: str) -> None:
-        if frame in self.done:
+    def frame(self, file_number: int, skipped: bool, worker: str) -> None:
+        """The frame whose file has this number is done: written, or skipped (it existed)."""
+        if file_number in self.done:
             return  # a rescheduled chunk skipping what its lost attempt wrote
-        self.done.add(frame)
+        self.done.add(file_number)
         if skipped:
             self.skipped += 1
         else:
             self.written += 1
             self.workers[worker].written += 1
 
-    def chunk_finished(self, key: str, chunk: Chunk, result: dict) -> None:
+    def chunk_finished(self, key: str, chunk: Chunk, result: ChunkResult) -> None:
         self.running.discard(key)
         self.chunks_done += 1
         tally = self.workers[result["worker"]]

@@ -1,0 +1,33 @@
+"""clay.stage: USD stages of baked Clay sequences, written with usd-core (``pxr``): what
+``clay usd`` and ``clay bake --usd`` write, for Houdini Solaris, Blender, usdview, Omniverse
+and RenderMan (docs/pipeline.md). (A package named ``clay.usd`` would clash with the
+function ``clay.usd``, `clay usd` in-process.)
+
+The stage holds, under its default prim ``/World``:
+
+- ``/World/<name>``, a ``UsdVol.Volume`` whose ``field:<grid>`` relationships point at one
+  ``UsdVol.OpenVDBAsset`` per grid the frames hold (``density``, ``surface``, ``field``,
+  ``component``, ``Cd``, ``vel``, ...): ``fieldName`` the grid's name, ``fieldDataType`` from
+  its value type, ``fieldClass`` for fog volumes and level sets, ``vectorDataRoleHint``
+  Vector for ``vel`` and Color for ``Cd``, and ``filePath`` sampled at every frame's time
+  code with the frame file's path relative to the stage (``./dancer.0001.vdb``). The
+  volume's ``extent`` is sampled per frame from the grids' active bounds.
+- with ``meshes``, ``/World/<name>_mesh``, a ``UsdGeom.Mesh`` whose points, topology,
+  normals, ``displayColor`` (the PLY's colours, linear) and ``velocities`` (a PLY's vx vy
+  vz) are sampled per frame of the mesh sequence.
+
+Time codes are the frame numbers of the files; ``startTimeCode``/``endTimeCode`` span the
+frames present; ``timeCodesPerSecond`` = ``framesPerSecond`` = ``fps`` (given, else the
+frames' ``fps`` metadata, else 24); ``upAxis`` is Y and ``metersPerUnit`` as given (1 by
+default: one Clay world unit is a metre, as Houdini and Blender assume).
+
+The stage is written whole or not at all (a temporary beside it renamed over it), and
+scanning the frames plus writing happens under a lock on the stage's directory, so chunks of
+a bake finishing together leave a stage with every frame any of them wrote.
+"""
+
+from .summary import StageSummary
+from .write import DEFAULT_FPS, STAGE_EXTENSIONS, frames_of, pattern_stem, write_stage
+
+__all__ = ["DEFAULT_FPS", "STAGE_EXTENSIONS", "StageSummary", "frames_of", "pattern_stem",
+           "write_stage"]
