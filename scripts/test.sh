@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets Clay up, builds it and runs the whole test suite through CTest. VTK renders through
-# X only, so the suite runs under a virtual display (xvfb-run). Tests assert no timings; a
-# hang fails its test after --timeout seconds (the slowest test takes under a minute).
+# X only, so the suite runs under a virtual display (xvfb-run). Tests assert no absolute
+# timings (the one comparison of times, tests/python/test_gil.py, is relative to the call it
+# times and allows three tries); a hang fails its test after --timeout seconds.
 # Then, unless CTest arguments were given or CLAY_FUZZ_CI=0, the short sanitized fuzz run:
 # a clang build of the fuzz targets, a replay of every seed, reproducer and committed corpus
 # input under ASan+UBSan, and 30 s of fuzzing a target (scripts/fuzz.sh ci, about 7 min).

@@ -18,19 +18,6 @@ target_include_directories(clay_tests PRIVATE ${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(clay_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-find_program(CLAY_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-file(GLOB CLAY_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.py)
-foreach(test ${CLAY_PY_TESTS})
-  get_filename_component(name ${test} NAME_WE)
-  get_filename_component(dir ${test} DIRECTORY)
-  get_filename_component(area ${dir} NAME)
-  add_test(NAME py.${area}.${name}
-    COMMAND ${CLAY_PYTHON3} -m unittest -v ${name}
-    WORKING_DIRECTORY ${dir})
-  set_tests_properties(py.${area}.${name} PROPERTIES
-    ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endforeach()
-
 # The design's five libraries, each doing one real job (tests/deps/libraries_check.cpp).
 add_executable(clay_dependency_check deps/libraries_check.cpp)
 target_link_libraries(clay_dependency_check PRIVATE OpenVDB::openvdb OpenImageIO::OpenImageIO
@@ -38,10 +25,26 @@ target_link_libraries(clay_dependency_check PRIVATE OpenVDB::openvdb OpenImageIO
 vtk_module_autoinit(TARGETS clay_dependency_check MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(clay_dependency_check DISCOVERY_TIMEOUT 60)
 
-# The Python module's tests (pytest, tests/python/test_*.py), run by the .venv's interpreter
-# on the module as installed there. The first fixture installs this build's module, so the
-# tests never see a stale one (pip only packages the build: a second or two).
+# The Python tests, all under pytest by the .venv's interpreter (made with
+# --system-site-packages, so Debian's pyopenvdb is importable too; scripts/build.sh always
+# builds the module, and with it Python_EXECUTABLE). One CTest test a file:
+# - py.<folder>.<name>: the command line's tests, tests/*/*_test.py (cli, figures, bench,
+#   core, ...), which run the clay binary (tests/support/clay_support.py);
+# - pytest.<name>: the Python module's, tests/python/test_*.py, on the module as installed
+#   in .venv. The first fixture installs this build's module, so the tests never see a
+#   stale one (pip only packages the build: a second or two).
 if(TARGET clay_python)
+  file(GLOB CLAY_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.py)
+  foreach(test ${CLAY_PY_TESTS})
+    get_filename_component(name ${test} NAME_WE)
+    get_filename_component(dir ${test} DIRECTORY)
+    get_filename_component(area ${dir} NAME)
+    add_test(NAME py.${area}.${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${dir})
+    set_tests_properties(py.${area}.${name} PROPERTIES
+      ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
   add_test(NAME pytest.install_module
     COMMAND ${CMAKE_COMMAND} -E env CLAY_BUILD_DIR=${PROJECT_BINARY_DIR}
             CLAY_BUILD_TYPE=${CMAKE_BUILD_TYPE}
@@ -58,5 +61,5 @@ if(TARGET clay_python)
       ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
   # The figure scripts' plots evaluate Clay through the module installed in .venv.
-  set_tests_properties(py.cli.figures_test PROPERTIES FIXTURES_REQUIRED clay_module)
+  set_tests_properties(py.figures.figures_test PROPERTIES FIXTURES_REQUIRED clay_module)
 endif()

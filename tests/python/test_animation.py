@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import clay
-from conftest import cli, example
+from clay_support import cli, example
 
 MODEL = example("dancer.model")
 ANIM = example("dancer-jump-hair.anim")

@@ -12,7 +12,7 @@ import threading
 import pytest
 
 import clay
-from conftest import cli, cli_json, example
+from clay_support import cli, cli_json, example
 
 MODEL = example("dancer.model")
 ANIM = example("dancer-jump.anim")  # frames 0-7

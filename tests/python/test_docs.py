@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import clay
-from conftest import SRC
+from clay_support import SRC
 
 
 def test_the_worked_example_runs(tmp_path):

@@ -7,7 +7,7 @@ import os
 import pytest
 
 import clay
-from conftest import SRC, cli, example
+from clay_support import SRC, cli, example
 
 BAD = os.path.join(SRC, "tests", "data", "bad_scripts")
 

@@ -13,7 +13,7 @@ import numpy as np
 import psutil
 import pytest
 
-from conftest import CLAY, cli, example
+from clay_support import CLAY, cli, example
 from dask_cluster import DaskCluster
 
 MODEL, ANIM = example("tripod.model"), example("tripod.anim")

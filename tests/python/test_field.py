@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import clay
-from conftest import EXAMPLES, cli_json, example
+from clay_support import EXAMPLES, cli_json, example
 
 MODELS = sorted(glob.glob(os.path.join(EXAMPLES, "*.model")))
 

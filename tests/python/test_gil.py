@@ -8,7 +8,7 @@ import time
 import numpy as np
 
 import clay
-from conftest import example
+from clay_support import example
 
 
 def pauses_during(call):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import clay
-from conftest import cli_json, example
+from clay_support import cli_json, example
 
 
 @pytest.fixture(scope="module")

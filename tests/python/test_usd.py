@@ -12,7 +12,7 @@ import pytest
 from pxr import Sdf, Usd, UsdGeom, UsdValidation, UsdVol
 
 import clay
-from conftest import SRC, cli, cli_json, example
+from clay_support import SRC, cli, cli_json, example
 
 MODEL = example("dancer.model")
 ANIM = example("dancer-jump.anim")

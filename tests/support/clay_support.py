@@ -1,6 +1,9 @@
-"""Helpers shared by the command-line tests: running clay (in the foreground, or in the
-background until it is interrupted), reading PNGs and motion caches, a temporary directory
-per test or per test class. Not a test module itself (CTest runs only *_test.py)."""
+"""How the Python tests run clay, one way for all of them (tests/cli, tests/figures,
+tests/bench, tests/python): the clay binary (CLAY, default the build's build/cli/clay) in
+the foreground or in the background until it is interrupted, and reading PNGs and motion
+caches, a temporary directory per test or per test class. pytest finds this module through
+[tool.pytest.ini_options] pythonpath in pyproject.toml. Not a test module itself."""
+import functools
 import json
 import os
 import signal
@@ -12,26 +15,47 @@ import time
 import unittest
 import zlib
 
-CLAY = os.environ.get("CLAY", "clay")
 SRC = os.environ.get("CLAY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 EXAMPLES = os.path.join(SRC, "examples")
+CLAY = os.environ.get("CLAY", os.path.join(SRC, "build", "cli", "clay"))
+#: Seconds any one clay run may take before its test fails.
+TIMEOUT = 600
 
 
-def run(*command, env=None, timeout=600):
-    """Runs a program (vdb_print, a script, ...) to its end; its output is captured as text."""
-    return subprocess.run(list(command), capture_output=True, text=True, timeout=timeout,
-                          env=env)
+def example(name):
+    return os.path.join(EXAMPLES, name)
 
 
-def clay(*args, env=None, timeout=600):
-    return run(CLAY, *args, env=env, timeout=timeout)
+def run(*command, check=False, cwd=None, env=None, timeout=TIMEOUT):
+    """Runs a program (clay, vdb_print, a script, ...) to its end; its output is captured as
+    text. With check, a non-zero exit status fails the test with the program's stderr."""
+    words = [str(w) for w in command]
+    done = subprocess.run(words, capture_output=True, text=True, cwd=cwd, env=env,
+                          timeout=timeout)
+    if check and done.returncode != 0:
+        raise AssertionError(f"{' '.join(words)} exited {done.returncode}:\n{done.stderr}")
+    return done
+
+
+def clay(*args, check=False, cwd=None, env=None, timeout=TIMEOUT):
+    """Runs clay ARGS... (see run)."""
+    return run(CLAY, *args, check=check, cwd=cwd, env=env, timeout=timeout)
+
+
+#: clay ARGS... that must succeed (the Python module's tests compare with its output).
+cli = functools.partial(clay, check=True)
+
+
+def cli_json(*args):
+    """What clay ARGS... prints on stdout, as JSON."""
+    return json.loads(cli(*args).stdout)
 
 
 def interrupt(*args, ready, after=0.0, timeout=120):
     """Starts clay ARGS in the background, waits until ready(lines) is true (lines: what it
     has written on stderr so far) or it has ended or TIMEOUT seconds have passed, then AFTER
     seconds more, sends it SIGINT and waits for it to end. Returns (exit status, stderr)."""
-    proc = subprocess.Popen([CLAY, *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+    proc = subprocess.Popen([CLAY, *map(str, args)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True)
     lines = []
 
@@ -148,12 +172,12 @@ class Case(unittest.TestCase):
         temporaries are ".NAME.clay-PID-XXXXXX" beside the file they become."""
         return sorted(f for f in os.listdir(directory or self.dir) if f.startswith("."))
 
-    def ok(self, *args, env=None, timeout=600):
+    def ok(self, *args, env=None, timeout=TIMEOUT):
         r = clay(*args, env=env, timeout=timeout)
         self.assertEqual(r.returncode, 0, r.stderr)
         return r
 
-    def fails(self, code, *args, env=None, timeout=600, no_stdout=False):
+    def fails(self, code, *args, env=None, timeout=TIMEOUT, no_stdout=False):
         """Runs clay, checks it exits with CODE and, with no_stdout, that it wrote nothing on
         stdout (data goes there, never a diagnostic)."""
         r = clay(*args, env=env, timeout=timeout)
