@@ -11,6 +11,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
 
 "$root/scripts/build.sh"
+# The pure-Python package: ruff, and mypy --strict on its sources with the built module's
+# stub (_core.pyi) beside them, in a copy (pyproject.toml says how; errors name python/clay).
+"$root/.venv/bin/ruff" check "$root/python/clay" "$root/tests/support"
+typed="$build/python-typed"
+rm -rf "$typed" && mkdir -p "$typed" && cp -r "$root/python/clay" "$typed/"
+cp "$build/python/clay/_core.pyi" "$typed/clay/"
+(cd "$root" && .venv/bin/mypy "$typed/clay" | sed "s|$typed/clay|python/clay|g")
 cd "$build"
 xvfb-run -a ctest --output-on-failure --timeout 900 --parallel "$(nproc)" "$@"
 if [[ $# -eq 0 && "${CLAY_FUZZ_CI:-1}" != 0 ]]; then

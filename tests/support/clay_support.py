@@ -55,8 +55,8 @@ def interrupt(*args, ready, after=0.0, timeout=120):
     """Starts clay ARGS in the background, waits until ready(lines) is true (lines: what it
     has written on stderr so far) or it has ended or TIMEOUT seconds have passed, then AFTER
     seconds more, sends it SIGINT and waits for it to end. Returns (exit status, stderr)."""
-    proc = subprocess.Popen([CLAY, *map(str, args)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                            text=True)
+    proc = subprocess.Popen([CLAY, *map(str, args)], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
     lines = []
 
     def read():

@@ -42,6 +42,7 @@ def connect(scheduler: str | None, workers: int,
 
     if scheduler is not None:
         with _client_of(scheduler) as client:
+            assert client.scheduler is not None  # connected
             yield client, f"scheduler {client.scheduler.address}"
         return
     dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures,

@@ -74,7 +74,7 @@ class _Job:
         self.prefix = f"clay-farm-{uuid.uuid4().hex[:8]}-"
         # Filled on the client's event-loop thread: (time, event) of the workers.
         self.events: queue.Queue[tuple[float, dict[str, Any]]] = queue.Queue()
-        self.inflight: dict[Future, Chunk] = {}
+        self.inflight: dict[Future[ChunkResult], Chunk] = {}
         self.tries: Counter[Chunk] = Counter()    # submissions per chunk
         self.attempts: Counter[str] = Counter()   # runs started per task key
         self.result = JobResult()
@@ -116,23 +116,25 @@ class _Job:
                                     pure=False, retries=0)
         self.inflight[future] = chunk
 
-    def settle(self, future: Future, chunk: Chunk) -> bool:
+    def settle(self, future: Future[ChunkResult], chunk: Chunk) -> bool:
         """Takes a finished task's outcome; True when the chunk must be submitted again."""
         self.drain()
-        self.progress.chunk_ended(future.key)
+        key = str(future.key)  # submit's own key, a str
+        self.progress.chunk_ended(key)
         if future.status == "finished":
             r: ChunkResult = future.result()
             status = r["status"]
             if status == "ok":
                 self.result.results.append(r)
-                self.progress.chunk_finished(future.key, chunk, r)
+                self.progress.chunk_finished(key, chunk, r)
                 return False
             if status == "missing":
                 return self.fail(chunk, f"worker {r['worker']} on {r['host']} "
                                  f"({r['address']}) cannot run the chunk: {r['output']}",
                                  EXIT_STATUS["io"])
-            if status == "failed" and r["exit_code"] in FINAL_EXIT_CODES:
-                return self.fail(chunk, _clay_message(r["output"]), r["exit_code"])
+            code = r["exit_code"]
+            if status == "failed" and code is not None and code in FINAL_EXIT_CODES:
+                return self.fail(chunk, _clay_message(r["output"]), code)
             reason = (f"frames {chunk.frames} on {r['worker']}: exit status {r['exit_code']}: "
                       f"{_clay_message(r['output'])}" if status == "failed" else
                       f"frames {chunk.frames} were cancelled on {r['worker']}")

@@ -133,7 +133,7 @@ def run_chunk(command: list[str], chunk: str, cwd: str) -> ChunkResult:
     "end", "written", "skipped", "exit_code", "output"}: "failed" has clay's exit status
     and the last lines of its stderr; "missing" means the program is not on this worker."""
     from distributed import get_worker
-    from distributed.worker import thread_state
+    from distributed.worker import thread_state  # type: ignore[attr-defined]  # dask's
 
     worker, key = get_worker(), thread_state.key
     name = worker_name(worker)
@@ -151,7 +151,7 @@ def run_chunk(command: list[str], chunk: str, cwd: str) -> ChunkResult:
     def ended(status: Literal["ok", "failed", "missing", "cancelled"],
               output: str | None = None) -> ChunkResult:
         done = result.copy()
-        done.update(status=status, end=time.time())
+        done["status"], done["end"] = status, time.time()
         if output is not None:
             done["output"] = output
         return done

@@ -9,9 +9,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from plyfile import PlyData, PlyParseError
 
 from ..errors import IoError
+
+Floats = npt.NDArray[np.float32]
+Ints = npt.NDArray[np.int32]
 
 #: Who says the errors of this module: what the user ran.
 PROGRAM = "clay usd"
@@ -19,12 +23,12 @@ PROGRAM = "clay usd"
 
 @dataclass
 class PlyMesh:
-    points: np.ndarray                # (V, 3) float32
-    counts: np.ndarray                # (F,) int32 vertices per face
-    indices: np.ndarray               # (sum counts,) int32
-    normals: np.ndarray | None = None
-    colours: np.ndarray | None = None
-    velocities: np.ndarray | None = None
+    points: Floats                    # (V, 3)
+    counts: Ints                      # (F,) vertices per face
+    indices: Ints                     # (sum counts,)
+    normals: Floats | None = None
+    colours: Floats | None = None
+    velocities: Floats | None = None
 
     def winding(self) -> float:
         """Positive when the faces wind counter-clockwise round the vertex normals (USD's
@@ -37,14 +41,14 @@ class PlyMesh:
         return float(np.sum(face * self.normals[tri[:, 0]]))
 
 
-def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+def srgb_to_linear(c: Floats) -> Floats:
     """IEC 61966-2-1's decoding, the inverse of core/colour.h's linearToSrgb."""
     c = np.clip(c, 0, 1)
     return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
 
 
-def _columns(vertex: np.ndarray, names: tuple[str, str, str]) -> np.ndarray | None:
-    if not all(n in vertex.dtype.names for n in names):
+def _columns(vertex: npt.NDArray[np.void], names: tuple[str, str, str]) -> Floats | None:
+    if not all(n in (vertex.dtype.names or ()) for n in names):
         return None
     return np.stack([np.asarray(vertex[n], dtype=np.float32) for n in names], axis=1)
 
@@ -63,11 +67,12 @@ def read_ply(path: str) -> PlyMesh:
     counts = np.fromiter((len(f) for f in lists), dtype=np.int32, count=len(lists))
     indices = (np.concatenate(lists).astype(np.int32) if len(lists)
                else np.zeros(0, dtype=np.int32))
-    mesh = PlyMesh(_columns(vertex, ("x", "y", "z")), counts, indices,
+    points = _columns(vertex, ("x", "y", "z"))
+    if points is None:
+        raise IoError(f"{path}: the PLY has no x y z", program=PROGRAM)
+    mesh = PlyMesh(points, counts, indices,
                    _columns(vertex, ("nx", "ny", "nz")), _columns(vertex, ("red", "green", "blue")),
                    _columns(vertex, ("vx", "vy", "vz")))
-    if mesh.points is None:
-        raise IoError(f"{path}: the PLY has no x y z", program=PROGRAM)
     if mesh.colours is not None:
         if vertex["red"].dtype == np.uint8:
             mesh.colours = mesh.colours / np.float32(255)
