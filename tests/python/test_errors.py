@@ -108,3 +108,39 @@ def test_python_mistakes_are_python_errors():
         clay.Animation(example("dancer.model"), example("dancer-jump.anim")).scene(10_000)
     with pytest.raises(TypeError):
         clay.load_model(42)
+
+
+def test_the_package_writes_a_message_once_with_its_program():
+    e = clay.UsageError("--fps 0: expected a positive number", program="clay usd")
+    assert str(e) == "clay usd: --fps 0: expected a positive number"
+    assert e.message == "--fps 0: expected a positive number"
+    assert e.exit_code == clay._core.EXIT_STATUS["usage"] == 2
+    assert clay.Error("clay: x", message="x", exit_code=3).message == "x"  # as _core raises
+
+
+def test_the_console_scripts_share_one_guard(capsys):
+    from clay._console import run_guarded
+
+    def refuse() -> int:
+        raise clay.RefusedError("over the limit", program="clay farm")
+
+    def interrupt() -> int:
+        raise KeyboardInterrupt
+
+    def gone() -> int:
+        raise clay.IoError("gone")
+
+    def bug() -> int:
+        raise ZeroDivisionError
+
+    assert run_guarded("clay farm", refuse) == 4
+    assert capsys.readouterr().err == "clay farm: over the limit\n"
+    assert run_guarded("clay usd", gone) == 3
+    assert capsys.readouterr().err == "clay usd: gone\n"
+    assert run_guarded("clay farm", interrupt, say_interrupted=True) == 130
+    assert capsys.readouterr().err == "clay farm: interrupted\n"
+    assert run_guarded("clay usd", interrupt) == 130
+    assert capsys.readouterr().err == ""
+    assert run_guarded("clay usd", bug) == 70
+    err = capsys.readouterr().err
+    assert err.startswith("clay usd: internal error:\nTraceback") and "ZeroDivisionError" in err

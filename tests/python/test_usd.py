@@ -285,3 +285,13 @@ def test_a_corrupt_frame_is_refused_before_openvdb_reads_it(tmp_path, baked):
     done = cli("usd", frames / "d.####.vdb", "-o", tmp_path / "x.usda", check=False)
     assert done.returncode == 3 and "d.0001.vdb: truncated or corrupt" in done.stderr
     assert not (tmp_path / "x.usda").exists()
+
+
+def test_every_grid_clay_writes_has_a_usd_field_type_and_class():
+    from clay.stage import _usd_author
+
+    for grid in clay._core.GRIDS:
+        assert grid["value_type"] in _usd_author.DATA_TYPES, grid
+        assert grid["grid_class"] in (*_usd_author.CLASSES, "unknown"), grid
+    vectors = {g["name"] for g in clay._core.GRIDS if g["value_type"] == "vec3s"}
+    assert vectors <= set(_usd_author.ROLES), vectors
