@@ -31,7 +31,8 @@ _RANGE = re.compile(r"^\s*(\d+)\s*(?:-\s*(\d+)\s*)?$")
 
 @dataclass(frozen=True, order=True)
 class Chunk:
-    """Frames first..last inclusive (frame numbers as `clay bake --frames` takes them)."""
+    """Frames first..last inclusive, as a command's --frames takes them (for `clay bake`,
+    the animation's frames; their files' numbers are clay.farm.plan.Plan.file_number's)."""
 
     first: int
     last: int
@@ -45,6 +46,7 @@ class Chunk:
         return self.last - self.first + 1
 
     def numbers(self) -> range:
+        """Every frame of the chunk, ascending."""
         return range(self.first, self.last + 1)
 
 
