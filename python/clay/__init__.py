@@ -31,8 +31,9 @@ from .errors import (  # noqa: E402
     UsageError,
 )
 
-_core._register_errors({c.__name__: c for c in (Error, InputError, ScriptError, UsageError,
-                                                  IoError, RefusedError, InternalError)})
+# (Private: nanobind's stubgen leaves _register_errors and __version__ out of _core.pyi.)
+_core._register_errors({c.__name__: c for c in (  # type: ignore[attr-defined]
+    Error, InputError, ScriptError, UsageError, IoError, RefusedError, InternalError)})
 
 from . import commands as _commands  # noqa: E402
 from ._core import (  # noqa: E402
@@ -54,7 +55,7 @@ from .commands import usd as usd  # noqa: E402
 globals().update({name: getattr(_commands, name) for name in _commands._COMMANDS})
 _command_names = _commands.__all__
 
-__version__ = _core.__version__
+__version__: str = _core.__version__  # type: ignore[attr-defined]
 
 __all__ = ["Animation", "Component", "Error", "FramePattern", "InputError", "InternalError",
            "IoError", "MotionCache", "Primitives", "ProgressLine", "RefusedError", "Scene",

@@ -16,7 +16,7 @@ import re
 import textwrap
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 # The keyword arguments every command function takes besides the CLI's options.
 PROGRESS_DOC = (
@@ -155,7 +155,7 @@ def load(specs: Sequence[Mapping[str, Any]]) -> dict[str, Command]:
 
 def _text(value: Any) -> str:
     if isinstance(value, os.PathLike):
-        return os.fspath(value)
+        return cast(str, os.fspath(value))
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):

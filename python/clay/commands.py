@@ -20,13 +20,14 @@ import logging
 import os
 import sys
 from collections.abc import Callable
-from typing import Any
+from typing import Any, cast
 
 from . import _command_specs, _core
 
 _logger = logging.getLogger("clay")
 
 #: Where progress lines go: "log", a callable taking a clay.ProgressLine, or None (stderr).
+#: (Any: it is checked when called, and anything else is a TypeError.)
 Progress = Any
 
 
@@ -38,7 +39,7 @@ def _sink(progress: Progress) -> Callable[[_core.ProgressLine], None] | None:
     if progress == "log":
         return _log_line
     if progress is None or callable(progress):
-        return progress
+        return cast(Callable[[_core.ProgressLine], None] | None, progress)
     raise TypeError(f"progress={progress!r}: expected 'log', a callable or None")
 
 

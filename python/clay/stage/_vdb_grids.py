@@ -52,8 +52,7 @@ def world_bounds(index_min: Any, index_max: Any, matrix: Any) -> tuple[Vec3, Vec
                         for c in range(3)])
     lo = tuple(min(c[a] for c in corners) for a in range(3))
     hi = tuple(max(c[a] for c in corners) for a in range(3))
-    return lo, hi  # type: ignore[return-value]
-
+    return lo, hi
 
 def read_frame(path: str, number: int | None) -> FrameGrids:
     """The grids of one frame file. `number` None: the file's `frame` metadata, else 1."""

@@ -35,6 +35,7 @@ def frames_of(pattern: str, what: str = "frame",
         seq = _core.FramePattern(pattern, True, list(extensions))
     except Exception as e:  # clay.InputError: a malformed pattern is a command-line error
         raise UsageError(f"{pattern}: {getattr(e, 'message', e)}", program=PROGRAM) from None
+    found: list[tuple[int | None, str]]
     if seq.has_frame_token:
         found = [(f, seq.path(f)) for f in seq.existing_frames()]
     elif os.path.exists(pattern):
