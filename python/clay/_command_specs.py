@@ -14,8 +14,9 @@ import keyword
 import os
 import re
 import textwrap
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any, cast
 
 # The keyword arguments every command function takes besides the CLI's options.
 PROGRESS_DOC = (
@@ -154,7 +155,7 @@ def load(specs: Sequence[Mapping[str, Any]]) -> dict[str, Command]:
 
 def _text(value: Any) -> str:
     if isinstance(value, os.PathLike):
-        return os.fspath(value)
+        return cast(str, os.fspath(value))
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):

@@ -8,8 +8,8 @@ import itertools
 from dataclasses import dataclass, field
 from typing import Any
 
-from . import _core
-from .errors import IoError
+from .. import _core
+from ..errors import IoError
 
 Vec3 = tuple[float, float, float]
 
@@ -52,8 +52,7 @@ def world_bounds(index_min: Any, index_max: Any, matrix: Any) -> tuple[Vec3, Vec
                         for c in range(3)])
     lo = tuple(min(c[a] for c in corners) for a in range(3))
     hi = tuple(max(c[a] for c in corners) for a in range(3))
-    return lo, hi  # type: ignore[return-value]
-
+    return lo, hi
 
 def read_frame(path: str, number: int | None) -> FrameGrids:
     """The grids of one frame file. `number` None: the file's `frame` metadata, else 1."""
@@ -63,7 +62,8 @@ def read_frame(path: str, number: int | None) -> FrameGrids:
         raise
     meta = header["metadata"]
     if number is None:
-        number = int(meta["frame"]) if isinstance(meta.get("frame"), int) else 1
+        frame_key = _core.METADATA_KEYS["frame"]  # the file's number
+        number = int(meta[frame_key]) if isinstance(meta.get(frame_key), int) else 1
     frame = FrameGrids(number, path, metadata=meta)
     for g in header["grids"]:
         m = g["metadata"]
