@@ -89,7 +89,7 @@ int tet(const TetCommandOptions& opt) {
     const auto t0 = progress.elapsed();
     std::optional<pipeline::InputFrame> frame;
     if (inputs) frame = inputs->frame(f);
-    const int number = frame ? frame->number : f;
+    const int number = frame ? frame->fileNumber : f;
     const TriangleMesh surface = plyInput ? io::readPly(opt.input.input)
                                           : pipeline::frameMesh(*frame, opt.adaptivity, from, false);
     const tet::TetMesh tets = tet::tetrahedralize(surface, to);

@@ -28,7 +28,7 @@ sides=(old new)
 venv_python="${CLAY_VENV:-$root/.venv}/bin/python"
 differ=0
 compare() {  # NAME: compares work/old/NAME with work/new/NAME
-  [[ ${#sides[@]} == 1 ]] && return 0
+  [[ $new == - ]] && return 0
   # A .vdb file's header holds a random UUID (36 bytes from offset 21), an .exr file the
   # time it was written (OpenImageIO's DateTime): skip those.
   if /usr/bin/python3 - "$work/old/$1" "$work/new/$1" <<'PY'; then
@@ -77,8 +77,9 @@ for i in range(n):
 ' >"$pts"
   run "$name.info" info --json "$model"
   run "$name.field" field "$model" --points "$pts" --json
-  run "$name.bake" bake "$model" --voxel 0.25 --grids all -o @OUT@.####.vdb -q
-  compare "$name.bake.0001.vdb"
+  # (".still": an animation below has the same name, and its bake the same file names.)
+  run "$name.still" bake "$model" --voxel 0.25 --grids all -o @OUT@.####.vdb -q
+  compare "$name.still.0001.vdb"
 done
 # Animations: every script baked, with its motion cache.
 for pair in "stickleg.model stickleg-samba.anim" "stickleg.model stickleg-jump.anim" \

@@ -97,7 +97,7 @@ TEST(SliceRaster, BakedGridsGiveTheModelsRegions) {
   const Scene scene = test::loadExample("collision-three.model");
   FrameSampler sampler{SamplerOptions(0.05)};
   sampler.sampleFull(scene);
-  const Frame& g = sampler.frame();
+  const frames::Frame& g = sampler.frame();
   const SlicePlane plane = axisPlane(2, 0.1);
   const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 160, 120);
   const SliceRaster a = sliceScene(scene, {}, plane, w);
@@ -120,14 +120,14 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   const Scene scene = test::loadExample("self-collision.model");
   FrameSampler sampler{SamplerOptions(0.05)};
   sampler.sampleFull(scene);
-  Frame out;
+  frames::Frame out;
   out.field = sampler.frame().field;
   out.component = sampler.frame().component;
   out.meta = sampler.frame().meta;
   const auto path =
       (std::filesystem::temp_directory_path() / "clay-slice-blending-test.vdb").string();
-  writeFrame(path, out, {});
-  const Frame file = readFrame(path);
+  frames::writeFrame(path, out, {});
+  const frames::Frame file = frames::readFrame(path);
   std::filesystem::remove(path);
   ASSERT_TRUE(file.meta.blendable);
   EXPECT_EQ(*file.meta.blendable, scene.blending.pairs());
@@ -135,7 +135,7 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   const SliceWindow w = fitWindow(scene.influenceBounds(), plane, 200, 160);
   const SliceRaster model = sliceScene(scene, {}, plane, w);
   const SliceRaster withGraph = sliceGrids(file, plane, w);
-  Frame unrecorded = file;
+  frames::Frame unrecorded = file;
   unrecorded.meta.blendable.reset();
   const SliceRaster without = sliceGrids(unrecorded, plane, w);
   EXPECT_EQ(withGraph.contactPairs, model.contactPairs);
