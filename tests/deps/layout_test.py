@@ -12,13 +12,17 @@ ALLOWED = {
     "core": set(),
     "anim": {"core"},
     "io": {"core"},
-    "vdb": {"core", "io"},
+    "frames": {"core", "io"},
+    "vdb": {"core", "io", "frames"},
     "render": {"core", "io"},
-    "tet": {"core", "io", "vdb"},
-    "viewer": {"core", "io", "vdb", "render", "tet"},
-    "cli": {"core", "anim", "io", "vdb", "render", "tet", "viewer"},
-    # The Python module binds what the command line offers, and runs the command line.
-    "python": {"core", "anim", "io", "vdb", "render", "tet", "viewer", "cli"},
+    "tet": {"core", "io", "frames", "vdb"},
+    "pipeline": {"core", "anim", "io", "frames", "vdb"},
+    "viewer": {"core", "io", "frames", "vdb", "render", "tet"},
+    "cli": {"core", "anim", "io", "frames", "vdb", "render", "tet", "pipeline", "viewer"},
+    # The Python module binds the pipeline and what the command line offers, and runs the
+    # command line.
+    "python": {"core", "anim", "io", "frames", "vdb", "render", "tet", "pipeline", "viewer",
+               "cli"},
 }
 # Libraries a room may not include even indirectly through its own headers.
 FOREIGN = {
@@ -65,7 +69,10 @@ class Layout(unittest.TestCase):
     def test_tests_mirror_the_rooms(self):
         for room in os.listdir(os.path.join(SRC, "tests")):
             folder = os.path.join(SRC, "tests", room)
-            if os.path.isdir(folder) and room not in ("data", "deps"):
+            # Not rooms: test data, the layout check itself, shared test helpers, and the
+            # tests of the figures and the benchmarks.
+            if os.path.isdir(folder) and room not in ("data", "deps", "support", "figures",
+                                                      "bench"):
                 self.assertIn(room, ALLOWED, f"tests/{room} has no room of that name")
 
 
