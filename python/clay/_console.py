@@ -27,8 +27,8 @@ def run_guarded(program: str, body: Callable[[], int], *,
     except KeyboardInterrupt:
         if say_interrupted:
             print(f"{program}: interrupted", file=sys.stderr)
-        return EXIT_STATUS["interrupted"]
+        return int(EXIT_STATUS["interrupted"])
     except Exception:  # a bug: say so, with where
         print(f"{program}: internal error:", file=sys.stderr)
         traceback.print_exc()
-        return EXIT_STATUS["internal"]
+        return int(EXIT_STATUS["internal"])

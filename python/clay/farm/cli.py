@@ -198,7 +198,7 @@ def _conclude(plan: Plan, result: JobResult | None, progress: Progress, verb: st
         progress.summary("interrupted:")
         progress.message("the running chunks were cancelled; every frame written is whole; "
                          "run the same command again to resume")
-        return EXIT_STATUS["interrupted"]
+        return int(EXIT_STATUS["interrupted"])
     if result is not None and result.failure is not None:
         f = result.failure
         progress.summary("failed:")
