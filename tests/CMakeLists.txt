@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# The test suite: GoogleTest for the libraries, Python (Debian's /usr/bin/python3) for the
-# command line. Run everything with scripts/test.sh, or `ctest --test-dir build`.
+# The test suite: GoogleTest for the libraries, and pytest (the .venv's interpreter, which sees
+# Debian's pyopenvdb too) for the command line and the Python module. Run everything with
+# scripts/test.sh, or `ctest --test-dir build`.
 file(GLOB_RECURSE CLAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(clay_tests ${CLAY_TEST_SOURCES})
 # The image plugin's code is compiled in for its own tests, which also load the built
