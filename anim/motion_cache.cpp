@@ -52,7 +52,6 @@ struct MotionCache::ParsedFrame {
   };
   int frame = 0;
   std::vector<Prim> prims;  // sorted by (component, index)
-  std::vector<std::pair<int, int>> changed;
 };
 
 MotionCache::MotionCache(const Scene& model, const std::string& path, ScanProgress progress)
@@ -269,10 +268,11 @@ MotionCache::ParsedFrame MotionCache::parseFrame(const std::string& text, int li
   if (!changed.is_array()) check.wrong(changed, fields.at("changed"), "\"changed\"", "an array");
   for (size_t i = 0; i < changed.size(); ++i) {
     const JsonPath at = fields.at("changed") + atItem(i);
-    const auto [name, index] = primitiveRef(check, changed[i], at, fmt::format("changed[{}]", i));
-    const int component = resolveComponent(*name, mayDerive);
-    if (component < 0) check.fail(at, unknownComponentMessage(*name));
-    out.changed.emplace_back(component, index);
+    // A hint for other readers: checked, not kept (the sampler finds what moved itself).
+    const auto ref = primitiveRef(check, changed[i], at, fmt::format("changed[{}]", i));
+    if (resolveComponent(*ref.first, mayDerive) < 0) {
+      check.fail(at, unknownComponentMessage(*ref.first));
+    }
   }
   return out;
 }
@@ -371,10 +371,6 @@ Scene MotionCache::sceneAt(int frame) {
     throw ScriptError({path_, at.line, 1}, fmt::format("frame {}: {}", frame, e.what()), "");
   }
   return scene;
-}
-
-std::vector<std::pair<int, int>> MotionCache::changedAt(int frame) {
-  return readFrame(frame).changed;
 }
 
 }  // namespace clay::anim

@@ -51,7 +51,7 @@ struct MotionConnection {
 /// few megabytes (a 200 MB cache takes seconds).
 using ScanProgress = std::function<void(std::uint64_t done, std::uint64_t total)>;
 
-/// Reads a motion cache for a model. Not thread-safe: sceneAt and changedAt share one file
+/// Reads a motion cache for a model. Not thread-safe: every sceneAt shares one file
 /// handle; open one MotionCache per thread.
 class MotionCache : public FrameSource {
  public:
@@ -68,9 +68,6 @@ class MotionCache : public FrameSource {
   /// `world` the identity) and the cache's iso. Throws ModelError if frames() does not
   /// contain `frame`, IoError or ScriptError if the file changed since it was opened.
   Scene sceneAt(int frame) override;
-  /// The frame's "changed" list (a hint only) as (component index in sceneAt's scene,
-  /// primitive "index"); empty when the line has none. Same preconditions as sceneAt.
-  std::vector<std::pair<int, int>> changedAt(int frame);
 
   const std::string& path() const { return path_; }
   /// The header's "model" (informative: the cache does not load it).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Generates the large inputs of docs/benchmarks/large-inputs.md into a directory:
 
   one-component-100k.model  one component of 100,000 point primitives (a 100 x 1000 sheet)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Evaluation throughput of clay.Scene.field (in-process, NumPy in and out, TBB over the
 points, no GIL) against `clay field --points` (the command line: parse a text file, print
 17-digit text or JSON) on the Dancer. Prints a Markdown table; docs/benchmarks/python.md

@@ -33,7 +33,6 @@
 #include "vdb/mesh.h"
 #include "io/mesh_io.h"
 #include "render/render.h"
-#include "vdb/surface.h"
 
 namespace {
 
@@ -194,7 +193,7 @@ int main(int argc, char** argv) {
       so.voxelSize = 0.1;
       clay::vdb::FrameSampler sampler(so);
       sampler.sampleFull(dancer);
-      auto surface = clay::vdb::surfaceFromDensity(*sampler.frame().field, dancer.iso, 3.0);
+      auto surface = sampler.frame().surface->copy();  // the frame's own level set
       surface->setName("surface");
       openvdb::io::File((dir / "clay-bench-surface.vdb").string()).write({surface});
       auto t0 = std::chrono::steady_clock::now();

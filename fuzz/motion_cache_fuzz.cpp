@@ -14,7 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const clay::anim::FrameRange r = cache.frames();
     (void)cache.sceneAt(r.first);
     (void)cache.sceneAt(r.last);
-    (void)cache.changedAt(r.last);
   } catch (const clay::Error&) {
   }
   return 0;

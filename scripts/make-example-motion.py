@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Writes examples/dancer-sway.motion.jsonl, a small motion cache (docs/motion-cache.md).
 
 Five frames of the Dancer (examples/dancer.model) swinging both arms out and back in the

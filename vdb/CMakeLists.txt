@@ -8,7 +8,6 @@ add_library(clay_vdb STATIC
   mesh.cpp
   node_overhead.cpp
   slice_raster.cpp
-  surface.cpp
   union_band.cpp
   voxel_budget.cpp
   voxel_combine.cpp

@@ -26,7 +26,7 @@ namespace clay::vdb {
 /// not > 0 or adaptivity is outside [0, 1] (or either is not finite).
 TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, double adaptivity);
 
-/// The zero level of a narrow-band level set (negative inside, as vdb::surfaceFromDensity
+/// The zero level of a narrow-band level set (negative inside, as the sampler
 /// makes and `.vdb` frames carry as "surface"), same conventions as meshFromDensity. The
 /// grid is meshed as a level set whatever its class metadata says. Throws ModelError when
 /// adaptivity is outside [0, 1].

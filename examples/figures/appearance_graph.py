@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A model's appearance graph (3.2.1; Fig 4.20, "... the designed appearance graph"): its
 links as boxes and its joints as dots, each joint joined to the links it lies between,
 laid out where the model places them (seen from the side, z drawn obliquely so that a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The plots of thesis Appendix B (Figs 4, 6 and 7) from the Markdown tables that
 bench/appendix_b_bench.cpp prints: the recorded full run of docs/benchmarks/appendix-b.md
 (25 minutes: too long for make-all.sh) or any other run of it (`--quick` included).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The diagrams of thesis 3.4.1-3.4.2, coherence between primitives, drawn from Clay's own
 values: the connections and their [R_min, R_max] are the header of the motion cache `clay
 animate` writes (in-process, plotting.animate), the positions after a push or a pull are

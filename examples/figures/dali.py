@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Fig 3.3's pictures of a model with no structure (examples/dali.model): a) its primitives
 as spheres, lighter for positive strengths and darker for negative, each of radius
 proportional to its radius of influence; b), c) the same primitives moved closer together

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The diagrams of thesis 3.3 (Figs 3.12, 3.14, 3.17, 3.18): how the deformed field of one
 component C is made, on a cross-section. Drawn from Clay's fields (the `clay` module):
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The plane diagrams of point primitives that introduce implicit surfaces: thesis Figs 2.1
 (two heat sources), 2.2 (the basic elements) and Appendix B's Figs 1 (a surface around A
 and B) and 2 (the grid: crosses where a primitive influences, boundary cells grey).

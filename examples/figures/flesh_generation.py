@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The top rows of Figs 4.2 and 4.3, "creating flesh primitives": every sample of the
 flesh's generation (4.5) as Clay makes it (the `clay` module's Animation.flesh_samples(),
 the generation run with a trace), over the components' isocontour on a plane z = const

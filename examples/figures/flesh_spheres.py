@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The middle panel of Figs 4.2 and 4.3: a model's components with the flesh primitives
 that an animation script generates for them (coats or strands, 4.7), "represented by
 spheres". The primitives are frame 0 of the animation as Clay makes it (the `clay`

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Grows a component by adding primitives (Fig 3.6, Pinocchio's nose): a motion cache whose
 frame k holds the model as Clay places it (the `clay` module's world primitives) plus
 k * STEP more primitives in COMPONENT, each a copy of its last one moved on by SPACING

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Fig 4.16, "Knob control of animation parameters": the squash_stretch knob k in [-1, 1]
 against the component firmness it gives (thesis 4.10: the quadratic through (-1, p_max),
 (0, p_init), (1, p_min) for a parameter that decreases as the quality increases), for a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Fig 4.13, "Lennard-Jones interaction forces between two point masses": the force one
 flesh primitive feels from another against their distance D, in units of the pair's
 equilibrium distance r_ij, as Clay's flesh simulator applies it

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A limb in its local coordinate system (Fig 4.5, "Designing a limb in local coordinates:
 the longitudinal axis is aligned with the Y-axis, the top of the limb lies at the origin
 and its front is the negative Z-axis"): the limb's surface with the X, Y and Z axes drawn

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A model's coherence connection network (Fig 3.33, "A model of Tripod with a connection
 network"): each primitive at rest as a ball of its radius in isolation-ish size, numbered
 in model order (the p0..p6 of the Tripod's motion table), each connection a line between

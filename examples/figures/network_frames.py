@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A planar component's connection network frame by frame (Figs 3.26-3.28, "a network of
 connections shown in the first frame", and Fig 3.31's bottom row, where "connections
 between them have been breached"): the primitives at each frame's positions as circles of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Shared by the figure plots of examples/figures/*.py: a matplotlib figure of exactly one
 panel's size (SIZE of make-all.sh), so that oiiotool can put plots beside Clay's renders
 and slices, and the test can cut the panels out of the mosaic; and the motion cache

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The potential curves of thesis 2.3.1: potential value against distance from a point
 generator, evaluated by Clay itself (the `clay` module's Scene.field on a model of one
 point primitive, R = 1, s = 1, along a ray), not by re-typing the formulas.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A script file as a picture, for figures that print a script (Figs 4.4, 4.12, 4.21, 4.24):
 the file's own words, flowed into lines of monospace text as the thesis prints its scripts
 (newlines mean nothing in the modelling or the animation language, and `#` starts a

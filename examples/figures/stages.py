@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Fig 3.9, "Implicit surfaces with blending properties: stages of the algorithm", on a
 cross-section of a model, from Clay's fields (the `clay` module), one panel a stage:
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Dancer's ABC field on a NumPy grid, a slice of it plotted with matplotlib, then her
 jump animated and baked from Python (docs/python.md walks through it).
 

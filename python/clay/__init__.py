@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Clay for Python pipelines: skeleton-based implicit surfaces (the ABC model of Opalach,
 1996) over the same C++ libraries as the ``clay`` command line.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The clay command line's subcommands described for Python, from the CLI's own option
 table (``clay._core.commands()``, read from CLI11): how keyword arguments become a command
 line, each function's signature and docstring, and its stub. One source of truth: a new

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Build step: writes commands.pyi, the stub of clay.commands, from the CLI's own options.
 
 Usage: python _command_stubs.py DIR_OF_BUILT_CORE OUTPUT.pyi (run by python/CMakeLists.txt,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What the package's console scripts (``clay-usd``, ``clay-farm``) share: how an error
 ends them. One rule for both, as the clay command line has it: a clay.Error prints its text
 (prefixed with the program when it does not name one) and exits with its status; Ctrl-C
@@ -27,8 +28,8 @@ def run_guarded(program: str, body: Callable[[], int], *,
     except KeyboardInterrupt:
         if say_interrupted:
             print(f"{program}: interrupted", file=sys.stderr)
-        return int(EXIT_STATUS["interrupted"])
+        return EXIT_STATUS["interrupted"]
     except Exception:  # a bug: say so, with where
         print(f"{program}: internal error:", file=sys.stderr)
         traceback.print_exc()
-        return int(EXIT_STATUS["internal"])
+        return EXIT_STATUS["internal"]

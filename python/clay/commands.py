@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The clay command line as Python functions: ``clay.bake(...)``, ``clay.mesh(...)``, ...
 
 Each function runs the CLI's own command code in this process (``clay._core.run``), with the

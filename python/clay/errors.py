@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The errors Clay raises, one class per exit status of the clay command line.
 
 ``str(e)`` is exactly the message the command line prints on stderr (for a script error:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """clay_appendix_b_bench --write-scene writes the Appendix B animation it times (Figs B.3,
 B.5): the model's primitives are the motion cache's frame 0, each later frame moves exactly
 `moved` primitives by 1 to 2 units, the same seeds give the same files, clay reads them, and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`clay animate` (motion caches from animation scripts) and `clay bake --anim`.
 
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`clay bake` and `clay info FILE.vdb`, checked with OpenVDB's own clients: vdb_print,
 vdb_tool and the Python module (Debian's python3-openvdb for /usr/bin/python3).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Tests of the `clay` command line: options, output formats, exit codes, diagnostics.
 
 Run by CTest with CLAY (the binary) and CLAY_SOURCE_DIR in the environment.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """External subcommands, git-style: `clay NAME ARGS...` for a NAME that is none of clay's
 own runs clay-NAME ARGS... (found beside clay, in the source tree's .venv/bin or on PATH),
 with its exit status and output; an unknown NAME is a command-line error naming the places

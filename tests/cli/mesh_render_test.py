@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`clay mesh`, `clay tet`, `clay volume` and `clay render` on models, animations and
 .vdb frames: outputs exist and say what they should, bad input fails cleanly.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Reliability of the command line (docs/reliability.md), one test per reproducer of the
 fault run (tests/data/reliability/README.txt): a full disk, killed runs, devices and planted
 links lose nothing; hostile .vdb files are refused quickly within bounded memory, with exit 1

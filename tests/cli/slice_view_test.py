@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`clay slice` and `clay view` as a person would use them, under the suite's Xvfb: the
 pictures exist at the asked size and show something (decoded here, not just named), key
 presses drive the viewer, and bad input fails with a clear message.

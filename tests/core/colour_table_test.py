@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """core/colour_table.inc is what scripts/gen-colour-table.py makes of POV-Ray's colors.inc."""
 import os
 import subprocess

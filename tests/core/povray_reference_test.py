@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """POV-Ray as an independent reference for the blob potential.
 
 POV-Ray 3.7's `blob { threshold T sphere { <c>, R, s } ... }` sums s (1 - r²/R²)², the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The rooms' dependencies point one way, towards the model (README, Layout): every
 #include "room/..." in a room's sources names the room itself or a room it may depend on,
 and the model (core/) includes none of the pipeline's libraries."""

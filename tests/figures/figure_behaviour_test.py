@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What the thesis's figures show happens in the models and motions the figure scripts use
 (issue 17; docs/figures.md, decisions 70-71), as the thesis's text tells it: read from
 `clay field` values and the motion caches of `clay animate`, not from pictures.

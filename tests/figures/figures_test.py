@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """examples/figures/make-all.sh makes every figure docs/figures.md shows, with Clay's own
 commands and plots of the values Clay computes (small panels here, to keep the suite
 quick), and the pictures show something: each figure is its panels side by side, no panel

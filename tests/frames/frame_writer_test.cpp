@@ -9,7 +9,6 @@
 #include "core/error.h"
 #include "tests/core/test_support.h"
 #include "vdb/frame_sampler.h"
-#include "vdb/surface.h"
 #include "frames/vdb_info.h"
 
 namespace clay {

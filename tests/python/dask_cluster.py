@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A real Dask cluster for tests: `dask scheduler` and `dask worker` processes on 127.0.0.1,
 started by the test and stopped by it. Every process has its own process group and dies
 with the test process (PR_SET_PDEATHSIG), so a crashed test leaks nothing; no dashboard is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Animation runs a script as `clay animate` does (same frames bit for bit, with --set and
 --knob overrides) and MotionCache reads a cache back; .scene(t) is a Scene."""
 

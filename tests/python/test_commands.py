@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """clay.bake, clay.mesh, ... run the CLI's own commands in-process with its options as
 keyword arguments: the same outputs and messages as the clay binary, progress through a
 callback or logging, Ctrl-C stopping the work without partial files."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The worked example of docs/python.md runs (examples/python/dancer_slice.py) and makes
 what it says: a two-panel picture that is not blank, .vdb frames and a valid USD stage. And
 the module works from the environment alone, as a fresh clone's set-up leaves it."""

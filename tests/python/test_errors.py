@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Errors are clay.Error subclasses carrying the CLI's messages and exit statuses: a script
 error has its path, line and column; usage, I/O and limit errors come from the same rule
 (cli::describeError) as the command line's."""

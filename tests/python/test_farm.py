@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """clay farm on a real Dask cluster: a `dask scheduler` and two `dask worker` processes on
 127.0.0.1 started and stopped by these tests (dask_cluster.py), and a local cluster. A farm
 bake in chunks equals one plain `clay bake` file for file (every byte but the file's random

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Scene.field equals `clay field --json` bit for bit (value, winning component, gradient)
 on every example model, under both blending rules, for any layout of the input array."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Scene.field releases the GIL while it evaluates: a second Python thread keeps running
 during a 10^6-point evaluation (the largest pause of its loop is a small part of the call),
 and an evaluation in a worker thread gives the same values."""

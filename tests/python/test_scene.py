@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Scene describes what `clay info --json` prints: components (names, objects, colours),
 the primitives in world space as NumPy arrays, blendable pairs and bounds."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`clay usd` and `clay bake --usd`: the stage read back with pxr (prim types, fields and
 their names, one filePath sample per frame at its time code, relative paths that resolve to
 the frames, time metadata, extents against pyopenvdb's bounds, the mesh sequence against

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """How the Python tests run clay, one way for all of them (tests/cli, tests/figures,
 tests/bench, tests/python): the clay binary (CLAY, default the build's build/cli/clay) in
 the foreground or in the background until it is interrupted, and reading PNGs and motion

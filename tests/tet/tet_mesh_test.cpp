@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay::tet {
 namespace {
@@ -237,10 +238,10 @@ std::vector<std::string> dataLines(const std::string& path) {
   return lines;
 }
 
-TEST(TetMesh, TetGenFilesParseBack) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("clay-tet-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+class TetMeshFiles : public test::TempDirTest {};
+
+TEST_F(TetMeshFiles, TetGenFilesParseBack) {
+  const auto& dir = dir_;
   TetOptions options;
   options.maxVolume = 0.05;
   const TetMesh mesh = tetrahedralize(unitCube(), options);
@@ -282,23 +283,20 @@ TEST(TetMesh, TetGenFilesParseBack) {
   EXPECT_EQ(back.tets, mesh.tets);
   EXPECT_EQ(tetStats(back).nonPositiveTets, 0u);
   EXPECT_NEAR(tetStats(back).volume, 1.0, 1e-9);
-  std::filesystem::remove_all(dir);
 }
 
-TEST(TetMesh, WritingToAMissingDirectoryIsAnIoErrorAndLeavesNothing) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("clay-tet-missing-" + std::to_string(::getpid()));
+TEST_F(TetMeshFiles, WritingToAMissingDirectoryIsAnIoErrorAndLeavesNothing) {
+  const auto dir = dir_ / "missing";
   ASSERT_FALSE(std::filesystem::exists(dir));
   const TetMesh mesh = tetrahedralize(unitCube(), TetOptions{});
   EXPECT_THROW(writeTetGenFiles((dir / "cube").string(), mesh), IoError);
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
-TEST(TetMesh, FailedSecondFileLeavesNoTemporary) {
+TEST_F(TetMeshFiles, FailedSecondFileLeavesNoTemporary) {
   // A directory where the .ele file should go makes its rename fail after the .node one
   // was written.
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("clay-tet-clash-" + std::to_string(::getpid()));
+  const auto& dir = dir_;
   std::filesystem::create_directories(dir / "cube.ele" / "occupied");
   const TetMesh mesh = tetrahedralize(unitCube(), TetOptions{});
   EXPECT_THROW(writeTetGenFiles((dir / "cube").string(), mesh), IoError);
@@ -308,7 +306,6 @@ TEST(TetMesh, FailedSecondFileLeavesNoTemporary) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     EXPECT_NE(e.path().filename().string().front(), '.') << e.path();  // no hidden temporary
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

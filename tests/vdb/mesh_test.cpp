@@ -10,7 +10,6 @@
 #include "tests/core/test_support.h"
 #include "tests/vdb/vdb_test_support.h"
 #include "vdb/frame_sampler.h"
-#include "vdb/surface.h"
 
 namespace clay {
 namespace {
@@ -88,7 +87,7 @@ TEST_F(SphereMesh, FieldAttributesPointOutwardWithTheComponentColour) {
 
 TEST_F(SphereMesh, GridAttributesAgreeWithTheField) {
   TriangleMesh mesh = vdb::meshFromDensity(*grids.field, kIso, 0.0);
-  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.field, kIso);
+  const openvdb::FloatGrid::Ptr surface = grids.surface;  // the frame's level set
   for (int which = 0; which < 2; ++which) {
     frames::Frame g;
     (which == 0 ? g.field : g.surface) = which == 0 ? grids.field : surface;
@@ -148,7 +147,7 @@ TEST(Mesh, AdaptivityKeepsTheVolumeOfALargeSphere) {
 }
 
 TEST_F(SphereMesh, LevelSetPathAgreesInVolume) {
-  const openvdb::FloatGrid::Ptr surface = vdb::surfaceFromDensity(*grids.field, kIso);
+  const openvdb::FloatGrid::Ptr surface = grids.surface;  // the frame's level set
   const vdb::MeshStats fromDensity =
       vdb::meshStats(vdb::meshFromDensity(*grids.field, kIso, 0.0));
   const vdb::MeshStats fromSurface = vdb::meshStats(vdb::meshFromLevelSet(*surface, 0.0));

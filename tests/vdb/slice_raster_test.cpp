@@ -14,6 +14,7 @@
 #include "frames/frame_reader.h"
 #include "vdb/frame_sampler.h"
 #include "frames/frame_writer.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay::vdb {
 namespace {
@@ -114,7 +115,9 @@ TEST(SliceRaster, BakedGridsGiveTheModelsRegions) {
   EXPECT_EQ(b.names, a.names);
 }
 
-TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
+class SliceRasterFiles : public test::TempDirTest {};
+
+TEST_F(SliceRasterFiles, BakedFramesKeepTheBlendingGraphForContacts) {
   // The hinge blends with both links; only the links collide. A baked frame records the
   // blendable pairs, so its slice draws the one contact the model has.
   const Scene scene = test::loadExample("self-collision.model");
@@ -124,11 +127,9 @@ TEST(SliceRaster, BakedFramesKeepTheBlendingGraphForContacts) {
   out.field = sampler.frame().field;
   out.component = sampler.frame().component;
   out.meta = sampler.frame().meta;
-  const auto path =
-      (std::filesystem::temp_directory_path() / "clay-slice-blending-test.vdb").string();
-  frames::writeFrame(path, out, {});
-  const frames::Frame file = frames::readFrame(path);
-  std::filesystem::remove(path);
+  const std::string vdbPath = path("blending.vdb");
+  frames::writeFrame(vdbPath, out, {});
+  const frames::Frame file = frames::readFrame(vdbPath);
   ASSERT_TRUE(file.meta.blendable);
   EXPECT_EQ(*file.meta.blendable, scene.blending.pairs());
   const SlicePlane plane = axisPlane(2, 0);

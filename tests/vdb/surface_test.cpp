@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "vdb/surface.h"
-
+// The frame's `surface` level set (FrameSampler), against closed forms and the field.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +17,7 @@ TEST(Surface, IsTheSignedDistanceToALoneBlobsIsoSphere) {
   const double h = 0.05;
   vdb::FrameSampler sampler{vdb::SamplerOptions(h)};
   sampler.sampleFull(s);
-  const auto surface = vdb::surfaceFromDensity(*sampler.frame().field, s.iso, 3.0);
+  const auto& surface = sampler.frame().surface;  // half-width 3 voxels by default
   EXPECT_EQ(surface->getGridClass(), openvdb::GRID_LEVEL_SET);
   EXPECT_FLOAT_EQ(surface->background(), float(3.0 * h));
   EXPECT_DOUBLE_EQ(surface->voxelSize()[0], h);
@@ -42,7 +41,7 @@ TEST(Surface, NegativeInsideWhereTheDensityExceedsIso) {
   vdb::FrameSampler sampler{vdb::SamplerOptions(0.1)};
   sampler.sampleFull(s);
   const auto& density = *sampler.frame().field;
-  const auto surface = vdb::surfaceFromDensity(density, s.iso);
+  const auto& surface = sampler.frame().surface;
   auto acc = density.getConstAccessor();
   size_t checked = 0;
   for (auto it = surface->cbeginValueOn(); it; ++it) {

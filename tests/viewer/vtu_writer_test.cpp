@@ -12,6 +12,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace clay::viewer {
 namespace {
@@ -27,14 +28,10 @@ tet::TetMesh twoTets() {
   return m;
 }
 
-fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+class VtuWriter : public test::TempDirTest {};
 
-TEST(VtuWriter, RoundTripIsExactAndKeepsCellData) {
-  const fs::path dir = scratchDir("clay-vtu");
+TEST_F(VtuWriter, RoundTripIsExactAndKeepsCellData) {
+  const fs::path dir = dir_;
   tet::TetMesh mesh = twoTets();
   mesh.tetRegion = {3, -1};
   const TetCellData data = {{"quality", {0.5, 1.0 / 7.0}}, {"component", {2, 5}}};
@@ -69,9 +66,8 @@ TEST(VtuWriter, RoundTripIsExactAndKeepsCellData) {
   fs::remove_all(dir);
 }
 
-TEST(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("clay-vtu-missing-" + std::to_string(::getpid()));
+TEST_F(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
+  const fs::path dir = dir_ / "missing";
   ASSERT_FALSE(fs::exists(dir));
   try {
     writeVtu((dir / "m.vtu").string(), twoTets());
@@ -82,8 +78,8 @@ TEST(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(VtuWriter, InconsistentMeshIsAnInternalError) {
-  const fs::path dir = scratchDir("clay-vtu-bad");
+TEST_F(VtuWriter, InconsistentMeshIsAnInternalError) {
+  const fs::path dir = dir_;
   const std::string path = (dir / "m.vtu").string();
   EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), InternalError);
   tet::TetMesh broken = twoTets();
@@ -93,8 +89,8 @@ TEST(VtuWriter, InconsistentMeshIsAnInternalError) {
   fs::remove_all(dir);
 }
 
-TEST(VtuWriter, ReadingAMissingOrBrokenFileIsAnIoError) {
-  const fs::path dir = scratchDir("clay-vtu-read");
+TEST_F(VtuWriter, ReadingAMissingOrBrokenFileIsAnIoError) {
+  const fs::path dir = dir_;
   EXPECT_THROW(readVtu((dir / "none.vtu").string()), IoError);
   const std::string junk = (dir / "junk.vtu").string();
   std::ofstream(junk) << "not xml at all";

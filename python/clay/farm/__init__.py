@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """clay.farm: ``clay farm``, clay's frame work as chunks on a Dask cluster (docs/farm.md).
 
 - clay.farm.cli: the ``clay-farm`` console script (what ``clay farm`` runs) and its options

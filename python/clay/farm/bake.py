@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """``clay farm bake``: a `clay bake` split into chunks of frames, one Dask task each.
 
 An animation (--anim) is simulated once, first, on this machine, into a motion cache beside

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Frame ranges for ``clay farm``: the range given on the command line, its split into
 chunks (one Dask task each) and the placeholders that put a chunk's range into a command.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """``clay-farm``, run by ``clay farm`` (an external subcommand, git-style): clay's frame
 work as chunks on a Dask cluster (docs/farm.md). `clay farm bake` splits a bake; `clay farm
 map` runs any frame command over chunks. Both share the cluster, fault, resume and progress
@@ -198,7 +199,7 @@ def _conclude(plan: Plan, result: JobResult | None, progress: Progress, verb: st
         progress.summary("interrupted:")
         progress.message("the running chunks were cancelled; every frame written is whole; "
                          "run the same command again to resume")
-        return int(EXIT_STATUS["interrupted"])
+        return EXIT_STATUS["interrupted"]
     if result is not None and result.failure is not None:
         f = result.failure
         progress.summary("failed:")

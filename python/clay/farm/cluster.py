@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Where ``clay farm`` runs its chunks: an existing Dask scheduler (``--scheduler``: an
 address such as tcp://host:8786, or the JSON file `dask scheduler --scheduler-file` writes)
 or, without one, a local cluster of worker processes on this machine; and the check, before

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """One ``clay farm`` job on a Dask cluster: every chunk's command submitted as a task,
 at most as many in flight as the workers have threads (so a lost worker holds only the chunk
 it was running, and the others go to whoever is free next), results checked as they come.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """``clay farm map``: any frame command run over chunks of a frame range, one Dask task a
 chunk: `clay farm map --frames 1-240 --chunk 10 -- clay mesh out/d.####.vdb --frames {frames}
 -o out/d.####.ply`. Each chunk's command is COMMAND with the chunk's range put in place of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The output files of a ``clay farm`` job, named by a frame pattern as clay names them
 (dancer.####.vdb): which exist (a rerun resumes from them), and the temporaries a lost
 worker's clay left behind.

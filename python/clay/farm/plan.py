@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A prepared ``clay farm`` job, as clay.farm.bake and clay.farm.map make it and
 clay.farm.cli runs it."""
 

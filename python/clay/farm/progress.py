@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What ``clay farm`` says on stderr while a job runs, and its summary: frames done, chunks
 running, each worker's throughput and the time left, from the events the workers send
 (clay.farm.task) and the chunks' results. Frames are counted by their files' numbers,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What runs on a Dask worker for ``clay farm``: one chunk = one clay command as a child
 process, and the check that a worker can run clay at all.
 

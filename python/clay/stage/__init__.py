@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """clay.stage: USD stages of baked Clay sequences, written with usd-core (``pxr``): what
 ``clay usd`` and ``clay bake --usd`` write, for Houdini Solaris, Blender, usdview, Omniverse
 and RenderMan (docs/pipeline.md). (A package named ``clay.usd`` would clash with the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A PLY triangle mesh of `clay mesh` (or any PLY) as NumPy arrays for USD, read with
 plyfile: points, faces, and the per-vertex normals (nx ny nz), colours (red green blue,
 sRGB-encoded as Clay, Blender and MeshLab write them: uchar / 255 or floats in [0, 1],

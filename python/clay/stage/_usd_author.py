@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Authoring the stage of clay.stage with usd-core: the Volume and its OpenVDBAsset fields,
 the Mesh sequence, the stage metadata. Every value goes through pxr's schema API; no USD
 text is written by hand."""

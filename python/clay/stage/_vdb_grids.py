@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What the grids of a .vdb frame are, for the USD stage: names, value types, classes and
 world-space active bounds, from the file's grid descriptors (clay._core.read_vdb_header,
 OpenVDB itself; no voxels are read)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """``clay-usd``, run by ``clay usd`` (an external subcommand, git-style) and by
 ``clay bake --usd``: a USD stage of baked frames. See clay.stage for what it holds."""
 

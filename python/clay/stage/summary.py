@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What clay.stage.write_stage wrote: the summary `clay usd` prints. Its own module, so the
 USD author (clay.stage._usd_author) and the writer (clay.stage.write) share it without
 importing each other."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Writing the stage of clay.stage: the frames of a pattern found and read, the arguments
 checked, the stage authored (clay.stage._usd_author) under a lock on its directory and
 written atomically."""
