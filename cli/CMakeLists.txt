@@ -26,11 +26,6 @@ target_link_libraries(clay_cli
   PUBLIC clay_pipeline clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io clay_core CLI11::CLI11
   nlohmann_json::nlohmann_json
   PRIVATE clay_warnings)
-# Where `clay NAME` looks for clay-NAME besides its own directory and PATH: the source
-# tree's .venv/bin (cli/external_command.h). Only this file sees the path, so the compiler
-# cache still serves the other files to every checkout.
-set_source_files_properties(external_command.cpp PROPERTIES
-  COMPILE_DEFINITIONS "CLAY_SOURCE_ROOT=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(clay main.cpp)
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).

@@ -168,8 +168,10 @@ std::vector<std::string> externalSearchPlaces() {
   std::vector<std::string> places = currentRunHooks().externalDirs;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  // Beside the binary (an install's bin/, or the build's cli/ where
+  // scripts/install-python-module.sh links the venv's tools), then PATH: never a path
+  // compiled in, which anyone could recreate where a build was configured.
   if (!ec) places.push_back(exe.parent_path().string());
-  places.push_back((fs::path(CLAY_SOURCE_ROOT) / ".venv" / "bin").string());
   places.emplace_back("PATH");
   return places;
 }
@@ -196,8 +198,8 @@ int runExternalCommand(const std::string& name, const std::vector<std::string>& 
     if (name == "usd") {
       throw UsageError(fmt::format(
           "clay-usd, Clay's Python tool for USD stages (usd-core), was not found in {}: "
-          "scripts/build.sh (or scripts/setup-python.sh, then "
-          "scripts/install-python-module.sh) installs it into .venv/bin",
+          "`pip install` of the clay package puts it on its environment's PATH; in a build "
+          "tree, scripts/build.sh (or scripts/install-python-module.sh) links it beside clay",
           places));
     }
     throw UsageError(fmt::format("'{}' is not a clay command{} (no external command clay-{} in {})",

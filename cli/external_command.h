@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // External subcommands, as git has them: `clay NAME ARGS...` for a NAME that is none of
 // clay's own runs the program `clay-NAME ARGS...`. That is how tools in other languages
-// join the command line; Clay's own is `clay-usd` (Python, usd-core: python/clay/usd/).
+// join the command line; Clay's own are `clay-usd` (python/clay/stage/) and `clay-farm` (python/clay/farm/).
 #pragma once
 
 #include <string>
@@ -10,8 +10,9 @@
 namespace clay::cli {
 
 /// Where `clay-NAME` is looked for, in order: the run's RunHooks::externalDirs, the
-/// directory of the running clay binary, the .venv/bin of the source tree clay was built
-/// from, then each directory of PATH (given as "PATH" here).
+/// directory of the running clay binary, then each directory of PATH (given as "PATH"
+/// here). No path compiled into the binary: an installed clay is relocatable, and no one
+/// can plant a tool where the build was configured.
 std::vector<std::string> externalSearchPlaces();
 
 /// The path of the executable `clay-NAME` in externalSearchPlaces(), or "" if there is none.

@@ -20,7 +20,8 @@ constexpr std::uint64_t kBufferBytes = 1u << 18;
 }  // namespace
 
 ByteReader::ByteReader(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Non-blocking: opening a FIFO must not wait for a writer (it is then refused below).
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw IoError(fmt::format("cannot read {}: {}", path, std::strerror(errno)));
   struct stat st;
   if (::fstat(fd_, &st) != 0) {

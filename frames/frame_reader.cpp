@@ -104,6 +104,9 @@ Frame readFrame(const std::string& path, const FrameLimits& limits) {
 }
 
 Aabb readFrameBounds(const std::string& path) {
+  // As readFrame: OpenVDB reads only what checks out, or a bit-flipped size in a 1 KB file
+  // makes it allocate gigabytes.
+  checkFrameFile(checkVdbFile(path), {});
   openvdb::initialize();
   openvdb::GridPtrVecPtr grids;
   try {

@@ -24,7 +24,8 @@ Frame readFrame(const std::string& path, const FrameLimits& limits = {});
 /// The world box of the active voxels of a frame file's `surface` grid (else `density`,
 /// else `field`: the grid a mesh of it comes from), from the grid's descriptor
 /// (file_bbox_min/max) without reading voxels. Empty when none of them has active voxels.
-/// Throws IoError if the file cannot be read.
+/// The file is checked first, as by readFrame (DataError, RefusedError). Throws IoError if
+/// the file cannot be read.
 Aabb readFrameBounds(const std::string& path);
 
 }  // namespace clay::frames

@@ -135,34 +135,61 @@ class AtomicFile::Buffer : public std::streambuf {
 
 std::string temporaryPrefixFor(const std::string& path) {
   const std::filesystem::path target(path);
-  return (target.parent_path() / fmt::format(".{}.clay-{}-", target.filename().string(), ::getpid()))
+  return (target.parent_path() /
+          fmt::format(".{}.clay-{}-", temporaryStem(target.filename().string()), ::getpid()))
       .string();
 }
+
+namespace {
+
+// The system's own links to devices and descriptors (/dev/stdout, /dev/fd/N,
+// /proc/self/fd/N): named on purpose, in directories no user can plant a link in.
+bool systemLink(const std::string& path) {
+  return path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0;
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {
     fd_ = STDOUT_FILENO;
     ownsFd_ = false;
+  } else if (struct stat st; ::lstat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
+                             (!S_ISLNK(st.st_mode) || systemLink(path_))) {
+    // A device or FIFO at the name itself (only root makes device nodes), or a system link:
+    // written in place. A link found anywhere else is replaced below like any file, never
+    // followed, so a link planted at an output name cannot send the bytes elsewhere.
+    openInPlace();
   } else {
-    struct stat st;
-    if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-      if (S_ISDIR(st.st_mode)) throw IoError(fmt::format("cannot write {}: it is a directory", path_));
-      fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
-      if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
-    } else {
-      reportStaleTemporaries(path_);  // of this target, left by a killed run
-      std::string name = temporaryPrefixFor(path_) + "XXXXXX";
-      fd_ = ::mkostemp(name.data(), O_CLOEXEC);
-      if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
-      // Held while writing: a later run takes an unlocked temporary for a killed writer's.
-      ::flock(fd_, LOCK_EX | LOCK_NB);
-      temp_ = std::move(name);
-      slot_ = registerTemporary(temp_);
-      if (::fchmod(fd_, creationMode()) != 0) fail("cannot set its permissions", errno);
-    }
+    reportStaleTemporaries(path_);  // of this target, left by a killed run
+    std::string name = temporaryPrefixFor(path_) + "XXXXXX";
+    fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+    if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
+    // Held while writing: a later run takes an unlocked temporary for a killed writer's.
+    ::flock(fd_, LOCK_EX | LOCK_NB);
+    temp_ = std::move(name);
+    slot_ = registerTemporary(temp_);
+    if (::fchmod(fd_, creationMode()) != 0) fail("cannot set its permissions", errno);
   }
   buffer_ = std::make_unique<Buffer>(fd_);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+void AtomicFile::openInPlace() {
+  struct stat st;
+  const bool known = ::stat(path_.c_str(), &st) == 0;
+  if (known && S_ISDIR(st.st_mode)) {
+    throw IoError(fmt::format("cannot write {}: it is a directory", path_));
+  }
+  // Non-blocking, so that a FIFO nobody reads is an error (ENXIO) instead of a hang; the
+  // writes themselves then block as usual.
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0 && errno == ENXIO && known && S_ISFIFO(st.st_mode)) {
+    throw IoError(fmt::format("cannot write {}: a FIFO that no process is reading", path_));
+  }
+  if (fd_ < 0) throw IoError(fmt::format("cannot write {}: {}", path_, reason(errno)));
+  const int flags = ::fcntl(fd_, F_GETFL);
+  if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
 }
 
 AtomicFile::~AtomicFile() {

@@ -5,9 +5,11 @@
 // truncated file under the final name.
 //
 // The temporary `.NAME.clay-PID-XXXXXX` is created with O_CREAT|O_EXCL|O_NOFOLLOW and a
-// random suffix (mkstemp), so another user cannot plant a symlink there. Targets that are
-// not regular files (a device such as /dev/null, a FIFO, or "-" for stdout) are written
-// directly: renaming over them would replace the device node.
+// random suffix (mkstemp), so another user cannot plant a symlink there. A symlink found at
+// the target's name is replaced like a file, never followed: another user's
+// `d.0001.vdb -> /dev/sda` gets a frame file, not the disk. Only a device or FIFO at the
+// name itself (/dev/null; a FIFO no one reads is an error, not a hang), the system's own
+// links (/dev/stdout, /proc/self/fd/N) and "-" for stdout are written in place.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,8 @@ namespace clay::io {
 
 class AtomicFile {
  public:
-  /// Opens the temporary for `path` (or `path` itself when it is not a regular file; "-" is
-  /// stdout), locked while it is written, and registers it for removal on interrupt
+  /// Opens the temporary for `path` (or `path` itself when it is a device or FIFO, or a
+  /// link under /dev or /proc; "-" is stdout), locked while it is written, and registers it for removal on interrupt
   /// (removeTemporariesNow). Stale temporaries of `path` left by killed runs are removed
   /// first (io/stale_temporaries.h). Throws IoError naming `path` with the OS's reason.
   explicit AtomicFile(std::string path);
@@ -44,6 +46,7 @@ class AtomicFile {
 
  private:
   class Buffer;
+  void openInPlace();
   void fail(const std::string& what, int error);
   void discard() noexcept;
 

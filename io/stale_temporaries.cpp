@@ -28,7 +28,7 @@ StaleTemporaryReporter gReporter = nullptr;
 
 // The PID in `.NAME.clay-PID-XXXXXX` when `entry` is a temporary of `name`, else 0.
 int pidOf(const std::string& entry, const std::string& name) {
-  const std::string prefix = "." + name + kMarker;
+  const std::string prefix = "." + temporaryStem(name) + kMarker;
   if (entry.size() <= prefix.size() + kSuffixLength + 1 || entry.compare(0, prefix.size(), prefix)) {
     return 0;
   }
@@ -81,6 +81,12 @@ void examine(const std::string& path, int pid, std::vector<StaleTemporary>& out)
 }
 
 }  // namespace
+
+std::string temporaryStem(const std::string& name) {
+  // "." + stem + ".clay-" + a PID of up to 7 digits + "-" + mkstemp's 6 characters.
+  constexpr std::size_t kNameMax = 255, kExtra = 1 + 6 + 7 + 1 + kSuffixLength;
+  return name.size() + kExtra <= kNameMax ? name : name.substr(0, kNameMax - kExtra);
+}
 
 std::vector<StaleTemporary> removeStaleTemporaries(const std::string& target) {
   std::vector<StaleTemporary> out;

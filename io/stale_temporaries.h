@@ -10,6 +10,11 @@
 
 namespace clay::io {
 
+/// The part of a target's file name its temporaries carry: `name` itself, or its first
+/// bytes when the temporary `.NAME.clay-PID-XXXXXX` would pass the file system's 255-byte
+/// limit on names (a target name of up to 255 bytes can always be written).
+std::string temporaryStem(const std::string& name);
+
 struct StaleTemporary {
   std::string path;
   int pid = 0;           ///< The process that made it.

@@ -22,6 +22,15 @@ if [ -x "$venv/bin/python" ] &&
   echo "clay: $venv was not made from $base; remaking it" >&2
   rm -rf "$venv"
 fi
+# A venv made for another place (a copied or moved checkout) has its scripts' #! lines
+# pointing there, where anyone might create a python: remade here.
+if [ -x "$venv/bin/python" ]; then
+  made_for="$(sed -n 's/^command = .* \(\/[^ ]*\)$/\1/p' "$venv/pyvenv.cfg" 2>/dev/null)"
+  if [ -n "$made_for" ] && [ "$(realpath -m "$made_for")" != "$(realpath -m "$venv")" ]; then
+    echo "clay: $venv was made for $made_for; remaking it" >&2
+    rm -rf "$venv"
+  fi
+fi
 if [ ! -x "$venv/bin/python" ]; then
   echo "clay: making the Python environment $venv" >&2
   "$base" -m venv --system-site-packages "$venv"

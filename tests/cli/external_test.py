@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """External subcommands, git-style: `clay NAME ARGS...` for a NAME that is none of clay's
-own runs clay-NAME ARGS... (found beside clay, in the source tree's .venv/bin or on PATH),
+own runs clay-NAME ARGS... (found beside clay or on PATH, never through a path compiled in),
 with its exit status and output; an unknown NAME is a command-line error naming the places
 searched and the nearest subcommand."""
 import os
+import shutil
 import stat
 import unittest
 
-from clay_support import CLAY, Case, clay
+from clay_support import CLAY, Case, clay, run
 
 
 class ExternalSubcommands(Case):
@@ -42,9 +43,26 @@ class ExternalSubcommands(Case):
         r = self.fails(2, "bkae", "x", no_stdout=True)
         self.assertIn("clay bkae: 'bkae' is not a clay command; did you mean 'bake'?", r.stderr)
         self.assertIn(os.path.dirname(os.path.realpath(CLAY)), r.stderr)
-        self.assertIn(os.path.join(".venv", "bin"), r.stderr)
+        self.assertNotIn(".venv", r.stderr)
         self.assertIn("on PATH", r.stderr)
         self.assertEqual(r.stderr.count("\n"), 1)
+
+    def test_no_tool_is_run_from_where_clay_was_built(self):
+        # A copy of clay elsewhere, with a PATH that has no clay tools: the source tree's
+        # .venv, which anyone could recreate where a build was configured, is not looked at.
+        copy = os.path.join(self.dir, "bin", "clay")
+        os.makedirs(os.path.dirname(copy))
+        shutil.copy(os.path.realpath(CLAY), copy)
+        plugin = os.path.join(os.path.dirname(os.path.realpath(CLAY)), "libclay_image.so")
+        if os.path.exists(plugin):
+            shutil.copy(plugin, os.path.dirname(copy))
+        r = run(copy, "usd", "x.####.vdb", "-o", "x.usda",
+                env=dict(os.environ, PATH="/usr/bin:/bin"))
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("clay-usd", r.stderr)
+        self.assertIn(os.path.dirname(copy), r.stderr)
+        self.assertNotIn(".venv", r.stderr)
+        self.assertEqual(r.stdout, "")
 
     def test_options_and_own_subcommands_are_not_external(self):
         env = self.tool("info", "echo wrong; exit 9\n")

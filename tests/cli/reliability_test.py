@@ -11,6 +11,7 @@ import os
 import resource
 import shutil
 import signal
+import stat
 import subprocess
 import tempfile
 import time
@@ -30,7 +31,9 @@ TRIPOD = os.path.join(EXAMPLES, "tripod.model")
 
 def limited(*args, file_size=None, memory=8 << 30, timeout=120):
     """Runs clay with at most MEMORY bytes of address space and, if given, files of at most
-    FILE_SIZE bytes (SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk).
+    FILE_SIZE bytes. SIGXFSZ is set back to its default (Python ignores it, and children
+    inherit that), as a shell's `ulimit -f` leaves it: clay itself must turn the limit into
+    EFBIG, a write error like a full disk.
     Returns (completed process, seconds)."""
     def limits():
         # AddressSanitizer reserves terabytes of shadow address space at start-up, so a
@@ -39,7 +42,7 @@ def limited(*args, file_size=None, memory=8 << 30, timeout=120):
         if not os.environ.get("CLAY_SANITIZED"):
             resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
         if file_size is not None:
-            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            signal.signal(signal.SIGXFSZ, signal.SIG_DFL)
             resource.setrlimit(resource.RLIMIT_FSIZE, (file_size, file_size))
     start = time.monotonic()
     r = subprocess.run([CLAY, *args], capture_output=True, text=True, timeout=timeout,
@@ -178,6 +181,53 @@ class Targets(Case):
         self.assertTrue(os.path.isfile(os.path.join(out, "x.vdb")))
 
 
+    def test_a_link_planted_at_a_frame_name_is_replaced_never_followed(self):
+        # Another user's links where a bake will write: to a FIFO (once opened and blocked
+        # on), to a file of ours; a device behind a link would have been written the same way.
+        fifo, victim = self.path("fifo"), self.path("victim")
+        os.mkfifo(fifo)
+        with open(victim, "w") as f:
+            f.write("victim")
+        out = self.path("shot")
+        os.mkdir(out)
+        os.symlink(fifo, os.path.join(out, "d.0001.vdb"))
+        os.symlink(victim, os.path.join(out, "d.0002.vdb"))
+        self.ok("bake", TRIPOD, "--frames", "1-2", "--voxel", "0.5", "-o",
+                os.path.join(out, "d.####.vdb"), "-q", timeout=60)
+        for n in (1, 2):
+            frame = os.path.join(out, f"d.000{n}.vdb")
+            self.assertFalse(os.path.islink(frame))
+            self.assertTrue(os.path.isfile(frame))
+        with open(victim) as f:
+            self.assertEqual(f.read(), "victim")
+        self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
+
+    def test_a_fifo_at_a_frame_name_is_refused_not_waited_on(self):
+        out = self.path("g")
+        pattern = os.path.join(out, "d.####.vdb")
+        self.ok("bake", TRIPOD, "--frames", "1-3", "--voxel", "0.5", "-o", pattern, "-q")
+        os.remove(os.path.join(out, "d.0002.vdb"))
+        fifo = os.path.join(out, "d.0002.vdb")
+        os.mkfifo(fifo)
+        r = self.fails(3, "info", fifo, timeout=30)
+        self.assertIn("not a regular file", r.stderr)
+        r = self.fails(3, "mesh", pattern, "-o", self.path("m.####.ply"), "-q", timeout=30)
+        self.assertIn("not a regular file", r.stderr)
+        # --skip-existing takes the FIFO for no whole frame and bakes it again: writing onto a
+        # FIFO that no one reads is an error, named, not a hang.
+        r = self.fails(3, "bake", TRIPOD, "--frames", "1-3", "--voxel", "0.5", "-o", pattern,
+                       "--skip-existing", "-q", timeout=60)
+        self.assertIn("no process is reading", r.stderr)
+        self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
+        self.assertEqual(self.leftovers(out), [])
+
+    def test_a_name_of_up_to_255_bytes_can_be_written(self):
+        name = "d" * 247 + ".vdb"  # 251 bytes: its temporary's name would be longer
+        self.ok("bake", TRIPOD, "--voxel", "0.5", "-o", self.path(name), "-q")
+        self.assertTrue(os.path.isfile(self.path(name)))
+        self.assertEqual(self.leftovers(), [])
+
+
 class HostileFrames(Case):
     """Each reproducer, its command and the exit it must give within 8 GB of address space
     (they took 4-20 GB before). Tests assert no timings: a hang is caught by the run's
@@ -205,6 +255,19 @@ class HostileFrames(Case):
             self.refused(1, "slice", f(name), "--axis", "z", "--at", "0", "-o",
                          self.path("x.png"), text="grid 'component' holds")
         self.assertEqual(self.leftovers(), [])
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_every_command_checks_a_vdb_before_openvdb_reads_it(self):
+        # render's default camera read OpenVDB's metadata first: 14.6 GB for 1 KB.
+        for name in ("truncated-1024.vdb", "info-bitflip-6GB.vdb"):
+            f = os.path.join(DATA, name)
+            for cmd in (["info"], ["info", "--json"], ["mesh", "-o", self.path("x.ply")],
+                        ["render", "-o", self.path("x.png")],
+                        ["render", "--fit", "surface", "-o", self.path("x.png")],
+                        ["slice", "--axis", "z", "-o", self.path("x.png")],
+                        ["tet", "-o", self.path("x.vtu")], ["volume"]):
+                with self.subTest(file=name, command=cmd[0]):
+                    self.refused(1, cmd[0], f, *cmd[1:], text="truncated or corrupt")
         self.assertEqual(os.listdir(self.dir), [])
 
     def test_an_eight_byte_file_is_no_vdb_file(self):

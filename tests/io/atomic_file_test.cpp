@@ -81,13 +81,49 @@ TEST_F(AtomicFileTest, NewFilesGetTheUsualPermissions) {
   EXPECT_EQ(st.st_mode & 0777, 0644u);
 }
 
-TEST_F(AtomicFileTest, DevicesAreWrittenDirectlyNotReplaced) {
-  // A link to /dev/null in the output directory stands for a device there.
-  fs::create_symlink("/dev/null", path("null"));
-  writeFileAtomically(path("null"), "discarded");
-  EXPECT_TRUE(fs::is_symlink(path("null")));
-  EXPECT_TRUE(fs::is_character_file(path("null")));
-  EXPECT_EQ(entries(), std::vector<std::string>{"null"});
+TEST_F(AtomicFileTest, ALinkAtTheTargetsNameIsReplacedNeverFollowed) {
+  // Another user's links in a shared output directory: to a device, and to a file of ours.
+  { std::ofstream(path("victim")) << "victim"; }
+  fs::create_symlink("/dev/null", path("d.0001.vdb"));
+  fs::create_symlink(path("victim"), path("d.0002.vdb"));
+  writeFileAtomically(path("d.0001.vdb"), "frame 1");
+  writeFileAtomically(path("d.0002.vdb"), "frame 2");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(path("d.0001.vdb"))));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(path("d.0002.vdb"))));
+  EXPECT_EQ(contents(path("d.0001.vdb")), "frame 1");
+  EXPECT_EQ(contents(path("d.0002.vdb")), "frame 2");
+  EXPECT_EQ(contents(path("victim")), "victim");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(entries(), (std::vector<std::string>{"d.0001.vdb", "d.0002.vdb", "victim"}));
+}
+
+TEST_F(AtomicFileTest, DevicesNamedThemselvesAreWrittenInPlace) {
+  writeFileAtomically("/dev/null", "discarded");
+  writeFileAtomically("/dev/stdout", "");  // the system's own link, followed
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(AtomicFileTest, AFifoNobodyReadsIsAnIoErrorNotAHang) {
+  ASSERT_EQ(::mkfifo(path("f.vdb").c_str(), 0600), 0);
+  try {
+    writeFileAtomically(path("f.vdb"), "x");
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("no process is reading"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_fifo(path("f.vdb")));
+  EXPECT_EQ(entries(), std::vector<std::string>{"f.vdb"});
+}
+
+TEST_F(AtomicFileTest, ANameOfUpTo255BytesCanBeWritten) {
+  for (const std::size_t n : {200u, 233u, 240u, 255u}) {
+    const std::string name = std::string(n - 4, 'n') + ".vdb";
+    writeFileAtomically(path(name), "x");
+    EXPECT_EQ(contents(path(name)), "x") << n;
+    fs::remove(path(name));
+  }
+  EXPECT_TRUE(entries().empty());
 }
 
 TEST_F(AtomicFileTest, MissingDirectoryAndDirectoryTargetsAreIoErrors) {
