@@ -274,17 +274,18 @@ def test_the_frames_fps_metadata_sets_the_stage_rate(tmp_path):
 
 def test_a_corrupt_frame_is_refused_before_openvdb_reads_it(tmp_path, baked):
     """The stage writer reads descriptors through clay's .vdb structure check: a bit-flipped
-    frame of the fault run (a metadata size of 1.7 GB, which OpenVDB would allocate) is a
-    file error naming the frame and the byte, and no stage is written."""
+    frame of the fault run (a metadata size of 1.7 GB, which OpenVDB would allocate) is
+    invalid input naming the frame and the byte (exit 1, as for every clay command reading
+    it), and no stage is written."""
     frames = tmp_path / "frames"
     frames.mkdir()
     shutil.copy(baked / "frames" / "dancer.0000.vdb", frames / "d.0000.vdb")
     hostile = os.path.join(SRC, "tests", "data", "reliability", "info-bitflip-6GB.vdb")
     shutil.copy(hostile, frames / "d.0001.vdb")
-    with pytest.raises(clay.IoError, match=r"d\.0001\.vdb: truncated or corrupt: .* at byte 274"):
+    with pytest.raises(clay.InputError, match=r"d\.0001\.vdb: truncated or corrupt: .* at byte 274"):
         clay.usd(frames / "d.####.vdb", output=tmp_path / "x.usda")
     done = cli("usd", frames / "d.####.vdb", "-o", tmp_path / "x.usda", check=False)
-    assert done.returncode == 3 and "d.0001.vdb: truncated or corrupt" in done.stderr
+    assert done.returncode == 1 and "d.0001.vdb: truncated or corrupt" in done.stderr
     assert not (tmp_path / "x.usda").exists()
 
 

@@ -22,9 +22,13 @@ frames present; ``timeCodesPerSecond`` = ``framesPerSecond`` = ``fps`` (given, e
 frames' ``fps`` metadata, else 24); ``upAxis`` is Y and ``metersPerUnit`` as given (1 by
 default: one Clay world unit is a metre, as Houdini and Blender assume).
 
-The stage is written whole or not at all (a temporary beside it renamed over it), and
-scanning the frames plus writing happens under a lock on the stage's directory, so chunks of
-a bake finishing together leave a stage with every frame any of them wrote.
+The stage is written whole or not at all (a temporary beside it renamed over it, mode 0666
+less the umask), and scanning the frames plus writing happens under a lock of the stage's
+own (``.STAGE.clay-lock`` beside it, removed after), so chunks of a bake finishing together
+leave a stage with every frame any of them wrote. Another process holding that lock is
+waited for up to 60 seconds (``CLAY_STAGE_LOCK_TIMEOUT``), then the write fails (IoError).
+Grids whose names are not UTF-8 are left out (a USD string cannot name them), and paths that
+are not UTF-8 are refused (UsageError).
 """
 
 from .summary import StageSummary

@@ -13,6 +13,7 @@ from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdVol, Vt
 from .._core import GRIDS
 from ._ply_mesh import read_ply
 from ._vdb_grids import FrameGrids, GridInfo
+from ._vdb_header import is_text, printable
 from .summary import StageSummary
 
 # OpenVDB value types -> UsdVol fieldDataType tokens.
@@ -78,16 +79,25 @@ def _relative(path: str, stage_dir: str) -> str:
 
 def _field_grids(frames: list[FrameGrids], summary: StageSummary) -> list[GridInfo]:
     """One grid per name over all frames, in order of appearance (the first frame's
-    description of it); grids of a type USD has no field data type for are left out."""
+    description of it); grids of a type USD has no field data type for are left out, and so
+    are grids whose names are not UTF-8 (a USD string cannot hold the bytes a reader would
+    look the grid up by)."""
     grids: dict[str, GridInfo] = {}
     skipped: set[str] = set()
     for f in frames:
+        summary.warnings.extend(f.warnings)
         for g in f.grids:
             if g.name in grids or g.name in skipped:
                 continue
+            if not is_text(g.name) or not is_text(g.type):
+                summary.warnings.append(f"{printable(f.path)}: grid {printable(g.name)}: its "
+                                        "name is not UTF-8, which a USD fieldName cannot "
+                                        "hold; left out")
+                skipped.add(g.name)
+                continue
             if g.type not in DATA_TYPES:
-                summary.warnings.append(f"{f.path}: grid {g.name} of type {g.type} has no USD "
-                                        "field data type; left out")
+                summary.warnings.append(f"{printable(f.path)}: grid {g.name} of type {g.type} "
+                                        "has no USD field data type; left out")
                 skipped.add(g.name)
                 continue
             grids[g.name] = g
@@ -98,12 +108,26 @@ def _author_volume(stage: Usd.Stage, path: str, frames: list[FrameGrids], stage_
                    summary: StageSummary) -> None:
     volume = UsdVol.Volume.Define(stage, path)
     used: set[str] = set()
+    next_suffix: dict[str, int] = {}
     extent = volume.CreateExtentAttr()
+    # Each frame's grid names, once: looking them up per grid and frame is then linear.
+    names_of = [{g.name for g in f.grids} for f in frames]
+    paths_of = [Sdf.AssetPath(_relative(f.path, stage_dir)) for f in frames]
+    fields: list[tuple[GridInfo, str]] = []
     for grid in _field_grids(frames, summary):
-        prim_name = Tf.MakeValidIdentifier(grid.name)
-        while prim_name in used:
-            prim_name += "_"
+        prim_name = base = Tf.MakeValidIdentifier(grid.name)
+        while prim_name in used:  # grids whose names differ only in invalid characters
+            next_suffix[base] = next_suffix.get(base, 1) + 1
+            prim_name = f"{base}_{next_suffix[base]}"
         used.add(prim_name)
+        fields.append((grid, prim_name))
+    # Defining thousands of sibling prims one by one is quadratic in pxr (each is composed
+    # as it comes); their specs made in one change block first, each Define is quick.
+    layer = stage.GetRootLayer()
+    with Sdf.ChangeBlock():
+        for _, prim_name in fields:
+            Sdf.CreatePrimInLayer(layer, f"{path}/{prim_name}").specifier = Sdf.SpecifierDef
+    for grid, prim_name in fields:
         asset = UsdVol.OpenVDBAsset.Define(stage, f"{path}/{prim_name}")
         asset.CreateFieldNameAttr(grid.name)
         asset.CreateFieldDataTypeAttr(DATA_TYPES[grid.type])
@@ -113,10 +137,10 @@ def _author_volume(stage: Usd.Stage, path: str, frames: list[FrameGrids], stage_
             asset.CreateVectorDataRoleHintAttr(ROLES[grid.name])
         volume.CreateFieldRelationship(prim_name, asset.GetPath())
         file_path = asset.CreateFilePathAttr()
-        for f in frames:
+        for f, names, asset_path in zip(frames, names_of, paths_of, strict=True):
             t = Usd.TimeCode(f.number)
-            if any(g.name == grid.name for g in f.grids):
-                file_path.Set(Sdf.AssetPath(_relative(f.path, stage_dir)), t)
+            if grid.name in names:
+                file_path.Set(asset_path, t)
             else:
                 file_path.Set(Sdf.ValueBlock(), t)  # the grid is absent from this frame
         summary.fields.append(grid.name)
