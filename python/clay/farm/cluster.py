@@ -7,10 +7,12 @@ any chunk, that every worker can run the clay binary."""
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 import os
 import shutil
 import signal
+import threading
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
@@ -23,8 +25,23 @@ if TYPE_CHECKING:
 #: Who says the errors of this module: what the user ran.
 PROGRAM = "clay farm"
 
-#: Seconds to wait for a scheduler to answer, and for the first worker to join it.
+#: Seconds to wait for a scheduler to answer, and for the first worker to join it
+#: (CLAY_FARM_CONNECT_TIMEOUT overrides it).
 CONNECT_TIMEOUT = 30.0
+
+
+def connect_timeout() -> float:
+    text = os.environ.get("CLAY_FARM_CONNECT_TIMEOUT")
+    if not text:
+        return CONNECT_TIMEOUT
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not (0 < value < float("inf")):
+        raise UsageError(f"CLAY_FARM_CONNECT_TIMEOUT={text}: expected seconds (more than 0)",
+                         program=PROGRAM)
+    return value
 
 
 def machine_cores() -> int:
@@ -67,7 +84,7 @@ def connect(scheduler: str | None, workers: int,
     finally:
         signal.signal(signal.SIGINT, previous)
     try:
-        with Client(cluster, timeout=CONNECT_TIMEOUT) as client:
+        with Client(cluster, timeout=connect_timeout()) as client:
             yield client, f"a local cluster of {workers} worker process{'es' * (workers != 1)}"
     finally:
         cluster.close()
@@ -75,32 +92,99 @@ def connect(scheduler: str | None, workers: int,
 
 @contextlib.contextmanager
 def _client_of(scheduler: str) -> Iterator[Client]:
-    from distributed import Client
-
-    kwargs: dict[str, str]
     if scheduler.endswith(".json") or os.path.isfile(scheduler):
         # Client(scheduler_file=...) waits for a missing file forever: check it first.
         if not os.path.isfile(scheduler):
             raise IoError(f"--scheduler {scheduler}: no such scheduler file (dask scheduler "
                           "--scheduler-file writes it)", program=PROGRAM)
-        kwargs = {"scheduler_file": scheduler}
+        address = _address_in(scheduler)
+        where = f"--scheduler {scheduler} (address {address})"
     elif "://" in scheduler or ":" in scheduler:
-        kwargs = {"address": scheduler}
+        address, where = scheduler, f"--scheduler {scheduler}"
     else:
         raise UsageError(f"--scheduler {scheduler}: expected an address such as "
                          "tcp://host:8786 or a scheduler file (.json)", program=PROGRAM)
-    try:
-        client = Client(timeout=CONNECT_TIMEOUT, **kwargs)
-    except OSError as e:
-        raise IoError(f"--scheduler {scheduler}: cannot reach the scheduler: {e}",
-                      program=PROGRAM) from None
+    _check_scheme(address, where)
+    client = _connect_bounded(address, where)
     with client:
         yield client
 
 
+def _address_in(path: str) -> str:
+    """The scheduler's address in the file `dask scheduler --scheduler-file` writes."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            info = json.load(f)
+    except OSError as e:
+        raise IoError(f"--scheduler {path}: cannot read: {e.strerror or e}",
+                      program=PROGRAM) from None
+    except ValueError as e:  # JSON or UTF-8
+        raise IoError(f"--scheduler {path}: not a scheduler file (JSON with an address, as "
+                      f"dask scheduler --scheduler-file writes): {e}", program=PROGRAM) from None
+    address = info.get("address") if isinstance(info, dict) else None
+    if not isinstance(address, str) or not address:
+        raise IoError(f"--scheduler {path}: not a scheduler file: no \"address\" string (dask "
+                      "scheduler --scheduler-file writes it)", program=PROGRAM)
+    return address
+
+
+def _check_scheme(address: str, where: str) -> None:
+    """An address Dask cannot speak to (http://, the dashboard's) is a usage error."""
+    if "://" not in address:
+        return
+    from distributed.comm.registry import backends
+
+    scheme = address.split("://", 1)[0]
+    if scheme not in backends:
+        hint = (" (http:// is the dashboard's; the scheduler listens on tcp://HOST:8786)"
+                if scheme in ("http", "https") else "")
+        raise UsageError(f"{where}: {scheme}:// is no Dask address: expected "
+                         f"{', '.join(s + '://' for s in sorted(backends))}{hint}",
+                         program=PROGRAM)
+
+
+def _connect_bounded(address: str, where: str,
+                     timeout: float | None = None) -> Client:
+    """A Client on `address` within `timeout` seconds (CONNECT_TIMEOUT), or IoError naming
+    it: Dask's own timeout does not bound a peer that accepts and never answers, and a peer
+    that is not Dask makes it fail in any way (a 3 EiB buffer sized from an HTTP reply)."""
+    from distributed import Client
+
+    limit = connect_timeout() if timeout is None else timeout
+    made: dict[str, Any] = {}
+
+    def connect_in_thread() -> None:
+        try:
+            made["client"] = Client(address, timeout=limit)
+        except BaseException as e:  # reported by the caller
+            made["error"] = e
+
+    thread = threading.Thread(target=connect_in_thread, name="clay-farm-connect",
+                              daemon=True)
+    thread.start()
+    thread.join(limit + 2)  # Dask's own timeout first, when it works
+    if thread.is_alive():
+        raise IoError(f"{where}: no answer from the scheduler in {limit:.0f} s (is it a Dask "
+                      "scheduler?)", program=PROGRAM)
+    error = made.get("error")
+    if error is not None:
+        if isinstance(error, KeyboardInterrupt):
+            raise error
+        why = f"{type(error).__name__}: {error}"[:300]
+        if isinstance(error, OSError):
+            raise IoError(f"{where}: cannot reach the scheduler: {why}",
+                          program=PROGRAM) from None
+        raise IoError(f"{where}: the peer does not speak Dask's protocol (not a Dask "
+                      f"scheduler?): {why}", program=PROGRAM) from None
+    client: Client = made["client"]
+    return client
+
+
 def wait_for_workers(client: Client,
-                     timeout: float = CONNECT_TIMEOUT) -> dict[str, dict[str, Any]]:
+                     timeout: float | None = None) -> dict[str, dict[str, Any]]:
     """The scheduler's workers ({address: info}) once at least one has joined."""
+    if timeout is None:
+        timeout = connect_timeout()
     try:
         client.wait_for_workers(1, timeout=timeout)
     except Exception:

@@ -64,7 +64,7 @@ def world_bounds(index_min: Any, index_max: Any, matrix: Any) -> tuple[Vec3, Vec
     hi = tuple(max(c[a] for c in corners) for a in range(3))
     if not finite(*lo, *hi):
         raise ValueError("not a finite box")
-    return lo, hi  # type: ignore[return-value]
+    return lo, hi
 
 
 def _numbers(value: Any, n: int) -> bool:
