@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "anim/anim_script.h"
+#include "anim/frame_source.h"
 #include "core/scene.h"
 #include "core/source.h"
 #include "core/token_stream.h"
@@ -35,7 +36,7 @@ inline const Words kParameterWords = {
 inline const Words kNetworkWords = {"chain", "neighbours", "none"};
 inline const Words kKnobNames = {"squash_stretch", "follow_through", "exaggeration"};
 
-constexpr int kMaxFrame = 1000000;
+constexpr int kMaxFrame = kMaxAnimationFrame;  // anim/frame_source.h
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxSettleFrames = 100000;
 // Physical parameters beyond these are mistakes, and would overflow the integration.

@@ -23,8 +23,11 @@ struct FrameRange {
 /// Every frame number a sequence of files or a static model may use (room left either side
 /// for arithmetic on frame numbers).
 inline constexpr FrameRange kAnyFrames{INT_MIN / 2, INT_MAX / 2};
-/// The frames an animation script may run: from 0 up.
-inline constexpr FrameRange kAnimationFrames{0, INT_MAX / 2};
+/// The last frame an animation may run to: a script's `frames` and `clay animate --frames`
+/// alike (a million frames is over eleven hours at 24 fps).
+inline constexpr int kMaxAnimationFrame = 1'000'000;
+/// The frames an animation script may run: from 0 up to kMaxAnimationFrame.
+inline constexpr FrameRange kAnimationFrames{0, kMaxAnimationFrame};
 
 class FrameSource {
  public:

@@ -201,15 +201,16 @@ const std::string& LineCheck::string(const Json& v, const JsonPath& at,
   return v.get_ref<const std::string&>();
 }
 
-int LineCheck::integer(const Json& v, const JsonPath& at, std::string_view name, int min) const {
+int LineCheck::integer(const Json& v, const JsonPath& at, std::string_view name, int min,
+                       int max) const {
   const char* kind = min == 0 ? "a non-negative integer" : "an integer";
   if (!v.is_number_integer()) wrong(v, at, name, kind);
   // nlohmann keeps non-negative integers unsigned, negative ones signed.
   const bool isUnsigned = v.is_number_unsigned();
   const std::int64_t n = isUnsigned ? 0 : v.get<std::int64_t>();
   if (min == 0 && !isUnsigned && n < 0) wrong(v, at, name, kind);
-  if (isUnsigned ? v.get<std::uint64_t>() > std::uint64_t{INT_MAX} : n < min || n > INT_MAX) {
-    wrong(v, at, name, fmt::format("an integer from {} to {}", min, INT_MAX));
+  if (isUnsigned ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(max) : n < min || n > max) {
+    wrong(v, at, name, fmt::format("an integer from {} to {}", min, max));
   }
   return isUnsigned ? static_cast<int>(v.get<std::uint64_t>()) : static_cast<int>(n);
 }
@@ -254,9 +255,9 @@ const std::string& Fields::string(const char* k) const {
   return check_.string(need(k, "a string"), at(k), quote(k));
 }
 
-int Fields::integer(const char* k, int min) const {
+int Fields::integer(const char* k, int min, int max) const {
   return check_.integer(need(k, min == 0 ? "a non-negative integer" : "an integer"), at(k),
-                        quote(k), min);
+                        quote(k), min, max);
 }
 
 double Fields::number(const char* k, Sign sign) const {

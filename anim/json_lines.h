@@ -6,6 +6,8 @@
 // lines mean is up to the format built on top (motion_cache.cpp).
 #pragma once
 
+#include <climits>
+
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -90,9 +92,10 @@ class LineCheck {
 
   /// `v` if it is a string.
   const std::string& string(const Json& v, const JsonPath& at, std::string_view name) const;
-  /// `v` if it is an integer from `min` to INT_MAX. `min` is 0 (a non-negative integer) or
+  /// `v` if it is an integer from `min` to `max`. `min` is 0 (a non-negative integer) or
   /// negative: the messages word a positive minimum wrongly.
-  int integer(const Json& v, const JsonPath& at, std::string_view name, int min) const;
+  int integer(const Json& v, const JsonPath& at, std::string_view name, int min,
+              int max = INT_MAX) const;
   /// `v` if it is a finite number of the sign `sign`.
   double number(const Json& v, const JsonPath& at, std::string_view name, Sign sign) const;
   /// `v` if it is an array of 3 numbers, [x, y, z].
@@ -123,7 +126,7 @@ class Fields {
   /// The value of key `k`, checked as LineCheck's checks of the same name do. A missing
   /// key fails like need.
   const std::string& string(const char* k) const;
-  int integer(const char* k, int min) const;
+  int integer(const char* k, int min, int max = INT_MAX) const;
   double number(const char* k, Sign sign) const;
   Vec3 vector(const char* k) const;
   /// The value of key `k`; if it is missing, fails at the object with "expected \"k\"

@@ -189,7 +189,8 @@ MotionCache::ParsedFrame MotionCache::parseFrame(const std::string& text, int li
   const Fields fields(check, root, {}, "a frame line", kFrameKeys,
                       "{\"frame\": N, \"primitives\": [...]}");
   ParsedFrame out;
-  out.frame = fields.integer("frame", INT_MIN);
+  // Frame numbers leave room for arithmetic on them (the next frame, a file offset).
+  out.frame = fields.integer("frame", kAnyFrames.first, kAnyFrames.last);
   const Json& prims = fields.need("primitives", "an array of primitives");
   if (!prims.is_array()) check.wrong(prims, fields.at("primitives"), "\"primitives\"", "an array");
   for (size_t i = 0; i < prims.size(); ++i) {

@@ -59,7 +59,8 @@ Vec3 parsePointArgument(const std::string& text) {
 }
 
 std::vector<Vec3> readPointsFile(const std::string& path) {
-  const SourceText src = SourceText::fromFile(path);
+  // Points files are data, not scripts: as large as the caller likes.
+  const SourceText src = SourceText::fromFile(path, UINT64_MAX);
   std::vector<Vec3> points;
   const std::string& text = src.text();
   int lineNo = 0;

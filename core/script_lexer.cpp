@@ -31,6 +31,9 @@ std::string printable(char c) {
   return fmt::format("byte 0x{:02x}", u);
 }
 
+// Words and numbers a script may have (about 200 bytes of memory each).
+constexpr std::size_t kMaxTokens = 4'000'000;
+
 class Lexer {
  public:
   explicit Lexer(const SourceText& source) : src_(source), text_(source.text()) {}
@@ -41,6 +44,17 @@ class Lexer {
       skipSpaceAndComments();
       if (pos_ >= text_.size()) break;
       out.push_back(next());
+      // The parser stops at the first bad token: lexing on past it only costs memory (16 MB
+      // of NULs made 16 million tokens, 3.7 GB, for an error at 1:1).
+      if (out.back().kind == TokenKind::Invalid) break;
+      if (out.size() >= kMaxTokens) {
+        Token t;
+        t.kind = TokenKind::Invalid;
+        t.text = fmt::format("more than {} words and numbers in one script", kMaxTokens);
+        t.location = out.back().location;
+        out.back() = t;
+        break;
+      }
     }
     Token eof;
     eof.kind = TokenKind::EndOfFile;

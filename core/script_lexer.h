@@ -25,8 +25,8 @@ struct Token {
 std::string describe(const Token& token);
 
 /// Splits a script into tokens, ending with one EndOfFile token located just after the
-/// last real token. Never throws: malformed input yields Invalid tokens that the parser
-/// reports where they stand.
+/// last real token. Never throws: malformed input yields an Invalid token that the parser
+/// reports where it stands, and lexing stops there (as it does past 4 million tokens).
 std::vector<Token> tokenize(const SourceText& source);
 
 }  // namespace clay

@@ -25,11 +25,17 @@ SourceText::SourceText(std::string name, std::string text)
   }
 }
 
-SourceText SourceText::fromFile(const std::string& path) {
+SourceText SourceText::fromFile(const std::string& path, std::uint64_t maxBytes) {
   // A directory opens as a stream of no bytes: say what it is rather than parse nothing.
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw IoError(fmt::format("{}: cannot open file for reading: it is a directory", path));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > maxBytes) {
+    throw RefusedError(fmt::format("{}: {} bytes, more than the {} a script may have (is it "
+                                   "the right file?)",
+                                   path, size, maxBytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -2,6 +2,7 @@
 // Positions in script files and the text behind them, for diagnostics.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,8 +25,13 @@ class SourceText {
   /// `name` is what diagnostics call the file (usually its path).
   SourceText(std::string name, std::string text);
 
-  /// Reads a whole file. Throws IoError if it cannot be read.
-  static SourceText fromFile(const std::string& path);
+  /// The largest modelling or animation script read (bytes): scripts are written by hand
+  /// or by small generators; a bigger file is a mistake (a wrong file given) or an attack.
+  static constexpr std::uint64_t kMaxScriptBytes = 16u << 20;
+
+  /// Reads a whole file of at most `maxBytes`. Throws IoError if it cannot be read,
+  /// RefusedError (before reading it) if it is larger.
+  static SourceText fromFile(const std::string& path, std::uint64_t maxBytes = kMaxScriptBytes);
 
   const std::string& name() const { return name_; }
   const std::string& text() const { return text_; }

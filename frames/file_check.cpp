@@ -152,6 +152,18 @@ std::array<double, 3> finiteVec3(ByteReader& in, const char* what) {
   return v;
 }
 
+// A translation clay reads: one rule for world coordinates, so that every voxel's world
+// position (at most kMaxIndex voxels of kMaxVoxelSize away) is finite in float, as meshes,
+// pictures and stages store it.
+void checkTranslation(ByteReader& in, const std::array<double, 3>& t) {
+  for (const double x : t) {
+    if (!(std::abs(x) <= kMaxTranslation)) {
+      in.fail(fmt::format("a transform translates by {:g}, beyond the {:g} world units clay reads",
+                          x, kMaxTranslation));
+    }
+  }
+}
+
 bool close(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
@@ -196,6 +208,7 @@ std::array<double, 3> checkAffine(ByteReader& in) {
   if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0) {
     in.fail("an affine transform that is not affine (its last column is not (0, 0, 0, 1))");
   }
+  checkTranslation(in, {m[3][0], m[3][1], m[3][2]});
   std::array<double, 3> voxel;
   for (int r = 0; r < 3; ++r) voxel[r] = std::hypot(m[r][0], m[r][1], m[r][2]);
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
@@ -217,9 +230,9 @@ void checkTransform(ByteReader& in, GridCheck& grid, int depth) {
   } else if (type == "ScaleMap" || type == "UniformScaleMap") {
     voxel = checkScale(in, grid);
   } else if (type == "TranslationMap") {
-    finiteVec3(in, "a translation");
+    checkTranslation(in, finiteVec3(in, "a translation"));
   } else if (type == "ScaleTranslateMap" || type == "UniformScaleTranslateMap") {
-    finiteVec3(in, "a translation");
+    checkTranslation(in, finiteVec3(in, "a translation"));
     voxel = checkScale(in, grid);
   } else if (type == "NonlinearFrustumMap" && depth == 0) {
     finiteVec3(in, "a frustum's box");

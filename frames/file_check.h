@@ -23,6 +23,9 @@ inline constexpr std::int64_t kMaxIndex = std::int64_t{1} << 30;
 /// World units a voxel may measure along each axis in a checked grid.
 inline constexpr double kMinVoxelSize = 1e-9;
 inline constexpr double kMaxVoxelSize = 1e9;
+/// The largest translation (world units, each axis) a grid's transform may have: with
+/// kMaxIndex voxels of kMaxVoxelSize either side, world positions stay finite in float.
+inline constexpr double kMaxTranslation = 1e15;
 
 /// What the check found about one grid.
 struct GridCheck {

@@ -56,7 +56,7 @@ void checkFrameFile(const FileCheck& file, const FrameLimits& limits) {
     const GridCheck* g = file.find(name);
     if (!g) continue;
     if (g->valueType != type) {
-      throw IoError(fmt::format("{}: grid '{}' is a {} grid, expected {}", file.path, name,
+      throw DataError(fmt::format("{}: grid '{}' is a {} grid, expected {}", file.path, name,
                                 g->valueType.empty() ? g->gridType : g->valueType, type));
     }
     if (!g->linear) {

@@ -26,8 +26,8 @@ struct FrameLimits {
 };
 
 /// Checks the frame grids of a checked file before they are read: a grid named as in
-/// kGrids (frames/vocabulary.h) must have the type clay reads (IoError otherwise, naming it and both types)
-/// and a linear transform (DataError); each must hold at most limits.maxActiveVoxels and
+/// kGrids (frames/vocabulary.h) must have the type clay reads and a linear transform
+/// (DataError otherwise, naming the grid and both types); each must hold at most limits.maxActiveVoxels and
 /// all of them at most limits.maxTreeBytes (RefusedError saying what to change).
 void checkFrameFile(const FileCheck& file, const FrameLimits& limits);
 

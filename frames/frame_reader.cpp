@@ -17,7 +17,7 @@ typename GridT::Ptr gridOf(openvdb::io::File& file, const std::string& name,
   openvdb::GridBase::Ptr base = file.readGrid(name);
   auto grid = openvdb::gridPtrCast<GridT>(base);
   if (!grid) {
-    throw IoError(fmt::format("{}: grid '{}' is a {} grid, expected {}", path, name,
+    throw DataError(fmt::format("{}: grid '{}' is a {} grid, expected {}", path, name,
                               base->valueType(),
                               openvdb::typeNameAsString<typename GridT::ValueType>()));
   }
@@ -94,7 +94,7 @@ Frame readFrame(const std::string& path, const FrameLimits& limits) {
     if (auto iso = out.field->getMetadata<openvdb::DoubleMetadata>(kMetaIso)) meta.iso = iso->value();
   }
   if (!(out.field && meta.iso > 0.0) && !out.density && !out.surface) {
-    throw IoError(fmt::format(
+    throw DataError(fmt::format(
         "{}: no float grid 'field' with an 'isovalue', fog 'density' or level set 'surface' "
         "(write frames with clay bake)",
         path));

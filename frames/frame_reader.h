@@ -16,9 +16,9 @@ namespace clay::frames {
 /// component, Cd; others are ignored) and its metadata (frame and isovalue 0 when absent).
 /// The file is checked before OpenVDB reads it (checkVdbFile, checkFrameFile against
 /// `limits`) and its values after (checkFrameValues). Throws IoError if the file cannot be
-/// read or holds none of a float `field` with an `isovalue`, a fog `density` or a level set
-/// `surface`, or a grid of the wrong type; DataError for a malformed file or invalid
-/// values; RefusedError over the limits.
+/// read; DataError (invalid input, as a bad script is) for a malformed file, invalid
+/// values, a grid of the wrong type, or none of a float `field` with an `isovalue`, a fog
+/// `density` or a level set `surface`; RefusedError over the limits.
 Frame readFrame(const std::string& path, const FrameLimits& limits = {});
 
 /// The world box of the active voxels of a frame file's `surface` grid (else `density`,

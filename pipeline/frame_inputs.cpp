@@ -62,6 +62,9 @@ FrameInputs::FrameInputs(const FrameInputOptions& options)
   source_ = openFrameSource(model, options.motion, options.anim, options.animInputs, selection_,
                             &warnings_);
   range_ = selection_.within(source_->frames());
+  // Every file number must exist before any frame is made (no files before the overflow).
+  fileNumber(range_.first, options.frameOffset);
+  fileNumber(range_.last, options.frameOffset);
   if (!options.sampleGrids) return;
   vdb::SamplerOptions so = options.sampler;
   so.voxelSize = options.voxel;

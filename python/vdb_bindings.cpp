@@ -71,11 +71,8 @@ nb::dict readHeader(const std::string& path) {
   openvdb::MetaMap::Ptr fileMeta;
   {
     nb::gil_scoped_release nogil;
-    try {
-      (void)frames::checkVdbFile(path);
-    } catch (const DataError& e) {
-      throw IoError(std::string(e.what()));  // a file the stage cannot use, like a missing one
-    }
+    // A malformed file is invalid input (clay.InputError, exit 1), as for the command line.
+    (void)frames::checkVdbFile(path);
     try {
       openvdb::io::File file(path);
       file.open(false);  // no delayed loading: only descriptors are read
@@ -114,7 +111,8 @@ void bindVdb(nb::module_& m) {
         "(the file's), 'grids': [{'name', 'type' (OpenVDB's value type: 'float', 'int32', "
         "'vec3s', ...), 'class' ('fog volume', 'level set', 'unknown', ...), 'vector_type', "
         "'linear', 'index_to_world' (4x4, row vectors: world = [i, j, k, 1] M), 'metadata' "
-        "(with OpenVDB's file_bbox_min/max, the active index bounds)}]}. Raises clay.IoError.");
+        "(with OpenVDB's file_bbox_min/max, the active index bounds)}]}. Raises clay.IoError when the file cannot be read, "
+        "clay.InputError when it is malformed (the command line's exit statuses 3 and 1).");
 }
 
 }  // namespace clay::python

@@ -228,6 +228,40 @@ class Targets(Case):
         self.assertEqual(self.leftovers(), [])
 
 
+class FrameNumbers(Case):
+    """Frame numbers and offsets that would overflow a 32-bit int are refused before any
+    work; so are animations of more frames than a script may have."""
+
+    def cache_with_frame(self, n):
+        with open(SWAY) as f:
+            lines = f.read().splitlines()
+        header, first = json.loads(lines[0]), json.loads(lines[1])
+        header["model"] = DANCER
+        path = self.path(f"c{n}.motion.jsonl")
+        with open(path, "w") as f:
+            f.write(json.dumps(header) + "\n" + json.dumps(dict(first, frame=n)) + "\n")
+        return path
+
+    def test_cache_frames_at_the_ends_of_an_int_are_invalid(self):
+        for n in (2**31 - 1, -2**31):
+            r = self.fails(1, "bake", DANCER, "--motion", self.cache_with_frame(n), "--voxel", "1",
+                           "-o", self.path("x.####.vdb"), "-q")
+            self.assertIn("an integer from", r.stderr)
+        self.assertEqual([f for f in os.listdir(self.dir) if f.endswith(".vdb")], [])
+
+    def test_an_offset_past_the_last_file_number_is_refused_before_any_file(self):
+        r = self.fails(2, "bake", DANCER, "--motion", SWAY, "--voxel", "1", "-o",
+                       self.path("x.####.vdb"), "--frame-offset", "2147483647", "-q")
+        self.assertIn("--frame-offset 2147483647", r.stderr)
+        self.assertEqual([f for f in os.listdir(self.dir) if f.endswith(".vdb")], [])
+
+    def test_animate_is_held_to_the_frames_a_script_may_have(self):
+        r = self.fails(2, "animate", DANCER, os.path.join(EXAMPLES, "dancer-jump-hair.anim"),
+                       "--frames", "1000000000", "-o", self.path("a.jsonl"), timeout=60)
+        self.assertIn("--frames 1000000000", r.stderr)
+        self.assertFalse(os.path.exists(self.path("a.jsonl")))
+
+
 class HostileFrames(Case):
     """Each reproducer, its command and the exit it must give within 8 GB of address space
     (they took 4-20 GB before). Tests assert no timings: a hang is caught by the run's
@@ -270,6 +304,34 @@ class HostileFrames(Case):
                     self.refused(1, cmd[0], f, *cmd[1:], text="truncated or corrupt")
         self.assertEqual(os.listdir(self.dir), [])
 
+    def test_world_coordinates_past_float_are_refused_by_every_command(self):
+        # A translation of 1e40: mesh wrote +inf vertices with exit 0, info said 1, render 3.
+        f = os.path.join(DATA, "translate-1e40.vdb")
+        for cmd in (["info"], ["mesh", "-o", self.path("x.ply")],
+                    ["render", "-o", self.path("x.png")],
+                    ["slice", "--axis", "z", "-o", self.path("x.png")]):
+            with self.subTest(command=cmd[0]):
+                self.refused(1, cmd[0], f, *cmd[1:], text="beyond the 1e+15 world units")
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_a_frame_grid_of_the_wrong_type_or_none_is_invalid_input(self):
+        # Exit 1, as invalid data is, not 3: clay farm reruns exit 3 as possibly passing.
+        s = vdb.FloatGrid(1.5)
+        s.name = "surface"
+        s.gridClass = vdb.GridClass.LEVEL_SET
+        s.fill((0, 0, 0), (3, 3, 3), -0.5)
+        d = vdb.Vec3SGrid()
+        d.name = "density"
+        d.fill((0, 0, 0), (3, 3, 3), (1, 1, 1))
+        vdb.write(self.path("vec3_density.vdb"), grids=[s, d])
+        other = vdb.FloatGrid()
+        other.name = "other"
+        vdb.write(self.path("no_frame_grid.vdb"), grids=[other])
+        self.refused(1, "mesh", self.path("vec3_density.vdb"), "-o", self.path("m.ply"),
+                     text="grid 'density' is a")
+        self.refused(1, "mesh", self.path("no_frame_grid.vdb"), "-o", self.path("m.ply"),
+                     text="no float grid 'field'")
+
     def test_an_eight_byte_file_is_no_vdb_file(self):
         with open(os.path.join(DATA, "truncated-1024.vdb"), "rb") as src:
             head = src.read(8)
@@ -311,6 +373,27 @@ class HostileFrames(Case):
 class Scripts(Case):
     """The script and number reproducers: located errors or refusals (exit 1, 2, 3 or 4) in
     seconds, never a hang, an unbounded allocation or undefined behaviour."""
+
+    def test_a_bad_byte_is_reported_without_lexing_the_rest(self):
+        # 8 MB of NULs: one error at 1:1, in bounded memory (16 MB took 3.7 GB before; the
+        # 2 GB cap here fails the old behaviour with exit 4).
+        for name, args in (("nul.model", ["info"]),
+                           ("nul.anim", ["animate", DANCER])):
+            path = self.path(name)
+            with open(path, "wb") as f:
+                f.write(b"\0" * (8 << 20))
+            extra = ["-o", self.path("a.jsonl")] if args[0] == "animate" else []
+            r, _ = limited(*args, path, *extra, memory=2 << 30)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn(path + ":1:1:", r.stderr)
+
+    def test_a_script_over_the_size_limit_is_refused_before_it_is_read(self):
+        path = self.path("big.model")
+        with open(path, "w") as f:
+            f.write("iso 0.5\n" + "x " * (9 << 20))  # 18 MB
+        r, _ = limited("info", path, memory=2 << 30)
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("a script may have", r.stderr)
 
     def test_a_voxel_estimate_too_large_to_count_is_refused_at_once(self):
         r, _ = limited("bake", os.path.join(DATA, "voxel-estimate-overflow.model"),

@@ -125,7 +125,7 @@ TEST(FrameCheck, WrongTypesAreRefusedBeforeReading) {
   g->setName("density");
   g->tree().setValue(Coord(0), 1.0);
   openvdb::io::File(path).write({g});
-  EXPECT_THROW(frames::readFrame(path), IoError);
+  EXPECT_THROW(frames::readFrame(path), DataError);
 }
 
 TEST(FrameCheck, TruncatedEmptyOrIncompleteFilesAreNotWholeFrames) {
