@@ -15,6 +15,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace clay::vdb {
 namespace {
@@ -35,6 +36,7 @@ void checkAdaptivity(double adaptivity) {
 // any other grid), so the class is set explicitly on a shallow copy sharing the tree.
 TriangleMesh meshAs(const openvdb::FloatGrid& grid, openvdb::GridClass gridClass, double iso,
                     double adaptivity) {
+  checkMeshBudget(grid, defaultMemoryBudget());
   openvdb::MetaMap meta(grid);
   meta.removeMeta(openvdb::GridBase::META_GRID_CLASS);
   meta.insertMeta(openvdb::GridBase::META_GRID_CLASS,
@@ -152,6 +154,30 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v) {
 }
 
 }  // namespace
+
+std::uint64_t meshMemoryEstimate(const openvdb::FloatGrid& grid) {
+  // Measured (docs/reliability.md): OpenVDB's mesher and the mesh take about 6.5 KB per
+  // leaf it visits and 43 bytes per active voxel (a Dancer frame at voxel 0.05: 16k leaves,
+  // 3.1M voxels, 300 MB; 125k leaves of one voxel each: 880 MB); rendering adds its BVH
+  // (a quarter more). With margin: 8 KB a leaf, 64 bytes a voxel, times 1.5. Active tiles
+  // count as the leaves they span.
+  constexpr double kBytesPerLeaf = 8192.0, kBytesPerVoxel = 64.0, kMargin = 1.5;
+  const double voxels = double(grid.activeVoxelCount());
+  const double tileVoxels = voxels - double(grid.tree().activeLeafVoxelCount());
+  const double leaves = double(grid.tree().leafCount()) + tileVoxels / 512.0;
+  const double bytes = kMargin * (kBytesPerLeaf * leaves + kBytesPerVoxel * voxels);
+  return bytes >= 1.8e19 ? UINT64_MAX : static_cast<std::uint64_t>(bytes);
+}
+
+void checkMeshBudget(const openvdb::FloatGrid& grid, std::uint64_t budget) {
+  const std::uint64_t need = meshMemoryEstimate(grid);
+  if (need <= budget) return;
+  throw RefusedError(fmt::format(
+      "meshing grid '{}' would take about {:.1f} GB ({} leaves, {} active voxels), more than "
+      "the {:.1f} GB budget (half the memory this process may use): mesh a coarser frame",
+      grid.getName(), double(need) / 1e9, grid.tree().leafCount(), grid.activeVoxelCount(),
+      double(budget) / 1e9));
+}
 
 TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, double adaptivity) {
   if (!(iso > 0.0) || !std::isfinite(iso)) {

@@ -26,6 +26,15 @@ namespace clay::vdb {
 /// not > 0 or adaptivity is outside [0, 1] (or either is not finite).
 TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, double adaptivity);
 
+/// The memory (bytes) meshing `grid` and rendering the mesh may take, estimated before
+/// anything is allocated: per leaf the mesher visits and per active voxel (active tiles
+/// counted as the leaves they span), with margin. Saturates.
+std::uint64_t meshMemoryEstimate(const openvdb::FloatGrid& grid);
+
+/// Throws RefusedError saying the estimate and `budget` (bytes) when meshMemoryEstimate
+/// exceeds it. Every mesher here checks defaultMemoryBudget() first.
+void checkMeshBudget(const openvdb::FloatGrid& grid, std::uint64_t budget);
+
 /// The zero level of a narrow-band level set (negative inside, as the sampler
 /// makes and `.vdb` frames carry as "surface"), same conventions as meshFromDensity. The
 /// grid is meshed as a level set whatever its class metadata says. Throws ModelError when

@@ -404,7 +404,7 @@ std::vector<BadCache> badCaches() {
       {"frame_as_string", kHeader + "\n" + R"({"frame": "1", "primitives": []})" + "\n", 2, 2,
        "expected \"frame\" to be an integer, found the string \"1\""},
       {"frame_too_large", kHeader + "\n" + R"({"frame": 3000000000, "primitives": []})" + "\n", 2,
-       2, "expected \"frame\" to be an integer from -2147483648 to 2147483647, found 3000000000"},
+       2, "expected \"frame\" to be an integer from -1073741824 to 1073741823, found 3000000000"},
       {"primitives_not_an_array", kHeader + "\n" + R"({"frame": 1, "primitives": {}})" + "\n", 2,
        14, "expected \"primitives\" to be an array, found an object"},
       {"primitive_not_an_object", frame1("1"), 2, 29,

@@ -202,6 +202,41 @@ class Targets(Case):
             self.assertEqual(f.read(), "victim")
         self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
 
+    @unittest.skipUnless(os.geteuid() == 0 and shutil.which("setpriv"),
+                         "needs root and setpriv to act as another user")
+    def test_another_users_links_in_a_shared_directory_never_redirect_a_write(self):
+        # A sticky, world-writable shot directory; user 4242 plants a link at every name each
+        # command will write, to a file root owns. Every command replaces the links.
+        shared = self.path("shared")
+        os.mkdir(shared)
+        os.chmod(shared, 0o1777)
+        os.chmod(self.dir, 0o755)
+        victim = self.path("victim")
+        with open(victim, "w") as f:
+            f.write("victim")
+        outputs = {
+            "bake": ["bake", TRIPOD, "--voxel", "0.5", "-o", "d.vdb", "-q"],
+            "animate": ["animate", TRIPOD, os.path.join(EXAMPLES, "tripod.anim"), "--frames",
+                        "0-2", "-o", "t.jsonl", "-q"],
+            "mesh": ["mesh", TRIPOD, "--voxel", "0.5", "-o", "m.ply", "-q"],
+            "render": ["render", TRIPOD, "--method", "exact", "--width", "64", "--height",
+                       "48", "-o", "r.png", "-q"],
+            "slice": ["slice", TRIPOD, "--axis", "z", "--size", "200x150", "-o", "s.png", "-q"],
+            "tet": ["tet", TRIPOD, "--voxel", "0.5", "-o", "t.vtu", "-q"],
+            "volume": ["volume", TRIPOD, "--voxel", "0.5", "-o", "v.csv", "-q"],
+        }
+        for name, args in outputs.items():
+            out = args[args.index("-o") + 1]
+            subprocess.run(["setpriv", "--reuid=4242", "--regid=4242", "--clear-groups",
+                            "ln", "-s", victim, os.path.join(shared, out)], check=True)
+            with self.subTest(command=name):
+                r = clay(*args, cwd=shared, timeout=120)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertFalse(os.path.islink(os.path.join(shared, out)))
+                self.assertTrue(os.path.isfile(os.path.join(shared, out)))
+        with open(victim) as f:
+            self.assertEqual(f.read(), "victim")
+
     def test_a_fifo_at_a_frame_name_is_refused_not_waited_on(self):
         out = self.path("g")
         pattern = os.path.join(out, "d.####.vdb")
@@ -302,6 +337,37 @@ class HostileFrames(Case):
                         ["tet", "-o", self.path("x.vtu")], ["volume"]):
                 with self.subTest(file=name, command=cmd[0]):
                     self.refused(1, cmd[0], f, *cmd[1:], text="truncated or corrupt")
+        self.assertEqual(os.listdir(self.dir), [])
+
+    def test_meshing_and_rendering_are_budgeted_before_they_allocate(self):
+        # 125,000 leaves of one voxel each: within every frame limit, but meshing it takes
+        # about 0.9 GB. Under a 2 GB address-space limit the budget is 1 GB: refused at once.
+        g = vdb.FloatGrid()
+        g.name = "density"
+        g.gridClass = vdb.GridClass.FOG_VOLUME
+        a = g.getAccessor()
+        for i in range(50):
+            for j in range(50):
+                for k in range(50):
+                    a.setValueOn((8 * i, 8 * j, 8 * k), 1.0)
+        f = self.path("leaves.vdb")
+        vdb.write(f, grids=[g])
+        for cmd in (["mesh", "-o", self.path("x.ply")], ["render", "-o", self.path("x.png")]):
+            with self.subTest(command=cmd[0]):
+                r, _ = limited(cmd[0], f, *cmd[1:], memory=2 << 30)
+                self.assertEqual(r.returncode, 4, r.stderr)
+                self.assertIn("125000 leaves", r.stderr)
+                self.assertIn("budget", r.stderr)
+        self.assertEqual(os.listdir(self.dir), ["leaves.vdb"])
+
+    def test_the_voxel_budget_follows_an_address_space_limit(self):
+        # Half of a 2 GB limit, not of the machine's memory: refused with a voxel size that
+        # fits, before the sampler allocates.
+        r, _ = limited("bake", DANCER, "--voxel", "0.03", "-o", self.path("d.vdb"),
+                       memory=2 << 30)
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("a voxel size of", r.stderr)
+        self.assertIn("would fit", r.stderr)
         self.assertEqual(os.listdir(self.dir), [])
 
     def test_world_coordinates_past_float_are_refused_by_every_command(self):

@@ -259,3 +259,30 @@ TEST(MeshStats, CountsATetrahedron) {
 
 }  // namespace
 }  // namespace clay
+
+namespace clay {
+namespace {
+
+TEST(MeshBudget, CountsLeavesVoxelsAndTilesAndRefusesOverTheBudget) {
+  auto g = openvdb::FloatGrid::create(0.0f);
+  g->setName("density");
+  for (int i = 0; i < 100; ++i) g->tree().setValueOn(openvdb::Coord(8 * i, 0, 0), 1.0f);
+  const double leaves = 1.5 * (8192.0 + 64.0);
+  EXPECT_EQ(vdb::meshMemoryEstimate(*g), std::uint64_t(100 * leaves));
+  // An active leaf-sized tile of a lower node (8^3 voxels) counts as the leaf it spans.
+  g->tree().addTile(1, openvdb::Coord(4096, 0, 0), 1.0f, true);
+  ASSERT_EQ(g->activeVoxelCount(), 100u + 512u);
+  EXPECT_EQ(vdb::meshMemoryEstimate(*g),
+            std::uint64_t(100 * leaves + 1.5 * (8192.0 + 512.0 * 64.0)));
+  EXPECT_NO_THROW(vdb::checkMeshBudget(*g, vdb::meshMemoryEstimate(*g)));
+  try {
+    vdb::checkMeshBudget(*g, vdb::meshMemoryEstimate(*g) - 1);
+    FAIL() << "expected RefusedError";
+  } catch (const RefusedError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid 'density'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("100 leaves"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace clay
