@@ -131,6 +131,30 @@ class PyScene {
   mutable std::unique_ptr<Primitives> primitives_;
 };
 
+nb::tuple evaluateField(const PyScene& self, PointsIn points, const std::string& blending);
+
+// Scene.field: an (N, 3) float64 array is read in place (any strides); anything else NumPy
+// reads as numbers (a list, a big-endian or integer array) is converted once, as a whole;
+// a shape other than (N, 3) is a TypeError saying so.
+nb::tuple evaluateFieldOf(const PyScene& self, nb::handle points, const std::string& blending) {
+  PointsIn direct;
+  if (nb::try_cast(points, direct, /*convert=*/false)) return evaluateField(self, direct, blending);
+  nb::module_ np = nb::module_::import_("numpy");
+  nb::object array;
+  try {
+    array = np.attr("ascontiguousarray")(points, "dtype"_a = "float64");
+  } catch (const nb::python_error&) {
+    throw nb::type_error("points: expected an (N, 3) array of numbers (world coordinates)");
+  }
+  const nb::tuple shape = nb::cast<nb::tuple>(array.attr("shape"));
+  if (shape.size() != 2 || nb::cast<size_t>(shape[1]) != 3) {
+    const std::string text = "points: expected an (N, 3) array of numbers (world coordinates), "
+                             "got shape " + nb::cast<std::string>(nb::str(shape));
+    throw nb::type_error(text.c_str());
+  }
+  return evaluateField(self, nb::cast<PointsIn>(array), blending);
+}
+
 nb::tuple evaluateField(const PyScene& self, PointsIn points, const std::string& blending) {
   const SceneField& field = self.field(ruleNamed(blending));
   const size_t n = points.shape(0);
@@ -236,7 +260,7 @@ void bindScene(nb::module_& m) {
                       "A scene in world space: a model as `clay.load_model` builds it, or one "
                       "frame of an Animation or MotionCache. Immutable; safe to share between "
                       "threads.")
-      .def("field", &evaluateField, "points"_a, "blending"_a = "conditional",
+      .def("field", &evaluateFieldOf, "points"_a, "blending"_a = "conditional",
            nb::sig("def field(self, points: numpy.typing.ArrayLike, blending: str = 'conditional') "
                    "-> tuple[numpy.typing.NDArray[numpy.float64], "
                    "numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.float64]]"),
@@ -248,7 +272,8 @@ void bindScene(nb::module_& m) {
            "Returns (values (N,) float64, components (N,) int32: the winning component's index "
            "in Scene.components or -1 for none, gradients (N, 3) float64: the analytic gradient). "
            "Evaluated in parallel with the GIL released, so other Python threads run meanwhile. "
-           "Raises ValueError for a non-finite point.")
+           "Raises ValueError for a non-finite point, TypeError (saying the shape) for points that "
+           "are not (N, 3).")
       .def_prop_ro("iso", [](const PyScene& s) { return s.scene().iso; }, "The isovalue.")
       .def_prop_ro("source_file", [](const PyScene& s) { return s.scene().sourceFile; },
                    "The modelling script it came from ('' for frames of a cache).")

@@ -89,10 +89,24 @@ def test_results_are_new_writable_arrays_of_the_right_shapes():
     assert [a.shape for a in empty] == [(0,), (0,), (0, 3)]
 
 
+def test_any_array_like_of_numbers_is_taken():
+    # The signature says ArrayLike: lists, big-endian and integer arrays are converted once.
+    scene = clay.load_model(example("dancer.model"))
+    points = np.array([[0.0, 10.0, 0.0], [1.0, 2.0, 3.0]])
+    want = scene.field(points)
+    for other in (points.tolist(), points.astype(">f8"), points.astype(np.float32),
+                  [[0, 10, 0], [1, 2, 3]]):
+        got = scene.field(other)
+        for a, b in zip(got, want):
+            assert np.array_equal(a, b)
+
+
 def test_bad_points_are_refused():
     scene = clay.load_model(example("dancer.model"))
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match=r"expected an \(N, 3\) array.*got shape \(3, 2\)"):
         scene.field(np.zeros((3, 2)))
+    with pytest.raises(TypeError, match=r"expected an \(N, 3\) array"):
+        scene.field([["a", "b", "c"]])
     bad = np.zeros((5, 3))
     bad[3, 1] = np.nan
     with pytest.raises(ValueError, match=r"points\[3\] is not finite"):
