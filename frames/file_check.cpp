@@ -15,6 +15,8 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/saturating.h"
+#include "core/memory_budget.h"
 #include "frames/byte_reader.h"
 #include "frames/tree_check.h"
 
@@ -388,6 +390,17 @@ FileCheck checkVdbFile(const std::string& path) {
   }
   connectInstances(in, out);
   return out;
+}
+
+void checkDescriptorsReadable(const FileCheck& file) {
+  if (file.gridOffsets) return;
+  std::uint64_t bytes = 0;
+  for (const GridCheck& g : file.grids) bytes = saturatingAdd(bytes, g.treeBytes);
+  if (bytes > defaultMemoryBudget()) {
+    throw RefusedError(fmt::format("{}: a file without grid offsets whose grids would take {:.1f} "
+                                   "GB of memory to list",
+                                   file.path, double(bytes) / 1e9));
+  }
 }
 
 }  // namespace clay::frames

@@ -70,4 +70,10 @@ struct FileCheck {
 /// beyond kMaxIndex.
 FileCheck checkVdbFile(const std::string& path);
 
+/// Refuses (RefusedError) a checked file whose grid descriptors OpenVDB cannot list
+/// without reading every tree (no grid offsets) when those trees would take more than the
+/// memory budget. For every descriptors-only reader: `clay info`, readFrameBounds, the USD
+/// stage's header reader.
+void checkDescriptorsReadable(const FileCheck& file);
+
 }  // namespace clay::frames

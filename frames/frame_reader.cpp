@@ -106,7 +106,9 @@ Frame readFrame(const std::string& path, const FrameLimits& limits) {
 Aabb readFrameBounds(const std::string& path) {
   // As readFrame: OpenVDB reads only what checks out, or a bit-flipped size in a 1 KB file
   // makes it allocate gigabytes.
-  checkFrameFile(checkVdbFile(path), {});
+  const FileCheck check = checkVdbFile(path);
+  checkFrameFile(check, {});
+  checkDescriptorsReadable(check);  // the other grids' descriptors are read too
   openvdb::initialize();
   openvdb::GridPtrVecPtr grids;
   try {

@@ -56,15 +56,7 @@ VdbFileSummary readVdbSummary(const std::string& path) {
   // transforms (every grid's tree too for a file without grid offsets, so those are held to
   // the memory budget first).
   const FileCheck check = checkVdbFile(path);
-  if (!check.gridOffsets) {
-    std::uint64_t bytes = 0;
-    for (const GridCheck& g : check.grids) bytes += g.treeBytes;
-    if (bytes > defaultMemoryBudget()) {
-      throw RefusedError(fmt::format("{}: a file without grid offsets whose grids would take {:.1f} "
-                                   "GB of memory to list",
-                                   path, double(bytes) / 1e9));
-    }
-  }
+  checkDescriptorsReadable(check);
   VdbFileSummary out;
   out.path = path;
   try {

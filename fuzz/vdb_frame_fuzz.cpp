@@ -2,7 +2,10 @@
 // libFuzzer target: .vdb frames through the checks `clay info` and the frame commands use
 // (frames/file_check.h, frames/frame_check.h): the summary, then the frame read under limits
 // small enough for the fuzzer's memory (-rss_limit_mb), then, for a frame that passes, its
-// mesh and its attributes. Any input must be refused with a clay::Error or read whole.
+// mesh and its attributes; and the descriptors-only read that render's default camera and
+// the USD stage's header reader (clay._core.read_vdb_header) make: the check, then
+// OpenVDB's readAllGridMetadata (frames::readFrameBounds). Any input must be refused with a
+// clay::Error or read whole.
 #include <cstdint>
 #include <optional>
 
@@ -16,6 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = clay::fuzz::scratchFile(data, size, ".vdb");
   try {
     (void)clay::frames::readVdbSummary(path);
+  } catch (const clay::Error&) {
+  }
+  try {
+    (void)clay::frames::readFrameBounds(path);
   } catch (const clay::Error&) {
   }
   try {

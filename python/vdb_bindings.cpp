@@ -72,7 +72,7 @@ nb::dict readHeader(const std::string& path) {
   {
     nb::gil_scoped_release nogil;
     // A malformed file is invalid input (clay.InputError, exit 1), as for the command line.
-    (void)frames::checkVdbFile(path);
+    frames::checkDescriptorsReadable(frames::checkVdbFile(path));
     try {
       openvdb::io::File file(path);
       file.open(false);  // no delayed loading: only descriptors are read
