@@ -54,7 +54,7 @@ int animate(const AnimateOptions& opt) {
   Progress progress("frames", frames.count(), opt.quiet);
   for (const std::string& w : source->warnings()) progress.message("clay animate: warning: " + w);
 
-  if (!toStdout) createParentDirectories(opt.output);
+  if (!toStdout) io::prepareOutput(opt.output);
   installInterruptHandlers();
   io::AtomicFile file(opt.output);
   std::ostream& out = file.stream();

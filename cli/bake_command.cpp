@@ -82,6 +82,7 @@ int bake(BakeOptions opt) {
   const FrameRange range = inputs.frames();
   const io::FramePattern pattern =
       asUsage([&] { return io::FramePattern(opt.output, range.count() == 1); });
+  io::prepareOutput(pattern.path(inputs.fileNumberOf(range.first)));  // before any work
   pipeline::BakeOptions bo;
   bo.pattern = &pattern;
   bo.grids = pipeline::gridNames(grids);
@@ -135,7 +136,8 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
                   "0 outside, 1 inside), vel (velocity, world units per second), surface "
                   "(narrow-band level set of the union), Cd (colour), component (winning "
                   "component index, names in metadata), field (the raw ABC field, with its "
-                  "isovalue); default all (every frame command then works on the frames)")
+                  "isovalue); all for every one, the default (every frame command then works on the "
+                  "frames). Aliases: velocity for vel; cd, colour and color for Cd")
       ->delimiter(',');
   addThreadsOption(cmd, opt->threads);
   cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");

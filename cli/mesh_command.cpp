@@ -41,6 +41,7 @@ int mesh(const MeshOptions& opt) {
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".ply", ".obj"});
   });
+  io::prepareOutput(pattern.path(inputs.fileNumberOf(range.first)));  // before any work
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay mesh: warning: " + w);
   installInterruptHandlers();

@@ -155,6 +155,7 @@ int render(const RenderCommandOptions& opt) {
   const std::optional<FloorPlane> floor = floorPlane(opt.floor);
   std::vector<render::Light> lights;
   for (const std::string& l : opt.lights) lights.push_back(parseLight(l));
+  io::prepareOutput(pattern.path(inputs.fileNumberOf(range.first)));  // before any work
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay render: warning: " + w);
   for (const std::string& n : notes) progress.message(n);

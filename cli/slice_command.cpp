@@ -120,6 +120,7 @@ int slice(const SliceCommandOptions& opt) {
   viewer::requireDisplay("slice");
   FieldOptions fieldOptions;
   fieldOptions.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  io::prepareOutput(pattern.path(inputs.fileNumberOf(range.first)));  // before any work
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay slice: warning: " + w);
   installInterruptHandlers();

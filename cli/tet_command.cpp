@@ -84,6 +84,7 @@ int tet(const TetCommandOptions& opt) {
   if (inputs) {
     for (const std::string& w : inputs->warnings()) progress.message("clay tet: warning: " + w);
   }
+  io::prepareOutput(pattern.path(inputs ? inputs->fileNumberOf(range.first) : range.first));
   installInterruptHandlers();
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();

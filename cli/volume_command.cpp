@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "cli/cli_support.h"
+#include "io/parent_directories.h"
 #include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -46,6 +47,9 @@ int volume(const VolumeOptions& opt) {
       throw UsageError(fmt::format("--plot '{}': expected a .png, .jpg or .exr file", opt.plot));
     }
   }
+  // Where the results go is checked before minutes of work, not after.
+  io::prepareOutput(opt.output);
+  if (!opt.plot.empty()) io::prepareOutput(opt.plot);
   tet::TetOptions to;
   to.minRadiusEdgeRatio = opt.quality;
   Progress progress("frames", range.count(), opt.quiet);

@@ -35,6 +35,11 @@ class LockedSource {
  public:
   explicit LockedSource(std::unique_ptr<Source> source) : source_(std::move(source)) {}
 
+  /// "frames A-B", for reprs.
+  std::string framesText() const {
+    const anim::FrameRange r = source_->frames();
+    return "frames " + std::to_string(r.first) + "-" + std::to_string(r.last);
+  }
   nb::object frames() const {
     const anim::FrameRange r = source_->frames();
     return nb::module_::import_("builtins").attr("range")(r.first, r.last + 1);
@@ -188,6 +193,11 @@ void bindAnimationClass(nb::module_& m) {
                    [](PyAnimation& a) { return a.locked([](auto& s) { return s.warnings(); }); },
                    "Warnings of setting up (long connections, dropped flesh, ...).")
       .def_prop_ro("iso", [](PyAnimation& a) { return a.locked([](auto& s) { return s.iso(); }); })
+      .def("__repr__", [](PyAnimation& a) {
+        const auto flesh = a.locked([](auto& s) { return s.fleshCount(); });
+        return "<clay.Animation: " + a.framesText() + ", " + std::to_string(flesh) +
+               " flesh primitives>";
+      })
       .def_prop_ro("flesh_count",
                    [](PyAnimation& a) { return a.locked([](auto& s) { return s.fleshCount(); }); },
                    "How many flesh primitives the animation adds.")
@@ -232,7 +242,11 @@ void bindMotionCacheClass(nb::module_& m) {
       .def_prop_ro("model_name",
                    [](PyMotionCache& c) { return c.locked([](auto& s) { return s.modelName(); }); },
                    "The model its header names.")
-      .def_prop_ro("iso", [](PyMotionCache& c) { return c.locked([](auto& s) { return s.iso(); }); });
+      .def_prop_ro("iso", [](PyMotionCache& c) { return c.locked([](auto& s) { return s.iso(); }); })
+      .def("__repr__", [](PyMotionCache& c) {
+        const std::string path = c.locked([](auto& s) { return s.path(); });
+        return "<clay.MotionCache '" + path + "': " + c.framesText() + ">";
+      });
 }
 
 // The flesh's pair force (thesis 4.9.2, Fig 4.13) as the simulator applies it, for plots.

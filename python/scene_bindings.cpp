@@ -19,6 +19,7 @@
 
 #include "pipeline/scene_json.h"
 #include "core/field.h"
+#include "core/suggest.h"
 #include "core/scene_builder.h"
 #include "python/bindings.h"
 
@@ -287,8 +288,15 @@ void bindScene(nb::module_& m) {
       .def_prop_ro("components", [](const PyScene& s) { return componentsOf(s.scene()); },
                    "Every component instance, in index order.")
       .def("component_index", [](const PyScene& s, const std::string& name) {
-             return s.scene().findComponent(name);
-           }, "name"_a, "The index of the component named `name` ('Obj/comp'), or -1.")
+             const int i = s.scene().findComponent(name);
+             if (i >= 0) return i;
+             // An index of -1 would silently pick the last component: refuse, with a hint.
+             const auto near = nearestName(name, s.scene().componentNames());
+             const std::string text = "no component '" + abbreviate(name) + "'" +
+                                      (near ? "; did you mean '" + *near + "'?" : "");
+             throw nb::key_error(text.c_str());
+           }, "name"_a, "The index of the component named `name` ('Obj/comp'). Raises "
+           "KeyError, naming the nearest component, for a name the scene does not have.")
       .def_prop_ro("primitives", &PyScene::primitives, nb::rv_policy::reference_internal,
                    "The primitives in world space as NumPy arrays (clay.Primitives).")
       .def_prop_ro("blendable",

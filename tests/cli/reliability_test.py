@@ -237,6 +237,29 @@ class Targets(Case):
         with open(victim) as f:
             self.assertEqual(f.read(), "victim")
 
+    def test_every_command_checks_its_output_location_before_the_work(self):
+        # `clay volume -o vol/volumes.csv` failed after minutes of work: a missing directory
+        # is made, one that cannot be is exit 3 before anything is computed.
+        self.ok("volume", TRIPOD, "--voxel", "0.5", "-o", self.path("vol/volumes.csv"), "-q")
+        self.assertTrue(os.path.isfile(self.path("vol/volumes.csv")))
+        blocker = self.write("file", "not a directory")
+        samba = os.path.join(EXAMPLES, "stickleg-samba.anim")
+        stickleg = os.path.join(EXAMPLES, "stickleg.model")
+        for args in (["volume", stickleg, "--anim", samba, "--voxel", "0.1"],
+                     ["bake", stickleg, "--anim", samba, "--voxel", "0.1"],
+                     ["mesh", stickleg, "--anim", samba, "--voxel", "0.1"],
+                     ["tet", TRIPOD, "--voxel", "0.5"],
+                     ["animate", stickleg, samba],
+                     ["render", TRIPOD, "--method", "exact"],
+                     ["slice", TRIPOD, "--axis", "z"]):
+            ext = {"bake": ".####.vdb", "mesh": ".####.ply", "tet": ".vtu",
+                   "animate": ".jsonl", "render": ".png", "slice": ".png"}.get(args[0], ".csv")
+            with self.subTest(command=args[0]):
+                r = self.fails(3, *args, "-o", os.path.join(blocker, "out" + ext), "-q",
+                               timeout=60)
+                self.assertIn("cannot make directory", r.stderr)
+                self.assertNotIn("frame 0", r.stderr)
+
     def test_a_fifo_at_a_frame_name_is_refused_not_waited_on(self):
         out = self.path("g")
         pattern = os.path.join(out, "d.####.vdb")

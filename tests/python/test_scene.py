@@ -32,7 +32,10 @@ def test_components_match_clay_info(dancer):
     assert scene.objects == [o["name"] for o in info["objects"]]
     for i, c in enumerate(scene.components):
         assert c.index == i and scene.component_index(c.name) == i
-    assert scene.component_index("Dancer/nope") == -1
+    with pytest.raises(KeyError, match="did you mean 'Dancer/head'"):
+        scene.component_index("Dancer/hed")
+    with pytest.raises(KeyError, match="no component 'Nobody/at_all'"):
+        scene.component_index("Nobody/at_all")
 
 
 def test_primitives_are_world_space_arrays_matching_clay_info(dancer):
@@ -65,3 +68,14 @@ def test_blendable_pairs_and_bounds(dancer):
     assert scene.bounds.tolist() == [info["bounds"]["min"], info["bounds"]["max"]]
     values = scene.field(np.array([info["bounds"]["min"], info["bounds"]["max"]]) * 1.01)[0]
     assert list(values) == [0.0, 0.0]
+
+
+def test_scenes_animations_and_caches_say_what_they_are():
+    scene = clay.load_model(example("dancer.model"))
+    assert repr(scene).startswith("<clay.Scene '")
+    jump = clay.Animation(scene, example("dancer-jump.anim"))
+    assert repr(jump) == f"<clay.Animation: frames 0-{jump.frames[-1]}, {jump.flesh_count} flesh primitives>"
+    cache = clay.MotionCache(example("dancer-sway.motion.jsonl"))
+    frames = cache.frames
+    assert repr(cache) == (f"<clay.MotionCache '{example('dancer-sway.motion.jsonl')}': "
+                           f"frames {frames[0]}-{frames[-1]}>")
