@@ -11,7 +11,6 @@ add_library(clay_frames STATIC
   frame_writer.cpp
   tree_check.cpp
   vdb_info.cpp
-  vocabulary.cpp
 )
 target_link_libraries(clay_frames
   PUBLIC clay_core clay_io OpenVDB::openvdb TBB::tbb

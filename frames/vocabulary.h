@@ -9,7 +9,6 @@
 #include <openvdb/openvdb.h>
 
 #include <array>
-#include <string_view>
 
 namespace clay::frames {
 
@@ -38,8 +37,6 @@ inline constexpr std::array<GridSpec, 6> kGrids = {{
 constexpr const GridSpec& gridSpec(GridKind kind) { return kGrids[static_cast<int>(kind)]; }
 /// The file name of `kind`'s grid.
 constexpr const char* gridName(GridKind kind) { return gridSpec(kind).name; }
-/// The spec of the grid named `name`, or null for a name that is not a frame grid's.
-const GridSpec* findGrid(std::string_view name);
 
 /// The isovalue of the fog `density`: its surface is where it crosses one half.
 inline constexpr double kFogIso = 0.5;

@@ -41,7 +41,8 @@ void bindVdb(nb::module_& m);
 /// (run_bindings.cpp).
 void bindRun(nb::module_& m);
 
-/// clay._core.file_number, EXIT_STATUS, FRAME_PROGRESS_PATTERN, GRIDS, METADATA_KEYS.
+/// clay._core.file_number, temporary_stem, EXIT_STATUS, FRAME_PROGRESS_PATTERN, GRIDS,
+/// METADATA_KEYS.
 void bindVocabulary(nb::module_& m);
 
 }  // namespace clay::python

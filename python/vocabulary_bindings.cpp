@@ -9,6 +9,7 @@
 
 #include "cli/exit_codes.h"
 #include "frames/vocabulary.h"
+#include "io/stale_temporaries.h"
 #include "pipeline/frame_numbering.h"
 #include "pipeline/progress_line.h"
 #include "python/bindings.h"
@@ -63,6 +64,16 @@ void bindVocabulary(nb::module_& m) {
         "The file number of an animation frame under a frame offset (animation_frame + "
         "frame_offset), as clay bake --frame-offset numbers files. Raises clay.UsageError "
         "when it does not fit a 32-bit int.");
+  m.def("temporary_stem",
+        [](nb::bytes name) {
+          const std::string stem = io::temporaryStem(std::string(name.c_str(), name.size()));
+          return nb::bytes(stem.data(), stem.size());
+        },
+        "name"_a,
+        "The part of the file name `name` (bytes) that its temporaries "
+        "`.NAME.clay-PID-XXXXXX` carry: the name, or its first bytes when the temporary's "
+        "name would pass 255 bytes (io::temporaryStem; clay farm finds lost workers' "
+        "temporaries by it).");
   m.attr("EXIT_STATUS") = exitStatuses();
   m.attr("FRAME_PROGRESS_PATTERN") = pipeline::kFrameLinePattern;
   m.attr("GRIDS") = grids();

@@ -14,9 +14,7 @@ TEST(Vocabulary, GridsAreIndexedByTheirKindInFileOrder) {
   for (std::size_t i = 0; i < kGrids.size(); ++i) {
     EXPECT_EQ(kGrids[i].kind, kinds[i]);
     EXPECT_EQ(&gridSpec(kinds[i]), &kGrids[i]);
-    EXPECT_EQ(findGrid(kGrids[i].name), &kGrids[i]);
   }
-  EXPECT_EQ(findGrid("velocity"), nullptr);
   EXPECT_STREQ(gridName(GridKind::Velocity), "vel");
   EXPECT_STREQ(gridName(GridKind::Colour), "Cd");
 }

@@ -15,7 +15,7 @@ import time
 import pytest
 
 from clay.farm.outputs import Outputs, temporary_stem
-from clay_support import CLAY, cli, example
+from clay_support import CLAY, cli, example, hold_lock
 
 MODEL, ANIM = example("dancer.model"), example("dancer-jump.anim")
 
@@ -123,17 +123,6 @@ def dead_pid():
     return p.pid
 
 
-def hold(path):
-    """A child process that creates `path` and holds flock(LOCK_EX) on it until killed (as
-    clay's writer holds its temporary)."""
-    code = ("import fcntl,os,sys,time\n"
-            "fd=os.open(sys.argv[1], os.O_CREAT|os.O_WRONLY, 0o600)\n"
-            "fcntl.flock(fd, fcntl.LOCK_EX); print('held', flush=True); time.sleep(300)\n")
-    holder = subprocess.Popen([sys.executable, "-c", code, str(path)], stdout=subprocess.PIPE,
-                              text=True)
-    assert holder.stdout.readline().strip() == "held"
-    return holder
-
 
 def test_only_unlocked_temporaries_of_dead_writers_are_removed(tmp_path):
     outputs = Outputs(str(tmp_path / "d.####.vdb"))
@@ -151,7 +140,7 @@ def test_only_unlocked_temporaries_of_dead_writers_are_removed(tmp_path):
     other.write_bytes(b"x")
     odd = tmp_path / ".d.0001.vdb.clay-lock"  # not a temporary's name
     odd.write_bytes(b"")
-    holder = hold(locked)
+    holder = hold_lock(locked)
     try:
         removed = outputs.remove_temporaries([1, 2, 3, 4])
     finally:
@@ -198,7 +187,7 @@ def test_a_farm_bake_leaves_a_temporary_a_live_process_holds(motion, tmp_path):
     out = tmp_path / "o"
     out.mkdir()
     held = out / f".d.0002.vdb.clay-{dead_pid()}-AbCdEf"
-    holder = hold(held)
+    holder = hold_lock(held)
     try:
         done = farm("bake", MODEL, "--motion", motion, "--frames", "0-3", "--voxel", "1",
                     "-o", out / "d.####.vdb", "--workers", "1", timeout=300)

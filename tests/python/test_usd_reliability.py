@@ -17,7 +17,7 @@ import pytest
 from pxr import Usd, UsdVol
 
 import clay
-from clay_support import CLAY, cli, example
+from clay_support import CLAY, cli, example, hold_lock
 from clay.stage._vdb_header import read_header
 
 MODEL = example("dancer.model")
@@ -191,17 +191,6 @@ def test_grids_whose_names_make_the_same_identifier_get_numbered_prims(tmp_path)
 
 
 # Item 11: the stage's lock.
-
-def hold_lock(path):
-    """A child process holding flock(LOCK_EX) on `path` (a file or directory) until killed."""
-    code = ("import fcntl,os,sys,time\n"
-            "fd=os.open(sys.argv[1], os.O_RDONLY|os.O_CREAT if not os.path.isdir(sys.argv[1]) "
-            "else os.O_RDONLY)\n"
-            "fcntl.flock(fd, fcntl.LOCK_EX); print('held', flush=True); time.sleep(300)\n")
-    holder = subprocess.Popen([sys.executable, "-c", code, str(path)], stdout=subprocess.PIPE,
-                              text=True)
-    assert holder.stdout.readline().strip() == "held"
-    return holder
 
 
 def test_a_lock_held_on_the_stages_directory_does_not_block(tmp_path, frame):

@@ -10,6 +10,7 @@ import os
 import signal
 import struct
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -36,6 +37,19 @@ def run(*command, check=False, cwd=None, env=None, timeout=TIMEOUT):
     if check and done.returncode != 0:
         raise AssertionError(f"{' '.join(words)} exited {done.returncode}:\n{done.stderr}")
     return done
+
+
+def hold_lock(path):
+    """A child process holding flock(LOCK_EX) on `path` (a directory, or a file it creates
+    0600 if missing, as clay's writer holds its temporary) until it is killed."""
+    code = ("import fcntl,os,sys,time\n"
+            "p=sys.argv[1]\n"
+            "fd=os.open(p, os.O_RDONLY if os.path.isdir(p) else os.O_RDONLY|os.O_CREAT, 0o600)\n"
+            "fcntl.flock(fd, fcntl.LOCK_EX); print('held', flush=True); time.sleep(300)\n")
+    holder = subprocess.Popen([sys.executable, "-c", code, str(path)], stdout=subprocess.PIPE,
+                              text=True)
+    assert holder.stdout.readline().strip() == "held"
+    return holder
 
 
 def clay(*args, check=False, cwd=None, env=None, timeout=TIMEOUT):

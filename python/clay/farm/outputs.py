@@ -69,19 +69,10 @@ class Outputs:
 
 #: What every clay temporary's name holds: `.NAME.clay-PID-XXXXXX`.
 MARKER = ".clay-"
-#: NAME_MAX, and what the temporary adds to a name: "." ".clay-" a PID of up to 7 digits,
-#: "-" and mkstemp's 6 characters (io/stale_temporaries.cpp: temporaryStem).
-NAME_MAX = 255
-EXTRA = 1 + 6 + 7 + 1 + 6
-
-
 def temporary_stem(name: str) -> str:
-    """The part of `name` its temporary carries (a name too long for NAME_MAX with the
-    temporary's extra characters is shortened, in bytes, as clay shortens it)."""
-    raw = os.fsencode(name)
-    if len(raw) + EXTRA <= NAME_MAX:
-        return name
-    return os.fsdecode(raw[:NAME_MAX - EXTRA])
+    """The part of `name` its temporary carries: the name, or its first bytes when the
+    temporary's name would be too long, as clay's writer shortens it (clay._core)."""
+    return os.fsdecode(_core.temporary_stem(os.fsencode(name)))
 
 
 def temporary_of(name: str) -> re.Pattern[str]:
