@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: Apache-2.0
 # Sets Clay up on this machine and builds it: installs the Debian packages it needs (only
 # those missing) and the Python environment .venv (scripts/setup-python.sh), configures with
-# CMake + Ninja (Release), builds the clay command and the Python module into build/ in one
-# build, and installs the module into .venv (scripts/install-python-module.sh).
+# CMake + Ninja (Release), builds into build/ and installs the Python module into .venv
+# (scripts/install-python-module.sh, which builds the module's own targets).
+# Arguments: the CMake targets to build (default: all of them, the tests, benchmarks and fuzz
+# replays included; scripts/demo.sh builds only `clay`, what it runs).
 # Environment: CLAY_BUILD_DIR (default build), CLAY_BUILD_TYPE (default Release), CLAY_VENV.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,6 +28,8 @@ if [ ! -f "$build/build.ninja" ] ||
     -DCMAKE_BUILD_TYPE="${CLAY_BUILD_TYPE:-Release}" -DCLAY_WERROR=ON \
     -DCLAY_BUILD_PYTHON=ON -DPython_EXECUTABLE:FILEPATH="$python" >&2
 fi
-cmake --build "$build" --parallel "$(nproc)" >&2
+targets=()
+for target in "$@"; do targets+=(--target "$target"); done
+cmake --build "$build" --parallel "$(nproc)" "${targets[@]}" >&2
 echo "clay: built $build/cli/clay" >&2
 CLAY_BUILD_DIR="$build" "$root/scripts/install-python-module.sh"

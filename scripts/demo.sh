@@ -10,7 +10,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
 out="${CLAY_DEMO_OUT:-$root/out/dancer-jump}"
 
-"$root/scripts/build.sh"
+# Only what the demo runs: the clay command (and its image plugin); the module comes with
+# the install step. scripts/test.sh builds the rest.
+"$root/scripts/build.sh" clay
 clay="$build/cli/clay"
 mkdir -p "$out"
 # sed reads the whole listing (head would leave clay a SIGPIPE, fatal under pipefail).
