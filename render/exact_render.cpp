@@ -3,6 +3,7 @@
 #include "render/pixel_loop.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -20,8 +21,9 @@ namespace {
 
 class Shader {
  public:
-  Shader(const ExactSurface& surface, const RenderOptions& options)
-      : surface_(surface), options_(options) {
+  Shader(const ExactSurface& surface, const RenderOptions& options,
+         tbb::enumerable_thread_specific<ExactWork>& work)
+      : surface_(surface), options_(options), work_(work) {
     lightDirs_ = lightDirections(options);
     // Hits are exact to double rounding, so shadow rays may start much closer to the
     // surface than the mesh renderer's 1e-4 (float hits), which darkens less at grazing
@@ -39,7 +41,7 @@ class Shader {
       shadow.origin = hit.point + shadowOffset_ * n;
       shadow.direction = l;
       ++shadowRays;
-      return surface_.occluded(shadow, std::numeric_limits<double>::infinity());
+      return surface_.occluded(shadow, std::numeric_limits<double>::infinity(), &work_.local());
     });
     return {colour, n, hit.component};
   }
@@ -50,6 +52,7 @@ class Shader {
  private:
   const ExactSurface& surface_;
   const RenderOptions& options_;
+  tbb::enumerable_thread_specific<ExactWork>& work_;
   std::vector<Vec3> lightDirs_;
   double shadowOffset_ = 0;
 };
@@ -74,13 +77,16 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
                           RenderStats* stats) {
   validateRenderOptions(options);
   const auto start = std::chrono::steady_clock::now();
-  const Shader shader(surface, options);
-  return renderPixels(
+  tbb::enumerable_thread_specific<ExactWork> work;
+  const Shader shader(surface, options, work);
+  RenderedImage image = renderPixels(
       options,
       [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
-        const SurfaceHit hit = surface.intersect(ray);
+        ExactWork& counts = work.local();
+        const SurfaceHit hit = surface.intersect(ray, std::numeric_limits<double>::infinity(),
+                                                 &counts);
         auto occluded = [&](const Ray& r) {
-          return surface.occluded(r, std::numeric_limits<double>::infinity());
+          return surface.occluded(r, std::numeric_limits<double>::infinity(), &counts);
         };
         if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t,
                                      shader.shadowOffset(), occluded, shadowRays)) {
@@ -91,6 +97,11 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
         return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
       },
       stats, start);
+  if (stats) {
+    stats->exact = {};
+    for (const ExactWork& w : work) stats->exact += w;
+  }
+  return image;
 }
 
 }  // namespace clay::render

@@ -108,10 +108,10 @@ struct ExactSurface::Impl {
     if (device) rtcReleaseDevice(device);
   }
 
-  double crossing(const Ray& ray, double tMax) const;
+  double crossing(const Ray& ray, double tMax, ExactWork& work) const;
   double polynomialPiece(const Ray& ray, Scratch& scratch, double ta, double tb, bool inside) const;
   double sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active, double ta, double tb,
-                      bool inside) const;
+                      bool inside, ExactWork& work) const;
   /// Whether two of the open influences' components are unblendable.
   bool unblendablePair(const std::vector<std::uint32_t>& open,
                        const std::vector<RayInfluence>& influences) const {
@@ -129,7 +129,8 @@ struct ExactSurface::Impl {
   }
 };
 
-double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
+double ExactSurface::Impl::crossing(const Ray& ray, double tMax, ExactWork& work) const {
+  ++work.rays;
   if (prims.empty() || !(tMax > ray.tMin)) return kInf;
   Scratch& scratch = threadScratch();
   std::vector<std::uint32_t>& ids = scratch.ids;
@@ -183,13 +184,16 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
     }
   }
   if (influences.empty()) return kInf;
+  work.influences += influences.size();
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
 
   // Outside every influence the field is 0, below a positive iso: a ray starting there (as
   // primary rays do) needs no evaluation to know it starts outside.
   const bool outsideAll = cuts.front() > ray.tMin;
-  bool inside = outsideAll && field.iso() > 0 ? false : insideAt(ray, ray.tMin);
+  const bool evaluateStart = !(outsideAll && field.iso() > 0);
+  work.fieldEvaluations += evaluateStart;
+  bool inside = evaluateStart && insideAt(ray, ray.tMin);
   if (inside && outsideAll) return ray.tMin;
   // Sweep the pieces with the open influences (entered, not yet left) in primitive order,
   // which is component order.
@@ -202,6 +206,7 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
   size_t next = 0;
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const double ta = cuts[k], tb = cuts[k + 1], tm = 0.5 * (ta + tb);
+    ++work.pieces;
     for (; next < influences.size() && influences[next].t0 < tm; ++next) {
       const auto at = std::upper_bound(
           open.begin(), open.end(), influences[next].prim,
@@ -231,8 +236,9 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax) const {
       active.push_back(influences[i]);
       polynomial = polynomial && prims[influences[i].prim].polynomial;
     }
+    ++work.solvedPieces;
     const double t = polynomial ? polynomialPiece(ray, scratch, ta, tb, inside)
-                                : sampledPiece(ray, active, ta, tb, inside);
+                                : sampledPiece(ray, active, ta, tb, inside, work);
     if (t < kInf) return t;
   }
   return inside && cuts.back() < tMax ? cuts.back() : kInf;
@@ -332,7 +338,7 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, dou
 }
 
 double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active,
-                                        double ta, double tb, bool inside) const {
+                                        double ta, double tb, bool inside, ExactWork& work) const {
   double rMin = kInf;
   for (const RayInfluence& in : active) rMin = std::min(rMin, prims[in.prim].potential.radius());
   const double step = rMin / kSamplesPerRadius / ray.direction.norm();
@@ -340,6 +346,7 @@ double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<RayInf
   double lo = ta;
   for (long i = 1; i <= n; ++i) {
     double hi = i == n ? tb : ta + (tb - ta) * double(i) / double(n);
+    ++work.fieldEvaluations;
     if (insideAt(ray, hi) == inside) {
       lo = hi;
       continue;
@@ -347,6 +354,7 @@ double ExactSurface::Impl::sampledPiece(const Ray& ray, const std::vector<RayInf
     for (;;) {
       const double mid = lo + 0.5 * (hi - lo);
       if (!(mid > lo && mid < hi)) return hi;
+      ++work.fieldEvaluations;
       (insideAt(ray, mid) == inside ? lo : hi) = mid;
     }
   }
@@ -399,17 +407,24 @@ const Aabb& ExactSurface::bounds() const {
   return impl_->box;
 }
 
-double ExactSurface::firstCrossing(const Ray& ray, double tMax) const {
-  return impl_->crossing(ray, tMax);
+double ExactSurface::firstCrossing(const Ray& ray, double tMax, ExactWork* work) const {
+  ExactWork local;
+  const double t = impl_->crossing(ray, tMax, local);
+  if (work) *work += local;
+  return t;
 }
 
-bool ExactSurface::occluded(const Ray& ray, double tMax) const {
-  return impl_->crossing(ray, tMax) < kInf;
+bool ExactSurface::occluded(const Ray& ray, double tMax, ExactWork* work) const {
+  return firstCrossing(ray, tMax, work) < kInf;
 }
 
-SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax) const {
+SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax, ExactWork* work) const {
   SurfaceHit hit;
-  const double t = impl_->crossing(ray, tMax);
+  ExactWork local;
+  const double t = impl_->crossing(ray, tMax, local);
+  // Shading's: the sample (normal, component) and the winner's group (colour).
+  if (t < kInf) local.fieldEvaluations += 2;
+  if (work) *work += local;
   if (!(t < kInf)) return hit;
   hit.hit = true;
   hit.t = t;

@@ -34,6 +34,7 @@
 #include "core/math.h"
 #include "core/scene.h"
 #include "render/camera.h"
+#include "render/exact_work.h"
 
 namespace clay::render {
 
@@ -66,12 +67,15 @@ class ExactSurface {
 
   /// The first crossing of the isosurface with t in (ray.tMin, tMax] (world units along the
   /// direction, which must be non-zero and need not be unit length), with its point,
-  /// normal, colour and component. Thread-safe.
-  SurfaceHit intersect(const Ray& ray, double tMax = std::numeric_limits<double>::infinity()) const;
+  /// normal, colour and component. Thread-safe. Each call adds its work to `work` when
+  /// given (one per thread: it is not synchronised).
+  SurfaceHit intersect(const Ray& ray, double tMax = std::numeric_limits<double>::infinity(),
+                       ExactWork* work = nullptr) const;
   /// Only the t of that crossing (+inf for none): cheaper than intersect. Thread-safe.
-  double firstCrossing(const Ray& ray, double tMax = std::numeric_limits<double>::infinity()) const;
+  double firstCrossing(const Ray& ray, double tMax = std::numeric_limits<double>::infinity(),
+                       ExactWork* work = nullptr) const;
   /// True if the ray crosses the isosurface with t in (ray.tMin, tMax]. Thread-safe.
-  bool occluded(const Ray& ray, double tMax) const;
+  bool occluded(const Ray& ray, double tMax, ExactWork* work = nullptr) const;
 
   const SceneField& field() const;
   /// Box around every area of influence (world): the field is 0 outside it.

@@ -13,6 +13,7 @@
 #include "core/math.h"
 #include "core/triangle_mesh.h"
 #include "render/camera.h"
+#include "render/exact_work.h"
 
 namespace clay::render {
 
@@ -69,6 +70,7 @@ struct RenderStats {
   std::uint64_t shadowRays = 0;
   double buildSeconds = 0;  ///< Building the Embree scene (0 for a prebuilt one).
   double traceSeconds = 0;  ///< Tracing and shading.
+  ExactWork exact;          ///< The exact method's work (renderExact; zero for meshes).
 
   std::uint64_t rays() const { return primaryRays + shadowRays; }
   double raysPerSecond() const { return traceSeconds > 0 ? double(rays()) / traceSeconds : 0; }

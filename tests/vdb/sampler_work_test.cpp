@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// The grid sampler's work on fixed scenes, bounded from above (counts, never times): primitive
+// contributions evaluated and voxels combined by a full sample and by an update. A change
+// that makes a frame dearer fails here. The bounds are the counts measured when they were set
+// plus about 10%; a change that lowers the counts should lower them too (the failure message
+// prints the new counts).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/core/test_support.h"
+#include "vdb/frame_sampler.h"
+
+namespace clay::vdb {
+namespace {
+
+std::string describe(const SampleStats& s) {
+  return "evaluations " + std::to_string(s.evaluations) + ", combined voxels " +
+         std::to_string(s.combinedVoxels) + ", active voxels " + std::to_string(s.activeVoxels);
+}
+
+TEST(SamplerWork, DancerFullSample) {
+  FrameSampler sampler(SamplerOptions(0.2));
+  const SampleStats s = sampler.sampleFull(test::loadExample("dancer.model"));
+  // Measured 2026-12-23: 1,428,924 evaluations, 622,662 voxels combined.
+  EXPECT_LE(s.evaluations, 1572000u) << describe(s);
+  EXPECT_LE(s.combinedVoxels, 685000u) << describe(s);
+}
+
+// One primitive of a blob moves: the update evaluates its old and new influence only.
+TEST(SamplerWork, UpdateOfOneMovedPrimitive) {
+  std::string text = "iso 0.5\nobject Blob\n  component blob\n";
+  for (int i = 0; i < 8; ++i) {
+    text += "    point (" + std::to_string(1.5 * i) + ",0,0) POV 2 1\n";
+  }
+  text += "end\n";
+  const Scene before = test::sceneFromText(text);
+  Scene after = before;
+  const Vec3 d(0.3, 0.2, 0.0);
+  after.primitives[3].center += d;
+  after.primitives[3].end += d;
+  FrameSampler sampler(SamplerOptions(0.1));
+  const SampleStats full = sampler.update(before);
+  const SampleStats step = sampler.update(after);
+  EXPECT_FALSE(step.full);
+  // Measured: 267,008 evaluations in full; the update 66,751, and 39,286 voxels combined.
+  EXPECT_LE(full.evaluations, 294000u) << describe(full);
+  EXPECT_LE(step.evaluations, 73500u) << describe(step);
+  EXPECT_LE(step.combinedVoxels, 43300u) << describe(step);
+}
+
+}  // namespace
+}  // namespace clay::vdb
