@@ -31,4 +31,4 @@ add_executable(clay main.cpp)
 # Only the libraries clay really calls are loaded at start-up (hundreds otherwise).
 target_link_options(clay PRIVATE -Wl,--as-needed)
 target_link_libraries(clay PRIVATE clay_cli clay_warnings)
-add_dependencies(clay clay_image)
+add_dependencies(clay clay_image clay_viewer_plugin)

@@ -18,7 +18,7 @@
 #include "core/plane_section.h"
 #include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
-#include "viewer/slice_view.h"
+#include "viewer/viewer_api.h"
 
 namespace clay::cli {
 namespace {
@@ -117,7 +117,7 @@ int slice(const SliceCommandOptions& opt) {
   const io::FramePattern pattern = asUsage([&] {
     return io::FramePattern(opt.output, range.count() == 1, {".png", ".jpg", ".jpeg", ".exr"});
   });
-  viewer::requireDisplay("slice");
+  viewer::viewerApi().requireDisplay("slice");
   FieldOptions fieldOptions;
   fieldOptions.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
   io::prepareOutput(pattern.path(inputs.fileNumberOf(range.first)));  // before any work
@@ -125,7 +125,7 @@ int slice(const SliceCommandOptions& opt) {
   for (const std::string& w : inputs.warnings()) progress.message("clay slice: warning: " + w);
   installInterruptHandlers();
   std::optional<vdb::SliceWindow> window;  // one over a sequence (sliceWindow)
-  const auto plot = viewer::plotSize(style);
+  const auto plot = viewer::viewerApi().plotSize(style);
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const pipeline::InputFrame frame = inputs.frame(f);
@@ -143,7 +143,7 @@ int slice(const SliceCommandOptions& opt) {
     if (range.count() > 1 || !inputs.fromModel()) {
       style.title += fmt::format("   frame {}", frame.fileNumber);
     }
-    const render::RenderedImage image = viewer::renderSlice(raster, style);
+    const render::RenderedImage image = viewer::viewerApi().renderSlice(raster, style);
     const std::string path = pattern.path(frame.fileNumber);
     createParentDirectories(path);
     render::ImageWriteOptions wo;
@@ -151,7 +151,7 @@ int slice(const SliceCommandOptions& opt) {
     render::writeImage(path, image, wo);
     std::size_t contacts = 0;
     for (std::size_t q = 0; q < raster.contactPairs.size(); ++q) {
-      contacts += viewer::contactSegments(raster, q).empty() ? 0 : 1;
+      contacts += viewer::viewerApi().contactSegments(raster, q).empty() ? 0 : 1;
     }
     progress.step(
         f - range.first + 1,

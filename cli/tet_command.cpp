@@ -18,7 +18,7 @@
 #include "core/field.h"
 #include "tet/object_volumes.h"
 #include "tet/tet_mesh.h"
-#include "viewer/vtu_writer.h"
+#include "viewer/viewer_api.h"
 
 namespace clay::cli {
 namespace {
@@ -97,7 +97,7 @@ int tet(const TetCommandOptions& opt) {
     const tet::TetStats s = tet::tetStats(tets);
     const std::string path = pattern.path(number);
     createParentDirectories(path);
-    viewer::writeVtu(path, tets, frame ? componentArrays(tets, *frame) : viewer::TetCellData{});
+    viewer::viewerApi().writeVtu(path, tets, frame ? componentArrays(tets, *frame) : viewer::TetCellData{});
     if (opt.tetgenFiles) tet::writeTetGenFiles(path.substr(0, path.size() - 4), tets);
     const vdb::MeshStats ms = vdb::meshStats(surface);
     progress.step(

@@ -14,7 +14,8 @@
 #include "cli/progress.h"
 #include "core/scene_builder.h"
 #include "io/frame_pattern.h"
-#include "viewer/interactive_view.h"
+#include "viewer/view_keys.h"
+#include "viewer/viewer_api.h"
 
 namespace clay::cli {
 namespace {
@@ -56,7 +57,7 @@ int view(const ViewCommandOptions& opt) {
   vo.exitAfterKeys = opt.exitAfterKeys;
   vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
   vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
-  viewer::runView(
+  viewer::viewerApi().runView(
       [&](int f) {
         const pipeline::InputFrame frame = inputs.frame(f);
         viewer::ViewFrame out;

@@ -6,6 +6,7 @@ add_library(clay_io STATIC
   frame_pattern.cpp
   mesh_io.cpp
   parent_directories.cpp
+  plugin_library.cpp
   stale_temporaries.cpp
 )
-target_link_libraries(clay_io PUBLIC clay_core PRIVATE clay_warnings)
+target_link_libraries(clay_io PUBLIC clay_core PRIVATE ${CMAKE_DL_LIBS} clay_warnings)

@@ -50,9 +50,10 @@ add_custom_command(
   COMMENT "Generating commands.pyi from the clay command line's options")
 add_custom_target(clay_python_command_stub ALL DEPENDS ${clay_stub_dir}/commands.pyi)
 
-# The wheel: the module, its stubs and the image plugin (clay render and slice load it from
-# the package; clay/__init__.py points CLAY_IMAGE_PLUGIN_DIR there).
+# The wheel: the module, its stubs and the plugins (clay render and slice load the image
+# plugin, view, slice and tet the viewer's from the package; clay/__init__.py points
+# CLAY_PLUGIN_DIR there).
 install(TARGETS clay_python LIBRARY DESTINATION clay COMPONENT python)
-install(TARGETS clay_image LIBRARY DESTINATION clay COMPONENT python)
+install(TARGETS clay_image clay_viewer_plugin LIBRARY DESTINATION clay COMPONENT python)
 install(FILES ${clay_stub_dir}/_core.pyi ${clay_stub_dir}/py.typed ${clay_stub_dir}/commands.pyi
         DESTINATION clay COMPONENT python)

@@ -80,9 +80,8 @@ inline ClayImageView imageView(const RenderedImage& image, const ImageWriteOptio
 
 /// Writes `image` to `path`, encoded by libclay_image.so (PNG and JPEG as 8-bit sRGB, EXR
 /// with the AOVs; see render/image_output.h) and written whole or not at all
-/// (io/atomic_file.h). The plugin is searched next to the running executable, then in
-/// $CLAY_IMAGE_PLUGIN_DIR, then by name through the dynamic loader's path; a successfully
-/// loaded plugin is kept for the process. Throws IoError when the plugin cannot be loaded
+/// (io/atomic_file.h). The plugin is searched as io::pluginSymbol says (beside the running
+/// executable, $CLAY_PLUGIN_DIR, $CLAY_IMAGE_PLUGIN_DIR, the loader's path) and kept. Throws IoError when the plugin cannot be loaded
 /// (naming every place tried) or the file cannot be written. Thread-safe.
 void writeImage(const std::string& path, const RenderedImage& image,
                 const ImageWriteOptions& options = {});

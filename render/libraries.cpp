@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "render/libraries.h"
 
-#include <embree3/rtcore.h>
-#include <fmt/format.h>
+// The version macro only: asking Embree at run time needs a device, whose worker threads
+// cost `clay --version` more than the rest of its start (issue 23).
+#include <embree3/rtcore_config.h>
 
 namespace clay::render {
 
 std::vector<std::pair<std::string, std::string>> libraryVersions() {
-  RTCDevice device = rtcNewDevice(nullptr);
-  if (!device) return {{"Embree", "unavailable (rtcNewDevice failed)"}};
-  const auto v = rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_VERSION);
-  rtcReleaseDevice(device);
-  return {{"Embree", fmt::format("{}.{}.{}", v / 10000, (v / 100) % 100, v % 100)}};
+  return {{"Embree", RTC_VERSION_STRING}};
 }
 
 }  // namespace clay::render

@@ -441,13 +441,6 @@ void View::run() {
 
 }  // namespace
 
-std::string viewKeyHelp() {
-  return "Right/n, Left/b, Home, End: frames   p: primitives   f: flesh   k: slice plane   "
-         "x/y/z: slice normal   c: cutaway\ni: screenshot   mouse: rotate (left), pan (middle), "
-         "zoom "
-         "(right, wheel); drag the plane's arrow or outline to move the slice   q: quit";
-}
-
 void runView(const std::function<ViewFrame(int)>& frameAt, const ViewOptions& options) {
   requireDisplay("view");
   View view(frameAt, options);

@@ -18,6 +18,7 @@
 #include "core/scene.h"
 #include "core/triangle_mesh.h"
 #include "frames/frame.h"
+#include "viewer/view_keys.h"
 
 namespace clay::viewer {
 
@@ -41,9 +42,6 @@ struct ViewOptions {
   /// Status lines (frame loaded, screenshot written) for the caller to print.
   std::function<void(const std::string&)> message;
 };
-
-/// The keys the view understands, one per line, for --help and the window's help line.
-std::string viewKeyHelp();
 
 /// Opens the window on frame options.firstFrame and runs until it is closed (q, e or the
 /// window manager) or, with exitAfterKeys, until the scripted keys are done. frameAt(f)

@@ -18,8 +18,9 @@ See docs/python.md.
 
 import os as _os
 
-# clay render and clay slice load the OpenImageIO plugin installed beside this package.
-_os.environ.setdefault("CLAY_IMAGE_PLUGIN_DIR", _os.path.dirname(__file__))
+# Commands load their plugins (OpenImageIO's for images, VTK's for view, slice and tet)
+# from beside this package (io/plugin_library.h).
+_os.environ.setdefault("CLAY_PLUGIN_DIR", _os.path.dirname(__file__))
 
 from . import _core  # noqa: E402
 from .errors import (  # noqa: E402

@@ -72,7 +72,7 @@ def test_mesh_and_render_from_python(tmp_path):
     with open(tmp_path / "d.ply", "rb") as f:
         header = f.read(400).decode("latin-1")
     assert "element vertex" in header and "element face" in header
-    # The image plugin is found beside the package (CLAY_IMAGE_PLUGIN_DIR).
+    # The image plugin is found beside the package (CLAY_PLUGIN_DIR).
     clay.render(MODEL, voxel=0.5, output=tmp_path / "d.png", width=64, height=48)
     with open(tmp_path / "d.png", "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"

@@ -208,7 +208,7 @@ TEST_F(ImageOutputTest, PluginMissingIsAnIoError) {
     const std::string what = e.what();
     EXPECT_NE(what.find("cannot load libclay_image.so"), std::string::npos) << what;
     EXPECT_NE(what.find(dir_.string()), std::string::npos) << what;
-    EXPECT_NE(what.find("set CLAY_IMAGE_PLUGIN_DIR"), std::string::npos) << what;
+    EXPECT_NE(what.find("set CLAY_PLUGIN_DIR"), std::string::npos) << what;
   }
   EXPECT_TRUE(entries().empty());
   ::unsetenv("CLAY_IMAGE_PLUGIN_DIR");
