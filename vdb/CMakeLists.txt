@@ -2,7 +2,10 @@
 # vdb/: the ABC field in sparse OpenVDB grids: per-component sums and the incremental
 # sampler, the level set, the voxel budget, meshing from grids, slices of grids.
 add_library(clay_vdb STATIC
-  component_sums.cpp
+  leaf_sums.cpp
+  leaf_bounds.cpp
+  leaf_influence.cpp
+  leaf_pass.cpp
   frame_sampler.cpp
   libraries.cpp
   mesh.cpp

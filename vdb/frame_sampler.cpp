@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "vdb/frame_sampler.h"
 
-#include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/Prune.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 
 #include "core/check.h"
+#include "vdb/leaf_bounds.h"
+#include "vdb/leaf_influence.h"
+#include "vdb/leaf_pass.h"
 #include "vdb/union_band.h"
 #include "vdb/voxel_combine.h"
 
@@ -45,11 +48,11 @@ std::vector<double> strengthSums(const Scene& scene) {
   return sums;
 }
 
-// The fixed-point scale of a scene's component sums (see ComponentSums::fractionBitsFor).
+// The fixed-point scale of a scene's component sums (see FixedPoint::fractionBitsFor).
 int fractionBitsOf(const Scene& scene) {
   std::vector<std::uint32_t> counts;
   for (const auto& comp : scene.components) counts.push_back(comp.primitiveCount);
-  return ComponentSums::fractionBitsFor(strengthSums(scene), counts);
+  return FixedPoint::fractionBitsFor(strengthSums(scene), counts);
 }
 
 // Voxels of a primitive's area of influence, estimated from its box: the work of one full
@@ -59,24 +62,6 @@ std::uint64_t estimatedVoxels(const Primitive& p, double h) {
   const Vec3 e = (b.max - b.min) / h;
   // A ball fills pi/6 of its box; a capsule more.
   return static_cast<std::uint64_t>(0.6 * (e.x() + 1) * (e.y() + 1) * (e.z() + 1));
-}
-
-// The voxels to recompute: those whose sums may have changed, dilated by one voxel (stage 3
-// reads the six neighbours), by leaf.
-std::vector<DirtyLeaf> dilated(const std::vector<DirtyLeaf>& dirty) {
-  openvdb::MaskTree mask(false);
-  for (const DirtyLeaf& d : dirty) {
-    auto* leaf = mask.touchLeaf(d.origin);
-    auto voxels = leaf->getValueMask();
-    voxels |= d.voxels;
-    leaf->setValueMask(voxels);
-  }
-  openvdb::tools::dilateActiveValues(mask, 1, openvdb::tools::NN_FACE,
-                                     openvdb::tools::IGNORE_TILES);
-  std::vector<DirtyLeaf> out;
-  out.reserve(mask.leafCount());
-  for (auto it = mask.cbeginLeaf(); it; ++it) out.push_back({it->origin(), it->getValueMask()});
-  return out;
 }
 
 }  // namespace
@@ -89,11 +74,12 @@ struct FrameSampler::Previous {
   std::unique_ptr<SceneField> gradients;  // under `contact ... smooth R` only
   std::vector<std::string> names;
   std::vector<openvdb::Vec3s> colours;
-  std::vector<Vec3> colourValues;                   // colours in double, for blendColours
-  std::vector<std::vector<Primitive>> primitives;   // per component, in rank order
-  std::vector<std::vector<Vec3>> motions;           // their velocity offsets
+  std::vector<Vec3> colourValues;                  // colours in double, for blendColours
+  std::vector<std::vector<Primitive>> primitives;  // per component, in rank order
+  std::vector<std::vector<Vec3>> motions;          // their velocity offsets
   SceneMotion motion;
-  UniformGrid componentIndex;                       // components' influence boxes
+  int fractionBits = 0;
+  std::vector<int> componentOf;  // per primitive of the scene
 };
 
 FrameSampler::FrameSampler(SamplerOptions options) : options_(options) {
@@ -125,7 +111,7 @@ std::optional<std::string> FrameSampler::structuralChange(const Scene& scene) co
   }
   if (!(scene.blending == p->blending)) return "the blending graph changed";
   if (scene.contact != p->contact) return "the contact rule changed";
-  if (fractionBitsOf(scene) != sums_->fractionBits()) {
+  if (fractionBitsOf(scene) != p->fractionBits) {
     return "strengths changed the fixed-point scale";
   }
   return std::nullopt;
@@ -143,7 +129,8 @@ void FrameSampler::remember(const Scene& scene, const SceneMotion& motion) {
   p->primitives.assign(scene.components.size(), {});
   p->motions.assign(scene.components.size(), {});
   p->motion = motion;
-  std::vector<Aabb> boxes(scene.components.size());
+  p->fractionBits = fractionBitsOf(scene);
+  p->componentOf.resize(scene.primitives.size());
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
     p->colours.emplace_back(float(comp.colour.r), float(comp.colour.g), float(comp.colour.b));
@@ -152,10 +139,9 @@ void FrameSampler::remember(const Scene& scene, const SceneMotion& motion) {
       const Primitive& prim = scene.primitives[comp.firstPrimitive + k];
       p->primitives[c].push_back(prim);
       p->motions[c].push_back(motion.offset[comp.firstPrimitive + k]);
-      boxes[c].extend(prim.bounds());
+      p->componentOf[comp.firstPrimitive + k] = static_cast<int>(c);
     }
   }
-  p->componentIndex.build(boxes);
   previous_ = std::move(p);
   frame_.meta = frames::sceneMetadata(scene);
 }
@@ -167,7 +153,7 @@ void FrameSampler::resetGrids() {
   };
   const GridSet& g = options_.grids;
   const float w = static_cast<float>(options_.halfWidth * options_.voxelSize);
-  frame_.field = make(openvdb::FloatGrid::create(0.0f));
+  frame_.field = g.field ? make(openvdb::FloatGrid::create(0.0f)) : nullptr;
   union_ = g.band() ? make(openvdb::FloatGrid::create(0.0f)) : nullptr;
   frame_.component = g.component ? make(openvdb::Int32Grid::create(-1)) : nullptr;
   frame_.colour = g.colour ? make(openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f))) : nullptr;
@@ -183,34 +169,23 @@ SampleStats FrameSampler::resample(const Scene& scene, const SceneMotion& motion
                                    std::string reason) {
   CLAY_CHECK(motion.offset.size() == scene.primitives.size() &&
              motion.linear.size() == scene.components.size());
-  const auto t0 = Clock::now();
-  std::vector<PrimitiveChange> changes;
-  changes.reserve(scene.primitives.size());
   SampleStats stats;
-  for (size_t c = 0; c < scene.components.size(); ++c) {
-    const auto& comp = scene.components[c];
-    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
-      const Primitive& p = scene.primitives[comp.firstPrimitive + k];
-      const Vec3 w = options_.grids.velocity ? motion.offset[comp.firstPrimitive + k] : Vec3::Zero();
-      changes.push_back({static_cast<int>(c), nullptr, &p, Vec3::Zero(), w});
-      stats.fullEstimate += estimatedVoxels(p, options_.voxelSize);
-    }
+  std::vector<Coord> dirty;
+  for (const Primitive& p : scene.primitives) {
+    stats.fullEstimate += estimatedVoxels(p, options_.voxelSize);
+    appendLeafOrigins(p, options_.voxelSize, dirty);
   }
-  sums_ = std::make_unique<ComponentSums>(options_.voxelSize, fractionBitsOf(scene),
-                                          scene.components.size());
-  const auto dirty = sums_->apply(changes);
   resetGrids();
   remember(scene, motion);
   stats.full = true;
   stats.fullReason = std::move(reason);
-  stats.changedPrimitives = changes.size();
-  stats.evaluations = sums_->lastEvaluations();
-  stats.sumsSeconds = secondsSince(t0);
-  refresh(dirty, stats);
+  stats.changedPrimitives = scene.primitives.size();
+  evaluate(scene, motion, std::move(dirty), stats);
   return stats;
 }
 
-std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene, const SceneMotion& motion,
+std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene,
+                                                       const SceneMotion& motion,
                                                        SampleStats& stats) const {
   const Previous& prev = *previous_;
   const bool velocity = options_.grids.velocity;
@@ -228,8 +203,7 @@ std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene, const
       const Primitive* after =
           k < comp.primitiveCount ? &scene.primitives[comp.firstPrimitive + k] : nullptr;
       const Vec3 wBefore = before && velocity ? prev.motions[c][k] : Vec3::Zero();
-      const Vec3 wAfter =
-          after && velocity ? motion.offset[comp.firstPrimitive + k] : Vec3::Zero();
+      const Vec3 wAfter = after && velocity ? motion.offset[comp.firstPrimitive + k] : Vec3::Zero();
       if (before && after && !turned && wBefore == wAfter && samePrimitive(*before, *after)) {
         continue;
       }
@@ -238,8 +212,8 @@ std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene, const
       if (after) stats.updateEstimate += estimatedVoxels(*after, options_.voxelSize);
     }
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
-      stats.fullEstimate += estimatedVoxels(scene.primitives[comp.firstPrimitive + k],
-                                            options_.voxelSize);
+      stats.fullEstimate +=
+          estimatedVoxels(scene.primitives[comp.firstPrimitive + k], options_.voxelSize);
     }
   }
   return changes;
@@ -253,19 +227,18 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
   }
   if (auto reason = structuralChange(scene)) return resample(scene, motion, *reason);
 
-  // Why this is exact: every value of a voxel is a function of the component sums at that
-  // voxel and at its six neighbours (and of the blending graph, isovalue, colours and the
-  // components' rigid motions, which are compared above or in changesFrom). A component's
-  // sums at a voxel add the contributions of the primitives whose area of influence holds
-  // the voxel centre. A primitive that did not change contributes the same everywhere, and a
-  // changed one contributes only inside its old and new areas of influence. So outside the
-  // union of those areas, dilated by one voxel, nothing changes; inside it the integer sums
-  // are updated exactly (component_sums.h) and every value is recomputed.
+  // Why this is exact: a leaf's bounds and stage-1 and -2 values are a function of the
+  // primitives whose boxes reach it (and of the blending graph, isovalue, colours and the
+  // components' rigid motions, which are compared above or in changesFrom); its stage-3
+  // values also of its neighbours' union field next to it. A primitive that did not change
+  // reaches the same leaves with the same contributions, and a changed one reaches only the
+  // leaves of its old and new boxes. So outside those leaves and the faces next to them
+  // nothing changes; there every value is recomputed as a full resample computes it.
   SampleStats stats;
   const auto changes = changesFrom(scene, motion, stats);
   stats.changedPrimitives = changes.size();
   if (changes.empty()) {
-    stats.activeVoxels = frame_.field->activeVoxelCount();
+    stats.activeVoxels = activeVoxels();
     return stats;
   }
   if (options_.policy == UpdatePolicy::Auto && stats.updateEstimate >= stats.fullEstimate) {
@@ -273,68 +246,82 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
     full.updateEstimate = stats.updateEstimate;
     return full;
   }
-  const auto t0 = Clock::now();
-  const auto dirty = sums_->apply(changes);  // reads the old primitives: before remember
+  std::vector<Coord> dirty;  // reads the old primitives: before remember
+  for (const PrimitiveChange& ch : changes) {
+    if (ch.before) appendLeafOrigins(*ch.before, options_.voxelSize, dirty);
+    if (ch.after) appendLeafOrigins(*ch.after, options_.voxelSize, dirty);
+  }
   remember(scene, motion);
-  stats.evaluations = sums_->lastEvaluations();
-  stats.sumsSeconds = secondsSince(t0);
-  refresh(dirty, stats);
+  evaluate(scene, motion, std::move(dirty), stats);
   return stats;
 }
 
-void FrameSampler::refresh(const std::vector<DirtyLeaf>& sumsDirty, SampleStats& stats) {
-  const std::vector<DirtyLeaf> dirty = dilated(sumsDirty);
+void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion, std::vector<Coord> dirty,
+                            SampleStats& stats) {
+  const auto t0 = Clock::now();
+  std::sort(dirty.begin(), dirty.end());
+  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
   const GridSet& g = options_.grids;
-  // Tree topology changes only outside the parallel loops.
-  std::vector<CombineLeaves> combine(dirty.size());
-  std::vector<BandLeaves> band(dirty.size());
-  for (size_t t = 0; t < dirty.size(); ++t) {
-    const Coord& o = dirty[t].origin;
-    combine[t].field = frame_.field->tree().touchLeaf(o);
-    if (union_) combine[t].unionField = union_->tree().touchLeaf(o);
-    if (frame_.component) combine[t].component = frame_.component->tree().touchLeaf(o);
-    if (frame_.colour) combine[t].colour = frame_.colour->tree().touchLeaf(o);
-    if (frame_.velocity) combine[t].velocity = band[t].velocity = frame_.velocity->tree().touchLeaf(o);
-    if (frame_.surface) band[t].surface = frame_.surface->tree().touchLeaf(o);
-    if (frame_.density) band[t].density = frame_.density->tree().touchLeaf(o);
-  }
   const Previous& prev = *previous_;
-  const CombineContext context{*sums_,         prev.componentIndex, prev.blending,
-                               prev.iso,       options_.rule,       options_.voxelSize,
-                               prev.colourValues, g.velocity ? &prev.motion : nullptr,
-                               prev.contact,   prev.gradients.get()};
-  auto t0 = Clock::now();
-  std::atomic<std::uint64_t> combined{0};
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
-    CombineScratch scratch;
-    std::uint64_t local = 0;
-    for (size_t t = r.begin(); t != r.end(); ++t) {
-      local += combineLeaf(context, dirty[t].origin, dirty[t].voxels, combine[t], scratch);
-    }
-    combined += local;
-  });
-  stats.combinedVoxels = combined;
-  stats.combineSeconds = secondsSince(t0);
-  t0 = Clock::now();
-  if (g.band()) {
-    const BandContext bandContext{union_->tree(), prev.iso, options_.voxelSize, options_.halfWidth};
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, dirty.size()), [&](const auto& r) {
-      for (size_t t = r.begin(); t != r.end(); ++t) {
-        bandLeaf(bandContext, dirty[t].origin, dirty[t].voxels, band[t]);
-      }
-    });
+  const LeafInfluence influence(scene, options_.voxelSize);
+  const SceneMotion* velocities = g.velocity ? &motion : nullptr;
+  const LeafBounds bounds(scene, options_.voxelSize, options_.halfWidth, prev.fractionBits,
+                          {g.colour || g.component, g.velocity}, velocities, bandLimited(scene));
+  const CombineContext combine{scene.primitives,
+                               prev.componentOf,
+                               FixedPoint(prev.fractionBits),
+                               prev.blending,
+                               prev.iso,
+                               options_.rule,
+                               options_.voxelSize,
+                               prev.colourValues,
+                               velocities,
+                               prev.contact,
+                               prev.gradients.get()};
+  // Without a band grid there is no union field: an empty tree stands in for stage 3.
+  const openvdb::FloatTree none(0.0f);
+  const BandContext band{union_ ? union_->tree() : none, prev.iso, options_.voxelSize,
+                         options_.halfWidth};
+  stats.sumsSeconds = secondsSince(t0);
+  const auto t1 = Clock::now();
+  const PassCounts counts =
+      runPass(combine, band, influence, bounds, dirty,
+              {frame_, union_.get(), static_cast<float>(options_.halfWidth * options_.voxelSize)});
+  stats.combineSeconds = secondsSince(t1);
+  const auto t2 = Clock::now();
+  pruneGrids();
+  stats.bandSeconds = secondsSince(t2);
+  stats.evaluations = counts.evaluations;
+  stats.combinedVoxels = counts.combinedVoxels;
+  stats.faceVoxels = counts.faceVoxels;
+  stats.boundedLeaves = counts.bounded;
+  stats.evaluatedLeaves = counts.evaluated;
+  stats.insideLeaves = counts.inside;
+  stats.outsideLeaves = counts.outside;
+  stats.activeVoxels = activeVoxels();
+}
+
+std::uint64_t FrameSampler::activeVoxels() const {
+  if (frame_.field) return frame_.field->activeVoxelCount();
+  std::uint64_t n = 0;
+  for (const openvdb::GridBase* grid :
+       {static_cast<const openvdb::GridBase*>(frame_.surface.get()),
+        static_cast<const openvdb::GridBase*>(frame_.density.get())}) {
+    if (grid) n = std::max<std::uint64_t>(n, grid->activeVoxelCount());
   }
+  return n;
+}
+
+bool FrameSampler::bandLimited(const Scene& scene) const {
+  return options_.bandLimit && !options_.grids.field &&
+         options_.rule == BlendingRule::Conditional && scene.contact.rule != ContactRule::Overlap &&
+         !(scene.contact.smooth > 0.0);
+}
+
+void FrameSampler::pruneGrids() {
   // Leaves left without active voxels go, and internal nodes left without leaves become
   // background tiles, as in a fresh sample; constant ones become tiles.
-  for (size_t t = 0; t < dirty.size(); ++t) {
-    if (!combine[t].field->isEmpty()) continue;
-    const Coord& o = dirty[t].origin;
-    removeLeaf(frame_.field->tree(), o);
-    if (union_) removeLeaf(union_->tree(), o);
-    if (frame_.component) removeLeaf(frame_.component->tree(), o);
-    if (frame_.colour) removeLeaf(frame_.colour->tree(), o);
-  }
-  openvdb::tools::pruneInactive(frame_.field->tree());
+  if (frame_.field) openvdb::tools::pruneInactive(frame_.field->tree());
   if (union_) openvdb::tools::pruneInactive(union_->tree());
   if (frame_.component) openvdb::tools::pruneInactive(frame_.component->tree());
   if (frame_.colour) openvdb::tools::pruneInactive(frame_.colour->tree());
@@ -344,8 +331,6 @@ void FrameSampler::refresh(const std::vector<DirtyLeaf>& sumsDirty, SampleStats&
     openvdb::tools::pruneInactive(frame_.density->tree());
     openvdb::tools::prune(frame_.density->tree());
   }
-  stats.bandSeconds = secondsSince(t0);
-  stats.activeVoxels = frame_.field->activeVoxelCount();
 }
 
 }  // namespace clay::vdb

@@ -2,17 +2,21 @@
 // The ABC field of a frame sampled on a sparse voxel lattice (thesis 5.2.3 and Appendix B),
 // and kept up to date from frame to frame by re-evaluating only where primitives changed.
 //
-// Three stages make a frame (docs/baking.md):
-//   1. per-component fixed-point sums of the primitives' contributions (and of their
-//      field-weighted velocities), updated by subtracting each changed primitive's old
-//      contribution and adding its new one (vdb/component_sums.h);
+// A frame is made leaf by leaf (8³ voxels; docs/baking.md). Each leaf that some primitive's
+// box reaches (vdb/leaf_influence.h) is first bounded (vdb/leaf_bounds.h): wholly outside the
+// band, it is left to the backgrounds; wholly inside, it becomes tiles; otherwise its voxels
+// are evaluated in three stages:
+//   1. per-component fixed-point sums of the contributions of the leaf's primitives (and of
+//      their field-weighted velocities), the leaf visited once for all of them
+//      (vdb/leaf_sums.h);
 //   2. per voxel, from those sums alone: the ABC field, the winner, the colour, the union
 //      field and the velocity (vdb/voxel_combine.h);
 //   3. per voxel, from the union field there and at its six neighbours: the level set
-//      `surface`, the fog `density` and where `vel` is active (vdb/union_band.h).
-// Stage 2 depends on a voxel's sums, stage 3 on its neighbours' stage-2 values, so an update
-// recomputes exactly the voxels whose sums changed, dilated by one voxel, and the result
-// equals a full resample bit for bit.
+//      `surface`, the fog `density`, and where `vel`, `Cd` and `component` are active: the
+//      band and the inside (vdb/union_band.h).
+// A leaf's values are a function of its primitives (and, on its faces, of its neighbours'),
+// so an update re-evaluates the leaves a changed primitive reaches (before or after) and the
+// faces next to them, and the result equals a full resample bit for bit.
 #pragma once
 
 #include <openvdb/openvdb.h>
@@ -27,17 +31,22 @@
 #include "core/scene.h"
 #include "core/scene_motion.h"
 #include "core/spatial_index.h"
-#include "vdb/component_sums.h"
 #include "frames/frame.h"
+#include "vdb/leaf_sums.h"
 
 namespace clay::vdb {
 
-/// Which grids a sampler makes (each costs memory and time; `field` is always made).
+/// Which grids a sampler makes (each costs memory and time).
 struct GridSet {
   bool density = true, surface = true, velocity = true, colour = true, component = true;
-  bool field = true;  ///< Kept in the frame (it is computed in any case).
-  /// Whether the union band (stage 3) is needed.
-  bool band() const { return density || surface || velocity; }
+  /// The raw ABC field over every area of influence: every leaf a primitive reaches is then
+  /// evaluated (no band-limited sampling). Not in `clay bake`'s default set
+  /// (pipeline/grid_selection.h).
+  bool field = true;
+  /// Every grid, `field` included.
+  static GridSet all() { return {true, true, true, true, true, true}; }
+  /// Whether the union field and stage 3 are needed.
+  bool band() const { return density || surface || velocity || colour || component; }
 };
 
 /// How update() brings the grids to a new frame.
@@ -55,6 +64,9 @@ struct SamplerOptions {
   GridSet grids;
   double halfWidth = 3.0;  ///< The level set's narrow band, in voxels. >= 1.
   UpdatePolicy policy = UpdatePolicy::Auto;
+  /// Bound leaves before evaluating them (vdb/leaf_bounds.h): false evaluates every leaf a
+  /// primitive reaches, the reference the tests and benchmarks compare with (same values).
+  bool bandLimit = true;
 };
 
 /// What the last sample or update did.
@@ -63,11 +75,26 @@ struct SampleStats {
   std::string fullReason;            ///< Why ("first frame", "cheaper than an update").
   size_t changedPrimitives = 0;      ///< Primitives added, removed, moved or re-timed.
   std::uint64_t evaluations = 0;     ///< Primitive contributions computed at voxels.
-  std::uint64_t combinedVoxels = 0;  ///< Voxels recombined (stage 2).
-  std::uint64_t activeVoxels = 0;    ///< Active voxels of the field afterwards.
+  std::uint64_t combinedVoxels = 0;  ///< Voxels recombined (stage 2), faces included.
+  std::uint64_t activeVoxels = 0;    ///< Active voxels of the band grids or the field.
+  /// Leaves bounded, evaluated, made tiles (inside) and left out (outside), and the voxels
+  /// of neighbours' faces evaluated for their union field.
+  std::uint64_t boundedLeaves = 0, evaluatedLeaves = 0, insideLeaves = 0, outsideLeaves = 0;
+  std::uint64_t faceVoxels = 0;
   /// The work estimates the Auto policy compared (contributions).
   std::uint64_t updateEstimate = 0, fullEstimate = 0;
   double sumsSeconds = 0, combineSeconds = 0, bandSeconds = 0;  ///< Time per stage.
+};
+
+/// One primitive entering, leaving or moving within a component between two frames (null:
+/// absent on that side), with its velocity offsets w (SceneMotion::offset, world units per
+/// second) on each side.
+struct PrimitiveChange {
+  int component = 0;
+  const Primitive* before = nullptr;
+  const Primitive* after = nullptr;
+  Vec3 motionBefore = Vec3::Zero();
+  Vec3 motionAfter = Vec3::Zero();
 };
 
 class FrameSampler {
@@ -84,10 +111,15 @@ class FrameSampler {
   /// influence of the primitives that differ from the previous frame (in geometry or in
   /// velocity; matched by component and rank within it), dilated by one voxel, are
   /// re-evaluated; with UpdatePolicy::Auto a full resample instead when that is estimated
-  /// to be less work. A different component list, blending graph, contact rule, isovalue, colours or
-  /// fixed-point scale, or the first call, resamples everything. The result equals
+  /// to be less work. A different component list, blending graph, contact rule, isovalue, colours
+  /// or fixed-point scale, or the first call, resamples everything. The result equals
   /// sampleFull(scene, motion) bit for bit.
   SampleStats update(const Scene& scene, const SceneMotion* motion = nullptr);
+
+  /// Whether leaves are bounded before they are evaluated: not when the raw field is
+  /// kept, and not under the rules whose union field is not continuous (the naive rule,
+  /// `contact overlap`, the rim blend of `contact ... smooth R`).
+  bool bandLimited(const Scene& scene) const;
 
   /// The current frame: the grids of options().grids and the metadata the scene gives
   /// (isovalue, component names, blendable pairs; the frame number, fps and model path are
@@ -105,15 +137,19 @@ class FrameSampler {
                                            SampleStats& stats) const;
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.
   std::optional<std::string> structuralChange(const Scene& scene) const;
-  /// Stages 2 and 3 over the voxels whose sums may have changed.
-  void refresh(const std::vector<DirtyLeaf>& dirty, SampleStats& stats);
+  /// Brings the leaves at `dirty` (origins, sorted, unique) to `scene` and the faces next to
+  /// them; `scene` is remembered already.
+  void evaluate(const Scene& scene, const SceneMotion& motion, std::vector<openvdb::Coord> dirty,
+                SampleStats& stats);
   void remember(const Scene& scene, const SceneMotion& motion);
   void resetGrids();
+  void pruneGrids();
+  /// Active voxels of the field, or else of the larger of `surface` and `density`.
+  std::uint64_t activeVoxels() const;
 
   SamplerOptions options_;
   frames::Frame frame_;
-  openvdb::FloatGrid::Ptr union_;  // F_W plus the blending term (TermGroup::unionValue)
-  std::unique_ptr<ComponentSums> sums_;
+  openvdb::FloatGrid::Ptr union_;       // F_W plus the blending term (TermGroup::unionValue)
   std::unique_ptr<Previous> previous_;  // what the previous frame was made of
 };
 

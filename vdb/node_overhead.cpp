@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/saturating.h"
-#include "vdb/component_sums.h"
+#include "vdb/leaf_sums.h"
 
 namespace clay::vdb {
 namespace {

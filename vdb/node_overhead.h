@@ -3,7 +3,7 @@
 // (vdb/voxel_budget.h). Every OpenVDB tree holding a leaf also holds its lower and upper
 // internal nodes, whatever the leaf holds: in the frame's grids 16³ leaves (34 KB) and 32³
 // lower nodes (270 KB), so a region of a few leaves straddling the origin holds four of
-// each, 1.2 MB; in the per-component accumulators (vdb/component_sums.h) 8³ of each, 4 KB.
+// each, 1.2 MB; in the per-component accumulators (vdb/leaf_sums.h) 8³ of each, 4 KB.
 // Scenes of thousands of components have one accumulator tree each, so their nodes can be
 // most of the memory (docs/benchmarks/large-inputs.md).
 #pragma once
@@ -24,7 +24,7 @@ struct NodeCost {
   int lowerShift = 4, upperShift = 5;
 };
 
-/// A component's accumulator tree (ComponentSums).
+/// A component's accumulator tree (vdb/leaf_sums.h).
 NodeCost accumulatorNodeCost();
 /// The frame's grids together (field, density, surface, vel, component, Cd: one topology).
 NodeCost frameNodeCost();

@@ -9,12 +9,28 @@ namespace {
 
 using openvdb::Coord;
 
+// The caller's face for a border voxel (exactly one coordinate outside [0, 7]), or null.
+const float* faceOf(const NeighbourFaces& f, int i, int j, int k) {
+  if (i < 0) return f.face[0];
+  if (i > 7) return f.face[1];
+  if (j < 0) return f.face[2];
+  if (j > 7) return f.face[3];
+  return k < 0 ? f.face[4] : f.face[5];
+}
+
+// Its index in that face: the two coordinates inside the leaf, in order.
+int faceIndex(int i, int j, int k) {
+  if (i < 0 || i > 7) return j * 8 + k;
+  if (j < 0 || j > 7) return i * 8 + k;
+  return i * 8 + j;
+}
+
 // The union field on the leaf's voxels and a one-voxel border: index (i+1, j+1, k+1) for
 // local coordinates i, j, k in [-1, 8].
 struct Neighbourhood {
   float u[10][10][10];
 
-  Neighbourhood(const openvdb::FloatTree& tree, const Coord& o) {
+  Neighbourhood(const openvdb::FloatTree& tree, const Coord& o, const NeighbourFaces& faces) {
     const FloatLeaf* leaf = tree.probeConstLeaf(o);
     openvdb::tree::ValueAccessor<const openvdb::FloatTree> acc(tree);
     for (int i = -1; i <= 8; ++i) {
@@ -25,8 +41,12 @@ struct Neighbourhood {
           const int outside = (i < 0 || i > 7) + (j < 0 || j > 7) + (k < 0 || k > 7);
           if (outside > 1) continue;
           const Coord c = o + Coord(i, j, k);
-          u[i + 1][j + 1][k + 1] = inside && leaf ? leaf->getValue(FloatLeaf::coordToOffset(c))
-                                                  : acc.getValue(c);
+          if (const float* face = outside == 1 ? faceOf(faces, i, j, k) : nullptr) {
+            u[i + 1][j + 1][k + 1] = face[faceIndex(i, j, k)];
+            continue;
+          }
+          u[i + 1][j + 1][k + 1] =
+              inside && leaf ? leaf->getValue(FloatLeaf::coordToOffset(c)) : acc.getValue(c);
         }
       }
     }
@@ -40,8 +60,10 @@ double bandDistance(double u, double g, double iso, double w) {
   return std::clamp((iso - u) / g, -w, w);
 }
 
-void bandLeaf(const BandContext& c, const Coord& o, const VoxelMask& mask, const BandLeaves& out) {
-  const Neighbourhood nb(c.unionTree, o);
+void bandLeaf(const BandContext& c, const Coord& o, const VoxelMask& mask, const BandLeaves& out,
+              const NeighbourFaces& faces) {
+  const Neighbourhood nb(c.unionTree, o, faces);
+  const FloatLeaf* unionLeaf = c.unionTree.probeConstLeaf(o);
   const double h = c.voxelSize, w = c.halfWidth * h, inv2h = 0.5 / h;
   for (auto it = mask.beginOn(); it; ++it) {
     const openvdb::Index n = it.pos();
@@ -65,6 +87,15 @@ void bandLeaf(const BandContext& c, const Coord& o, const VoxelMask& mask, const
       const bool active = phi < w;
       if (!active) out.velocity->buffer().data()[n] = openvdb::Vec3s(0.0f);
       out.velocity->setActiveState(n, active);
+    }
+    const bool stored = phi < w && unionLeaf && unionLeaf->isValueOn(n);
+    if (out.component) {
+      if (!stored) out.component->buffer().data()[n] = -1;
+      out.component->setActiveState(n, stored);
+    }
+    if (out.colour) {
+      if (!stored) out.colour->buffer().data()[n] = openvdb::Vec3s(0.0f);
+      out.colour->setActiveState(n, stored);
     }
   }
 }

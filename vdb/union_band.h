@@ -17,6 +17,14 @@
 
 namespace clay::vdb {
 
+/// The union field on the face layers of the six leaves around one, where the caller
+/// computed them (leaves that are tiles hold no union field): face[f] for f = -x, +x, -y, +y,
+/// -z, +z, 64 values of the neighbour's layer next to the leaf, indexed by the other two
+/// local coordinates in order (y * 8 + z for the x faces). Null: read from the union tree.
+struct NeighbourFaces {
+  const float* face[6] = {};
+};
+
 struct BandContext {
   const openvdb::FloatTree& unionTree;
   double iso = 0.5;
@@ -29,12 +37,17 @@ struct BandLeaves {
   FloatLeaf* surface = nullptr;   ///< phi where |phi| < w (active), else -w or +w (inactive).
   FloatLeaf* density = nullptr;   ///< the fog where > 0 (active), else 0.
   Vec3SLeaf* velocity = nullptr;  ///< active where phi < w; elsewhere set to 0.
+  /// Active where some component influences the voxel and phi < w (the band and the
+  /// inside); elsewhere set to the backgrounds, -1 and black.
+  Int32Leaf* component = nullptr;
+  Vec3SLeaf* colour = nullptr;
 };
 
 /// Stage 3 for the voxels of `mask` in the leaf at `origin`. The union field must be up to
-/// date at those voxels and their neighbours.
+/// date at those voxels and their neighbours (in the tree, or in `faces`); its active
+/// states tell which voxels some component influences.
 void bandLeaf(const BandContext& context, const openvdb::Coord& origin, const VoxelMask& mask,
-              const BandLeaves& leaves);
+              const BandLeaves& leaves, const NeighbourFaces& faces = {});
 
 /// The level set's value for a voxel where the union field is u with gradient length g
 /// (1/world units): phi clamped to [-w, w]; where g is 0, -w inside and w outside.

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 #include "core/saturating.h"
-#include "vdb/component_sums.h"
+#include "vdb/leaf_sums.h"
 #include "vdb/node_overhead.h"
 
 namespace clay::vdb {
@@ -135,7 +135,8 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
   // scene they are all that is left, and if they do not fit, nothing does.
   const Aabb box = scene.influenceBounds();
   const double extent = (box.max - box.min).maxCoeff();
-  if (std::isfinite(extent) && estimateVoxels(scene, std::max(voxelSize, extent)).total() > maxVoxels) {
+  if (std::isfinite(extent) &&
+      estimateVoxels(scene, std::max(voxelSize, extent)).total() > maxVoxels) {
     return 0.0;
   }
   // From the 1/h³ guess, double until a size fits, then bisect (geometrically) to within
@@ -163,12 +164,14 @@ void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVox
   const double fits = voxelSizeToFit(scene, voxelSize, maxVoxels);
   const std::string advice =
       fits > 0.0 ? fmt::format("a voxel size of {:g} would fit (or raise --max-voxels)", fits)
-                 : fmt::format("no voxel size fits: the trees of its {} components take more at "
-                               "any voxel size; raise --max-voxels",
-                               scene.components.size());
-  throw RefusedError(fmt::format("frame {} would need up to {} voxels at voxel size {:g}, over "
-                               "--max-voxels {}; {}",
-                               frame, estimate.total(), voxelSize, maxVoxels, advice));
+                 : fmt::format(
+                       "no voxel size fits: the trees of its {} components take more at "
+                       "any voxel size; raise --max-voxels",
+                       scene.components.size());
+  throw RefusedError(
+      fmt::format("frame {} would need up to {} voxels at voxel size {:g}, over "
+                  "--max-voxels {}; {}",
+                  frame, estimate.total(), voxelSize, maxVoxels, advice));
 }
 
 }  // namespace clay::vdb

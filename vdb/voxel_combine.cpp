@@ -8,28 +8,6 @@ namespace {
 
 using openvdb::Coord;
 
-// The components with sums in the leaf at `o` (each has a primitive box holding one of its
-// voxel centres) and the voxels any of them influences.
-VoxelMask gatherSums(const CombineContext& c, const Coord& o, CombineScratch& s) {
-  const double h = c.voxelSize;
-  Aabb box;
-  box.extend(Vec3((o.x() - 1) * h, (o.y() - 1) * h, (o.z() - 1) * h));
-  box.extend(Vec3((o.x() + 8) * h, (o.y() + 8) * h, (o.z() + 8) * h));
-  s.sums.clear();
-  s.velocities.clear();
-  s.owners.clear();
-  VoxelMask influenced;
-  for (std::uint32_t k : c.componentIndex.query(box)) {
-    if (const SumLeaf* leaf = c.sums.tree(k).probeConstLeaf(o)) {
-      s.sums.push_back(leaf);
-      s.velocities.push_back(c.motion ? c.sums.velocityLeaf(k, o) : nullptr);
-      s.owners.push_back(static_cast<int>(k));
-      influenced |= leaf->getValueMask();
-    }
-  }
-  return influenced;
-}
-
 // Each voxel's terms, in component order, gathered leaf by leaf over the voxels each
 // component influences (a voxel sees few of the components whose leaves are here). On
 // return start[n] ends voxel n's terms, which begin where voxel n - 1's end.
@@ -51,7 +29,7 @@ void gatherTerms(const CombineContext& c, const VoxelMask& todo, CombineScratch&
     for (auto it = mine.beginOn(); it; ++it) {
       ComponentTerm& term = s.terms[start[it.pos()]++];
       term.component = s.owners[k];
-      term.f = c.sums.toField(fixedSum(acc[it.pos()]));
+      term.f = c.fixed.toField(fixedSum(acc[it.pos()]));
       if (c.gradients) term.g = term.rimGradient = Vec3::Zero();
     }
   }
@@ -67,11 +45,11 @@ openvdb::Vec3s velocityAt(const CombineContext& c, const CombineScratch& s, size
     if (!s.members[t] || !(term.f > 0.0)) continue;
     const int comp = term.component;
     // The term's index among this leaf's components (terms come in component order).
-    const size_t k = static_cast<size_t>(
-        std::lower_bound(s.owners.begin(), s.owners.end(), comp) - s.owners.begin());
+    const size_t k = static_cast<size_t>(std::lower_bound(s.owners.begin(), s.owners.end(), comp) -
+                                         s.owners.begin());
     if (const VelocityLeaf* v = s.velocities[k]) {
-      sum += Vec3(c.sums.toVelocity(v->v[0][n]), c.sums.toVelocity(v->v[1][n]),
-                  c.sums.toVelocity(v->v[2][n]));
+      sum += Vec3(c.fixed.toVelocity(v->v[0][n]), c.fixed.toVelocity(v->v[1][n]),
+                  c.fixed.toVelocity(v->v[2][n]));
     }
     sum += term.f * (c.motion->linear[comp] * (p - c.motion->centre[comp]));
     weight += term.f;
@@ -83,9 +61,61 @@ openvdb::Vec3s velocityAt(const CombineContext& c, const CombineScratch& s, size
 
 }  // namespace
 
+std::uint64_t gatherSums(const CombineContext& c, const Coord& o, const openvdb::CoordBBox& within,
+                         const std::uint32_t* begin, const std::uint32_t* end, CombineScratch& s) {
+  s.sums.clear();
+  s.velocities.clear();
+  s.owners.clear();
+  s.influenced.setOff();
+  std::uint64_t evaluated = 0;
+  SumLeaf* leaf = nullptr;
+  VelocityLeaf* velocity = nullptr;
+  const auto finish = [&] {
+    if (!leaf) return;
+    const std::int64_t* data = leaf->buffer().data();
+    for (openvdb::Index n = 0; n < SumLeaf::SIZE; ++n) {
+      leaf->setActiveState(n, contributionCount(data[n]) != 0);
+    }
+    s.influenced |= leaf->getValueMask();
+  };
+  for (const std::uint32_t* it = begin; it != end; ++it) {
+    const int comp = c.componentOf[*it];
+    if (s.owners.empty() || s.owners.back() != comp) {
+      finish();
+      const std::size_t k = s.sums.size();
+      if (s.sumPool.size() <= k) s.sumPool.push_back(std::make_unique<SumLeaf>(o, 0));
+      leaf = s.sumPool[k].get();
+      leaf->setOrigin(o);
+      leaf->fill(0, false);
+      velocity = nullptr;
+      // Velocity sums where one of the component's primitives here moves.
+      if (c.motion) {
+        for (const std::uint32_t* m = it; m != end && c.componentOf[*m] == comp; ++m) {
+          if (c.motion->offset[*m].isZero(0.0)) continue;
+          std::size_t v = 0;
+          for (const VelocityLeaf* used : s.velocities) v += used != nullptr;
+          if (s.velocityPool.size() <= v)
+            s.velocityPool.push_back(std::make_unique<VelocityLeaf>());
+          velocity = s.velocityPool[v].get();
+          *velocity = VelocityLeaf{};
+          break;
+        }
+      }
+      s.sums.push_back(leaf);
+      s.velocities.push_back(velocity);
+      s.owners.push_back(comp);
+    }
+    const Vec3 w = c.motion ? c.motion->offset[*it] : Vec3::Zero();
+    evaluated +=
+        accumulatePrimitive(*leaf, velocity, c.primitives[*it], w, c.fixed, within, c.voxelSize);
+  }
+  finish();
+  return evaluated;
+}
+
 std::uint64_t combineLeaf(const CombineContext& c, const Coord& o, const VoxelMask& mask,
                           const CombineLeaves& out, CombineScratch& s) {
-  const VoxelMask influenced = gatherSums(c, o, s);
+  const VoxelMask influenced = s.influenced;
   // Outside `mask` nothing changed; masked voxels no component influences any more go back
   // to the backgrounds.
   VoxelMask todo = influenced, gone = mask;
@@ -107,8 +137,8 @@ std::uint64_t combineLeaf(const CombineContext& c, const Coord& o, const VoxelMa
     const size_t count = s.start[n] - first;
     if (c.gradients && count > 1) {
       const Coord ijk = FloatLeaf::offsetToLocalCoord(n) + o;
-      c.gradients->addGradients(Vec3(ijk.x() * h, ijk.y() * h, ijk.z() * h),
-                                s.terms.data() + first, count);
+      c.gradients->addGradients(Vec3(ijk.x() * h, ijk.y() * h, ijk.z() * h), s.terms.data() + first,
+                                count);
     }
     TermGroup group;
     group.members = s.members.data() + first;
@@ -130,11 +160,14 @@ std::uint64_t combineLeaf(const CombineContext& c, const Coord& o, const VoxelMa
           c.motion ? velocityAt(c, s, first, count, n, p) : openvdb::Vec3s(0.0f);
     }
   }
+  // Only the masked voxels' states: a face layer recombined leaves the others as they are.
   for (FloatLeaf* leaf : {out.field, out.unionField}) {
-    if (leaf) leaf->setValueMask(influenced);
+    if (!leaf) continue;
+    VoxelMask states = leaf->getValueMask();
+    states -= mask;
+    states |= todo;
+    leaf->setValueMask(states);
   }
-  if (out.component) out.component->setValueMask(influenced);
-  if (out.colour) out.colour->setValueMask(influenced);
   return todo.countOn();
 }
 

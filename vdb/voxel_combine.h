@@ -7,13 +7,14 @@
 #include <openvdb/openvdb.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/blending.h"
 #include "core/field.h"
 #include "core/scene_motion.h"
 #include "core/spatial_index.h"
-#include "vdb/component_sums.h"
+#include "vdb/leaf_sums.h"
 
 namespace clay::vdb {
 
@@ -22,17 +23,20 @@ using Int32Leaf = openvdb::Int32Tree::LeafNodeType;
 using Vec3SLeaf = openvdb::Vec3STree::LeafNodeType;
 using VoxelMask = SumLeaf::NodeMaskType;
 
-/// What stage 2 reads besides the voxel's sums. References must outlive the calls.
+/// What stages 1 and 2 read. References must outlive the calls.
 struct CombineContext {
-  const ComponentSums& sums;
-  const UniformGrid& componentIndex;  ///< Each component's box of influence.
+  const std::vector<Primitive>& primitives;  ///< The frame's (world units).
+  const std::vector<int>& componentOf;       ///< Each primitive's component.
+  FixedPoint fixed;                          ///< The sums' scales.
   const BlendingGraph& blending;
   double iso = 0.5;
   BlendingRule rule = BlendingRule::Conditional;
-  double voxelSize = 0.1;             ///< World units; voxel (i,j,k) centred at (i,j,k)·h.
-  const std::vector<Vec3>& colours;   ///< Per component, linear RGB.
-  const SceneMotion* motion = nullptr;  ///< Its linear parts and centres; null: no velocity.
-  ContactOptions contact;               ///< The scene's contact rule (Scene::contact).
+  double voxelSize = 0.1;            ///< World units; voxel (i,j,k) centred at (i,j,k)·h.
+  const std::vector<Vec3>& colours;  ///< Per component, linear RGB.
+  /// The primitives' velocity offsets and the components' linear parts and centres; null:
+  /// no velocity.
+  const SceneMotion* motion = nullptr;
+  ContactOptions contact;  ///< The scene's contact rule (Scene::contact).
   /// Under `contact ... smooth R`: the scene's field, which adds the components' gradients
   /// the rim blend needs (the sums hold values only); null otherwise.
   const SceneField* gradients = nullptr;
@@ -49,6 +53,9 @@ struct CombineLeaves {
 
 /// One thread's buffers, kept between leaves.
 struct CombineScratch {
+  std::vector<std::unique_ptr<SumLeaf>> sumPool;  ///< Sum leaves, reused leaf after leaf.
+  std::vector<std::unique_ptr<VelocityLeaf>> velocityPool;
+  VoxelMask influenced;  ///< Voxels some component influences (gatherSums).
   std::vector<const SumLeaf*> sums;
   std::vector<const VelocityLeaf*> velocities;
   std::vector<int> owners;
@@ -57,10 +64,19 @@ struct CombineScratch {
   std::vector<std::uint32_t> start = std::vector<std::uint32_t>(SumLeaf::SIZE + 1);
 };
 
-/// Recombines the voxels of `mask` in the leaf at `origin`: voxels some component
-/// influences get their values; the others the backgrounds (0, -1, black, still). Sets the
-/// active state of every voxel of the field, union, component and colour leaves to whether
-/// some component influences it. Returns how many voxels of `mask` are influenced.
+/// Stage 1: each component's sums over the voxels of the leaf at `origin` inside `within`
+/// (index space), from the primitives [begin, end) (ascending indices into
+/// context.primitives: every primitive whose box reaches the leaf), into `scratch`. Returns
+/// the contributions evaluated.
+std::uint64_t gatherSums(const CombineContext& context, const openvdb::Coord& origin,
+                         const openvdb::CoordBBox& within, const std::uint32_t* begin,
+                         const std::uint32_t* end, CombineScratch& scratch);
+
+/// Stage 2 from the sums gatherSums left in `scratch`, for the voxels of `mask` (inside its
+/// `within`): voxels some component influences get their values; the others the backgrounds
+/// (0, -1, black, still). Sets the active state of every voxel of the field and union
+/// leaves to whether some component influences it (the component and colour leaves' are
+/// stage 3's). Returns how many voxels of `mask` are influenced.
 std::uint64_t combineLeaf(const CombineContext& context, const openvdb::Coord& origin,
                           const VoxelMask& mask, const CombineLeaves& leaves,
                           CombineScratch& scratch);

@@ -44,12 +44,20 @@ TEST_P(SamplerOnExample, VoxelsHoldTheSceneFieldAtTheirCentres) {
   ASSERT_GT(stats.activeVoxels, 0u);
   const SceneField field(scene);
   auto comp = g.component->getConstAccessor();
+  auto surface = g.surface->getConstAccessor();
+  const float w = float(sampler.options().halfWidth * h);
   size_t checked = 0;
   for (auto it = g.field->cbeginValueOn(); it; ++it, ++checked) {
     const Vec3 p = centre(it.getCoord(), h);
     const FieldSample want = field.sample(p);
     // Fixed-point sums differ from double sums by < 1e-9; the grid stores floats.
     ASSERT_NEAR(*it, want.value, 1e-6 * (1.0 + std::abs(want.value))) << p.transpose();
+    // `component` is kept over the band and the inside only (phi < w).
+    if (!comp.isValueOn(it.getCoord())) {
+      ASSERT_EQ(comp.getValue(it.getCoord()), -1);
+      ASSERT_EQ(surface.getValue(it.getCoord()), w) << p.transpose();
+      continue;
+    }
     const int got = comp.getValue(it.getCoord());
     if (got != want.component) {
       // Only where two components' fields tie to within the fixed-point resolution.
@@ -97,11 +105,11 @@ INSTANTIATE_TEST_SUITE_P(Examples, SamplerOnExample, ::testing::ValuesIn(kExampl
 // The grids honour the scene's contact rule through combineTerms: `contact max` and the rim
 // blend of `smooth R` (whose gradients the sampler takes from the primitives).
 TEST(SamplerContact, VoxelsHoldTheSceneFieldUnderMaxAndTheRimBlend) {
-  for (const char* name : {"collision-three.model", "collision-four.model", "self-collision.model"}) {
-    for (const ContactOptions contact : {ContactOptions{ContactRule::Max, 0.0},
-                                         ContactOptions{ContactRule::Max, 0.5},
-                                         ContactOptions{ContactRule::Overlap, 0.0},
-                                         ContactOptions{ContactRule::Sum, 0.5}}) {
+  for (const char* name :
+       {"collision-three.model", "collision-four.model", "self-collision.model"}) {
+    for (const ContactOptions contact :
+         {ContactOptions{ContactRule::Max, 0.0}, ContactOptions{ContactRule::Max, 0.5},
+          ContactOptions{ContactRule::Overlap, 0.0}, ContactOptions{ContactRule::Sum, 0.5}}) {
       SCOPED_TRACE(std::string(name) + " smooth " + std::to_string(contact.smooth));
       Scene scene = test::loadExample(name);
       scene.contact = contact;
@@ -184,8 +192,8 @@ TEST(FrameSampler, StructuralChangesResampleEverything) {
 // iso at its centre) is inside the grid's surface (density >= iso); under the thesis's sum
 // the junctions of three or four are cavities, voxels of the union outside the surface.
 TEST(SamplerContact, UnderMaxTheUnionOfTheComponentsIsInside) {
-  for (const char* name : {"collision-three.model", "collision-four.model",
-                           "two-objects-self-collision.model"}) {
+  for (const char* name :
+       {"collision-three.model", "collision-four.model", "two-objects-self-collision.model"}) {
     SCOPED_TRACE(name);
     Scene scene = test::loadExample(name);
     const double h = voxelSizeFor(scene, 48);

@@ -103,9 +103,11 @@ struct RandomAnimation {
 };
 
 // The sampler of the incremental tests: always updates, so that the update is what is tested.
-vdb::FrameSampler updatingSampler(double h) {
+// Without the raw field it bounds leaves and skips them (band-limited sampling).
+vdb::FrameSampler updatingSampler(double h, bool field = true) {
   vdb::SamplerOptions o(h);
   o.policy = vdb::UpdatePolicy::Incremental;
+  o.grids.field = field;
   return vdb::FrameSampler(o);
 }
 
@@ -136,6 +138,32 @@ TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBit) {
         << "seed " << GetParam() << " frame " << f;
   }
   EXPECT_GT(partial, 20) << "most frames should be incremental";
+}
+
+// Band-limited: tiles inside, nothing outside, and the faces next to changed leaves.
+TEST_P(IncrementalUpdate, EqualsAFullResampleBitForBitWhenBandLimited) {
+  RandomAnimation anim(GetParam() + 100);
+  std::vector<Scene> scenes{anim.scene()};
+  for (int frame = 0; frame < 25; ++frame) {
+    anim.step();
+    scenes.push_back(anim.scene());
+  }
+  const double h = 0.1;
+  vdb::FrameSampler incremental = updatingSampler(h, false);
+  std::uint64_t tiles = 0;
+  for (size_t f = 0; f < scenes.size(); ++f) {
+    const SceneMotion motion = estimateMotion(f > 0 ? &scenes[f - 1] : nullptr, scenes[f],
+                                              f + 1 < scenes.size() ? &scenes[f + 1] : nullptr, 24);
+    const auto stats = incremental.update(scenes[f], &motion);
+    tiles += stats.insideLeaves + stats.outsideLeaves;
+    vdb::SamplerOptions o(h);
+    o.grids.field = false;
+    vdb::FrameSampler full{o};
+    full.sampleFull(scenes[f], &motion);
+    ASSERT_TRUE(test::sameFrame(incremental.frame(), full.frame()))
+        << "seed " << GetParam() + 100 << " frame " << f;
+  }
+  EXPECT_GT(tiles, 0u) << "some leaves should be settled by their bounds";
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, IncrementalUpdate, ::testing::Range(1u, 13u));

@@ -19,12 +19,20 @@ std::string describe(const SampleStats& s) {
          std::to_string(s.combinedVoxels) + ", active voxels " + std::to_string(s.activeVoxels);
 }
 
+// `clay bake`'s default grids: every one but the raw field, band-limited.
+SamplerOptions bakeDefaults(double h) {
+  SamplerOptions o(h);
+  o.grids.field = false;
+  return o;
+}
+
 TEST(SamplerWork, DancerFullSample) {
-  FrameSampler sampler(SamplerOptions(0.2));
+  FrameSampler sampler(bakeDefaults(0.2));
   const SampleStats s = sampler.sampleFull(test::loadExample("dancer.model"));
-  // Measured 2026-12-23: 1,428,924 evaluations, 622,662 voxels combined.
-  EXPECT_LE(s.evaluations, 1572000u) << describe(s);
-  EXPECT_LE(s.combinedVoxels, 685000u) << describe(s);
+  // Measured 2026-12-23 (band-limited, per-leaf sums): 1,422,511 evaluations, 582,622 voxels
+  // combined.
+  EXPECT_LE(s.evaluations, 1565000u) << describe(s);
+  EXPECT_LE(s.combinedVoxels, 641000u) << describe(s);
 }
 
 // One primitive of a blob moves: the update evaluates its old and new influence only.
@@ -39,14 +47,16 @@ TEST(SamplerWork, UpdateOfOneMovedPrimitive) {
   const Vec3 d(0.3, 0.2, 0.0);
   after.primitives[3].center += d;
   after.primitives[3].end += d;
-  FrameSampler sampler(SamplerOptions(0.1));
+  FrameSampler sampler(bakeDefaults(0.1));
   const SampleStats full = sampler.update(before);
   const SampleStats step = sampler.update(after);
   EXPECT_FALSE(step.full);
-  // Measured: 267,008 evaluations in full; the update 66,751, and 39,286 voxels combined.
+  // Measured: 266,924 evaluations in full; the update 112,044 and 57,940 voxels combined (it
+  // re-evaluates the leaves the primitive reaches from all their primitives: the persistent
+  // per-component sums that let it subtract and add one primitive, 66,751, are gone).
   EXPECT_LE(full.evaluations, 294000u) << describe(full);
-  EXPECT_LE(step.evaluations, 73500u) << describe(step);
-  EXPECT_LE(step.combinedVoxels, 43300u) << describe(step);
+  EXPECT_LE(step.evaluations, 123300u) << describe(step);
+  EXPECT_LE(step.combinedVoxels, 63800u) << describe(step);
 }
 
 }  // namespace

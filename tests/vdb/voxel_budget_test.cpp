@@ -6,7 +6,6 @@
 #include "core/error.h"
 #include "tests/core/test_support.h"
 #include "tests/vdb/vdb_test_support.h"
-#include "vdb/component_sums.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/node_overhead.h"
 
@@ -70,16 +69,7 @@ TEST(VoxelBudget, ManyComponentsCountTheirTreesInternalNodes) {
   }
   const Scene s = test::assembleScene(prims);
   const double h = 0.1;
-  std::vector<vdb::PrimitiveChange> changes;
-  for (size_t c = 0; c < s.components.size(); ++c) {
-    for (std::uint32_t k = 0; k < s.components[c].primitiveCount; ++k) {
-      changes.push_back({int(c), nullptr, &s.primitives[s.components[c].firstPrimitive + k]});
-    }
-  }
-  vdb::ComponentSums sums(h, 20, s.components.size());
-  sums.apply(changes);
   std::uint64_t bytes = 0;
-  for (size_t c = 0; c < sums.componentCount(); ++c) bytes += sums.tree(c).memUsage();
   vdb::FrameSampler sampler(vdb::SamplerOptions{h});
   sampler.sampleFull(s);
   const frames::Frame& f = sampler.frame();
