@@ -134,10 +134,12 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
   cmd->add_option("--grids", opt->grids,
                   "Grids to write, comma-separated: density (fog volume of the objects' union, "
                   "0 outside, 1 inside), vel (velocity, world units per second), surface "
-                  "(narrow-band level set of the union), Cd (colour), component (winning "
-                  "component index, names in metadata), field (the raw ABC field, with its "
-                  "isovalue); all for every one, the default (every frame command then works on the "
-                  "frames). Aliases: velocity for vel; cd, colour and color for Cd")
+                  "(narrow-band level set of the union), Cd (colour) and component (winning "
+                  "component index, names in metadata), these two and vel over the band and the "
+                  "inside; the default is all of these. field (the raw ABC field over every area "
+                  "of influence, with its isovalue: what clay volume and the slices' field map "
+                  "read) costs the band-limited sampling its savings; all for every grid. "
+                  "Aliases: velocity for vel; cd, colour and color for Cd")
       ->delimiter(',');
   addThreadsOption(cmd, opt->threads);
   cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");

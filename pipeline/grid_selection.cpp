@@ -12,7 +12,11 @@ using frames::GridKind;
 using frames::gridName;
 
 vdb::GridSet parseGrids(const std::vector<std::string>& names) {
-  if (names.empty()) return {};
+  if (names.empty()) {  // every grid but the raw field, which would cost the band-limiting
+    vdb::GridSet g;
+    g.field = false;
+    return g;
+  }
   vdb::GridSet g{false, false, false, false, false, false};
   for (const auto& n : names) {
     if (n == gridName(GridKind::Density))
@@ -28,7 +32,7 @@ vdb::GridSet parseGrids(const std::vector<std::string>& names) {
     else if (n == gridName(GridKind::Field))
       g.field = true;
     else if (n == "all")
-      g = {};
+      g = vdb::GridSet::all();
     else
       throw UsageError(fmt::format(
           "--grids: unknown grid '{}' (density, vel, surface, Cd, component, field, all)", n));

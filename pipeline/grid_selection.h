@@ -10,7 +10,8 @@
 namespace clay::pipeline {
 
 /// The grids named in `names` (each a grid's file name, an alias — velocity; cd, colour,
-/// color — or "all"); every grid when `names` is empty. Throws UsageError naming an
+/// color — or "all", which adds `field`); the default set (every grid but `field`, the raw
+/// field over the areas of influence) when `names` is empty. Throws UsageError naming an
 /// unknown grid and the known ones.
 vdb::GridSet parseGrids(const std::vector<std::string>& names);
 

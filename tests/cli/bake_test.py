@@ -32,11 +32,28 @@ class StaticFrame(Bake):
     @classmethod
     def setUpClass(cls):
         cls.file = os.path.join(cls.class_dir(), "collision.vdb")
-        r = clay("bake", COLLISION, "--voxel", "0.1", "-o", cls.file)
+        r = clay("bake", COLLISION, "--voxel", "0.1", "-o", cls.file, "--grids", "all")
         assert r.returncode == 0, r.stderr
         cls.stderr = r.stderr
+        cls.default = os.path.join(cls.class_dir(), "default.vdb")
+        r = clay("bake", COLLISION, "--voxel", "0.1", "-o", cls.default)
+        assert r.returncode == 0, r.stderr
 
-    def test_vdb_print_lists_the_six_grids(self):
+    def test_the_default_grids_leave_out_the_raw_field_and_agree_with_all(self):
+        # Band-limited sampling (docs/baking.md): the same density, surface and vel values;
+        # Cd and component over the band and the inside in both.
+        info = json.loads(self.ok("info", self.default, "--json").stdout)
+        self.assertEqual({g["name"] for g in info["grids"]},
+                         {"density", "vel", "surface", "Cd", "component"})
+        for name in ("density", "surface", "vel", "Cd"):  # pyopenvdb has no int32 grids
+            a, b = vdb.read(self.default, name), vdb.read(self.file, name)
+            self.assertEqual(a.activeVoxelCount(), b.activeVoxelCount(), name)
+            ijk = [item["min"] for item in b.citerOnValues()][::97]
+            acc_a, acc_b = a.getConstAccessor(), b.getConstAccessor()
+            for c in ijk:
+                self.assertEqual(acc_a.getValue(c), acc_b.getValue(c), (name, c))
+
+    def test_vdb_print_lists_the_six_grids_of_all(self):
         r = run("vdb_print", "-l", self.file)
         self.assertEqual(r.returncode, 0, r.stderr)
         for name in ("density", "vel", "surface", "component", "Cd", "field"):
@@ -70,7 +87,9 @@ class StaticFrame(Bake):
         self.assertEqual(surface.metadata["isovalue"], 0.0)
         self.assertEqual(surface.metadata["clay_field_isovalue"], 0.5)
         self.assertEqual(colour.metadata["clay_field_isovalue"], 0.5)
-        self.assertEqual(field.activeVoxelCount(), colour.activeVoxelCount())
+        # Cd is kept over the band and the inside, the raw field over the areas of influence.
+        self.assertGreater(field.activeVoxelCount(), colour.activeVoxelCount())
+        self.assertGreaterEqual(colour.activeVoxelCount(), density.activeVoxelCount())
         # A static model: still.
         self.assertTrue(all(v["value"] == (0.0, 0.0, 0.0) for v in vel.iterOnValues()))
         # The fog is in [0, 1], 1 deep inside.

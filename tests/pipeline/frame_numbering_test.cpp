@@ -38,10 +38,11 @@ TEST(ProgressLine, TheFrameLineStartsWithItsFileNumber) {
 }
 
 TEST(GridSelection, NamesAndAliasesRoundTrip) {
-  const vdb::GridSet all = parseGrids({});
-  EXPECT_EQ(gridNames(all), (std::vector<std::string>{"field", "density", "surface", "vel",
-                                                       "component", "Cd"}));
-  EXPECT_EQ(gridNames(parseGrids({"all"})), gridNames(all));
+  EXPECT_EQ(gridNames(parseGrids({})),
+            (std::vector<std::string>{"density", "surface", "vel", "component", "Cd"}));
+  EXPECT_EQ(gridNames(parseGrids({"all"})), (std::vector<std::string>{"field", "density",
+                                                                       "surface", "vel",
+                                                                       "component", "Cd"}));
   EXPECT_EQ(gridNames(parseGrids({"velocity", "colour"})),
             (std::vector<std::string>{"vel", "Cd"}));
   EXPECT_EQ(gridNames(parseGrids({"surface"})), std::vector<std::string>{"surface"});

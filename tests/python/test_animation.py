@@ -81,7 +81,7 @@ def test_a_cache_frames_field_is_what_clay_bake_samples(jump_cache, tmp_path):
     voxel = 0.5
     out = tmp_path / "f.vdb"
     cli("bake", MODEL, "--motion", jump_cache, "--frames", "4", "--voxel", voxel, "-o", out,
-        "-q")
+        "--grids", "field", "-q")
     # `field` is the raw ABC field where bakes write it; before, `density` was.
     grid_name = "field" if _has_grid(out, "field") else "density"
     grid = pyopenvdb.read(str(out), grid_name)

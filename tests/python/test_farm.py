@@ -62,7 +62,7 @@ def assert_same_frame(a, b):
     x[UUID], y[UUID] = b"", b""
     assert x == y, f"{b} differs from {a}"
     import pyopenvdb as vdb
-    for name in ("density", "surface", "Cd", "vel", "field"):  # not int32 `component`
+    for name in ("density", "surface", "Cd", "vel"):  # not int32 `component`; no `field` by default
         ga, gb = vdb.read(a, name), vdb.read(b, name)
         assert ga.activeVoxelCount() == gb.activeVoxelCount() > 0
         lo, hi = ga.evalActiveVoxelBoundingBox()
