@@ -84,3 +84,14 @@ if(TARGET clay_python)
   set_tests_properties(bench.python_field.runs PROPERTIES FIXTURES_REQUIRED clay_module
     ENVIRONMENT "CLAY=$<TARGET_FILE:clay>")
 endif()
+
+# Clay's sampler against OpenVDB's ParticlesToLevelSet on the same spheres, side by side
+# (docs/benchmarks/peer.md).
+add_executable(clay_peer_bench peer_bench.cpp)
+target_link_libraries(clay_peer_bench PRIVATE clay_frames clay_vdb clay_anim clay_core TBB::tbb
+  clay_warnings)
+target_compile_definitions(clay_peer_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CLAY_BUILD_TESTS)
+  add_test(NAME bench.peer.runs COMMAND clay_peer_bench --quick)
+  set_tests_properties(bench.peer.runs PROPERTIES TIMEOUT 120)
+endif()

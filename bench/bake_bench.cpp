@@ -44,6 +44,13 @@ struct BakeOptions {
   bool runs(const char* name) const { return only.empty() || only.find(name) != std::string::npos; }
 };
 
+// `clay bake`'s default grids: every one but the raw field (pipeline/grid_selection.h).
+GridSet bakeDefaults() {
+  GridSet g;
+  g.field = false;
+  return g;
+}
+
 struct FrameCost {
   double sums = 0, combine = 0, band = 0, motion = 0, write = 0, total = 0;  // ms a frame
   int resampled = 0;
@@ -83,7 +90,8 @@ FrameCost bake(const std::vector<Scene>& scenes, double voxel, GridSet grids, Up
     cost.contributions += st.evaluations;
   }
   const double frames = n - 1;
-  for (double* v : {&cost.motion, &cost.sums, &cost.combine, &cost.band, &cost.write, &cost.total}) {
+  for (double* v :
+       {&cost.motion, &cost.sums, &cost.combine, &cost.band, &cost.write, &cost.total}) {
     *v /= frames;
   }
   return cost;
@@ -130,16 +138,20 @@ void appendixB(const BakeOptions& opt, const fs::path& dir, bool allMove) {
     std::printf("\n### %s, 128 primitives of radius 20, %s moved a frame, voxel 1, %d frames\n\n",
                 modeName(mode), allMove ? "all" : "10", frames);
     printHeader();
-    const FrameCost inc = bestOf(opt.repeat, scenes, kVoxelSize, {}, UpdatePolicy::Auto, dir);
-    const FrameCost full = bestOf(opt.repeat, scenes, kVoxelSize, {}, UpdatePolicy::Full, dir);
+    const FrameCost inc =
+        bestOf(opt.repeat, scenes, kVoxelSize, bakeDefaults(), UpdatePolicy::Auto, dir);
+    const FrameCost full =
+        bestOf(opt.repeat, scenes, kVoxelSize, bakeDefaults(), UpdatePolicy::Full, dir);
     printRow("default (update or resample, every default grid)", inc);
     printRow("--full (every default grid)", full);
     std::printf("\nfull / default: %.2fx a frame\n", full.total / inc.total);
     if (allMove) continue;
     const GridSet densityOnly{true, false, false, false, false, false};
     const GridSet surfaceOnly{false, true, false, false, false, false};
-    const FrameCost d = bestOf(opt.repeat, scenes, kVoxelSize, densityOnly, UpdatePolicy::Auto, dir);
-    const FrameCost s = bestOf(opt.repeat, scenes, kVoxelSize, surfaceOnly, UpdatePolicy::Auto, dir);
+    const FrameCost d =
+        bestOf(opt.repeat, scenes, kVoxelSize, densityOnly, UpdatePolicy::Auto, dir);
+    const FrameCost s =
+        bestOf(opt.repeat, scenes, kVoxelSize, surfaceOnly, UpdatePolicy::Auto, dir);
     std::printf("\n");
     printHeader();
     printRow("density alone", d);
@@ -165,7 +177,7 @@ void dancer(const BakeOptions& opt, const fs::path& dir) {
   const double voxel = opt.quick ? 0.3 : 0.1;
   std::printf("\n### The Dancer's jump with hair, voxel %g, frames 1-%d\n\n", voxel, last);
   printHeader();
-  const FrameCost c = bake(scenes, voxel, {}, UpdatePolicy::Auto, dir);
+  const FrameCost c = bake(scenes, voxel, bakeDefaults(), UpdatePolicy::Auto, dir);
   printRow("default, every default grid", c);
   std::printf("\n%.2f s a frame; peak resident memory %.0f MB\n", c.total / 1e3,
               double(peakRssKb()) / 1e3);
@@ -220,7 +232,8 @@ int main(int argc, char** argv) {
     }
   }
   openvdb::initialize();
-  const fs::path dir = fs::temp_directory_path() / ("clay-bake-bench-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("clay-bake-bench-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::printf("# clay_bake_bench%s\n", opt.quick ? " --quick" : "");
   if (opt.runs("appendix-b")) appendixB(opt, dir, false);
