@@ -34,7 +34,8 @@ int mesh(const MeshOptions& opt) {
   pipeline::FrameInputOptions in = opt.input;
   // A model's frames: the grid meshed and the velocities; normals, colours and components
   // come from the analytic field.
-  in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, true, false, false, true};
+  in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, true, false, false,
+                      from == vdb::MeshSource::Field};
   in.sampler.grids.density = from == vdb::MeshSource::Density;
   pipeline::FrameInputs inputs(in);
   const FrameRange range = inputs.frames();

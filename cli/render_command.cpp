@@ -130,7 +130,8 @@ int render(const RenderCommandOptions& opt) {
   }
   const ThreadLimit threads(opt.threads);
   pipeline::FrameInputOptions inputOptions = opt.input;
-  inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
+  // The surface is meshed; colours come from the model's field. No raw field: band-limited.
+  inputOptions.sampler.grids = {false, true, false, false, false, false};
   // The exact method traces the model's own field: no grid to sample.
   const bool exactMethod = opt.method == "exact";
   std::vector<std::string> notes;

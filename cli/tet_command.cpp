@@ -70,7 +70,9 @@ int tet(const TetCommandOptions& opt) {
   FrameRange range{1, 1};
   if (!plyInput) {
     pipeline::FrameInputOptions in = opt.input;
-    in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, false, false, false, true};
+    // The grid meshed only: the raw field (which costs band-limiting) only when it is.
+    in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, false, false, false,
+                        from == vdb::MeshSource::Field};
     in.sampler.grids.density = from == vdb::MeshSource::Density;
     inputs = std::make_unique<pipeline::FrameInputs>(in);
     range = inputs->frames();

@@ -36,7 +36,8 @@ int view(const ViewCommandOptions& opt) {
     return io::FramePattern(opt.screenshot, true, {".png", ".jpg", ".jpeg", ".exr"});
   });
   pipeline::FrameInputOptions inputOptions = opt.input;
-  inputOptions.sampler.grids = {false, true, false, false, false, true};  // the surface is meshed
+  // The surface is meshed; slices of a model come from its field. No raw field: band-limited.
+  inputOptions.sampler.grids = {false, true, false, false, false, false};
   if (!pipeline::isVdbInput(inputOptions.input) && !(inputOptions.voxel > 0)) {
     // A voxel a 128th of the model's largest extent: a smooth surface in about a second.
     const Aabb box = loadScene(inputOptions.input).influenceBounds();
