@@ -89,6 +89,34 @@ std::uint64_t accumulateRow(std::int64_t* data, RowValues& row, const RowDistanc
   return evaluated;
 }
 
+// accumulateAs for a box one voxel deep in z (a neighbour's face layer across z): voxel by
+// voxel rather than a row of eight each, with the row kernel's arithmetic, so the same bits.
+template <PotentialKind K, bool Point>
+std::uint64_t accumulateLayer(std::int64_t* data, VelocityLeaf* velocity, const Vec3* motion,
+                              const Contribution& c, const PackedPrimitive& g, const CoordBBox& box,
+                              double voxelSize) {
+  const int z = box.min().z();
+  const double dz = z * voxelSize - g.a.z();
+  std::uint64_t evaluated = 0;
+  for (int x = box.min().x(); x <= box.max().x(); ++x) {
+    const double dx = x * voxelSize - g.a.x();
+    for (int y = box.min().y(); y <= box.max().y(); ++y) {
+      const double dy = y * voxelSize - g.a.y();
+      const RowDistance<Point> distance(g, dx, dy);
+      const double r2 = distance(dz);
+      if (!(r2 < g.radius2)) continue;
+      const double f = c.p.potential.valueSquaredAs<K>(r2);
+      const openvdb::Index n = SumLeaf::coordToOffset(Coord(x, y, z));
+      data[n] += roundToInt(f * c.scale) * kCountUnit + 1;
+      ++evaluated;
+      if (motion) {
+        for (int a = 0; a < 3; ++a) velocity->v[a][n] += roundToInt(f * (*motion)[a]);
+      }
+    }
+  }
+  return evaluated;
+}
+
 // Adds (contribution, 1) of c.p to every voxel of `leaf` in `box` it influences (and, when
 // it moves, f w to the velocity sums); returns the number of voxels it influences.
 template <PotentialKind K, bool Point>
@@ -101,6 +129,10 @@ std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, const Contribu
   std::int64_t* data = leaf.buffer().data();
   const int z0 = leaf.origin().z();
   std::uint64_t evaluated = 0;
+  if (box.min().z() == box.max().z()) {
+    return accumulateLayer<K, Point>(data, velocity, moving ? &motion : nullptr, c, g, box,
+                                     voxelSize);
+  }
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
     const double dx = x * voxelSize - g.a.x();
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
