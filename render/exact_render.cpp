@@ -21,9 +21,8 @@ namespace {
 
 class Shader {
  public:
-  Shader(const ExactSurface& surface, const RenderOptions& options,
-         tbb::enumerable_thread_specific<ExactWork>& work)
-      : surface_(surface), options_(options), work_(work) {
+  Shader(const ExactSurface& surface, const RenderOptions& options)
+      : surface_(surface), options_(options) {
     lightDirs_ = lightDirections(options);
     // Hits are exact to double rounding, so shadow rays may start much closer to the
     // surface than the mesh renderer's 1e-4 (float hits), which darkens less at grazing
@@ -31,7 +30,9 @@ class Shader {
     shadowOffset_ = 1e-7 * sceneExtent(surface.bounds());
   }
 
-  Shaded shade(const Ray& ray, const SurfaceHit& hit, std::uint64_t& shadowRays) const {
+  /// Shades `hit`, adding its shadow rays' work to `work`.
+  Shaded shade(const Ray& ray, const SurfaceHit& hit, std::uint64_t& shadowRays,
+               ExactWork& work) const {
     const Vec3 view = -ray.direction.normalized();
     Vec3 n = hit.normal.squaredNorm() > 0 ? hit.normal : view;
     if (n.dot(view) < 0) n = -n;  // seen from inside: light the side facing the camera
@@ -41,7 +42,7 @@ class Shader {
       shadow.origin = hit.point + shadowOffset_ * n;
       shadow.direction = l;
       ++shadowRays;
-      return surface_.occluded(shadow, std::numeric_limits<double>::infinity(), &work_.local());
+      return surface_.occluded(shadow, std::numeric_limits<double>::infinity(), &work);
     });
     return {colour, n, hit.component};
   }
@@ -52,7 +53,6 @@ class Shader {
  private:
   const ExactSurface& surface_;
   const RenderOptions& options_;
-  tbb::enumerable_thread_specific<ExactWork>& work_;
   std::vector<Vec3> lightDirs_;
   double shadowOffset_ = 0;
 };
@@ -78,22 +78,22 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
   validateRenderOptions(options);
   const auto start = std::chrono::steady_clock::now();
   tbb::enumerable_thread_specific<ExactWork> work;
-  const Shader shader(surface, options, work);
+  const Shader shader(surface, options);
   RenderedImage image = renderPixels(
       options,
       [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
         ExactWork& counts = work.local();
-        const SurfaceHit hit = surface.intersect(ray, std::numeric_limits<double>::infinity(),
-                                                 &counts);
+        const SurfaceHit hit =
+            surface.intersect(ray, std::numeric_limits<double>::infinity(), &counts);
         auto occluded = [&](const Ray& r) {
           return surface.occluded(r, std::numeric_limits<double>::infinity(), &counts);
         };
-        if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t,
-                                     shader.shadowOffset(), occluded, shadowRays)) {
+        if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t, shader.shadowOffset(),
+                                     occluded, shadowRays)) {
           return floor;
         }
         if (!hit.hit) return std::nullopt;
-        const Shaded shaded = shader.shade(ray, hit, shadowRays);
+        const Shaded shaded = shader.shade(ray, hit, shadowRays, counts);
         return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
       },
       stats, start);

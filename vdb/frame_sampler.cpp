@@ -294,7 +294,6 @@ void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion, std::
   stats.evaluations = counts.evaluations;
   stats.combinedVoxels = counts.combinedVoxels;
   stats.faceVoxels = counts.faceVoxels;
-  stats.boundedLeaves = counts.bounded;
   stats.evaluatedLeaves = counts.evaluated;
   stats.insideLeaves = counts.inside;
   stats.outsideLeaves = counts.outside;

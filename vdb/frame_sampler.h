@@ -77,9 +77,9 @@ struct SampleStats {
   std::uint64_t evaluations = 0;     ///< Primitive contributions computed at voxels.
   std::uint64_t combinedVoxels = 0;  ///< Voxels recombined (stage 2), faces included.
   std::uint64_t activeVoxels = 0;    ///< Active voxels of the band grids or the field.
-  /// Leaves bounded, evaluated, made tiles (inside) and left out (outside), and the voxels
-  /// of neighbours' faces evaluated for their union field.
-  std::uint64_t boundedLeaves = 0, evaluatedLeaves = 0, insideLeaves = 0, outsideLeaves = 0;
+  /// Leaves (of those that may have changed) evaluated, made tiles (inside) and left out
+  /// (outside), and the voxels of neighbours' faces evaluated for their union field.
+  std::uint64_t evaluatedLeaves = 0, insideLeaves = 0, outsideLeaves = 0;
   std::uint64_t faceVoxels = 0;
   /// The work estimates the Auto policy compared (contributions).
   std::uint64_t updateEstimate = 0, fullEstimate = 0;

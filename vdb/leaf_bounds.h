@@ -60,7 +60,6 @@ class LeafBounds {
   /// [begin, end) (ascending indices into the scene's primitives). Thread-safe.
   LeafVerdict classify(const openvdb::Coord& origin, const std::uint32_t* begin,
                        const std::uint32_t* end) const;
-  bool enabled() const { return enabled_; }
 
  private:
   struct Prim {

@@ -30,6 +30,18 @@ std::size_t leafCountOf(const CoordBBox& box) {
   return n;
 }
 
+// Calls f(origin) for each leaf origin of a voxel box, x then y then z.
+template <class F>
+void forEachLeafOrigin(const CoordBBox& box, F&& f) {
+  Coord lo, hi;
+  leafRange(box, lo, hi);
+  for (int x = lo.x(); x <= hi.x(); x += kLeafDim) {
+    for (int y = lo.y(); y <= hi.y(); y += kLeafDim) {
+      for (int z = lo.z(); z <= hi.z(); z += kLeafDim) f(Coord(x, y, z));
+    }
+  }
+}
+
 struct Entry {
   Coord origin;
   std::uint32_t prim;
@@ -41,13 +53,7 @@ struct Entry {
 }  // namespace
 
 void appendLeafOrigins(const Primitive& p, double voxelSize, std::vector<Coord>& out) {
-  Coord lo, hi;
-  leafRange(voxelBounds(p, voxelSize), lo, hi);
-  for (int x = lo.x(); x <= hi.x(); x += kLeafDim) {
-    for (int y = lo.y(); y <= hi.y(); y += kLeafDim) {
-      for (int z = lo.z(); z <= hi.z(); z += kLeafDim) out.emplace_back(x, y, z);
-    }
-  }
+  forEachLeafOrigin(voxelBounds(p, voxelSize), [&](const Coord& o) { out.push_back(o); });
 }
 
 LeafInfluence::LeafInfluence(const Scene& scene, double voxelSize) {
@@ -62,16 +68,10 @@ LeafInfluence::LeafInfluence(const Scene& scene, double voxelSize) {
   std::vector<Entry> entries(offsets[n]);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      Coord lo, hi;
-      leafRange(boxes[i], lo, hi);
       std::size_t k = offsets[i];
-      for (int x = lo.x(); x <= hi.x(); x += kLeafDim) {
-        for (int y = lo.y(); y <= hi.y(); y += kLeafDim) {
-          for (int z = lo.z(); z <= hi.z(); z += kLeafDim) {
-            entries[k++] = {Coord(x, y, z), static_cast<std::uint32_t>(i)};
-          }
-        }
-      }
+      forEachLeafOrigin(boxes[i], [&](const Coord& o) {
+        entries[k++] = {o, static_cast<std::uint32_t>(i)};
+      });
     }
   });
   tbb::parallel_sort(entries.begin(), entries.end());

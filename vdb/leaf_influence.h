@@ -29,11 +29,8 @@ class LeafInfluence {
   /// The primitives of `leaf` (indices into Scene::primitives), ascending.
   const std::uint32_t* begin(std::size_t leaf) const { return prims_.data() + starts_[leaf]; }
   const std::uint32_t* end(std::size_t leaf) const { return prims_.data() + starts_[leaf + 1]; }
-  std::size_t primitiveCount(std::size_t leaf) const { return starts_[leaf + 1] - starts_[leaf]; }
   /// The index of the leaf at `origin` (a multiple of 8), or npos when no primitive reaches it.
   std::size_t find(const openvdb::Coord& origin) const;
-  /// (primitive, leaf) pairs.
-  std::size_t pairCount() const { return prims_.size(); }
 
  private:
   std::vector<openvdb::Coord> origins_;

@@ -195,9 +195,7 @@ PassCounts runPass(const CombineContext& c, const BandContext& band, const LeafI
         only.unionField = &halo;
         combineLeaf(c, o, layers()[f ^ 1], only, scratch);
         for (auto it = box.begin(); it; ++it) {
-          const Coord l = *it - o;  // the two coordinates along the face, in order
-          const int i = f < 2 ? l.y() * 8 + l.z() : f < 4 ? l.x() * 8 + l.z() : l.x() * 8 + l.y();
-          values[f][static_cast<std::size_t>(i)] = halo.getValue(*it);
+          values[f][static_cast<std::size_t>(faceIndex(f / 2, *it - o))] = halo.getValue(*it);
         }
         faces.face[f] = values[f].data();
         n += 64;
@@ -212,7 +210,6 @@ PassCounts runPass(const CombineContext& c, const BandContext& band, const LeafI
   counts.faceVoxels = faceVoxels;
   for (const Task& t : tasks) {
     if (!t.dirty) continue;
-    ++counts.bounded;
     counts.evaluated += t.verdict.kind == LeafClass::Evaluate;
     counts.inside += t.verdict.kind == LeafClass::Inside;
     counts.outside += t.verdict.kind == LeafClass::Outside;

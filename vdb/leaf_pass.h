@@ -28,7 +28,7 @@ struct PassGrids {
 /// What a pass did, counted.
 struct PassCounts {
   std::uint64_t evaluations = 0, combinedVoxels = 0, faceVoxels = 0;
-  std::uint64_t bounded = 0, evaluated = 0, inside = 0, outside = 0;
+  std::uint64_t evaluated = 0, inside = 0, outside = 0;  ///< leaves that may have changed
 };
 
 /// Brings every grid to the scene of `combine` at the leaves `dirty` (origins, sorted and

@@ -18,13 +18,6 @@ const float* faceOf(const NeighbourFaces& f, int i, int j, int k) {
   return k < 0 ? f.face[4] : f.face[5];
 }
 
-// Its index in that face: the two coordinates inside the leaf, in order.
-int faceIndex(int i, int j, int k) {
-  if (i < 0 || i > 7) return j * 8 + k;
-  if (j < 0 || j > 7) return i * 8 + k;
-  return i * 8 + j;
-}
-
 // The union field on the leaf's voxels and a one-voxel border: index (i+1, j+1, k+1) for
 // local coordinates i, j, k in [-1, 8].
 struct Neighbourhood {
@@ -42,7 +35,8 @@ struct Neighbourhood {
           if (outside > 1) continue;
           const Coord c = o + Coord(i, j, k);
           if (const float* face = outside == 1 ? faceOf(faces, i, j, k) : nullptr) {
-            u[i + 1][j + 1][k + 1] = face[faceIndex(i, j, k)];
+            const int axis = (i < 0 || i > 7) ? 0 : (j < 0 || j > 7) ? 1 : 2;
+            u[i + 1][j + 1][k + 1] = face[faceIndex(axis, Coord(i, j, k))];
             continue;
           }
           u[i + 1][j + 1][k + 1] =

@@ -25,6 +25,14 @@ struct NeighbourFaces {
   const float* face[6] = {};
 };
 
+/// The index in a NeighbourFaces face across `axis` (0: x, 1: y, 2: z) of the voxel at
+/// `local` (leaf-local coordinates; the one along `axis` is ignored): the other two, in order.
+inline int faceIndex(int axis, const openvdb::Coord& local) {
+  return axis == 0   ? local.y() * 8 + local.z()
+         : axis == 1 ? local.x() * 8 + local.z()
+                     : local.x() * 8 + local.y();
+}
+
 struct BandContext {
   const openvdb::FloatTree& unionTree;
   double iso = 0.5;

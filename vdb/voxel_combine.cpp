@@ -70,6 +70,7 @@ std::uint64_t gatherSums(const CombineContext& c, const Coord& o, const openvdb:
   std::uint64_t evaluated = 0;
   SumLeaf* leaf = nullptr;
   VelocityLeaf* velocity = nullptr;
+  std::size_t velocitiesUsed = 0;
   const auto finish = [&] {
     if (!leaf) return;
     const std::int64_t* data = leaf->buffer().data();
@@ -92,8 +93,7 @@ std::uint64_t gatherSums(const CombineContext& c, const Coord& o, const openvdb:
       if (c.motion) {
         for (const std::uint32_t* m = it; m != end && c.componentOf[*m] == comp; ++m) {
           if (c.motion->offset[*m].isZero(0.0)) continue;
-          std::size_t v = 0;
-          for (const VelocityLeaf* used : s.velocities) v += used != nullptr;
+          const std::size_t v = velocitiesUsed++;
           if (s.velocityPool.size() <= v)
             s.velocityPool.push_back(std::make_unique<VelocityLeaf>());
           velocity = s.velocityPool[v].get();
