@@ -67,7 +67,7 @@ endif()
 # against --full on the Appendix B animation, the Dancer's jump with hair, and ns per
 # contribution (docs/benchmarks/bake.md). A plain program, std::chrono timing.
 add_executable(clay_bake_bench bake_bench.cpp)
-target_link_libraries(clay_bake_bench PRIVATE clay_vdb clay_anim clay_core TBB::tbb clay_warnings)
+target_link_libraries(clay_bake_bench PRIVATE clay_vdb clay_frames clay_anim clay_core TBB::tbb clay_warnings)
 target_compile_definitions(clay_bake_bench PRIVATE CLAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # appendix_b_support.h's helpers are shared with clay_appendix_b_bench, which uses them all.
 target_compile_options(clay_bake_bench PRIVATE -Wno-unused-function)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // What a bake costs, frame by frame, the way `clay bake` spends it: each frame's motion from
 // its neighbours, the sampler (sums, combine, union band) and the .vdb file written with
-// Blosc. Ratios are measured in one run (docs/benchmarks/bake.md).
+// Blosc while the next frame is sampled (the `write` column is the wait for it, the part
+// the sampling did not hide). Ratios are measured in one run (docs/benchmarks/bake.md).
 //
 //   appendix-b   the thesis's Appendix B animation (128 primitives of radius 20 placed at
 //                random, 10 of them moved a frame, voxel 1, 10 frames) in blob mode (one
@@ -29,7 +30,7 @@
 #include "bench/appendix_b_support.h"
 #include "core/scene_builder.h"
 #include "core/scene_motion.h"
-#include "frames/frame_writer.h"
+#include "frames/frame_write_queue.h"
 
 namespace {
 
@@ -67,8 +68,13 @@ FrameCost bake(const std::vector<Scene>& scenes, double voxel, GridSet grids, Up
   FrameSampler sampler(so);
   FrameCost cost;
   const int n = static_cast<int>(scenes.size());
+  // As clay bake does: frame N is written while frame N+1 is sampled. `write` is the wait
+  // for the frame before, the part of writing that sampling did not hide.
+  clay::frames::FrameWriteQueue queue;
+  Clock::time_point start;
   for (int f = 0; f < n; ++f) {
     const auto t0 = Clock::now();
+    if (f == 1) start = t0;  // the first frame is a full sample whatever the policy
     const clay::SceneMotion motion =
         clay::estimateMotion(f > 0 ? &scenes[size_t(f - 1)] : nullptr, scenes[size_t(f)],
                              f + 1 < n ? &scenes[size_t(f + 1)] : nullptr, 24.0);
@@ -77,18 +83,21 @@ FrameCost bake(const std::vector<Scene>& scenes, double voxel, GridSet grids, Up
     const auto t1 = Clock::now();
     clay::frames::Frame out = sampler.frame();
     out.meta.fileNumber = f;
-    clay::frames::writeFrame((dir / ("f." + std::to_string(f) + ".vdb")).string(), out, {});
+    queue.push((dir / ("f." + std::to_string(f) + ".vdb")).string(), std::move(out), {}, {});
     const double writeMs = msSince(t1);
-    if (f == 0) continue;  // the first frame is a full sample whatever the policy
+    if (f == 0) continue;
     cost.motion += motionMs;
     cost.sums += 1e3 * st.sumsSeconds;
     cost.combine += 1e3 * st.combineSeconds;
     cost.band += 1e3 * st.bandSeconds;
     cost.write += writeMs;
-    cost.total += msSince(t0);
     cost.resampled += st.full;
     cost.contributions += st.evaluations;
   }
+  const auto t2 = Clock::now();
+  queue.drain();
+  cost.write += msSince(t2);
+  cost.total = msSince(start);
   const double frames = n - 1;
   for (double* v :
        {&cost.motion, &cost.sums, &cost.combine, &cost.band, &cost.write, &cost.total}) {

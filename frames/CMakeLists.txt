@@ -9,6 +9,7 @@ add_library(clay_frames STATIC
   frame_check.cpp
   frame_reader.cpp
   frame_writer.cpp
+  frame_write_queue.cpp
   tree_check.cpp
   vdb_info.cpp
 )

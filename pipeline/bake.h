@@ -30,10 +30,10 @@ struct BakedFrame {
   int step = 0;        ///< 1 for the first frame of the range.
   int fileNumber = 0;  ///< pipeline/frame_numbering.h
   std::string path;
-  bool skipped = false;     ///< A whole file was there (--skip-existing).
-  std::string rebakeReason; ///< Why an existing file was baked again ("" if none was there).
-  double seconds = 0.0;     ///< Sampling and writing (0 when skipped).
-  vdb::SampleStats stats;   ///< What sampling did (zero when skipped).
+  bool skipped = false;      ///< A whole file was there (--skip-existing).
+  std::string rebakeReason;  ///< Why an existing file was baked again ("" if none was there).
+  double seconds = 0.0;      ///< Sampling, then writing beside the next frame's (0 when skipped).
+  vdb::SampleStats stats;    ///< What sampling did (zero when skipped).
 };
 
 /// The loop's totals.
@@ -46,9 +46,10 @@ struct BakeSummary {
 
 /// Bakes every frame of `inputs.frames()` in order to `options.pattern`, creating its
 /// directories. `beforeFrame` is told of an existing file that is baked again (before the
-/// work), `onFrame` of each frame once it is done or skipped. Throws what FrameInputs and
-/// writeFrame throw; the files written before stay whole.
-/// Precondition: options.pattern is set.
+/// work), `onFrame` of each frame once it is done or skipped, in order. Frame N is written
+/// while frame N+1 is sampled (frames/frame_write_queue.h: two frames in memory). Throws what
+/// FrameInputs and writeFrame throw; the files written before stay whole. Precondition:
+/// options.pattern is set.
 BakeSummary bakeFrames(FrameInputs& inputs, const BakeOptions& options,
                        const std::function<void(const BakedFrame&)>& beforeFrame,
                        const std::function<void(const BakedFrame&)>& onFrame);

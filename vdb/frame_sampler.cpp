@@ -252,8 +252,31 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
     if (ch.after) appendLeafOrigins(*ch.after, options_.voxelSize, dirty);
   }
   remember(scene, motion);
+  detachShared();
   evaluate(scene, motion, std::move(dirty), stats);
   return stats;
+}
+
+namespace {
+
+// A grid (or its tree) held outside the sampler is copied before the sampler changes it.
+// The count only falls while we look: at worst a copy that was no longer needed.
+template <class GridT>
+void detach(typename GridT::Ptr& grid) {
+  if (!grid) return;
+  // constTreePtr() itself holds one reference while it is asked.
+  if (grid.use_count() > 1 || grid->constTreePtr().use_count() > 2) grid = grid->deepCopy();
+}
+
+}  // namespace
+
+void FrameSampler::detachShared() {
+  detach<openvdb::FloatGrid>(frame_.field);
+  detach<openvdb::FloatGrid>(frame_.density);
+  detach<openvdb::FloatGrid>(frame_.surface);
+  detach<openvdb::Vec3SGrid>(frame_.velocity);
+  detach<openvdb::Int32Grid>(frame_.component);
+  detach<openvdb::Vec3SGrid>(frame_.colour);
 }
 
 void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion, std::vector<Coord> dirty,

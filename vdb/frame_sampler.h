@@ -123,7 +123,10 @@ class FrameSampler {
 
   /// The current frame: the grids of options().grids and the metadata the scene gives
   /// (isovalue, component names, blendable pairs; the frame number, fps and model path are
-  /// the caller's). The grids are shared with the sampler: copy before modifying.
+  /// the caller's). The grids are shared with the sampler, which never changes one that
+  /// someone else still holds: an update copies it first (copy on write), so a frame kept
+  /// stays that frame's, and may be read (written to disk) while the next one is sampled.
+  /// Modify a copy, not these.
   const frames::Frame& frame() const { return frame_; }
   const SamplerOptions& options() const { return options_; }
   /// The index-to-world transform of every grid: voxel (i,j,k) centred at (i,j,k)·h.
@@ -143,6 +146,8 @@ class FrameSampler {
                 SampleStats& stats);
   void remember(const Scene& scene, const SceneMotion& motion);
   void resetGrids();
+  /// Replaces each grid that someone besides the sampler holds with a deep copy of it.
+  void detachShared();
   void pruneGrids();
   /// Active voxels of the field, or else of the larger of `surface` and `density`.
   std::uint64_t activeVoxels() const;

@@ -274,5 +274,32 @@ TEST(IncrementalUpdate, StrengthsThatChangeTheFixedPointScaleResample) {
             "strengths changed the fixed-point scale");
 }
 
+// The bake writes frame N while frame N+1 is sampled: a frame kept by the caller must not
+// change under it (the sampler copies a grid it does not hold alone before changing it).
+TEST(IncrementalUpdate, AFrameKeptStaysThatFrameWhileTheNextIsSampled) {
+  const Potential pot(PotentialKind::Pov, 1, 1);
+  std::vector<std::vector<Primitive>> prims;
+  for (int k = 0; k < 4; ++k) prims.push_back({Primitive::point({1.5 * k, 0, 0}, pot)});
+  for (bool field : {true, false}) {
+    vdb::FrameSampler sampler = updatingSampler(0.1, field);
+    sampler.update(test::assembleScene(prims));
+    const frames::Frame kept = sampler.frame();
+    vdb::FrameSampler before{sampler.options()};
+    before.sampleFull(test::assembleScene(prims));
+    prims[1][0].center.y() += 0.3;
+    const auto stats = sampler.update(test::assembleScene(prims));
+    ASSERT_FALSE(stats.full);
+    EXPECT_TRUE(test::sameFrame(kept, before.frame())) << "field " << field;
+    EXPECT_NE(kept.surface, sampler.frame().surface);
+    // Held by the sampler alone, a grid is updated in place.
+    const openvdb::FloatGrid* alone = sampler.frame().surface.get();
+    prims[2][0].center.y() += 0.3;
+    ASSERT_FALSE(sampler.update(test::assembleScene(prims)).full);
+    EXPECT_EQ(sampler.frame().surface.get(), alone);
+    prims[1][0].center.y() -= 0.3;
+    prims[2][0].center.y() -= 0.3;
+  }
+}
+
 }  // namespace
 }  // namespace clay
