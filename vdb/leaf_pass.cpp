@@ -54,9 +54,30 @@ struct Task {
   BandLeaves band;
 };
 
+// The leaves of `grid` at `origins` (unique), made where there are none as touchLeaf
+// makes them (filled with the tile's value and state) but in parallel: only linking them
+// into the tree is serial. All null when there is no grid.
 template <class GridT>
-typename GridT::TreeType::LeafNodeType* touch(GridT* grid, const Coord& o) {
-  return grid ? grid->tree().touchLeaf(o) : nullptr;
+std::vector<typename GridT::TreeType::LeafNodeType*> leavesAt(GridT* grid,
+                                                              const std::vector<Coord>& origins) {
+  using LeafT = typename GridT::TreeType::LeafNodeType;
+  std::vector<LeafT*> leaves(origins.size(), nullptr);
+  if (!grid) return leaves;
+  auto& tree = grid->tree();
+  std::vector<char> made(origins.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, origins.size()), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const Coord& o = origins[k];
+      leaves[k] = tree.probeLeaf(o);
+      if (leaves[k]) continue;
+      leaves[k] = new LeafT(o, tree.getValue(o), tree.isValueOn(o));
+      made[k] = 1;
+    }
+  });
+  for (std::size_t k = 0; k < origins.size(); ++k) {
+    if (made[k]) tree.addLeaf(leaves[k]);
+  }
+  return leaves;
 }
 
 template <class GridT, class ValueT>
@@ -82,7 +103,9 @@ void writeTiles(const Task& t, const PassGrids& g, const CombineContext& c) {
   }
 }
 
-// Serial: the tasks, with their leaves made (or tiles written) in every grid.
+void attachLeaves(std::vector<Task>& tasks, PassGrids& g, const CombineContext& c);
+
+// The tasks, with their leaves made (or tiles written) in every grid.
 std::vector<Task> makeTasks(const LeafInfluence& influence,
                             const std::vector<LeafVerdict>& verdicts,
                             const std::vector<Coord>& dirty, PassGrids& g,
@@ -118,24 +141,45 @@ std::vector<Task> makeTasks(const LeafInfluence& influence,
     t.faces = faces[k].second;
     tasks.push_back(t);
   }
-  frames::Frame& f = g.frame;
+  attachLeaves(tasks, g, c);
+  return tasks;
+}
+
+// Serial tiles for the leaves the bounds settled; every grid's leaves for the others.
+void attachLeaves(std::vector<Task>& tasks, PassGrids& g, const CombineContext& c) {
+  std::vector<Coord> evaluated, dirtyEvaluated;
+  std::vector<Task*> toEvaluate, toEvaluateDirty;
   for (Task& t : tasks) {
     if (t.verdict.kind != LeafClass::Evaluate) {
       writeTiles(t, g, c);
       continue;
     }
-    const Coord& o = t.origin;
-    if (t.dirty) {
-      t.combine.field = touch(f.field.get(), o);
-      t.combine.unionField = touch(g.unionField, o);
-    }
-    t.combine.component = t.band.component = touch(f.component.get(), o);
-    t.combine.colour = t.band.colour = touch(f.colour.get(), o);
-    t.combine.velocity = t.band.velocity = touch(f.velocity.get(), o);
-    t.band.surface = touch(f.surface.get(), o);
-    t.band.density = touch(f.density.get(), o);
+    evaluated.push_back(t.origin);
+    toEvaluate.push_back(&t);
+    if (!t.dirty) continue;
+    dirtyEvaluated.push_back(t.origin);
+    toEvaluateDirty.push_back(&t);
   }
-  return tasks;
+  frames::Frame& f = g.frame;
+  const auto field = leavesAt(f.field.get(), dirtyEvaluated);
+  const auto unionField = leavesAt(g.unionField, dirtyEvaluated);
+  for (std::size_t k = 0; k < toEvaluateDirty.size(); ++k) {
+    toEvaluateDirty[k]->combine.field = field[k];
+    toEvaluateDirty[k]->combine.unionField = unionField[k];
+  }
+  const auto component = leavesAt(f.component.get(), evaluated);
+  const auto colour = leavesAt(f.colour.get(), evaluated);
+  const auto velocity = leavesAt(f.velocity.get(), evaluated);
+  const auto surface = leavesAt(f.surface.get(), evaluated);
+  const auto density = leavesAt(f.density.get(), evaluated);
+  for (std::size_t k = 0; k < toEvaluate.size(); ++k) {
+    Task& t = *toEvaluate[k];
+    t.combine.component = t.band.component = component[k];
+    t.combine.colour = t.band.colour = colour[k];
+    t.combine.velocity = t.band.velocity = velocity[k];
+    t.band.surface = surface[k];
+    t.band.density = density[k];
+  }
 }
 
 CoordBBox maskBounds(const Coord& o, const VoxelMask& mask) {

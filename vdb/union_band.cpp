@@ -9,39 +9,51 @@ namespace {
 
 using openvdb::Coord;
 
-// The caller's face for a border voxel (exactly one coordinate outside [0, 7]), or null.
-const float* faceOf(const NeighbourFaces& f, int i, int j, int k) {
-  if (i < 0) return f.face[0];
-  if (i > 7) return f.face[1];
-  if (j < 0) return f.face[2];
-  if (j > 7) return f.face[3];
-  return k < 0 ? f.face[4] : f.face[5];
-}
-
 // The union field on the leaf's voxels and a one-voxel border: index (i+1, j+1, k+1) for
-// local coordinates i, j, k in [-1, 8].
+// local coordinates i, j, k in [-1, 8]. Of the border only the faces are filled (the
+// central differences read no edge or corner).
 struct Neighbourhood {
   float u[10][10][10];
 
   Neighbourhood(const openvdb::FloatTree& tree, const Coord& o, const NeighbourFaces& faces) {
-    const FloatLeaf* leaf = tree.probeConstLeaf(o);
     openvdb::tree::ValueAccessor<const openvdb::FloatTree> acc(tree);
-    for (int i = -1; i <= 8; ++i) {
-      for (int j = -1; j <= 8; ++j) {
-        for (int k = -1; k <= 8; ++k) {
-          const bool inside = i >= 0 && i < 8 && j >= 0 && j < 8 && k >= 0 && k < 8;
-          // Of the border only the faces are read.
-          const int outside = (i < 0 || i > 7) + (j < 0 || j > 7) + (k < 0 || k > 7);
-          if (outside > 1) continue;
-          const Coord c = o + Coord(i, j, k);
-          if (const float* face = outside == 1 ? faceOf(faces, i, j, k) : nullptr) {
-            const int axis = (i < 0 || i > 7) ? 0 : (j < 0 || j > 7) ? 1 : 2;
-            u[i + 1][j + 1][k + 1] = face[faceIndex(axis, Coord(i, j, k))];
-            continue;
-          }
-          u[i + 1][j + 1][k + 1] =
-              inside && leaf ? leaf->getValue(FloatLeaf::coordToOffset(c)) : acc.getValue(c);
+    if (const FloatLeaf* leaf = acc.probeConstLeaf(o)) {
+      const float* v = leaf->buffer().data();
+      for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) std::copy_n(v + i * 64 + j * 8, 8, &u[i + 1][j + 1][1]);
+    } else {
+      const float t = acc.getValue(o);  // a leaf-sized block with no leaf: one value
+      for (int i = 1; i < 9; ++i)
+        for (int j = 1; j < 9; ++j) std::fill_n(&u[i][j][1], 8, t);
+    }
+    for (int f = 0; f < 6; ++f) fillFace(acc, o, f, faces.face[f]);
+  }
+
+ private:
+  // Face f (-x, +x, -y, +y, -z, +z): from the caller's values, the neighbour leaf's layer
+  // next to this leaf, or the one value of a block without a leaf.
+  void fillFace(openvdb::tree::ValueAccessor<const openvdb::FloatTree>& acc, const Coord& o, int f,
+                const float* given) {
+    const int axis = f / 2, side = f % 2 == 0 ? -1 : 8;
+    Coord step(0);
+    step[axis] = f % 2 == 0 ? -8 : 8;
+    const FloatLeaf* leaf = given ? nullptr : acc.probeConstLeaf(o + step);
+    const float tile = given || leaf ? 0.0f : acc.getValue(o + step);
+    for (int a = 0; a < 8; ++a) {
+      for (int b = 0; b < 8; ++b) {
+        Coord l;  // this leaf's local coordinates of the border voxel
+        l[axis] = side;
+        l[axis == 0 ? 1 : 0] = a;
+        l[axis == 2 ? 1 : 2] = b;
+        float value = tile;
+        if (given) {
+          value = given[faceIndex(axis, l)];
+        } else if (leaf) {
+          Coord n = l;  // the neighbour's own local coordinates of that voxel
+          n[axis] = side < 0 ? 7 : 0;
+          value = leaf->getValue(FloatLeaf::coordToOffset(n));
         }
+        u[l.x() + 1][l.y() + 1][l.z() + 1] = value;
       }
     }
   }
