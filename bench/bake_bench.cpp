@@ -56,6 +56,7 @@ struct FrameCost {
   double sums = 0, combine = 0, band = 0, motion = 0, write = 0, total = 0;  // ms a frame
   int resampled = 0;
   std::uint64_t contributions = 0;
+  std::uint64_t combined = 0;  // voxels combined (stage 2), all frames after the first
 };
 
 // Bakes `scenes` as `clay bake` does (motion from the neighbours, sample, write) into a
@@ -93,6 +94,7 @@ FrameCost bake(const std::vector<Scene>& scenes, double voxel, GridSet grids, Up
     cost.write += writeMs;
     cost.resampled += st.full;
     cost.contributions += st.evaluations;
+    cost.combined += st.combinedVoxels;
   }
   const auto t2 = Clock::now();
   queue.drain();
@@ -140,6 +142,46 @@ std::vector<Scene> appendixScenes(Mode mode, int moved, int frames) {
   return scenes;
 }
 
+// The share of the influenced voxels that an exact update must recombine at least: those
+// within one voxel of a primitive that moved (its old or new ball). Every 2nd voxel along
+// each axis, frames after the first. Velocity changes widen it further.
+double changedShare(const std::vector<Scene>& scenes) {
+  std::uint64_t influenced = 0, changed = 0;
+  for (size_t f = 1; f < scenes.size(); ++f) {
+    const auto& now = scenes[f].primitives;
+    const auto& before = scenes[f - 1].primitives;
+    std::vector<std::pair<Vec3, double>> moved;
+    for (size_t i = 0; i < now.size(); ++i) {
+      if (now[i].center == before[i].center) continue;
+      moved.emplace_back(now[i].center, now[i].radius() + kVoxelSize);
+      moved.emplace_back(before[i].center, before[i].radius() + kVoxelSize);
+    }
+    for (double x = 0.5; x < 100.0; x += 2.0) {
+      for (double y = 0.5; y < 100.0; y += 2.0) {
+        for (double z = 0.5; z < 100.0; z += 2.0) {
+          const Vec3 p(x, y, z);
+          const auto within = [&p](const Vec3& c, double r) {
+            return (p - c).squaredNorm() < r * r;
+          };
+          bool any = false;
+          for (const Primitive& q : now) {
+            if ((any = within(q.center, q.radius()))) break;
+          }
+          if (!any) continue;
+          ++influenced;
+          for (const auto& [c, r] : moved) {
+            if (within(c, r)) {
+              ++changed;
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+  return influenced ? double(changed) / double(influenced) : 0.0;
+}
+
 void appendixB(const BakeOptions& opt, const fs::path& dir, bool allMove) {
   const int frames = opt.quick ? 3 : 10;
   for (Mode mode : {Mode::Blob, Mode::Abc}) {
@@ -153,8 +195,18 @@ void appendixB(const BakeOptions& opt, const fs::path& dir, bool allMove) {
         bestOf(opt.repeat, scenes, kVoxelSize, bakeDefaults(), UpdatePolicy::Full, dir);
     printRow("default (update or resample, every default grid)", inc);
     printRow("--full (every default grid)", full);
-    std::printf("\nfull / default: %.2fx a frame\n", full.total / inc.total);
+    std::printf(
+        "\nfull / default: %.2fx a frame; the update combines %.2fx fewer voxels and "
+        "computes %.2fx fewer contributions than a resample\n",
+        full.total / inc.total, double(full.combined) / double(inc.combined),
+        double(full.contributions) / double(inc.contributions));
     if (allMove) continue;
+    const double share = changedShare(scenes);
+    std::printf(
+        "A moved primitive's old or new ball holds %.0f%% of the influenced voxels a "
+        "frame: no exact update can be more than %.2fx cheaper than a resample in "
+        "stage 2 and 3 work\n",
+        100.0 * share, 1.0 / share);
     const GridSet densityOnly{true, false, false, false, false, false};
     const GridSet surfaceOnly{false, true, false, false, false, false};
     const FrameCost d =
