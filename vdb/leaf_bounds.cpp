@@ -131,6 +131,27 @@ LeafBounds::LeafBounds(const Scene& scene, double voxelSize, double halfWidth, i
   }
 }
 
+// Where U jumps because `a` starts or stops counting in a winner's blending term. It counts
+// while it beats every component unblendable with it (countsInBlendingTerm), so U jumps
+// where one of those, u, overtakes it, by a's value there, which is u's: at most the smaller
+// of the two. Nothing else jumps: the winner's own field is continuous where the winner
+// changes (the two are equal there), and a component counted for one winner but not for the
+// other would have to beat the other, hence both. A component with no blendable partner
+// here is never counted.
+double LeafBounds::countingJump(const std::vector<Term>& terms, const Term& a) const {
+  bool blends = false;
+  double overtaker = 0;
+  for (const Term& u : terms) {
+    if (&u == &a) continue;
+    if (blending_.blendable(a.component, u.component)) {
+      blends = true;
+    } else if (a.lo <= u.hi && u.lo <= a.hi) {
+      overtaker = std::max(overtaker, std::max(std::abs(u.lo), std::abs(u.hi)));
+    }
+  }
+  return blends ? std::min(std::max(std::abs(a.lo), std::abs(a.hi)), overtaker) : 0.0;
+}
+
 LeafVerdict LeafBounds::classify(const openvdb::Coord& o, const std::uint32_t* begin,
                                  const std::uint32_t* end) const {
   if (!enabled_ || begin == end) return {begin == end ? LeafClass::Outside : LeafClass::Evaluate};
@@ -180,14 +201,7 @@ LeafVerdict LeafBounds::classify(const openvdb::Coord& o, const std::uint32_t* b
     negative += std::min(a.lo, 0.0);
     slope += a.slope;
     jump += a.jump + std::max(0.0, -a.lo);
-    // A blendable component starts or stops counting where it meets an unblendable one.
-    for (const Term& u : terms) {
-      if (&u != &a && !blending_.blendable(a.component, u.component) && a.lo <= u.hi &&
-          u.lo <= a.hi) {
-        jump += std::max(std::abs(a.lo), std::abs(a.hi));
-        break;
-      }
-    }
+    jump += countingJump(terms, a);
   }
   double loU = loMax + negative;
   if (!(loMax > 0)) loU = std::min(loU, 0.0);

@@ -69,6 +69,8 @@ class LeafBounds {
     bool still = true;
   };
   struct Term;
+  /// How far U can jump over the box where `a` (one of `terms`) starts or stops counting.
+  double countingJump(const std::vector<Term>& terms, const Term& a) const;
   std::vector<Prim> prims_;
   std::vector<bool> stillComponent_;
   BlendingGraph blending_;

@@ -29,10 +29,23 @@ SamplerOptions bakeDefaults(double h) {
 TEST(SamplerWork, DancerFullSample) {
   FrameSampler sampler(bakeDefaults(0.2));
   const SampleStats s = sampler.sampleFull(test::loadExample("dancer.model"));
-  // Measured 2026-12-23 (band-limited, per-leaf sums): 1,422,511 evaluations, 582,622 voxels
-  // combined.
-  EXPECT_LE(s.evaluations, 1565000u) << describe(s);
-  EXPECT_LE(s.combinedVoxels, 641000u) << describe(s);
+  // Measured 2026-12-23 (band-limited, per-leaf sums, the blending term's jumps bounded by
+  // the overtaking component): 1,404,393 evaluations, 575,622 voxels combined.
+  EXPECT_LE(s.evaluations, 1545000u) << describe(s);
+  EXPECT_LE(s.combinedVoxels, 633000u) << describe(s);
+}
+
+// At the figures' voxel, the level set alone: the leaves the bounds cannot settle.
+TEST(SamplerWork, DancerSurfaceAtAFinerVoxel) {
+  SamplerOptions o(0.1);
+  o.grids = GridSet{false, true, false, false, false, false};
+  FrameSampler sampler(o);
+  const SampleStats s = sampler.sampleFull(test::loadExample("dancer.model"));
+  // Measured 2026-12-23: 9,785,546 evaluations, 3,333,903 voxels combined (10,259,304 and
+  // 3,696,476 while a component's start or stop in a blending term counted as a jump of its
+  // own largest value).
+  EXPECT_LE(s.evaluations, 10200000u) << describe(s);
+  EXPECT_LE(s.combinedVoxels, 3500000u) << describe(s);
 }
 
 // One primitive of a blob moves: the update evaluates its old and new influence only.
