@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/check.h"
 #include "vdb/leaf_bounds.h"
@@ -55,13 +56,28 @@ int fractionBitsOf(const Scene& scene) {
   return FixedPoint::fractionBitsFor(strengthSums(scene), counts);
 }
 
-// Voxels of a primitive's area of influence, estimated from its box: the work of one full
-// evaluation of it.
-std::uint64_t estimatedVoxels(const Primitive& p, double h) {
-  const Aabb b = p.bounds();
-  const Vec3 e = (b.max - b.min) / h;
-  // A ball fills pi/6 of its box; a capsule more.
-  return static_cast<std::uint64_t>(0.6 * (e.x() + 1) * (e.y() + 1) * (e.z() + 1));
+// The work of re-evaluating `leaves` (all of them when null): their primitives, 512 voxels
+// each at most.
+std::uint64_t leafWork(const LeafInfluence& influence, const std::vector<Coord>* leaves) {
+  std::uint64_t pairs = 0;
+  if (!leaves) {
+    for (std::size_t k = 0; k < influence.leafCount(); ++k) {
+      pairs += static_cast<std::uint64_t>(influence.end(k) - influence.begin(k));
+    }
+  } else {
+    for (const Coord& o : *leaves) {
+      const std::size_t k = influence.find(o);
+      if (k != LeafInfluence::npos) {
+        pairs += static_cast<std::uint64_t>(influence.end(k) - influence.begin(k));
+      }
+    }
+  }
+  return pairs * 512;
+}
+
+void sortUnique(std::vector<Coord>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 }  // namespace
@@ -166,27 +182,29 @@ void FrameSampler::resetGrids() {
 }
 
 SampleStats FrameSampler::resample(const Scene& scene, const SceneMotion& motion,
-                                   std::string reason) {
+                                   std::string reason, const LeafInfluence* known) {
   CLAY_CHECK(motion.offset.size() == scene.primitives.size() &&
              motion.linear.size() == scene.components.size());
   SampleStats stats;
+  std::optional<LeafInfluence> own;
+  const auto t0 = Clock::now();
+  if (!known) own.emplace(scene, options_.voxelSize);
+  stats.sumsSeconds = secondsSince(t0);  // the leaves' lists are the sums stage's start
+  const LeafInfluence& influence = known ? *known : *own;
+  stats.fullEstimate = leafWork(influence, nullptr);
   std::vector<Coord> dirty;
-  for (const Primitive& p : scene.primitives) {
-    stats.fullEstimate += estimatedVoxels(p, options_.voxelSize);
-    appendLeafOrigins(p, options_.voxelSize, dirty);
-  }
+  for (std::size_t k = 0; k < influence.leafCount(); ++k) dirty.push_back(influence.origin(k));
   resetGrids();
   remember(scene, motion);
   stats.full = true;
   stats.fullReason = std::move(reason);
   stats.changedPrimitives = scene.primitives.size();
-  evaluate(scene, motion, std::move(dirty), stats);
+  evaluate(scene, motion, influence, std::move(dirty), stats);
   return stats;
 }
 
 std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene,
-                                                       const SceneMotion& motion,
-                                                       SampleStats& stats) const {
+                                                       const SceneMotion& motion) const {
   const Previous& prev = *previous_;
   const bool velocity = options_.grids.velocity;
   std::vector<PrimitiveChange> changes;
@@ -208,12 +226,6 @@ std::vector<PrimitiveChange> FrameSampler::changesFrom(const Scene& scene,
         continue;
       }
       changes.push_back({static_cast<int>(c), before, after, wBefore, wAfter});
-      if (before) stats.updateEstimate += estimatedVoxels(*before, options_.voxelSize);
-      if (after) stats.updateEstimate += estimatedVoxels(*after, options_.voxelSize);
-    }
-    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
-      stats.fullEstimate +=
-          estimatedVoxels(scene.primitives[comp.firstPrimitive + k], options_.voxelSize);
     }
   }
   return changes;
@@ -235,25 +247,35 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
   // leaves of its old and new boxes. So outside those leaves and the faces next to them
   // nothing changes; there every value is recomputed as a full resample computes it.
   SampleStats stats;
-  const auto changes = changesFrom(scene, motion, stats);
+  const auto changes = changesFrom(scene, motion);
   stats.changedPrimitives = changes.size();
   if (changes.empty()) {
     stats.activeVoxels = activeVoxels();
     return stats;
-  }
-  if (options_.policy == UpdatePolicy::Auto && stats.updateEstimate >= stats.fullEstimate) {
-    SampleStats full = resample(scene, motion, "cheaper than an update");
-    full.updateEstimate = stats.updateEstimate;
-    return full;
   }
   std::vector<Coord> dirty;  // reads the old primitives: before remember
   for (const PrimitiveChange& ch : changes) {
     if (ch.before) appendLeafOrigins(*ch.before, options_.voxelSize, dirty);
     if (ch.after) appendLeafOrigins(*ch.after, options_.voxelSize, dirty);
   }
+  sortUnique(dirty);
+  const auto t0 = Clock::now();
+  const LeafInfluence influence(scene, options_.voxelSize);
+  stats.sumsSeconds = secondsSince(t0);
+  stats.updateEstimate = leafWork(influence, &dirty);
+  stats.fullEstimate = leafWork(influence, nullptr);
+  // An update also recombines the faces next to its leaves and copies the grids a writer
+  // still holds: it must save a tenth of the work to pay.
+  if (options_.policy == UpdatePolicy::Auto &&
+      10 * stats.updateEstimate >= 9 * stats.fullEstimate) {
+    SampleStats full = resample(scene, motion, "cheaper than an update", &influence);
+    full.updateEstimate = stats.updateEstimate;
+    full.sumsSeconds += stats.sumsSeconds;
+    return full;
+  }
   remember(scene, motion);
   detachShared();
-  evaluate(scene, motion, std::move(dirty), stats);
+  evaluate(scene, motion, influence, std::move(dirty), stats);
   return stats;
 }
 
@@ -279,14 +301,13 @@ void FrameSampler::detachShared() {
   detach<openvdb::Vec3SGrid>(frame_.colour);
 }
 
-void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion, std::vector<Coord> dirty,
+void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion,
+                            const LeafInfluence& influence, std::vector<Coord> dirty,
                             SampleStats& stats) {
   const auto t0 = Clock::now();
-  std::sort(dirty.begin(), dirty.end());
-  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+  sortUnique(dirty);
   const GridSet& g = options_.grids;
   const Previous& prev = *previous_;
-  const LeafInfluence influence(scene, options_.voxelSize);
   const SceneMotion* velocities = g.velocity ? &motion : nullptr;
   const LeafBounds bounds(scene, options_.voxelSize, options_.halfWidth, prev.fractionBits,
                           {g.colour || g.component, g.velocity}, velocities, bandLimited(scene));
@@ -305,7 +326,7 @@ void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion, std::
   const openvdb::FloatTree none(0.0f);
   const BandContext band{union_ ? union_->tree() : none, prev.iso, options_.voxelSize,
                          options_.halfWidth};
-  stats.sumsSeconds = secondsSince(t0);
+  stats.sumsSeconds += secondsSince(t0);
   const auto t1 = Clock::now();
   const PassCounts counts =
       runPass(combine, band, influence, bounds, dirty,

@@ -36,6 +36,8 @@
 
 namespace clay::vdb {
 
+class LeafInfluence;
+
 /// Which grids a sampler makes (each costs memory and time).
 struct GridSet {
   bool density = true, surface = true, velocity = true, colour = true, component = true;
@@ -81,7 +83,9 @@ struct SampleStats {
   /// (outside), and the voxels of neighbours' faces evaluated for their union field.
   std::uint64_t evaluatedLeaves = 0, insideLeaves = 0, outsideLeaves = 0;
   std::uint64_t faceVoxels = 0;
-  /// The work estimates the Auto policy compared (contributions).
+  /// The work estimates the Auto policy compared: the primitives of the leaves an update
+  /// re-evaluates, and of every leaf, times 512 (contributions at most). It resamples when
+  /// the update would not save a tenth.
   std::uint64_t updateEstimate = 0, fullEstimate = 0;
   double sumsSeconds = 0, combineSeconds = 0, bandSeconds = 0;  ///< Time per stage.
 };
@@ -134,16 +138,17 @@ class FrameSampler {
 
  private:
   struct Previous;
-  SampleStats resample(const Scene& scene, const SceneMotion& motion, std::string reason);
-  /// The primitives that differ from the previous frame, and the work estimates.
-  std::vector<PrimitiveChange> changesFrom(const Scene& scene, const SceneMotion& motion,
-                                           SampleStats& stats) const;
+  /// `known`: the scene's LeafInfluence when the caller has it (else it is made here).
+  SampleStats resample(const Scene& scene, const SceneMotion& motion, std::string reason,
+                       const LeafInfluence* known = nullptr);
+  /// The primitives that differ from the previous frame.
+  std::vector<PrimitiveChange> changesFrom(const Scene& scene, const SceneMotion& motion) const;
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.
   std::optional<std::string> structuralChange(const Scene& scene) const;
   /// Brings the leaves at `dirty` (origins, sorted, unique) to `scene` and the faces next to
   /// them; `scene` is remembered already.
-  void evaluate(const Scene& scene, const SceneMotion& motion, std::vector<openvdb::Coord> dirty,
-                SampleStats& stats);
+  void evaluate(const Scene& scene, const SceneMotion& motion, const LeafInfluence& influence,
+                std::vector<openvdb::Coord> dirty, SampleStats& stats);
   void remember(const Scene& scene, const SceneMotion& motion);
   void resetGrids();
   /// Replaces each grid that someone besides the sampler holds with a deep copy of it.
