@@ -31,29 +31,30 @@ struct Neighbourhood {
 
  private:
   // Face f (-x, +x, -y, +y, -z, +z): from the caller's values, the neighbour leaf's layer
-  // next to this leaf, or the one value of a block without a leaf.
+  // next to this leaf, or the one value of a block without a leaf. A face voxel's other two
+  // local coordinates (a, b), in order, index the caller's values as a * 8 + b; the strides
+  // below place it in u and in the neighbour's buffer without building coordinates.
   void fillFace(openvdb::tree::ValueAccessor<const openvdb::FloatTree>& acc, const Coord& o, int f,
                 const float* given) {
-    const int axis = f / 2, side = f % 2 == 0 ? -1 : 8;
+    const int axis = f / 2;
+    const bool low = f % 2 == 0;
     Coord step(0);
-    step[axis] = f % 2 == 0 ? -8 : 8;
+    step[axis] = low ? -8 : 8;
     const FloatLeaf* leaf = given ? nullptr : acc.probeConstLeaf(o + step);
     const float tile = given || leaf ? 0.0f : acc.getValue(o + step);
+    const float* values = leaf ? leaf->buffer().data() : nullptr;
+    const int layer = low ? 0 : 9;   // this face's index along `axis` in u
+    const int across = low ? 7 : 0;  // the neighbour's own layer next to this leaf
+    static constexpr int kU[3][3] = {{100, 10, 1}, {10, 100, 1}, {1, 100, 10}};  // axis, a, b
+    static constexpr int kLeaf[3][3] = {{64, 8, 1}, {8, 64, 1}, {1, 64, 8}};
+    float* base = &u[0][0][0] + layer * kU[axis][0];
+    const float* from = values ? values + across * kLeaf[axis][0] : nullptr;
     for (int a = 0; a < 8; ++a) {
       for (int b = 0; b < 8; ++b) {
-        Coord l;  // this leaf's local coordinates of the border voxel
-        l[axis] = side;
-        l[axis == 0 ? 1 : 0] = a;
-        l[axis == 2 ? 1 : 2] = b;
-        float value = tile;
-        if (given) {
-          value = given[faceIndex(axis, l)];
-        } else if (leaf) {
-          Coord n = l;  // the neighbour's own local coordinates of that voxel
-          n[axis] = side < 0 ? 7 : 0;
-          value = leaf->getValue(FloatLeaf::coordToOffset(n));
-        }
-        u[l.x() + 1][l.y() + 1][l.z() + 1] = value;
+        const float value = given  ? given[a * 8 + b]
+                            : from ? from[a * kLeaf[axis][1] + b * kLeaf[axis][2]]
+                                   : tile;
+        base[(a + 1) * kU[axis][1] + (b + 1) * kU[axis][2]] = value;
       }
     }
   }
