@@ -3,6 +3,8 @@
 
 #include <tbb/global_control.h>
 
+#include <memory>
+#include <system_error>
 #include <utility>
 
 namespace clay::frames {
@@ -34,11 +36,18 @@ void FrameWriteQueue::push(std::string path, Frame frame, WriteOptions options, 
     frame = Frame{};  // the grids are freed here too, beside the sampling
     return w;
   };
+  // Shared, so that the frame is still here to write if no thread can be started.
+  const auto job = std::make_shared<decltype(write)>(std::move(write));
   if (overlap_) {
-    pending_ = Pending{std::async(std::launch::async, std::move(write)), std::move(done)};
-    return;
+    try {
+      pending_ =
+          Pending{std::async(std::launch::async, [job] { return (*job)(); }), std::move(done)};
+      return;
+    } catch (const std::system_error&) {
+      // No thread to be had (a process limit): this frame is written here, as with one.
+    }
   }
-  const WrittenFrame w = write();
+  const WrittenFrame w = (*job)();
   if (done) done(w);
 }
 
