@@ -31,6 +31,8 @@
 #include "core/scene_builder.h"
 #include "core/scene_motion.h"
 #include "frames/frame_write_queue.h"
+#include "vdb/leaf_influence.h"
+#include "vdb/voxel_combine.h"
 
 namespace {
 
@@ -248,15 +250,48 @@ void contribution(const BakeOptions& opt) {
   const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   const auto centres = randomCentres(opt.quick ? 8 : 128, kSceneSeed + 128);
   const Scene scene = makeScene(centres, 20.0, Mode::Blob);
-  clay::vdb::SamplerOptions so(kVoxelSize);
-  so.grids = GridSet{false, false, false, false, false, true};
+  // Stage 1 alone, leaf after leaf as the pass runs it: every leaf's primitives summed over
+  // the whole leaf (gatherSums), on one thread.
+  const clay::vdb::LeafInfluence influence(scene, kVoxelSize);
+  std::vector<int> componentOf;
+  std::vector<double> strengths;
+  std::vector<std::uint32_t> counts;
+  for (std::size_t c = 0; c < scene.components.size(); ++c) {
+    const auto& comp = scene.components[c];
+    double sum = 0;
+    for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
+      componentOf.push_back(int(c));
+      sum += std::abs(scene.primitives[comp.firstPrimitive + k].strength());
+    }
+    strengths.push_back(sum);
+    counts.push_back(comp.primitiveCount);
+  }
+  const std::vector<Vec3> colours(scene.components.size(), Vec3::Zero());
+  const clay::vdb::CombineContext context{
+      scene.primitives,
+      componentOf,
+      clay::vdb::FixedPoint(clay::vdb::FixedPoint::fractionBitsFor(strengths, counts)),
+      scene.blending,
+      scene.iso,
+      clay::BlendingRule::Conditional,
+      kVoxelSize,
+      colours,
+      nullptr,
+      scene.contact,
+      nullptr};
   double best = 1e300;
   std::uint64_t evaluations = 0;
   for (int r = 0; r < opt.repeat; ++r) {
-    FrameSampler sampler(so);
-    const SampleStats st = sampler.sampleFull(scene);
-    best = std::min(best, st.sumsSeconds);
-    evaluations = st.evaluations;
+    clay::vdb::CombineScratch scratch;
+    std::uint64_t e = 0;
+    const auto t0 = Clock::now();
+    for (std::size_t k = 0; k < influence.leafCount(); ++k) {
+      const openvdb::Coord o = influence.origin(k);
+      e += clay::vdb::gatherSums(context, o, openvdb::CoordBBox::createCube(o, 8),
+                                 influence.begin(k), influence.end(k), scratch);
+    }
+    best = std::min(best, seconds(t0));
+    evaluations = e;
   }
   std::vector<float> dense;
   double naive = 1e300;
@@ -268,7 +303,7 @@ void contribution(const BakeOptions& opt) {
   const double naiveEvaluations = double(scene.primitives.size()) * kPoints * kPoints * kPoints;
   std::printf("\n### One thread: a sparse contribution against a naive dense evaluation\n\n");
   std::printf("| method | evaluations | seconds | ns each |\n|---|---:|---:|---:|\n");
-  std::printf("| sparse sums (sampleFull, blob, R = 20) | %llu | %.3f | %.2f |\n",
+  std::printf("| sparse sums (gatherSums leaf by leaf, blob, R = 20) | %llu | %.3f | %.2f |\n",
               static_cast<unsigned long long>(evaluations), best, 1e9 * best / double(evaluations));
   std::printf("| naive dense | %.0f | %.3f | %.2f |\n", naiveEvaluations, naive,
               1e9 * naive / naiveEvaluations);
