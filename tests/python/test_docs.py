@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """The worked example of docs/python.md runs (examples/python/dancer_slice.py) and makes
-what it says: a two-panel picture that is not blank, .vdb frames and a valid USD stage. And
-the module works from the environment alone, as a fresh clone's set-up leaves it."""
+what it says: a two-panel picture that is not blank, .vdb frames and a valid USD stage; so
+does every other Python block of that page, as written. And the module works from the
+environment alone, as a fresh clone's set-up leaves it."""
 
 import os
+import re
 import subprocess
 import sys
 
@@ -63,3 +65,54 @@ def test_the_module_works_from_the_environment_alone(tmp_path):
                                   "ScriptError", "Primitives"])
 def test_everything_public_has_a_docstring(name):
     assert len(getattr(clay, name).__doc__ or "") > 40
+
+
+def python_blocks(path):
+    """The ```python blocks of a Markdown file: (line, code, reason it is not run or None).
+    A block is left out only under a `<!-- not run here: REASON -->` line."""
+    with open(path) as f:
+        text = f.read()
+    blocks = []
+    for m in re.finditer(r"^```python\n(.*?)^```", text, re.S | re.M):
+        before = text[: m.start()].rstrip("\n").splitlines()
+        reason = None
+        if before and before[-1].startswith("<!-- not run here:"):
+            reason = before[-1][len("<!-- not run here:"):].rstrip(" ->").strip()
+        blocks.append((text[: m.start()].count("\n") + 2, m.group(1), reason))
+    return blocks
+
+
+RUNNER = """
+import json, sys
+blocks = json.load(open(sys.argv[1]))
+ns = {}
+for line, code in blocks:
+    exec(compile(code, "docs/python.md:%d" % line, "exec"), ns)
+print("values", len(ns["values"]), "components", ns["components"].dtype)
+print("frames", list(ns["jump"].frames)[-1], "cache", type(ns["cache"]).__name__)
+"""
+
+
+def test_every_python_block_of_the_python_page_runs(tmp_path):
+    """docs/python.md's blocks, in order, in one interpreter, from a directory holding
+    examples/ and out/ (as the page's paths assume): none raises, and they make what they say."""
+    blocks = python_blocks(os.path.join(SRC, "docs", "python.md"))
+    run = [(line, code) for line, code, reason in blocks if reason is None]
+    left = [reason for _, _, reason in blocks if reason is not None]
+    assert len(run) >= 4 and all(left), (len(run), left)
+    os.symlink(os.path.join(SRC, "examples"), tmp_path / "examples")
+    (tmp_path / "out").mkdir()
+    import json
+    (tmp_path / "blocks.json").write_text(json.dumps(run))
+    done = subprocess.run([sys.executable, "-c", RUNNER, str(tmp_path / "blocks.json")],
+                          capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "values 2 components int32" in done.stdout, done.stdout
+    assert "frames 30 cache MotionCache" in done.stdout, done.stdout
+    assert "out/broken.model 4 27" in done.stdout, done.stdout
+    frames = sorted(os.listdir(tmp_path / "out" / "jump"))
+    for f in range(8):
+        assert f"dancer.{f:04d}.vdb" in frames and f"dancer.{f:04d}.ply" in frames, frames
+    from pxr import Usd
+    stage = Usd.Stage.Open(str(tmp_path / "out" / "jump" / "dancer.usda"))
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (0, 7)
