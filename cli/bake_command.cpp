@@ -65,8 +65,8 @@ int bake(BakeOptions opt) {
   checkUsdStage(opt.usd);
   const ThreadLimit threads(opt.threads);
   if (pipeline::isVdbInput(in.input)) {
-    throw UsageError(fmt::format("{}: bake takes a modelling script (.model), not .vdb frames",
-                                 in.input));
+    throw UsageError(
+        fmt::format("{}: bake takes a modelling script (.model), not .vdb frames", in.input));
   }
   // A model alone: the output pattern is checked before the model is loaded.
   const bool still = in.motion.empty() && in.anim.empty();
@@ -142,6 +142,12 @@ void addBakeCommand(CLI::App& app, CommandRun& run) {
                   "Aliases: velocity for vel; cd, colour and color for Cd")
       ->delimiter(',');
   addThreadsOption(cmd, opt->threads);
+  // The frame before is written beside the sampling (frames/frame_write_queue.h).
+  cmd->get_option("--threads")
+      ->description(
+          "Sample with at most N worker threads (default 0: every core; for shared farm "
+          "nodes); while a frame is sampled, one more thread writes the frame before, none "
+          "with --threads 1");
   cmd->add_flag("--half", opt->half, "Save float grids as 16-bit halves");
   cmd->add_flag("--full", opt->full,
                 "Resample every frame from scratch (for comparison: the default updates each "
