@@ -192,14 +192,14 @@ SampleStats FrameSampler::resample(const Scene& scene, const SceneMotion& motion
   stats.sumsSeconds = secondsSince(t0);  // the leaves' lists are the sums stage's start
   const LeafInfluence& influence = known ? *known : *own;
   stats.fullEstimate = leafWork(influence, nullptr);
-  std::vector<Coord> dirty;
+  std::vector<Coord> dirty;  // every leaf: LeafInfluence's origins are sorted and unique
   for (std::size_t k = 0; k < influence.leafCount(); ++k) dirty.push_back(influence.origin(k));
   resetGrids();
   remember(scene, motion);
   stats.full = true;
   stats.fullReason = std::move(reason);
   stats.changedPrimitives = scene.primitives.size();
-  evaluate(scene, motion, influence, std::move(dirty), stats);
+  evaluate(scene, motion, influence, dirty, stats);
   return stats;
 }
 
@@ -275,7 +275,7 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
   }
   remember(scene, motion);
   detachShared();
-  evaluate(scene, motion, influence, std::move(dirty), stats);
+  evaluate(scene, motion, influence, dirty, stats);
   return stats;
 }
 
@@ -302,10 +302,9 @@ void FrameSampler::detachShared() {
 }
 
 void FrameSampler::evaluate(const Scene& scene, const SceneMotion& motion,
-                            const LeafInfluence& influence, std::vector<Coord> dirty,
+                            const LeafInfluence& influence, const std::vector<Coord>& dirty,
                             SampleStats& stats) {
   const auto t0 = Clock::now();
-  sortUnique(dirty);
   const GridSet& g = options_.grids;
   const Previous& prev = *previous_;
   const SceneMotion* velocities = g.velocity ? &motion : nullptr;

@@ -148,7 +148,7 @@ class FrameSampler {
   /// Brings the leaves at `dirty` (origins, sorted, unique) to `scene` and the faces next to
   /// them; `scene` is remembered already.
   void evaluate(const Scene& scene, const SceneMotion& motion, const LeafInfluence& influence,
-                std::vector<openvdb::Coord> dirty, SampleStats& stats);
+                const std::vector<openvdb::Coord>& dirty, SampleStats& stats);
   void remember(const Scene& scene, const SceneMotion& motion);
   void resetGrids();
   /// Replaces each grid that someone besides the sampler holds with a deep copy of it.

@@ -32,8 +32,8 @@ struct Neighbourhood {
  private:
   // Face f (-x, +x, -y, +y, -z, +z): from the caller's values, the neighbour leaf's layer
   // next to this leaf, or the one value of a block without a leaf. A face voxel's other two
-  // local coordinates (a, b), in order, index the caller's values as a * 8 + b; the strides
-  // below place it in u and in the neighbour's buffer without building coordinates.
+  // local coordinates (a, b), in order, index the caller's values as a * 8 + b (faceIndex); the
+  // strides below place it in u and in the neighbour's buffer without building coordinates.
   void fillFace(openvdb::tree::ValueAccessor<const openvdb::FloatTree>& acc, const Coord& o, int f,
                 const float* given) {
     const int axis = f / 2;
