@@ -55,6 +55,8 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+# Google Highway: the vector kernel of the sums (vdb/leaf_rows.cpp), dispatched at run time.
+find_package(hwy CONFIG REQUIRED)
 
 add_library(clay_tetgen INTERFACE)
 target_include_directories(clay_tetgen SYSTEM INTERFACE ${TET_INCLUDE_DIR})

@@ -32,6 +32,7 @@
 #include "core/scene_motion.h"
 #include "frames/frame_write_queue.h"
 #include "vdb/leaf_influence.h"
+#include "vdb/leaf_rows.h"
 #include "vdb/voxel_combine.h"
 
 namespace {
@@ -302,6 +303,8 @@ void contribution(const BakeOptions& opt) {
   }
   const double naiveEvaluations = double(scene.primitives.size()) * kPoints * kPoints * kPoints;
   std::printf("\n### One thread: a sparse contribution against a naive dense evaluation\n\n");
+  std::printf("The sums' vector kernel runs on %s (vdb/leaf_rows.h).\n\n",
+              clay::vdb::leafRowsTarget());
   std::printf("| method | evaluations | seconds | ns each |\n|---|---:|---:|---:|\n");
   std::printf("| sparse sums (gatherSums leaf by leaf, blob, R = 20) | %llu | %.3f | %.2f |\n",
               static_cast<unsigned long long>(evaluations), best, 1e9 * best / double(evaluations));

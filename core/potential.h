@@ -48,6 +48,8 @@ class Potential {
   double radius() const { return radius_; }
   double strength() const { return strength_; }
   double blobbiness() const { return blobbiness_; }
+  /// 1 / R² (world units⁻²), the factor every evaluation applies to r².
+  double invRadius2() const { return invR2_; }
 
   /// Why these parameters cannot form a primitive (R <= 0 or so small that R² underflows,
   /// s = 0, non-finite values), or nullopt if they can.

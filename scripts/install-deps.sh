@@ -13,7 +13,7 @@ packages=(
   libembree-dev
   libvtk9-dev xvfb xauth xdotool
   libtet1.5-dev
-  libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-openvdb python3-numpy povray povray-includes
 )

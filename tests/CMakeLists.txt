@@ -9,7 +9,8 @@ add_executable(clay_tests ${CLAY_TEST_SOURCES})
 target_sources(clay_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/image_output.cpp)
 target_link_libraries(clay_tests PRIVATE clay_pipeline clay_frames clay_viewer clay_tet clay_render clay_vdb clay_anim clay_io
   clay_core OpenImageIO::OpenImageIO
-  GTest::gtest_main clay_warnings)
+  GTest::gtest_main clay_warnings
+  hwy::hwy)  # tests/vdb/leaf_sums_test.cpp runs the kernel on each instruction set
 target_compile_definitions(clay_tests PRIVATE
   CLAY_IMAGE_PLUGIN_TEST_DIR="$<TARGET_FILE_DIR:clay_image>")
 add_dependencies(clay_tests clay_image)

@@ -6,6 +6,7 @@ add_library(clay_vdb STATIC
   leaf_bounds.cpp
   leaf_influence.cpp
   leaf_pass.cpp
+  leaf_rows.cpp
   frame_sampler.cpp
   libraries.cpp
   mesh.cpp
@@ -17,4 +18,7 @@ add_library(clay_vdb STATIC
 )
 target_link_libraries(clay_vdb
   PUBLIC clay_frames clay_core OpenVDB::openvdb TBB::tbb
-  PRIVATE clay_warnings)
+  PRIVATE clay_warnings hwy::hwy)
+# The vector kernel must give the scalar arithmetic's bits on every instruction set: no
+# multiply-add contraction where Highway's AVX2 and AVX-512 targets enable FMA.
+set_source_files_properties(leaf_rows.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

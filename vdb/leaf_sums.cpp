@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/packed_primitive.h"
+#include "vdb/leaf_rows.h"
 
 namespace clay::vdb {
 namespace {
@@ -38,6 +39,12 @@ struct Contribution {
   double scale;  // 2^fractionBits
   double velocityScale;
 };
+
+// The velocity offset in fixed-point units, saturated at kMaxSpeed.
+Vec3 velocityOffset(const Contribution& c) {
+  return c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed)).cwiseMin(Vec3::Constant(kMaxSpeed)) *
+         c.velocityScale;
+}
 
 // A primitive's distance arithmetic for the voxels of one leaf row (x, y fixed, z along the
 // row): SceneField's (PackedPrimitive::distance2), term for term, so the voxels counted as
@@ -123,9 +130,7 @@ template <PotentialKind K, bool Point>
 std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
                            const PackedPrimitive& g, const CoordBBox& box, double voxelSize) {
   const bool moving = velocity && !c.motion.isZero(0.0);
-  const Vec3 motion =
-      c.motion.cwiseMax(Vec3::Constant(-kMaxSpeed)).cwiseMin(Vec3::Constant(kMaxSpeed)) *
-      c.velocityScale;
+  const Vec3 motion = velocityOffset(c);
   std::int64_t* data = leaf.buffer().data();
   const int z0 = leaf.origin().z();
   std::uint64_t evaluated = 0;
@@ -157,6 +162,39 @@ std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, const Contribu
     }
   }
   return evaluated;
+}
+
+// accumulateAs through the vector kernel (vdb/leaf_rows.h), for every kind but Blinn.
+std::uint64_t accumulateVectorRows(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
+                                   const PackedPrimitive& g, const CoordBBox& box,
+                                   double voxelSize) {
+  static_assert(SumLeaf::LOG2DIM == 3, "the kernel computes 8³ leaf offsets");
+  LeafRows rows;
+  rows.sums = leaf.buffer().data();
+  if (velocity && !c.motion.isZero(0.0)) {
+    const Vec3 motion = velocityOffset(c);
+    for (int a = 0; a < 3; ++a) {
+      rows.velocity[a] = velocity->v[a];
+      rows.motion[a] = motion[a];
+    }
+  }
+  rows.scale = c.scale;
+  rows.voxelSize = voxelSize;
+  rows.xMin = box.min().x();
+  rows.xMax = box.max().x();
+  rows.yMin = box.min().y();
+  rows.yMax = box.max().y();
+  rows.z0 = leaf.origin().z();
+  for (int a = 0; a < 3; ++a) {
+    rows.a[a] = g.a[a];
+    rows.d[a] = g.d[a];
+  }
+  rows.invLength2 = g.invLength2;
+  rows.radius2 = g.radius2;
+  rows.kind = c.p.potential.kind();
+  rows.strength = c.p.potential.strength();
+  rows.invRadius2 = c.p.potential.invRadius2();
+  return accumulateLeafRows(rows);
 }
 
 }  // namespace
@@ -196,6 +234,9 @@ std::uint64_t accumulatePrimitive(SumLeaf& leaf, VelocityLeaf* velocity, const P
   if (box.empty()) return 0;
   const PackedPrimitive g(p, 0);
   const Contribution c{p, motion, fixed.scale, fixed.velocityScale};
+  if (hasVectorRows(p.potential.kind()) && box.min().z() != box.max().z()) {
+    return accumulateVectorRows(leaf, velocity, c, g, box, voxelSize);
+  }
   switch (p.potential.kind()) {
 #define CLAY_ACCUMULATE(K)                                                           \
   case K:                                                                            \

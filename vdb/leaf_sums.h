@@ -85,8 +85,10 @@ struct FixedPoint {
 /// its velocity offset w in world units per second, is non-zero, f w) to the voxels of
 /// `leaf` inside both `within` (index space) and p's area of influence, whose centres are at
 /// (i,j,k) * voxelSize; returns the number of voxels p influences there. Voxels are
-/// evaluated a leaf row (8 along z) at a time. Active states are left to the caller
-/// (contributionCount != 0).
+/// evaluated a leaf row (8 along z) at a time, in SIMD lanes for every potential but Blinn
+/// (vdb/leaf_rows.h), with the same bits: unless `within` is one voxel deep in z, its rows
+/// are taken whole along z (voxels beyond `within` there are added too). Active states are
+/// left to the caller (contributionCount != 0).
 std::uint64_t accumulatePrimitive(SumLeaf& leaf, VelocityLeaf* velocity, const Primitive& p,
                                   const Vec3& motion, const FixedPoint& fixed,
                                   const openvdb::CoordBBox& within, double voxelSize);
