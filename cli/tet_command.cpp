@@ -2,22 +2,23 @@
 // `clay tet INPUT -o OUT.####.vtu`: tetrahedral meshes of frames (TetGen over the closed
 // isosurface mesh), as VTK .vtu and optionally TetGen's .node/.ele, with volume and quality.
 #include <fmt/format.h>
+#include <openvdb/tools/Interpolation.h>
 
 #include <filesystem>
 #include <memory>
 
 #include "cli/cli_support.h"
-#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "pipeline/frame_inputs.h"
+#include "cli/input_options.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/mesh.h"
-#include "io/mesh_io.h"
 #include "core/field.h"
+#include "io/mesh_io.h"
+#include "pipeline/frame_inputs.h"
 #include "tet/object_volumes.h"
 #include "tet/tet_mesh.h"
+#include "vdb/mesh.h"
 #include "viewer/viewer_api.h"
 
 namespace clay::cli {
@@ -36,15 +37,18 @@ struct TetCommandOptions {
 };
 
 // Each tet's winning component at its centroid (from the analytic field for a model frame,
-// the nearest voxel of `component` for a .vdb one) and that component's object, as cell
-// arrays; none when the frame cannot tell.
-viewer::TetCellData componentArrays(const tet::TetMesh& tets, const pipeline::InputFrame& frame) {
+// the nearest voxel of `component` for a .vdb one) and that component's object, as labelled
+// cell arrays; none when the frame cannot tell.
+void addComponentLabels(const tet::TetMesh& tets, const pipeline::InputFrame& frame,
+                        const SceneField* field, viewer::TetArrays& arrays) {
   const frames::Frame& g = frame.grids;
-  if (!frame.scene && !g.component) return {};
-  std::unique_ptr<SceneField> field;
-  if (frame.scene) field = std::make_unique<SceneField>(*frame.scene);
-  const std::vector<int> objects = tet::componentObjects(g.meta.components);
-  std::vector<double> component(tets.tets.size(), -1.0), object(tets.tets.size(), -1.0);
+  if (!field && !g.component) return;
+  std::vector<std::string> objectNames;
+  const std::vector<int> objects = tet::componentObjects(g.meta.components, &objectNames);
+  viewer::TetArrays::Labels component{"component", std::vector<std::int32_t>(tets.tets.size(), -1),
+                                      g.meta.components};
+  viewer::TetArrays::Labels object{"object", std::vector<std::int32_t>(tets.tets.size(), -1),
+                                   objectNames};
   for (size_t t = 0; t < tets.tets.size(); ++t) {
     Vec3 c = Vec3::Zero();
     for (std::uint32_t v : tets.tets[t]) c += 0.25 * tets.points[v];
@@ -55,10 +59,43 @@ viewer::TetCellData componentArrays(const tet::TetMesh& tets, const pipeline::In
       w = g.component->getConstAccessor().getValue(
           openvdb::Coord::round(g.component->worldToIndex(openvdb::Vec3d(c.x(), c.y(), c.z()))));
     }
-    component[t] = w;
-    if (w >= 0 && static_cast<size_t>(w) < objects.size()) object[t] = objects[w];
+    if (w < 0 || static_cast<size_t>(w) >= objects.size()) continue;  // no name to give it
+    component.values[t] = w;
+    object.values[t] = objects[static_cast<size_t>(w)];
   }
-  return {{"component", std::move(component)}, {"object", std::move(object)}};
+  arrays.cellLabels.push_back(std::move(component));
+  arrays.cellLabels.push_back(std::move(object));
+}
+
+// What the frame knows at the mesh points: the ABC field's gradient (a model frame) and the
+// velocity (a frame with `vel`, trilinear between voxel centres).
+void addPointVectors(const tet::TetMesh& tets, const pipeline::InputFrame& frame,
+                     const SceneField* field, viewer::TetArrays& arrays) {
+  if (field) {
+    std::vector<Vec3> gradient(tets.points.size());
+    for (size_t i = 0; i < tets.points.size(); ++i)
+      gradient[i] = field->sample(tets.points[i]).gradient;
+    arrays.pointVectors.emplace_back("gradient", std::move(gradient));
+  }
+  if (const auto& vel = frame.grids.velocity) {
+    const openvdb::tools::GridSampler<openvdb::Vec3SGrid, openvdb::tools::BoxSampler> sampler(*vel);
+    std::vector<Vec3> velocity(tets.points.size());
+    for (size_t i = 0; i < tets.points.size(); ++i) {
+      const Vec3& p = tets.points[i];
+      const openvdb::Vec3s v = sampler.wsSample(openvdb::Vec3d(p.x(), p.y(), p.z()));
+      velocity[i] = Vec3(v.x(), v.y(), v.z());
+    }
+    arrays.pointVectors.emplace_back("velocity", std::move(velocity));
+  }
+}
+
+viewer::TetArrays frameArrays(const tet::TetMesh& tets, const pipeline::InputFrame& frame) {
+  std::unique_ptr<SceneField> field;
+  if (frame.scene) field = std::make_unique<SceneField>(*frame.scene);
+  viewer::TetArrays arrays;
+  addComponentLabels(tets, frame, field.get(), arrays);
+  addPointVectors(tets, frame, field.get(), arrays);
+  return arrays;
 }
 
 int tet(const TetCommandOptions& opt) {
@@ -71,9 +108,12 @@ int tet(const TetCommandOptions& opt) {
   if (!plyInput) {
     pipeline::FrameInputOptions in = opt.input;
     // The grid meshed only: the raw field (which costs band-limiting) only when it is.
-    in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, false, false, false,
-                        from == vdb::MeshSource::Field};
+    in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface,
+                        false, false,
+                        false, from == vdb::MeshSource::Field};
     in.sampler.grids.density = from == vdb::MeshSource::Density;
+    // An animated model's velocity at the mesh points (point data "velocity").
+    in.sampler.grids.velocity = !in.anim.empty() || !in.motion.empty();
     inputs = std::make_unique<pipeline::FrameInputs>(in);
     range = inputs->frames();
   }
@@ -93,13 +133,15 @@ int tet(const TetCommandOptions& opt) {
     std::optional<pipeline::InputFrame> frame;
     if (inputs) frame = inputs->frame(f);
     const int number = frame ? frame->fileNumber : f;
-    const TriangleMesh surface = plyInput ? io::readPly(opt.input.input)
-                                          : pipeline::frameMesh(*frame, opt.adaptivity, from, false);
+    const TriangleMesh surface = plyInput
+                                     ? io::readPly(opt.input.input)
+                                     : pipeline::frameMesh(*frame, opt.adaptivity, from, false);
     const tet::TetMesh tets = tet::tetrahedralize(surface, to);
     const tet::TetStats s = tet::tetStats(tets);
     const std::string path = pattern.path(number);
     createParentDirectories(path);
-    viewer::viewerApi().writeVtu(path, tets, frame ? componentArrays(tets, *frame) : viewer::TetCellData{});
+    viewer::viewerApi().writeVtu(path, tets,
+                                 frame ? frameArrays(tets, *frame) : viewer::TetArrays{});
     if (opt.tetgenFiles) tet::writeTetGenFiles(path.substr(0, path.size() - 4), tets);
     const vdb::MeshStats ms = vdb::meshStats(surface);
     progress.step(
@@ -124,7 +166,11 @@ void addTetCommand(CLI::App& app, CommandRun& run) {
       "tet",
       "Tetrahedralise each frame's closed isosurface mesh with TetGen (or a closed .ply mesh "
       "given as INPUT) and write VTK .vtu files (ParaView, VTK) and optionally TetGen's "
-      ".node/.ele. Reports the tet count, the volume and quality figures on stderr.");
+      ".node/.ele. Each .vtu of a frame has Int32 cell arrays component and object (the "
+      "winner at each tet's centroid; names in the field data's component_names and "
+      "object_names) and point vectors: the field's gradient (model inputs) and the "
+      "velocity (animated models, frames with vel). Reports the tet count, the volume and "
+      "quality figures on stderr.");
   addFrameInputOptions(cmd, opt->input);
   cmd->add_option("-o,--output", opt->output, "Output file or pattern: out.####.vtu")->required();
   cmd->add_option("--from", opt->from,

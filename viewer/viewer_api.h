@@ -23,7 +23,7 @@
 namespace clay::viewer {
 
 /// Bumped whenever ViewerApi or the meaning of its functions changes.
-inline constexpr int kViewerApiVersion = 1;
+inline constexpr int kViewerApiVersion = 2;
 /// The plugin's file name (beside clay; in the Python package beside clay._core).
 inline constexpr const char* kViewerPluginName = "libclay_viewer.so";
 
@@ -38,7 +38,7 @@ struct ViewerApi {
                                                                  std::size_t pair);
   render::RenderedImage (*renderSlice)(const vdb::SliceRaster& raster, const SliceStyle& style);
   void (*requireDisplay)(const char* what);
-  void (*writeVtu)(const std::string& path, const tet::TetMesh& tets, const TetCellData& cellData);
+  void (*writeVtu)(const std::string& path, const tet::TetMesh& tets, const TetArrays& arrays);
 };
 
 /// The plugin's table, loading it on first use (io/plugin_library.h says where it is

@@ -11,10 +11,14 @@
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkType.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -30,6 +34,7 @@ namespace clay::viewer {
 namespace {
 
 constexpr const char* kRegionArray = "region";
+constexpr const char* kNamesSuffix = "_names";
 
 // Collects VTK's error and warning events, which VTK would otherwise print (through its
 // logger, to stderr): library code reports through exceptions instead. Observe the
@@ -67,7 +72,54 @@ class VtkMessages {
   std::string error_;
 };
 
-vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& cellData) {
+// Adds `arrays` to the grid as cell data, field data (the labels' names) and point data.
+void addArrays(vtkUnstructuredGrid& grid, const tet::TetMesh& mesh, const TetArrays& arrays) {
+  const auto tetCount = static_cast<vtkIdType>(mesh.tets.size());
+  for (const auto& [name, values] : arrays.cellValues) {
+    CLAY_CHECK_MSG(values.size() == mesh.tets.size(),
+                   "cell array " + name + " has a value per tet");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name.c_str());
+    array->SetNumberOfValues(tetCount);
+    for (vtkIdType t = 0; t < tetCount; ++t) array->SetValue(t, values[size_t(t)]);
+    grid.GetCellData()->AddArray(array);
+  }
+  for (const TetArrays::Labels& labels : arrays.cellLabels) {
+    CLAY_CHECK_MSG(labels.values.size() == mesh.tets.size(),
+                   "cell array " + labels.name + " has a value per tet");
+    vtkNew<vtkIntArray> array;
+    array->SetName(labels.name.c_str());
+    array->SetNumberOfValues(tetCount);
+    for (vtkIdType t = 0; t < tetCount; ++t) {
+      const std::int32_t v = labels.values[size_t(t)];
+      CLAY_CHECK_MSG(v >= -1 && v < static_cast<std::int32_t>(labels.names.size()),
+                     "label " + labels.name + " indexes its names");
+      array->SetValue(t, v);
+    }
+    grid.GetCellData()->AddArray(array);
+    vtkNew<vtkStringArray> names;
+    names->SetName((labels.name + kNamesSuffix).c_str());
+    names->SetNumberOfValues(static_cast<vtkIdType>(labels.names.size()));
+    for (size_t k = 0; k < labels.names.size(); ++k) {
+      names->SetValue(static_cast<vtkIdType>(k), labels.names[k]);
+    }
+    grid.GetFieldData()->AddArray(names);
+  }
+  for (const auto& [name, values] : arrays.pointVectors) {
+    CLAY_CHECK_MSG(values.size() == mesh.points.size(),
+                   "point array " + name + " has a value per point");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name.c_str());
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+    for (size_t i = 0; i < values.size(); ++i) {
+      array->SetTuple3(static_cast<vtkIdType>(i), values[i].x(), values[i].y(), values[i].z());
+    }
+    grid.GetPointData()->AddArray(array);
+  }
+}
+
+vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetArrays& arrays) {
   const auto pointCount = static_cast<vtkIdType>(mesh.points.size());
   const auto tetCount = static_cast<vtkIdType>(mesh.tets.size());
   vtkNew<vtkUnstructuredGrid> grid;
@@ -96,14 +148,6 @@ vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& 
   cells->SetData(offsets, connectivity);
   grid->SetCells(VTK_TETRA, cells);
 
-  for (const auto& [name, values] : cellData) {
-    CLAY_CHECK_MSG(values.size() == mesh.tets.size(), "cell array " + name + " has a value per tet");
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name.c_str());
-    array->SetNumberOfValues(tetCount);
-    for (vtkIdType t = 0; t < tetCount; ++t) array->SetValue(t, values[size_t(t)]);
-    grid->GetCellData()->AddArray(array);
-  }
   if (!mesh.tetRegion.empty()) {
     CLAY_CHECK(mesh.tetRegion.size() == mesh.tets.size());
     vtkNew<vtkIntArray> region;
@@ -112,13 +156,51 @@ vtkNew<vtkUnstructuredGrid> toGrid(const tet::TetMesh& mesh, const TetCellData& 
     for (vtkIdType t = 0; t < tetCount; ++t) region->SetValue(t, mesh.tetRegion[size_t(t)]);
     grid->GetCellData()->AddArray(region);
   }
+  addArrays(*grid, mesh, arrays);
   return grid;
+}
+
+// A one-component cell array: labels when it holds integers and has its names, else values.
+void readCellArray(vtkUnstructuredGrid& grid, vtkDataArray& array, const std::string& name,
+                   TetArrays& arrays) {
+  const vtkIdType count = array.GetNumberOfTuples();
+  auto* names = vtkStringArray::SafeDownCast(
+      grid.GetFieldData()->GetAbstractArray((name + kNamesSuffix).c_str()));
+  const bool integral = array.GetDataType() != VTK_FLOAT && array.GetDataType() != VTK_DOUBLE;
+  if (integral && names) {
+    TetArrays::Labels labels{name, std::vector<std::int32_t>(size_t(count)), {}};
+    for (vtkIdType t = 0; t < count; ++t) {
+      labels.values[size_t(t)] = static_cast<std::int32_t>(array.GetTuple1(t));
+    }
+    for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k) {
+      labels.names.push_back(names->GetValue(k));
+    }
+    arrays.cellLabels.push_back(std::move(labels));
+    return;
+  }
+  std::vector<double> values(static_cast<size_t>(count));
+  for (vtkIdType t = 0; t < count; ++t) values[size_t(t)] = array.GetTuple1(t);
+  arrays.cellValues.emplace_back(name, std::move(values));
+}
+
+void readPointVectors(vtkUnstructuredGrid& grid, TetArrays& arrays) {
+  vtkPointData* data = grid.GetPointData();
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = data->GetArray(a);
+    if (!array || array->GetNumberOfComponents() != 3 || !array->GetName()) continue;
+    std::vector<Vec3> values(static_cast<size_t>(array->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i) {
+      const double* v = array->GetTuple3(i);
+      values[size_t(i)] = Vec3(v[0], v[1], v[2]);
+    }
+    arrays.pointVectors.emplace_back(array->GetName(), std::move(values));
+  }
 }
 
 }  // namespace
 
-void writeVtu(const std::string& path, const tet::TetMesh& tets, const TetCellData& cellData) {
-  vtkNew<vtkUnstructuredGrid> grid = toGrid(tets, cellData);
+void writeVtu(const std::string& path, const tet::TetMesh& tets, const TetArrays& arrays) {
+  vtkNew<vtkUnstructuredGrid> grid = toGrid(tets, arrays);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   VtkMessages messages;
   messages.observe(writer);
@@ -141,7 +223,7 @@ void writeVtu(const std::string& path, const tet::TetMesh& tets, const TetCellDa
   io::writeFileAtomically(path, writer->GetOutputString());
 }
 
-tet::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
+tet::TetMesh readVtu(const std::string& path, TetArrays* arrays) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw IoError(fmt::format("cannot read {}: no such file", path));
@@ -190,12 +272,11 @@ tet::TetMesh readVtu(const std::string& path, TetCellData* cellData) {
       for (vtkIdType t = 0; t < cellCount; ++t) {
         mesh.tetRegion[size_t(t)] = static_cast<std::int32_t>(array->GetTuple1(t));
       }
-    } else if (cellData) {
-      std::vector<double> values(static_cast<size_t>(cellCount));
-      for (vtkIdType t = 0; t < cellCount; ++t) values[size_t(t)] = array->GetTuple1(t);
-      cellData->emplace_back(name, std::move(values));
+    } else if (arrays) {
+      readCellArray(*grid, *array, name, *arrays);
     }
   }
+  if (arrays) readPointVectors(*grid, *arrays);
   return mesh;
 }
 

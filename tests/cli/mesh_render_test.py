@@ -69,7 +69,15 @@ class Tet(Case):
         for name in ("two.vtu", "two.node", "two.ele"):
             self.assertTrue(os.path.exists(self.path(name)), name)
         with open(self.path("two.vtu"), "rb") as f:
-            self.assertIn(b"UnstructuredGrid", f.read(400))
+            head = f.read().split(b"<AppendedData", 1)[0].decode()
+        self.assertIn("UnstructuredGrid", head)
+        # Labels as Int32 with their names in the field data; the gradient at the points.
+        for array in ('type="Int32" Name="component"', 'type="Int32" Name="object"',
+                      'Name="component_names"', 'Name="object_names"',
+                      'type="Float64" Name="gradient" NumberOfComponents="3"'):
+            self.assertIn(array, head)
+        self.assertLess(head.index("<FieldData>"), head.index("<Piece"))
+        self.assertIn("<PointData>", head)
         self.assertIn(" tets, ", r.stderr)
 
     def test_a_closed_ply_is_accepted_as_input(self):

@@ -34,29 +34,42 @@ TEST_F(VtuWriter, RoundTripIsExactAndKeepsCellData) {
   const fs::path dir = dir_;
   tet::TetMesh mesh = twoTets();
   mesh.tetRegion = {3, -1};
-  const TetCellData data = {{"quality", {0.5, 1.0 / 7.0}}, {"component", {2, 5}}};
+  TetArrays data;
+  data.cellValues = {{"quality", {0.5, 1.0 / 7.0}}};
+  data.cellLabels = {{"component", {2, -1}, {"A/a", "A/b", "B/c"}}};
+  data.pointVectors = {
+      {"velocity",
+       {Vec3(1, 2, 3), Vec3(0, 0, 0), Vec3(-1.0 / 3.0, 0, 1), Vec3(4, 5, 6), Vec3(0.1, 0.2, 0.3)}}};
   const std::string path = (dir / "m.vtu").string();
   writeVtu(path, mesh, data);
   ASSERT_TRUE(fs::exists(path));
 
-  // Binary appended, compressed (the header says so; the data is not base64 text).
+  // Binary appended, compressed (the header says so; the data is not base64 text); labels
+  // are Int32, their names a string array in the field data.
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
   EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
   EXPECT_NE(text.find("encoding=\"raw\""), std::string::npos);
   EXPECT_NE(text.find("Float64"), std::string::npos);
+  EXPECT_NE(text.find("<DataArray type=\"Int32\" Name=\"component\""), std::string::npos);
+  EXPECT_NE(text.find("<FieldData>"), std::string::npos);
+  EXPECT_NE(text.find("Name=\"component_names\""), std::string::npos);
+  EXPECT_NE(text.find("<PointData>"), std::string::npos);
 
-  TetCellData back;
+  TetArrays back;
   const tet::TetMesh read = readVtu(path, &back);
   EXPECT_EQ(read.points, mesh.points);  // doubles, bit for bit
   EXPECT_EQ(read.tets, mesh.tets);
   EXPECT_EQ(read.tetRegion, mesh.tetRegion);
-  ASSERT_EQ(back.size(), 2u);
-  EXPECT_EQ(back[0].first, "quality");
-  EXPECT_EQ(back[0].second, data[0].second);
-  EXPECT_EQ(back[1].first, "component");
-  EXPECT_EQ(back[1].second, data[1].second);
+  ASSERT_EQ(back.cellValues.size(), 1u);
+  EXPECT_EQ(back.cellValues[0], data.cellValues[0]);
+  ASSERT_EQ(back.cellLabels.size(), 1u);
+  EXPECT_EQ(back.cellLabels[0].name, "component");
+  EXPECT_EQ(back.cellLabels[0].values, data.cellLabels[0].values);
+  EXPECT_EQ(back.cellLabels[0].names, data.cellLabels[0].names);
+  ASSERT_EQ(back.pointVectors.size(), 1u);
+  EXPECT_EQ(back.pointVectors[0], data.pointVectors[0]);
   // Writing again replaces the file and leaves no temporary.
   writeVtu(path, twoTets());
   EXPECT_TRUE(readVtu(path).tetRegion.empty());
@@ -81,7 +94,15 @@ TEST_F(VtuWriter, MissingDirectoryIsAnIoErrorAndLeavesNothing) {
 TEST_F(VtuWriter, InconsistentMeshIsAnInternalError) {
   const fs::path dir = dir_;
   const std::string path = (dir / "m.vtu").string();
-  EXPECT_THROW(writeVtu(path, twoTets(), {{"short", {1.0}}}), InternalError);
+  TetArrays shortValues;
+  shortValues.cellValues = {{"short", {1.0}}};
+  EXPECT_THROW(writeVtu(path, twoTets(), shortValues), InternalError);
+  TetArrays badLabel;
+  badLabel.cellLabels = {{"component", {0, 2}, {"A/a", "A/b"}}};  // 2 has no name
+  EXPECT_THROW(writeVtu(path, twoTets(), badLabel), InternalError);
+  TetArrays shortPoints;
+  shortPoints.pointVectors = {{"velocity", {Vec3(1, 2, 3)}}};
+  EXPECT_THROW(writeVtu(path, twoTets(), shortPoints), InternalError);
   tet::TetMesh broken = twoTets();
   broken.tets[1][3] = 99;
   EXPECT_THROW(writeVtu(path, broken), InternalError);
