@@ -24,6 +24,10 @@ option(CLAY_BUILD_BENCH "Build the benchmarks" ${clay_default_all})
 option(CLAY_BUILD_PYTHON "Build the clay Python module (python/, nanobind)" OFF)
 option(CLAY_FUZZ "Build the libFuzzer targets of fuzz/ (clang; see scripts/fuzz.sh)" OFF)
 
+# Installed layout: bin/clay and its plugins in <libdir>/clay, found relative to the binary.
+include(GNUInstallDirs)
+set(CLAY_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/clay)
+
 # Every static library is position-independent, so that the Python module links the very
 # libraries the clay executable does (one build for both; no measurable cost on x86-64).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -32,3 +32,10 @@ add_executable(clay main.cpp)
 target_link_options(clay PRIVATE -Wl,--as-needed)
 target_link_libraries(clay PRIVATE clay_cli clay_warnings)
 add_dependencies(clay clay_image clay_viewer_plugin)
+
+# `cmake --install BUILD --prefix P`: P/bin/clay and its plugins in P/<libdir>/clay, where
+# clay looks for them relative to itself (io/plugin_library.cpp), so an install runs from
+# anywhere with no path back into the build. The Python package (pip) is installed apart.
+install(TARGETS clay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS clay_image clay_viewer_plugin
+        LIBRARY DESTINATION ${CLAY_INSTALL_PLUGIN_DIR} COMPONENT runtime)

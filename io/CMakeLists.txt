@@ -10,3 +10,5 @@ add_library(clay_io STATIC
   stale_temporaries.cpp
 )
 target_link_libraries(clay_io PUBLIC clay_core PRIVATE ${CMAKE_DL_LIBS} clay_warnings)
+# Where an installed clay's plugins are, relative to the install prefix (bin/..).
+target_compile_definitions(clay_io PRIVATE CLAY_INSTALL_PLUGIN_DIR="${CLAY_INSTALL_PLUGIN_DIR}")

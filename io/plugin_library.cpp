@@ -20,7 +20,11 @@ std::vector<std::string> candidates(const std::string& fileName, const char* leg
   std::vector<std::string> paths;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) paths.push_back((exe.parent_path() / fileName).string());
+  if (!ec) {
+    paths.push_back((exe.parent_path() / fileName).string());
+    // An install: PREFIX/bin/clay with its plugins in PREFIX/<libdir>/clay.
+    paths.push_back((exe.parent_path().parent_path() / CLAY_INSTALL_PLUGIN_DIR / fileName).string());
+  }
   for (const char* variable : {"CLAY_PLUGIN_DIR", legacyDirVariable}) {
     if (!variable) continue;
     if (const char* dir = std::getenv(variable); dir && *dir) {

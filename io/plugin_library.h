@@ -10,7 +10,8 @@
 namespace clay::io {
 
 /// Looks `symbol` up in the plugin `fileName`, loading it on first use (kept for the
-/// process). Searched beside the running executable (the build and install layouts), then in
+/// process). Searched beside the running executable (the build layout), in
+/// ../<libdir>/clay from it (`cmake --install`'s and pip's layout: PREFIX/bin/clay), then in
 /// $CLAY_PLUGIN_DIR and in `legacyDirVariable`'s directory when set (null: none), then by
 /// name through the dynamic loader's path. Throws IoError naming every place tried when
 /// none has the symbol; failures are not cached. Thread-safe.

@@ -53,7 +53,17 @@ add_custom_target(clay_python_command_stub ALL DEPENDS ${clay_stub_dir}/commands
 # The wheel: the module, its stubs and the plugins (clay render and slice load the image
 # plugin, view, slice and tet the viewer's from the package; clay/__init__.py points
 # CLAY_PLUGIN_DIR there).
-install(TARGETS clay_python LIBRARY DESTINATION clay COMPONENT python)
-install(TARGETS clay_image clay_viewer_plugin LIBRARY DESTINATION clay COMPONENT python)
+install(TARGETS clay_python LIBRARY DESTINATION clay COMPONENT python EXCLUDE_FROM_ALL)
+install(TARGETS clay_image clay_viewer_plugin LIBRARY DESTINATION clay COMPONENT python
+        EXCLUDE_FROM_ALL)
 install(FILES ${clay_stub_dir}/_core.pyi ${clay_stub_dir}/py.typed ${clay_stub_dir}/commands.pyi
-        DESTINATION clay COMPONENT python)
+        DESTINATION clay COMPONENT python EXCLUDE_FROM_ALL)
+# The clay command too, in the environment's bin/ beside clay-usd and clay-farm (so it finds
+# them there), with its plugins in the environment's <libdir>/clay as an install has them.
+# Only pip installs this component (EXCLUDE_FROM_ALL keeps it out of `cmake --install`).
+if(SKBUILD_SCRIPTS_DIR AND SKBUILD_DATA_DIR)
+  install(TARGETS clay RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python EXCLUDE_FROM_ALL)
+  install(TARGETS clay_image clay_viewer_plugin
+          LIBRARY DESTINATION ${SKBUILD_DATA_DIR}/${CLAY_INSTALL_PLUGIN_DIR} COMPONENT python
+          EXCLUDE_FROM_ALL)
+endif()

@@ -14,7 +14,7 @@ packages=(
   libvtk9-dev xvfb xauth xdotool
   libtet1.5-dev
   libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev libhwy-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev strace
   python3-openvdb python3-numpy povray povray-includes
 )
 packages+=("$@")
