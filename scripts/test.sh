@@ -12,6 +12,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CLAY_BUILD_DIR:-$root/build}"
 
 "$root/scripts/build.sh"
+# Blender for tests/python/test_blender.py: bpy in a venv of its own (.venv-blender).
+"$root/scripts/setup-blender.sh"
+export CLAY_BLENDER_PYTHON="${CLAY_BLENDER_VENV:-$root/.venv-blender}/bin/python"
 # The pure-Python package: ruff, and mypy --strict on its sources with the built module's
 # stub (_core.pyi) beside them, in a copy (pyproject.toml says how; errors name python/clay).
 "$root/.venv/bin/ruff" check "$root/python/clay" "$root/tests/support"

@@ -120,7 +120,7 @@ def render(obj, job):
     sun.rotation_euler = (1.5707963267948966, 0.0, 0.0)
     scene.collection.objects.link(sun)
     scene.frame_set(r["frame"])
-    path = os.path.join(job["dir"], f"render-{r['frame']}-{int(scene.render.use_motion_blur)}.png")
+    path = os.path.join(job["dir"], f"render-{job['index']}.png")
     scene.render.filepath = path
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGBA"
@@ -165,6 +165,10 @@ def run(job):
         bpy.ops.wm.open_mainfile(filepath=job["path"])
         before = set()
     new = [o for o in bpy.data.objects if o not in before]
+    for o in new:  # settings changed after the import, to show what they do
+        if o.type == "VOLUME":
+            for name, value in job.get("set", {}).items():
+                setattr(o.data, name, value)
     result["objects"] = sorted(o.name for o in new)
     result["volumes"] = [volume_report(o, job["frames"]) for o in new if o.type == "VOLUME"]
     result["meshes"] = [mesh_report(o, job["frames"]) for o in new if o.type == "MESH"]
@@ -177,7 +181,7 @@ def run(job):
 def main():
     with open(sys.argv[1]) as f:
         jobs = json.load(f)
-    results = [run(job) for job in jobs]
+    results = [run({**job, "index": i}) for i, job in enumerate(jobs)]
     with open(sys.argv[2], "w") as f:
         json.dump(results, f)
 

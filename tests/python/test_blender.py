@@ -66,7 +66,7 @@ def probe(python, jobs, work, name):
     jobs_path.write_text(json.dumps(jobs))
     done = run(python, PROBE, jobs_path, out_path, env=blender_env(work), timeout=900)
     assert done.returncode == 0, f"blender_probe.py exited {done.returncode}:\n" + (
-        done.stdout[-3000:] + done.stderr[-3000:])
+        done.stderr[-4000:] + done.stdout[-1000:])
     return json.loads(out_path.read_text())
 
 
@@ -246,7 +246,7 @@ def test_the_command_line_imports_and_saves(bakes, tmp_path):
 @pytest.mark.parametrize("args, message", [
     (["import", "nowhere/none.####.vdb"], "no frame files found"),
     (["import", "{bake}", "--meters-per-unit", "-1"], "must be a positive number"),
-    (["import", "{model}"], "not a frame of a sequence"),
+    (["import", "{model}"], "not a .vdb file"),
     (["import-usd", "nowhere.usda"], "no such stage"),
 ])
 def test_bad_input_is_one_line_and_exit_2(bakes, tmp_path, args, message):
@@ -335,3 +335,133 @@ def test_blenders_usd_importer_reads_the_mesh_sequence_with_its_colours(results,
         assert "displayColor" in colours, colours
         first = mesh["frames"][str(n)]["first_colour"]
         assert first is not None and any(c > 0.01 for c in first[:3])
+
+
+# Cycles renders: what Blender shows, against pyopenvdb's reading of the same files ---------
+
+PIXELS = 128 if FULL else 64
+SAMPLES = 64 if FULL else 16
+
+
+def dense(path, name):
+    """(values, index of [0,0,0], voxel size) of a grid copied to a dense array by
+    pyopenvdb."""
+    import pyopenvdb
+    grid = pyopenvdb.read(str(path), name)
+    (a, b) = grid.evalActiveVoxelBoundingBox()
+    shape = tuple(int(b[i] - a[i] + 1) for i in range(3))
+    if grid.valueTypeName == "vec3s":
+        shape = (*shape, 3)
+    values = np.zeros(shape, dtype=np.float32)
+    grid.copyToArray(values, ijk=a)
+    return values, np.array(a), grid.transform.voxelSize()[0]
+
+
+def front_view(values, origin, voxel, centre, size, pixels):
+    """Which pixels of an orthographic front view (Blender's -Y view: clay x right, clay y
+    up; a square `size` units across round `centre`) see a voxel of `values` >= 0.5."""
+    mask = np.zeros((pixels, pixels), dtype=bool)
+    seen = np.argwhere(values >= 0.5)
+    x = (seen[:, 0] + origin[0]) * voxel
+    y = (seen[:, 1] + origin[1]) * voxel
+    col = np.floor((x - (centre[0] - size / 2)) / size * pixels).astype(int)
+    row = np.floor(((centre[1] + size / 2) - y) / size * pixels).astype(int)
+    ok = (col >= 0) & (col < pixels) & (row >= 0) & (row < pixels)
+    mask[row[ok], col[ok]] = True
+    return mask
+
+
+@pytest.fixture(scope="module")
+def renders(tmp_path_factory):
+    """Cycles renders (CPU, PIXELS square, few samples, transparent film) of clay.blender
+    imports: the Dancer mid-jump (frame 12, moving up at 20 units/s) whole and, without and
+    with motion blur, her head close up; and the two coloured balls of collision-two.model
+    (Left Red, Right Blue)."""
+    python = blender_python()
+    d = tmp_path_factory.mktemp("render")
+    cli("animate", MODEL, ANIM, "-o", d / "m.jsonl", "-q")
+    cli("bake", MODEL, "--motion", d / "m.jsonl", "--voxel", VOXEL, "--frames", "12",
+        "--frame-offset", "1", "-o", d / "jump.####.vdb", "-q")
+    cli("bake", example("collision-two.model"), "--voxel", "0.1", "-o", d / "balls.vdb", "-q")
+    common = {"kind": "clay", "package": PACKAGE, "dir": str(d)}
+    base = {"pixels": PIXELS, "samples": SAMPLES}
+    jobs = [
+        {**common, "path": str(d / "jump.0013.vdb"), "frames": [13],
+         "render": {**base, "frame": 13, "size": 60.0, "centre": [0.0, 5.0]}},
+        {**common, "path": str(d / "jump.0013.vdb"), "frames": [13],
+         "render": {**base, "frame": 13, "size": 12.0, "centre": [0.0, 26.0]}},
+        {**common, "path": str(d / "jump.0013.vdb"), "frames": [13],
+         "render": {**base, "frame": 13, "size": 12.0, "centre": [0.0, 26.0],
+                    "motion_blur": True, "shutter": 2.0}},
+        {**common, "path": str(d / "jump.0013.vdb"), "frames": [13],
+         "set": {"velocity_unit": "FRAME"},
+         "render": {**base, "frame": 13, "size": 12.0, "centre": [0.0, 26.0],
+                    "motion_blur": True, "shutter": 2.0}},
+        {**common, "path": str(d / "balls.vdb"), "frames": [1],
+         "render": {**base, "frame": 1, "size": 10.0, "centre": [0.0, 0.0]}},
+    ]
+    out = probe(python, jobs, d, "renders")
+    for job, r in zip(jobs, out, strict=True):
+        r["job"] = job
+        r["rgba"] = np.array(r["render"]["rgba"], dtype=np.float32)
+    return d, out
+
+
+def test_density_renders_as_the_silhouette(renders):
+    """The render's alpha covers what pyopenvdb's density (>= 0.5) covers, seen from the
+    front: Blender reads `density` as the volume, the right way up, at its size."""
+    d, out = renders
+    r = out[0]
+    job = r["job"]["render"]
+    values, origin, voxel = dense(d / "jump.0013.vdb", "density")
+    want = front_view(values, origin, voxel, job["centre"], job["size"], PIXELS)
+    got = r["rgba"][:, :, 3] > 0.5
+    iou = (got & want).sum() / (got | want).sum()
+    assert want.sum() > 0.05 * PIXELS * PIXELS  # she fills the view, not a speck
+    assert iou > 0.75, iou
+    upside_down = (got & want[::-1]).sum() / (got | want[::-1]).sum()
+    assert upside_down < iou - 0.2
+
+
+def test_vel_blurs_along_the_motion(renders):
+    """Moving up at vel = 20 units/s, with a shutter of two frames her head smears along Z:
+    the blurred close-up has several times the sharp one's alpha above the sharp top edge,
+    none more to either side; and read as units per FRAME (Blender's default), the same
+    grid smears several times further again."""
+    d, out = renders
+    sharp, blurred, per_frame = (out[i]["rgba"][:, :, 3] for i in (1, 2, 3))
+    values, _, _ = dense(d / "jump.0013.vdb", "vel")
+    moving = np.abs(values).sum(axis=-1) > 1e-3
+    vel = np.median(values[moving], axis=0)
+    assert vel[1] > 10 and abs(vel[0]) < 1 and abs(vel[2]) < 1  # mid-jump, moving up
+    top = int(np.nonzero((sharp > 0.5).any(axis=1))[0][0])
+
+    def above(alpha):
+        return float(alpha[:top].sum())
+
+    assert above(blurred) > 2 * above(sharp) + 2, (above(sharp), above(blurred))
+    assert above(per_frame) > 2 * above(blurred), (above(blurred), above(per_frame))
+    # not sideways: the columns the head covers stay within a pixel
+    cols = [np.nonzero((a > 0.3).any(axis=0))[0] for a in (sharp, blurred)]
+    assert abs(int(cols[0][0]) - int(cols[1][0])) <= 1
+    assert abs(int(cols[0][-1]) - int(cols[1][-1])) <= 1
+
+
+def test_cd_drives_colour(renders):
+    """collision-two.model's Left ball is Red and its Right one Blue: pyopenvdb reads Cd so,
+    and the render is red on the left and blue on the right."""
+    d, out = renders
+    rgba = out[4]["rgba"]
+    cd, origin, voxel = dense(d / "balls.vdb", "Cd")
+    xs = (np.arange(cd.shape[0]) + origin[0]) * voxel
+    left, right = cd[xs < -0.5].reshape(-1, 3), cd[xs > 0.5].reshape(-1, 3)
+    left, right = left[left.sum(axis=1) > 0].mean(axis=0), right[right.sum(axis=1) > 0].mean(0)
+    assert left[0] > left[2] and right[2] > right[0]  # the files: red left, blue right
+    seen = rgba[:, :, 3] > 0.5
+    half = PIXELS // 2
+    for side, cols, (strong, weak) in (("left", slice(0, half - 2), (0, 2)),
+                                       ("right", slice(half + 2, PIXELS), (2, 0))):
+        px = rgba[:, cols][seen[:, cols]]
+        assert len(px) > 20, side
+        mean = px[:, :3].mean(axis=0)
+        assert mean[strong] > 2 * mean[weak], (side, mean)

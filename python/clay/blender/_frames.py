@@ -114,11 +114,12 @@ def _number(value: object) -> float | None:
     return None
 
 
-def files_of(pattern: str) -> list[tuple[int, str]]:
+def files_of(pattern: str) -> list[tuple[int | None, str]]:
     """(file number, path) of the files of a sequence, ascending: PATTERN with a frame token
     (d.####.vdb, d.#.vdb, d.%04d.vdb) names every file present that matches; a numbered file
     (d.0007.vdb) names the sequence it is part of, its siblings with the same stem and
-    padding. Raises FramesError if there is none."""
+    padding; a file without a number, that file alone (number None). Raises FramesError if
+    there is none."""
     pattern = os.fspath(pattern)
     token = _TOKEN.search(pattern)
     if token:
@@ -127,7 +128,7 @@ def files_of(pattern: str) -> list[tuple[int, str]]:
             width = len(token.group(1)) if len(token.group(1)) > 1 else 0
         else:
             width = int(token.group(2) or 0)
-        found = []
+        found: list[tuple[int | None, str]] = []
         for path in glob.glob(glob.escape(head) + "*" + token.group(3)):
             digits = path[len(head):-len(token.group(3))]
             plain = digits.removeprefix("-")
@@ -138,13 +139,13 @@ def files_of(pattern: str) -> list[tuple[int, str]]:
                 found.append((int(digits), path))
         if not found:
             raise FramesError(f"{pattern}: no frame files found")
-        return sorted(found)
+        return sorted(found, key=lambda f: f[0] or 0)
     if not os.path.isfile(pattern):
         raise FramesError(f"{pattern}: no such file (a sequence is d.####.vdb, or one of its "
                           "files)")
     m = _NUMBERED.match(os.path.basename(pattern))
-    if not m:
-        raise FramesError(f"{pattern}: not a frame of a sequence (no number before .vdb)")
+    if not m:  # one file, a still: numbered by its `frame` metadata, else 1 (frames_of)
+        return [(None, pattern)]
     stem, width = m.group(1), len(m.group(2).lstrip("-"))
     head = os.path.join(os.path.dirname(pattern), stem)
     token_pattern = head + "#" * width + m.group(3)
@@ -158,7 +159,9 @@ def frames_of(pattern: str) -> list[Frame]:
         meta, grids = read_header(path)
         frame = _number(meta.get("frame"))
         fps = _number(meta.get("fps"))
-        frames.append(Frame(number, path, grids, int(frame) if frame is not None and
-                            frame.is_integer() else None,
+        scene_frame = int(frame) if frame is not None and frame.is_integer() else None
+        if number is None:
+            number = scene_frame if scene_frame is not None else 1
+        frames.append(Frame(number, path, grids, scene_frame,
                             fps if fps is not None and fps > 0 else None))
     return frames
