@@ -22,22 +22,23 @@ import os as _os
 # from beside this package (io/plugin_library.h).
 _os.environ.setdefault("CLAY_PLUGIN_DIR", _os.path.dirname(__file__))
 
-# clay.blender runs in Blender's own Python, which has no clay._core (the package is on its
-# sys.path, or its add-on zip is installed): importing clay there must not fail. Everything
-# else needs the module, and says so when asked for (__getattr__ below).
-try:
-    from . import _core  # noqa: E402
-except ImportError as _error:
-    _CORE_ERROR: ImportError | None = _error
-else:
-    _CORE_ERROR = None
+# clay.blender runs in Blender's own Python, where this package has no compiled module
+# clay._core (the package is on its sys.path, or its add-on zip is installed): importing clay
+# there must not fail. Everything else needs the module, and says so when asked for. A
+# module that is there but fails to load fails here, as it is.
+import importlib.util as _util  # noqa: E402
 
-if _CORE_ERROR is not None:
+_CORE_MISSING = _util.find_spec(__name__ + "._core") is None
+
+if _CORE_MISSING:
     def __getattr__(name: str) -> object:
-        raise ImportError(f"clay.{name} needs clay's compiled module clay._core, which this "
-                          f"Python cannot import ({_CORE_ERROR}); only clay.blender works "
-                          "without it") from _CORE_ERROR
+        if name.startswith("__"):
+            raise AttributeError(name)
+        raise AttributeError(f"clay.{name} needs clay's compiled module clay._core, which "
+                             "this clay does not have (Blender's Python, or a source tree "
+                             "not built); only clay.blender works without it")
 else:
+    from . import _core  # noqa: E402
     from .errors import (  # noqa: E402
         Error,
         InputError,

@@ -6,10 +6,11 @@ imports each bake the way a user would (Blender's own OpenVDB and USD importers,
 clay.blender, the add-on zip) and reports what Blender made of it; these tests check it
 against the files: which file each scene frame loads (0-based, 1-based and 1001 bakes), the
 grids Blender reads, the world box Z-up against pyopenvdb's bounds, the velocity settings,
-the material, the USD mesh's vertices and colours per frame, and (CLAY_BLENDER_RENDER=1, the
-full form) Cycles renders: the silhouette against pyopenvdb's density, colour from Cd and the
-blur along vel. Without a Blender (no .venv-blender and CLAY_BLENDER_PYTHON unset) the module
-is skipped; with CLAY_BLENDER_PYTHON set and not runnable it fails."""
+the material, the USD mesh's vertices and colours per frame, and tiny Cycles renders: the
+silhouette against pyopenvdb's density, colour from Cd and the blur along vel.
+CLAY_BLENDER_RENDER=1 is the full form: all 31 frames at voxel 0.3, bigger renders. Without
+a Blender (no .venv-blender and CLAY_BLENDER_PYTHON unset) the module is skipped; with
+CLAY_BLENDER_PYTHON set and not runnable it fails."""
 
 import json
 import math
@@ -24,14 +25,16 @@ from clay_support import SRC, cli, example, run
 
 MODEL = example("dancer.model")
 ANIM = example("dancer-jump-hair.anim")
-VOXEL = "0.6"
+#: The full form (CLAY_BLENDER_RENDER=1): every frame of the jump at a finer voxel, and
+#: renders of 128 pixels and 64 samples. The fast form, what CI runs: three frames, 64 and 16.
+FULL = os.environ.get("CLAY_BLENDER_RENDER") == "1"
+VOXEL = "0.3" if FULL else "0.6"
 #: The three numberings a shot uses: from 0 (Clay's default), from 1 (Blender's), film 1001.
 OFFSETS = (0, 1, 1001)
-#: Animation frames baked: three, so the 1-based bake is numbered from 1.
-ANIM_FRAMES = (0, 2)
+#: Animation frames baked (from 0, so the 1-based bake is numbered from 1).
+ANIM_FRAMES = (0, 30) if FULL else (0, 2)
 PROBE = os.path.join(os.path.dirname(__file__), "blender_probe.py")
 PACKAGE = os.path.join(SRC, "python")
-FULL = os.environ.get("CLAY_BLENDER_RENDER") == "1"
 
 
 def blender_python():
@@ -289,6 +292,9 @@ def test_blenders_vdb_importer_starts_at_frame_1_and_keeps_y_up(results, offset)
         else:
             assert not v["frames"][str(n)]["loaded"]
     assert v["rotation"] == pytest.approx([0, 0, 0])
+    # It finds `vel` by name, but measures it per FRAME (24 times Clay's per-second speed at
+    # 24 fps), and gives no material.
+    assert (v["velocity_grid"], v["velocity_unit"], v["material"]) == ("vel", "FRAME", None)
 
 
 @pytest.mark.parametrize("offset", OFFSETS)
@@ -302,6 +308,7 @@ def test_blenders_usd_importer(results, offset):
     files = frame_files(offset)
     assert v["frame_start"] == files[0]
     assert v["rotation"][0] == pytest.approx(math.pi / 2)  # upAxis Y converted
+    assert v["velocity_unit"] == "FRAME" and v["velocity_grid"] != "vel"  # Blender's defaults
     fixed = tuple(r["version"]) >= (4, 4, 0)
     for n in files:
         want = n if fixed else n - files[0] + 1

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """The add-on's operators: File > Import > Clay VDB Sequence (.vdb) and Clay USD Stage."""
 
-from __future__ import annotations
-
+# No `from __future__ import annotations` here: Blender reads the operators' bpy.props
+# annotations as objects.
 from typing import Any
 
 import bpy

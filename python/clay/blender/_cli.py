@@ -12,7 +12,7 @@ import zipfile
 
 from ._frames import FramesError
 
-PROG = "python -m clay.blender"
+PROG = "clay.blender"
 #: The add-on's package name inside the zip (Blender's add-on modules are top-level).
 ADDON = "clay_blender"
 
