@@ -472,3 +472,44 @@ def test_cd_drives_colour(renders):
         assert len(px) > 20, side
         mean = px[:, :3].mean(axis=0)
         assert mean[strong] > 2 * mean[weak], (side, mean)
+
+
+# clay.blender's frames, without Blender -------------------------------------------------------
+
+def test_the_frames_and_their_metadata(bakes, tmp_path):
+    """clay.blender reads what clay bake wrote: the files of every pattern form, each file's
+    `frame` and `fps` metadata and grid names as `clay info` gives them."""
+    sys.path.insert(0, PACKAGE)
+    try:
+        from clay.blender._frames import FramesError, files_of, frames_of
+    finally:
+        sys.path.remove(PACKAGE)
+    seq = bakes / "b1001"
+    want = [(n, str(seq / name_of(1001, n))) for n in frame_files(1001)]
+    for pattern in ("b1001.####.vdb", "b1001.%04d.vdb", "b1001.#.vdb", name_of(1001, 1002)):
+        assert files_of(str(seq / pattern)) == want, pattern
+    info = json.loads(cli("info", seq / name_of(1001, 1002), "--json").stdout)
+    frame = frames_of(str(seq / "b1001.####.vdb"))[1]
+    assert frame.frame == int(info["metadata"]["frame"]) == 1002
+    assert frame.fps == float(info["metadata"]["fps"])
+    assert sorted(frame.grids) == sorted(g["name"] for g in info["grids"])
+    broken = tmp_path / "cut.0001.vdb"
+    broken.write_bytes((seq / name_of(1001, 1001)).read_bytes()[:40])
+    with pytest.raises(FramesError, match="truncated"):
+        frames_of(str(broken))
+    with pytest.raises(FramesError, match="no frame files found"):
+        files_of(str(tmp_path / "none.####.vdb"))
+
+
+def test_metadata_that_disagrees_with_the_numbers_is_refused(bakes, tmp_path):
+    """Files renumbered by hand (frame 1 and 3 as .0001 and .0002): the files' `frame`
+    metadata no longer follows their numbers, and clay.blender says so instead of guessing."""
+    python = blender_python()
+    for number, source in ((1, 1), (2, 3)):
+        (tmp_path / f"x.{number:04d}.vdb").write_bytes(
+            (bakes / "b1" / name_of(1, source)).read_bytes())
+    env = blender_env(tmp_path)
+    env["PYTHONPATH"] = PACKAGE
+    done = run(python, "-m", "clay.blender", "import", tmp_path / "x.####.vdb", env=env)
+    assert done.returncode == 2, done.stderr
+    assert "does not follow" in done.stderr and "Traceback" not in done.stderr
