@@ -330,17 +330,22 @@ def ply_vertices(path):
 
 
 def test_blenders_usd_importer_reads_the_mesh_sequence_with_its_colours(results, bakes):
+    """The stage's mesh sequence is a Mesh a frame, empty but on its own frame: Blender makes
+    one object of each (a Mesh Sequence Cache reads it per scene frame), and on scene frame
+    F only frame F's has vertices, as many as its PLY file, with displayColor as a colour
+    attribute."""
     r = results["usd", 1001, True]
-    assert len(r["meshes"]) == 1, r["objects"]
-    mesh = r["meshes"][0]
-    assert "MESH_SEQUENCE_CACHE" in mesh["modifiers"]
-    counts = [mesh["frames"][str(n)]["vertices"] for n in frame_files(1001)]
-    want = [ply_vertices(bakes / "b1001" / f"b1001.{n:04d}.ply") for n in frame_files(1001)]
-    assert counts == want
+    meshes = {m["name"]: m for m in r["meshes"]}
+    assert sorted(meshes) == [f"frame_{n:04d}" for n in frame_files(1001)], r["objects"]
     for n in frame_files(1001):
-        colours = mesh["frames"][str(n)]["colours"]
+        want = ply_vertices(bakes / "b1001" / f"b1001.{n:04d}.ply")
+        counts = {name: m["frames"][str(n)]["vertices"] for name, m in meshes.items()}
+        assert counts == {name: (want if name == f"frame_{n:04d}" else 0) for name in meshes}
+        shown = meshes[f"frame_{n:04d}"]
+        assert "MESH_SEQUENCE_CACHE" in shown["modifiers"]
+        colours = shown["frames"][str(n)]["colours"]
         assert "displayColor" in colours, colours
-        first = mesh["frames"][str(n)]["first_colour"]
+        first = shown["frames"][str(n)]["first_colour"]
         assert first is not None and any(c > 0.01 for c in first[:3])
 
 

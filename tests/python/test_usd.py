@@ -124,15 +124,28 @@ def test_extent_per_frame_is_the_grids_bounds(baked):
     assert len(set(boxes)) > 1  # the dancer jumps: the extent moves
 
 
+def frame_meshes(stage):
+    """The mesh sequence's per-frame Mesh prims, by their frame."""
+    group = stage.GetPrimAtPath("/World/dancer_mesh")
+    assert group.IsA(UsdGeom.Xform)
+    meshes = {}
+    for child in group.GetChildren():
+        m = re.fullmatch(r"frame_(\d+)", child.GetName())
+        assert m and child.IsA(UsdGeom.Mesh), child.GetPath()
+        meshes[int(m.group(1))] = UsdGeom.Mesh(child)
+    return meshes
+
+
 def test_the_mesh_sequence_is_the_ply_files(baked):
     stage = Usd.Stage.Open(str(baked / "dancer.usda"))
-    mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/World/dancer_mesh"))
-    assert mesh and mesh.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
-    assert mesh.GetPointsAttr().GetTimeSamples() == list(FRAMES)
-    colours = UsdGeom.PrimvarsAPI(mesh).GetPrimvar("displayColor")
-    assert colours.GetInterpolation() == UsdGeom.Tokens.vertex
-    assert mesh.GetNormalsInterpolation() == UsdGeom.Tokens.vertex
+    meshes = frame_meshes(stage)
+    assert sorted(meshes) == list(FRAMES)
     for t in FRAMES:
+        mesh = meshes[t]
+        assert mesh.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
+        colours = UsdGeom.PrimvarsAPI(mesh).GetPrimvar("displayColor")
+        assert colours.GetInterpolation() == UsdGeom.Tokens.vertex
+        assert mesh.GetNormalsInterpolation() == UsdGeom.Tokens.vertex
         vertices, faces, header = ply_counts(baked / "frames" / f"dancer.{t:04d}.ply")
         points = np.array(mesh.GetPointsAttr().Get(t))
         assert points.shape == (vertices, 3)
@@ -151,12 +164,43 @@ def test_the_mesh_sequence_is_the_ply_files(baked):
         assert np.allclose(ext, [points.min(0), points.max(0)])
         # Faces wind counter-clockwise round their normals, as the orientation says.
         tri = indices.reshape(-1, 3)
-        face = np.cross(points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]])
+        face = np.cross(points[tri[:, 1]] - points[tri[:, 0]],
+                        points[tri[:, 2]] - points[tri[:, 0]])
         sign = np.sign(np.sum(face * normals[tri[:, 0]]))
         left = mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded
         assert sign == (-1 if left else 1)
         if "property float vx" in header:
             assert len(mesh.GetVelocitiesAttr().Get(t)) == vertices
+
+
+def test_the_mesh_sequence_never_blends_two_frames(baked):
+    """At any time, frame times and between them, exactly one frame's mesh has points, and
+    they are that frame's own, never interpolated towards the next (USD interpolates
+    equal-length arrays; each frame's mesh is empty, a different length, elsewhere)."""
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    meshes = frame_meshes(stage)
+    for t in [FRAMES[0] - 1, *[f + d for f in FRAMES for d in (0, 0.25, 0.5, 0.999)]]:
+        showing = {f: m for f, m in meshes.items() if len(m.GetPointsAttr().Get(t) or [])}
+        want = max([f for f in FRAMES if f <= t] or [FRAMES[0]])
+        assert list(showing) == [want], (t, list(showing))
+        own = np.array(meshes[want].GetPointsAttr().Get(want))
+        assert np.array_equal(np.array(showing[want].GetPointsAttr().Get(t)), own), t
+        for attr in ("faceVertexCounts", "faceVertexIndices", "normals", "primvars:displayColor"):
+            value = meshes[want].GetPrim().GetAttribute(attr)
+            assert np.array_equal(np.array(value.Get(t)), np.array(value.Get(want))), (t, attr)
+
+
+def test_the_meshes_are_binary_layers_beside_the_stage(baked):
+    """Each frame's mesh is its own .usdc layer in dancer.meshes/, referenced by a relative
+    path; the stage itself stays small."""
+    stage = Usd.Stage.Open(str(baked / "dancer.usda"))
+    for t, mesh in frame_meshes(stage).items():
+        refs = mesh.GetPrim().GetMetadata("references").prependedItems
+        assert [r.assetPath for r in refs] == [f"./dancer.meshes/dancer_mesh.{t:04d}.usdc"]
+        layer = Sdf.Layer.FindOrOpen(str(baked / "dancer.meshes" / f"dancer_mesh.{t:04d}.usdc"))
+        assert layer.GetFileFormat().formatId == "usdc"
+    ply = sum(os.path.getsize(baked / "frames" / f"dancer.{t:04d}.ply") for t in FRAMES)
+    assert os.path.getsize(baked / "dancer.usda") < ply / 20
 
 
 def test_fps_meters_and_name_options_and_binary_stages(baked, tmp_path):
@@ -221,7 +265,13 @@ def test_python_writes_the_same_stage(baked, tmp_path):
     out = baked / "py.usda"
     clay.usd(baked / "frames" / "dancer.####.vdb", output=out,
              meshes=baked / "frames" / "dancer.####.ply")
-    assert out.read_text() == (baked / "dancer.usda").read_text()
+    # The same, but for the directory of its mesh layers (py.meshes, the stage's own).
+    assert out.read_text().replace("./py.meshes/", "./dancer.meshes/") == (
+        baked / "dancer.usda").read_text()
+    for t in FRAMES:
+        name = f"dancer_mesh.{t:04d}.usdc"
+        assert (baked / "py.meshes" / name).read_bytes() == (
+            baked / "dancer.meshes" / name).read_bytes()
 
 
 def test_the_validators_do_catch_a_broken_stage(baked):

@@ -46,8 +46,13 @@ ROLES = {_clay_grid("vel"): UsdVol.Tokens.Vector, "v": UsdVol.Tokens.Vector,
 
 def author(output: str, frames: list[FrameGrids], mesh_files: list[tuple[int | None, str]], *,
            fps: float, name: str, meters_per_unit: float,
-           write: Callable[[Sdf.Layer], None]) -> StageSummary:
-    stage = Usd.Stage.CreateInMemory(os.path.basename(output))
+           write: Callable[[Sdf.Layer], None],
+           write_layer: Callable[[Sdf.Layer, str], None] | None = None) -> StageSummary:
+    """The stage of `output`: the Volume of `frames` and, with `mesh_files`, the mesh
+    sequence, one binary layer per frame (mesh_layer_dir) that write_layer(layer, path)
+    writes before write(root layer) writes the stage."""
+    root = Sdf.Layer.CreateAnonymous(os.path.basename(output))  # held here (see below)
+    stage = Usd.Stage.Open(root)
     stage_dir = os.path.dirname(os.path.abspath(output))
     world = UsdGeom.Xform.Define(stage, "/World")
     stage.SetDefaultPrim(world.GetPrim())
@@ -62,13 +67,27 @@ def author(output: str, frames: list[FrameGrids], mesh_files: list[tuple[int | N
     _author_volume(stage, volume_path, frames, stage_dir, summary)
     times = [f.number for f in frames]
     if mesh_files:
+        if write_layer is None:
+            raise ValueError("a mesh sequence needs write_layer")
         mesh_path = f"/World/{prim_name}_mesh"
         summary.mesh = mesh_path
-        summary.mesh_frames = _author_mesh(stage, mesh_path, mesh_files, times)
+        references = _author_mesh(stage, mesh_path, mesh_files, times, stage_dir,
+                                  mesh_layer_dir(output), write_layer)
+        summary.mesh_frames = [t for t, _, _ in references]
         times += summary.mesh_frames
     stage.SetStartTimeCode(min(times))
     stage.SetEndTimeCode(max(times))
-    write(stage.GetRootLayer())
+    layer = root
+    # The frames' meshes are referenced in the layer once the stage is gone: a stage in
+    # memory would resolve the relative paths against the working directory, and warn.
+    del stage, world
+    if mesh_files:
+        with Sdf.ChangeBlock():
+            for _, child, rel in references:
+                spec = Sdf.CreatePrimInLayer(layer, child)
+                spec.specifier, spec.typeName = Sdf.SpecifierDef, "Mesh"
+                spec.referenceList.prependedItems.append(Sdf.Reference("./" + rel))
+    write(layer)
     return summary
 
 
@@ -149,43 +168,70 @@ def _author_volume(stage: Usd.Stage, path: str, frames: list[FrameGrids], stage_
         extent.Set(Vt.Vec3fArray([Gf.Vec3f(*box[0]), Gf.Vec3f(*box[1])]), Usd.TimeCode(f.number))
 
 
+def _sampled(attr: Usd.Attribute, value: object, empty: object, at: int,
+             empty_at: list[int]) -> None:
+    """`value` at time code `at`, `empty` (an array of none) at each of `empty_at`."""
+    attr.Set(value, Usd.TimeCode(at))
+    for t in empty_at:
+        attr.Set(empty, Usd.TimeCode(t))
+
+
+def mesh_layer_dir(output: str) -> str:
+    """The directory of a stage's mesh layers, relative to the stage: STEM.meshes beside
+    dancer.usda is dancer.meshes."""
+    return os.path.splitext(os.path.basename(output))[0] + ".meshes"
+
+
 def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]],
-                 volume_times: list[int]) -> list[int]:
-    mesh = UsdGeom.Mesh.Define(stage, path)
-    mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)  # triangles, not a cage
-    points, counts, indices = (mesh.CreatePointsAttr(), mesh.CreateFaceVertexCountsAttr(),
-                               mesh.CreateFaceVertexIndicesAttr())
-    extent = mesh.CreateExtentAttr()
-    normals = colours = velocities = None
-    orientation_set = False
-    times: list[int] = []
-    for number, file in files:
-        t_value = number if number is not None else (volume_times[0] if volume_times else 1)
-        t = Usd.TimeCode(t_value)
+                 volume_times: list[int], stage_dir: str, layer_dir: str,
+                 write_layer: Callable[[Sdf.Layer, str], None]) -> list[tuple[int, str, str]]:
+    """The mesh sequence: under the Xform `path`, one Mesh prim a frame (frame_0007),
+    referencing that frame's binary layer (LAYER_DIR/NAME.0007.usdc). Each frame's mesh holds
+    its points, topology, normals, displayColor and velocities at its own time code and
+    empty arrays at the first frame's (if later) and the next frame's: arrays of different
+    lengths are never interpolated, so no reader blends two frames' points, whatever their
+    vertex counts; a renderer blurs from `velocities` instead. Its extent is the frame's
+    box at every time (an empty mesh is within it). Writes the layers; returns (time code,
+    the frame's prim path, its layer's path relative to the stage) for each, for the caller
+    to reference."""
+    UsdGeom.Xform.Define(stage, path)
+    base = os.path.basename(path)
+    times = [number if number is not None else (volume_times[0] if volume_times else 1)
+             for number, _ in files]
+    references: list[tuple[int, str, str]] = []
+    for i, ((_, file), t_value) in enumerate(zip(files, times, strict=True)):
         m = read_ply(file)
+        empty_at = ([times[0]] if i > 0 else []) + ([times[i + 1]] if i + 1 < len(times) else [])
+        layer = Sdf.Layer.CreateAnonymous(f"{base}.usdc")
+        frame_stage = Usd.Stage.Open(layer)
+        mesh = UsdGeom.Mesh.Define(frame_stage, "/Mesh")
+        frame_stage.SetDefaultPrim(mesh.GetPrim())
+        mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)  # triangles, not a cage
         pts = Vt.Vec3fArray.FromNumpy(m.points)
-        points.Set(pts, t)
-        counts.Set(Vt.IntArray.FromNumpy(m.counts), t)
-        indices.Set(Vt.IntArray.FromNumpy(m.indices), t)
-        extent.Set(UsdGeom.PointBased.ComputeExtent(pts), t)
+        mesh.CreateExtentAttr(UsdGeom.PointBased.ComputeExtent(pts))
+        at = (t_value, empty_at)
+        _sampled(mesh.CreatePointsAttr(), pts, Vt.Vec3fArray(), *at)
+        _sampled(mesh.CreateFaceVertexCountsAttr(), Vt.IntArray.FromNumpy(m.counts),
+                 Vt.IntArray(), *at)
+        _sampled(mesh.CreateFaceVertexIndicesAttr(), Vt.IntArray.FromNumpy(m.indices),
+                 Vt.IntArray(), *at)
         if m.normals is not None:
-            if normals is None:
-                normals = mesh.CreateNormalsAttr()
-                mesh.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
-            normals.Set(Vt.Vec3fArray.FromNumpy(m.normals), t)
-            if not orientation_set:
-                # USD's default is counter-clockwise front faces; say so if the file's
-                # triangles wind the other way round their normals.
-                if m.winding() < 0:
-                    mesh.CreateOrientationAttr(UsdGeom.Tokens.leftHanded)
-                orientation_set = True
+            normals = mesh.CreateNormalsAttr()
+            mesh.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
+            _sampled(normals, Vt.Vec3fArray.FromNumpy(m.normals), Vt.Vec3fArray(), *at)
+            # USD's default is counter-clockwise front faces; say so if the file's
+            # triangles wind the other way round their normals.
+            if m.winding() < 0:
+                mesh.CreateOrientationAttr(UsdGeom.Tokens.leftHanded)
         if m.colours is not None:
-            if colours is None:
-                colours = mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.vertex)
-            colours.Set(Vt.Vec3fArray.FromNumpy(m.colours), t)
+            colours = mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.vertex)
+            _sampled(colours.GetAttr(), Vt.Vec3fArray.FromNumpy(m.colours), Vt.Vec3fArray(),
+                     *at)
         if m.velocities is not None:
-            if velocities is None:
-                velocities = mesh.CreateVelocitiesAttr()
-            velocities.Set(Vt.Vec3fArray.FromNumpy(m.velocities), t)
-        times.append(t_value)
-    return times
+            _sampled(mesh.CreateVelocitiesAttr(), Vt.Vec3fArray.FromNumpy(m.velocities),
+                     Vt.Vec3fArray(), *at)
+        rel = f"{layer_dir}/{base}.{t_value:04d}.usdc"
+        write_layer(layer, os.path.join(stage_dir, rel))
+        child_name = Tf.MakeValidIdentifier(f"frame_{t_value:04d}")
+        references.append((t_value, f"{path}/{child_name}", rel))
+    return references

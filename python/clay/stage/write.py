@@ -91,7 +91,8 @@ def write_stage(pattern: str | os.PathLike[str], output: str | os.PathLike[str],
         summary = _usd_author.author(
             output, frames, mesh_files, fps=chosen_fps, name=stem,
             meters_per_unit=1.0 if meters_per_unit is None else meters_per_unit,
-            write=lambda layer: _write_atomically(layer, output))
+            write=lambda layer: _write_atomically(layer, output),
+            write_layer=_write_layer)
     summary.warnings[:0] = warnings
     return summary
 
@@ -235,6 +236,16 @@ def _locked(output: str) -> Iterator[None]:
         except OSError:
             pass
         os.close(fd)  # releases the lock
+
+
+def _write_layer(layer: Sdf.Layer, path: str) -> None:
+    """A layer of the stage's (a frame of its mesh sequence), written as the stage is, its
+    directory made if missing."""
+    try:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+    except OSError as e:
+        raise IoError(f"cannot write {path}: {e.strerror or e}", program=PROGRAM) from None
+    _write_atomically(layer, path)
 
 
 def _write_atomically(layer: Sdf.Layer, output: str) -> None:
