@@ -13,9 +13,11 @@ The stage holds, under its default prim ``/World``:
   Vector for ``vel`` and Color for ``Cd``, and ``filePath`` sampled at every frame's time
   code with the frame file's path relative to the stage (``./dancer.0001.vdb``). The
   volume's ``extent`` is sampled per frame from the grids' active bounds.
-- with ``meshes``, ``/World/<name>_mesh``, a ``UsdGeom.Mesh`` whose points, topology,
-  normals, ``displayColor`` (the PLY's colours, linear) and ``velocities`` (a PLY's vx vy
-  vz) are sampled per frame of the mesh sequence.
+- with ``meshes``, ``/World/<name>_mesh``, an Xform holding one ``UsdGeom.Mesh`` a frame
+  (``frame_0007``), each referencing its own binary layer ``STAGE.meshes/<name>_mesh.0007.usdc``
+  with the frame's points, topology, normals, ``displayColor`` (the PLY's colours, linear)
+  and ``velocities`` (a PLY's vx vy vz) at its time code and empty arrays at the first and
+  the next frame's, so no reader interpolates two frames' points.
 
 Time codes are the frame numbers of the files; ``startTimeCode``/``endTimeCode`` span the
 frames present; ``timeCodesPerSecond`` = ``framesPerSecond`` = ``fps`` (given, else the

@@ -13,10 +13,11 @@ DESCRIPTION = (
     "Write a USD stage (usd-core) of the .vdb frames of PATTERN on disk: a UsdVol.Volume "
     "whose OpenVDBAsset fields (one per grid: density, surface, field, component, Cd, vel, "
     "...) have a filePath sampled at each frame's time code, relative to the stage, and an "
-    "extent per frame from the grids' bounds; upAxis Y. With --meshes, also a UsdGeom.Mesh "
-    "sampled per frame from `clay mesh` PLY files (points, triangles, normals, displayColor "
-    "from the colours, velocities from vx vy vz). Load it in Houdini Solaris, Blender or "
-    "usdview (docs/pipeline.md).")
+    "extent per frame from the grids' bounds; upAxis Y. With --meshes, also the mesh "
+    "sequence of `clay mesh` PLY files: a UsdGeom.Mesh a frame, each in its own binary "
+    "layer in STAGE.meshes/ (points, triangles, normals, displayColor from the colours, "
+    "velocities from vx vy vz), empty on the other frames so no reader blends two frames. "
+    "Load it in Houdini Solaris, Blender or usdview (docs/pipeline.md).")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -37,8 +38,8 @@ def parser() -> argparse.ArgumentParser:
                    help="The stage's metersPerUnit: metres in one Clay world unit "
                         "(default 1)")
     p.add_argument("--meshes", metavar="MESH_PATTERN",
-                   help="Also a UsdGeom.Mesh sequence from these PLY files "
-                        "(out/dancer.####.ply, from clay mesh)")
+                   help="Also the mesh sequence of these PLY files (out/dancer.####.ply, "
+                        "from clay mesh): a UsdGeom.Mesh a frame, in STAGE.meshes/")
     p.add_argument("-q", "--quiet", action="store_true", help="No summary line")
     return p
 
