@@ -9,8 +9,9 @@ grids Blender reads, the world box Z-up against pyopenvdb's bounds, the velocity
 the material, the USD mesh's vertices and colours per frame, and tiny Cycles renders: the
 silhouette against pyopenvdb's density, colour from Cd and the blur along vel.
 CLAY_BLENDER_RENDER=1 is the full form: all 31 frames at voxel 0.3, bigger renders. Without
-a Blender (no .venv-blender and CLAY_BLENDER_PYTHON unset) the module is skipped; with
-CLAY_BLENDER_PYTHON set and not runnable it fails."""
+a Blender (no .venv-blender and CLAY_BLENDER_PYTHON unset, or scripts/test.sh run with
+CLAY_BLENDER=0) the Blender tests are skipped; with CLAY_BLENDER_PYTHON set and not runnable
+they fail."""
 
 import json
 import math
@@ -38,6 +39,8 @@ PACKAGE = os.path.join(SRC, "python")
 
 
 def blender_python():
+    if os.environ.get("CLAY_BLENDER_SKIP") == "1":
+        pytest.skip("CLAY_BLENDER=0: scripts/test.sh set up no Blender")
     given = os.environ.get("CLAY_BLENDER_PYTHON")
     if given:
         assert os.access(given, os.X_OK), f"CLAY_BLENDER_PYTHON={given} is not runnable"

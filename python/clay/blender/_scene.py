@@ -100,8 +100,8 @@ def import_sequence(pattern: str, *, name: str | None = None, meters_per_unit: f
             raise FramesError(f"{f.path}: its frame metadata {f.frame} does not follow "
                               f"{first.path}'s ({start}) as its file number does")
     grids = sorted({g for f in frames for g in f.grids})
-    stem = re.sub(r"[._-]*$", "", re.sub(r"-?\d+\.vdb$", "", os.path.basename(first.path),
-                                         flags=re.IGNORECASE))
+    stem = re.sub(r"\.vdb$", "", os.path.basename(first.path), flags=re.IGNORECASE)
+    stem = re.sub(r"[._-]*-?\d+$", "", stem)  # d.0001 -> d
     name = name or stem or "clay"
     volume = bpy.data.volumes.new(name)
     volume.filepath = os.path.abspath(first.path)
