@@ -266,6 +266,16 @@ def test_bad_input_is_one_line_and_exit_2(bakes, tmp_path, args, message):
     assert "Traceback" not in done.stderr
 
 
+def test_blenders_own_error_is_one_line_and_exit_3(bakes, tmp_path):
+    python = blender_python()
+    env = blender_env(tmp_path)
+    env["PYTHONPATH"] = PACKAGE
+    done = run(python, "-m", "clay.blender", "import", bakes / "b1" / "b1.####.vdb", "--save",
+               tmp_path / "no" / "such" / "dir" / "x.blend", env=env)
+    assert done.returncode == 3, done.stderr
+    assert "clay.blender: Blender:" in done.stderr and "Traceback" not in done.stderr
+
+
 def test_zip_and_help_need_no_blender(tmp_path):
     """The zip is made by any Python (here .venv's, which has no bpy); `import` there says
     it needs Blender."""

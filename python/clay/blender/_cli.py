@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """The command line of clay.blender (`python -m clay.blender`, or clay.blender.main inside
 Blender): `import` a .vdb sequence, `import-usd` a stage, `zip` the add-on. A user's error
-(no frames, a bad number, no bpy) is one line on stderr and exit status 2; no traceback."""
+(no frames, a bad number, no bpy) is one line on stderr and exit status 2, an error Blender
+reports (an unwritable --save) exit status 3; no traceback."""
 
 from __future__ import annotations
 
@@ -123,4 +124,8 @@ def main(argv: list[str] | None = None) -> int:
     except (FramesError, OSError) as e:
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
+    except RuntimeError as e:  # an operator's error (bpy.ops raises it): Blender's words
+        lines = [line.strip() for line in str(e).splitlines() if line.strip()]
+        print(f"{PROG}: Blender: {lines[-1] if lines else e}", file=sys.stderr)
+        return 3
     return 0
