@@ -83,7 +83,8 @@ class Installed(unittest.TestCase):
             ("bake", "dancer.model", "--motion", f"{tag}.jsonl", "--voxel", "0.3",
              "-o", f"{tag}/dancer.####.vdb", "--usd", f"{tag}/dancer.usda", "-q"),
             ("info", f"{tag}/dancer.0001.vdb"),
-            ("render", f"{tag}/dancer.0001.vdb", "--width", "64", "--height", "48", "-o", f"{tag}.png", "-q"),
+            ("render", f"{tag}/dancer.0001.vdb", "--width", "64", "--height", "48",
+             "-o", f"{tag}.png", "-q"),
             ("tet", "dancer.model", "--voxel", "0.4", "-o", f"{tag}.vtu", "-q"),
             ("farm", "--help"),
         ]
