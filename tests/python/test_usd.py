@@ -10,6 +10,7 @@ import shutil
 
 import numpy as np
 import pytest
+from plyfile import PlyData
 from pxr import Sdf, Usd, UsdGeom, UsdValidation, UsdVol
 
 import clay
@@ -171,6 +172,14 @@ def test_the_mesh_sequence_is_the_ply_files(baked):
         assert sign == (-1 if left else 1)
         if "property float vx" in header:
             assert len(mesh.GetVelocitiesAttr().Get(t)) == vertices
+        # Each vertex's winning component, as the PLY has it (plyfile reads it back).
+        ply = PlyData.read(str(baked / "frames" / f"dancer.{t:04d}.ply"))["vertex"].data
+        component = UsdGeom.PrimvarsAPI(mesh).GetPrimvar("component")
+        assert component.GetInterpolation() == UsdGeom.Tokens.vertex
+        assert component.GetTypeName() == Sdf.ValueTypeNames.IntArray
+        got = np.array(component.Get(t))
+        assert np.array_equal(got, np.asarray(ply["component"]))
+        assert len(set(got.tolist())) > 5  # the Dancer's limbs, not one value everywhere
 
 
 def test_the_mesh_sequence_never_blends_two_frames(baked):

@@ -3,7 +3,8 @@
 plyfile: points, faces, and the per-vertex normals (nx ny nz), colours (red green blue,
 sRGB-encoded as Clay, Blender and MeshLab write them: uchar / 255 or floats in [0, 1],
 decoded to the linear values USD's displayColor holds, as Clay's own io::readPly does) and
-velocities (vx vy vz, world units per second) when the file has them."""
+velocities (vx vy vz, world units per second) and winning components (`component`, the
+index into the frame's component names) when the file has them."""
 
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ class PlyMesh:
     normals: Floats | None = None
     colours: Floats | None = None
     velocities: Floats | None = None
+    components: Ints | None = None
 
     def winding(self) -> float:
         """Positive when the faces wind counter-clockwise round the vertex normals (USD's
@@ -74,6 +76,8 @@ def read_ply(path: str) -> PlyMesh:
     mesh = PlyMesh(points, counts, indices,
                    _columns(vertex, ("nx", "ny", "nz")), _columns(vertex, ("red", "green", "blue")),
                    _columns(vertex, ("vx", "vy", "vz")))
+    if "component" in (vertex.dtype.names or ()):
+        mesh.components = np.asarray(vertex["component"], dtype=np.int32)
     if mesh.colours is not None:
         if vertex["red"].dtype == np.uint8:
             mesh.colours = mesh.colours / np.float32(255)

@@ -187,7 +187,8 @@ def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]
                  write_layer: Callable[[Sdf.Layer, str], None]) -> list[tuple[int, str, str]]:
     """The mesh sequence: under the Xform `path`, one Mesh prim a frame (frame_0007),
     referencing that frame's binary layer (LAYER_DIR/NAME.0007.usdc). Each frame's mesh holds
-    its points, topology, normals, displayColor and velocities at its own time code and
+    its points, topology, normals, displayColor, velocities and the `component` primvar at its
+    own time code and
     empty arrays at the first frame's (if later) and the next frame's: arrays of different
     lengths are never interpolated, so no reader blends two frames' points, whatever their
     vertex counts; a renderer blurs from `velocities` instead. Its extent is the frame's
@@ -230,6 +231,13 @@ def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]
         if m.velocities is not None:
             _sampled(mesh.CreateVelocitiesAttr(), Vt.Vec3fArray.FromNumpy(m.velocities),
                      Vt.Vec3fArray(), *at)
+        if m.components is not None:
+            # Each vertex's winning component (the PLY's `component`; -1: none), the index
+            # into the frame's component names (`clay info FRAME.vdb`).
+            component = UsdGeom.PrimvarsAPI(mesh).CreatePrimvar(
+                "component", Sdf.ValueTypeNames.IntArray, UsdGeom.Tokens.vertex)
+            _sampled(component.GetAttr(), Vt.IntArray.FromNumpy(m.components), Vt.IntArray(),
+                     *at)
         rel = f"{layer_dir}/{base}.{t_value:04d}.usdc"
         write_layer(layer, os.path.join(stage_dir, rel))
         child_name = Tf.MakeValidIdentifier(f"frame_{t_value:04d}")
