@@ -53,16 +53,17 @@ PAGES = ["README.md"] + sorted(os.path.relpath(p, SRC)
                                for p in glob.glob(os.path.join(SRC, "docs", "*.md")))
 PAGES = [p for p in PAGES if blocks(os.path.join(SRC, p))]
 
-CLAY_LINE = re.compile(r"^\s*(?:xvfb-run -a\s+)?clay ((?:farm )?[a-z]+)(?=\s|$)")
+CLAY_LINE = re.compile(r"^\s*(?:xvfb-run -a\s+)?clay(?: ((?:farm )?[a-z]+)(?=\s|$))?")
 
 
 def synopsis_options(code):
     """(subcommand, option, line offset) for each --option of the `clay SUB ...` lines of a
-    block and of the lines continuing them (up to the next `clay` line or a blank line)."""
+    block and of the lines continuing them (up to the next line starting with clay, or a
+    blank line)."""
     sub, found = None, []
     for n, line in enumerate(code.splitlines()):
         m = CLAY_LINE.match(line)
-        if m:
+        if m:  # `clay --version`, `clay SUBCOMMAND`: no subcommand's options
             sub, line = m.group(1), line[m.end():]
         elif not line.strip():
             sub = None
