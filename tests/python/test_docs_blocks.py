@@ -58,14 +58,14 @@ CLAY_LINE = re.compile(r"^\s*(?:xvfb-run -a\s+)?clay(?: ((?:farm )?[a-z]+)(?=\s|
 
 def synopsis_options(code):
     """(subcommand, option, line offset) for each --option of the `clay SUB ...` lines of a
-    block and of the lines continuing them (up to the next line starting with clay, or a
-    blank line)."""
+    block and of the indented lines continuing them (up to the next line starting with
+    clay)."""
     sub, found = None, []
     for n, line in enumerate(code.splitlines()):
         m = CLAY_LINE.match(line)
         if m:  # `clay --version`, `clay SUBCOMMAND`: no subcommand's options
             sub, line = m.group(1), line[m.end():]
-        elif not line.strip():
+        elif not line[:1].isspace():
             sub = None
         if sub:
             found += [(sub, o, n) for o in re.findall(r"(?<![\w-])--[a-z][a-z-]*", line)]
