@@ -11,7 +11,10 @@ first on PATH and then the environment's bin (clay-usd, clay-farm, dask):
   example model holding its object (`clay info` for a model);
 - ```json: each line JSON; a motion cache (a header naming its model) is baked;
 - ```text: a synopsis, grammar or output, not run; every `--option` of a `clay SUB` line
-  in it (and in a block not run) is one `clay SUB --help` lists.
+  in it (and in a block not run) is one `clay SUB --help` lists. Under a
+  `<!-- output of: COMMAND -->` line it is what COMMAND (bash, in that directory) prints:
+  its lines are a run of the lines of COMMAND's stdout and stderr together, trailing
+  blanks aside.
 
 A block is left out only under a `<!-- not run here: REASON -->` line. An untagged block
 fails. A failure names the page, the block's first line, the block and the error."""
@@ -29,21 +32,24 @@ from clay_support import CLAY, SRC
 
 KINDS = ("sh", "python", "anim", "model", "json", "text")
 NOT_RUN = "<!-- not run here:"
+OUTPUT_OF = "<!-- output of:"
 
 
 def blocks(path):
     """The fenced blocks of a Markdown file: (line of the fence, tag, code, reason it is
-    not run or None)."""
+    not run or None, command it is the output of or None)."""
     with open(path) as f:
         text = f.read()
     found = []
     for m in re.finditer(r"^```([^\n`]*)\n(.*?)^```[ \t]*$", text, re.S | re.M):
         before = text[: m.start()].rstrip("\n").splitlines()
-        reason = None
+        reason = output = None
         if before and before[-1].startswith(NOT_RUN):
             reason = before[-1][len(NOT_RUN):].rstrip(" ->").strip() or "(no reason)"
+        if before and before[-1].startswith(OUTPUT_OF):
+            output = before[-1][len(OUTPUT_OF):].rstrip(" ->").strip()
         found.append((text[: m.start()].count("\n") + 1, m.group(1).strip(), m.group(2),
-                      reason))
+                      reason, output))
     fences = sum(1 for line in text.splitlines() if line.lstrip().startswith("```"))
     assert fences == 2 * len(found), f"{path}: a fence this test does not read"
     return found
@@ -151,14 +157,26 @@ class Page:
                                  "--voxel", "0.5", "-o",
                                  os.path.join(self.scratch, f"block-{line}.####.vdb")], code)
 
+    def output(self, line, tag, code, command):
+        done = subprocess.run(["bash", "-c", command], stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, cwd=self.work, env=self.env,
+                              timeout=600)
+        said = [s.rstrip() for s in done.stdout.splitlines()]
+        want = [s.rstrip() for s in code.splitlines()]
+        if not any(said[i:i + len(want)] == want for i in range(len(said) - len(want) + 1)):
+            self.fail(line, tag, code, f"`{command}` printed instead:\n{done.stdout}")
+
     def check(self):
-        for line, tag, code, reason in blocks(self.path):
+        for line, tag, code, reason, output in blocks(self.path):
             if tag not in KINDS:
                 self.fail(line, tag or "(untagged)", code,
                           f"tag it as one of {', '.join(KINDS)}")
                 continue
             if tag in ("sh", "text"):
                 self.check_options(line, tag, code)
+            if output is not None and reason is None:
+                self.ran.append((line, "output"))
+                self.output(line, tag, code, output)
             if reason is not None or tag == "text":
                 continue
             self.ran.append((line, tag))
@@ -183,19 +201,23 @@ def test_every_block_of_the_page_is_tagged_and_runs(page, tmp_path):
 
 def test_a_broken_block_fails_with_its_page_and_line(tmp_path):
     """The checks can fail: a command that fails, a misspelt option in a synopsis, a script
-    naming no component of its model, an untagged block; a block not run is not run."""
+    naming no component of its model, an output the command does not print (one it does
+    passes), an untagged block; a block not run is not run."""
     page = tmp_path / "page.md"
     page.write_text("# A page\n\n```sh\nclay info examples/dancer.model\n```\n\n"
                     "```sh\nclay info examples/nowhere.model\n```\n\n"
                     "```text\nclay bake MODEL --voxl V -o PATTERN\n```\n\n"
                     "```anim\nobject Dancer\ntimes 1 1\n  plane l_thihg (-20,0)\nend\n```\n\n"
+                    "<!-- output of: echo one; echo two >&2 -->\n```text\none\ntwo\n```\n\n"
+                    "<!-- output of: echo one; echo two -->\n```text\none\nthree\n```\n\n"
                     "```\nuntagged\n```\n\n"
                     "<!-- not run here: a test of the marker -->\n```sh\nfalse\n```\n")
     result = Page("page.md", str(page), str(tmp_path / "run")).check()
     assert [f.split(": the ", 1)[0] for f in result.failures] == [
-        "page.md:7", "page.md:11", "page.md:15", "page.md:22"], result.failures
+        "page.md:7", "page.md:11", "page.md:15", "page.md:29", "page.md:34"], result.failures
     assert "nowhere.model" in result.failures[0]
     assert "`clay bake --help` has no --voxl" in result.failures[1]
     assert "did you mean 'l_thigh'" in result.failures[2]
-    assert "tag it as one of" in result.failures[3]
-    assert result.ran == [(3, "sh"), (7, "sh"), (15, "anim")]
+    assert "`echo one; echo two` printed instead:\none\ntwo" in result.failures[3]
+    assert "tag it as one of" in result.failures[4]
+    assert result.ran == [(3, "sh"), (7, "sh"), (15, "anim"), (23, "output"), (29, "output")]
