@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Every fenced block of README.md and docs/*.md is what its tag says, and runs as written
+"""Every fenced block of README.md, docs/*.md and docs/benchmarks/*.md is what its tag says,
+and runs as written
 (issue 25 item 8). One test a page; its blocks in order, in one temporary directory laid
 out like the checkout (a copy of examples/, .venv the environment running the tests, an
 empty docs/figures/ for the outputs the figure recipes write there), with clay (CLAY)
@@ -55,8 +56,9 @@ def blocks(path):
     return found
 
 
-PAGES = ["README.md"] + sorted(os.path.relpath(p, SRC)
-                               for p in glob.glob(os.path.join(SRC, "docs", "*.md")))
+PAGES = ["README.md"] + sorted(
+    os.path.relpath(p, SRC) for pattern in ("*.md", os.path.join("benchmarks", "*.md"))
+    for p in glob.glob(os.path.join(SRC, "docs", pattern)))
 PAGES = [p for p in PAGES if blocks(os.path.join(SRC, p))]
 
 CLAY_LINE = re.compile(r"^\s*(?:xvfb-run -a\s+)?clay(?: ((?:farm )?[a-z]+)(?=\s|$))?")
