@@ -1,10 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Every fenced block of README.md, docs/*.md and docs/benchmarks/*.md is what its tag says,
-and runs as written
-(issue 25 item 8). One test a page; its blocks in order, in one temporary directory laid
-out like the checkout (a copy of examples/, .venv the environment running the tests, an
-empty docs/figures/ for the outputs the figure recipes write there), with clay (CLAY)
-first on PATH and then the environment's bin (clay-usd, clay-farm, dask):
+and runs as written (issue 25 item 8). One test a page; its blocks in order, in one
+temporary directory laid out like the checkout (a copy of examples/, .venv the environment
+running the tests, an empty docs/figures/ for the outputs the figure recipes write there),
+with clay (CLAY) first on PATH and then the environment's bin (clay-usd, clay-farm, dask):
 
 - ```sh: bash -euo pipefail; ```python: the environment's interpreter (docs/python.md's
   are run in one interpreter by test_docs.py instead);
