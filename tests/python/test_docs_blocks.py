@@ -27,12 +27,15 @@ import shutil
 import subprocess
 import sys
 
+import clay_support
 import pytest
-from clay_support import CLAY, SRC
 
 KINDS = ("sh", "python", "anim", "model", "json", "text")
 NOT_RUN = "<!-- not run here:"
 OUTPUT_OF = "<!-- output of:"
+#: Absolute: the blocks run in another directory.
+CLAY = os.path.abspath(clay_support.CLAY)
+SRC = os.path.abspath(clay_support.SRC)
 
 
 def blocks(path):
@@ -91,7 +94,7 @@ class Page:
             os.makedirs(d)
         shutil.copytree(os.path.join(SRC, "examples"), os.path.join(self.work, "examples"))
         os.symlink(sys.prefix, os.path.join(self.work, ".venv"))
-        os.symlink(os.path.abspath(CLAY), os.path.join(bin_dir, "clay"))
+        os.symlink(CLAY, os.path.join(bin_dir, "clay"))
         self.env = dict(os.environ, PATH=os.pathsep.join(
             [bin_dir, os.path.dirname(sys.executable), os.environ.get("PATH", "")]))
         self.failures, self.helps, self.ran = [], {}, []
