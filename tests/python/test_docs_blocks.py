@@ -26,6 +26,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import clay_support
 import pytest
@@ -197,9 +198,11 @@ class Page:
 
 
 @pytest.mark.parametrize("page", PAGES)
-def test_every_block_of_the_page_is_tagged_and_runs(page, tmp_path):
-    result = Page(page, os.path.join(SRC, page), str(tmp_path),
-                  skip_python=page == os.path.join("docs", "python.md")).check()
+def test_every_block_of_the_page_is_tagged_and_runs(page):
+    # Not tmp_path, which pytest keeps: a page's frames come to tens of MB (baking.md: 80).
+    with tempfile.TemporaryDirectory(prefix="clay-docs-") as tmp:
+        result = Page(page, os.path.join(SRC, page), tmp,
+                      skip_python=page == os.path.join("docs", "python.md")).check()
     assert not result.failures, "\n\n".join(result.failures)
 
 
