@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli/external_command.h"
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -192,15 +192,21 @@ int runExternalCommand(const std::string& name, const std::vector<std::string>& 
     std::string places;
     const auto where = externalSearchPlaces();
     for (size_t i = 0; i < where.size(); ++i) {
-      places += (i == 0 ? "" : i + 1 == where.size() ? " or " : ", ") +
+      places += (i == 0                  ? ""
+                 : i + 1 == where.size() ? " or "
+                                         : ", ") +
                 (where[i] == "PATH" ? std::string("on PATH") : where[i]);
     }
-    if (name == "usd") {
+    // Clay's own Python tools: where they come from.
+    const char* what = name == "usd"    ? "Clay's Python tool for USD stages (usd-core)"
+                       : name == "plot" ? "Clay's Python tool for plots (matplotlib)"
+                                        : nullptr;
+    if (what) {
       throw UsageError(fmt::format(
-          "clay-usd, Clay's Python tool for USD stages (usd-core), was not found in {}: "
-          "`pip install` of the clay package puts it on its environment's PATH; in a build "
-          "tree, scripts/build.sh (or scripts/install-python-module.sh) links it beside clay",
-          places));
+          "clay-{}, {}, was not found in {}: `pip install` of the clay package puts it on its "
+          "environment's PATH; in a build tree, scripts/build.sh (or "
+          "scripts/install-python-module.sh) links it beside clay",
+          name, what, places));
     }
     throw UsageError(fmt::format("'{}' is not a clay command{} (no external command clay-{} in {})",
                                  abbreviate(name), didYouMean(name, builtins), abbreviate(name),

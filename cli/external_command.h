@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // External subcommands, as git has them: `clay NAME ARGS...` for a NAME that is none of
 // clay's own runs the program `clay-NAME ARGS...`. That is how tools in other languages
-// join the command line; Clay's own are `clay-usd` (python/clay/stage/) and `clay-farm` (python/clay/farm/).
+// join the command line; Clay's own are `clay-usd` (python/clay/stage/), `clay-farm`
+// (python/clay/farm/) and `clay-plot` (python/clay/plot/).
 #pragma once
 
 #include <string>

@@ -54,7 +54,9 @@ constexpr const char* kExternalHelp =
     "External subcommands: `clay NAME ...` runs clay-NAME when NAME is none of the above,\n"
     "found beside clay, in the repository's .venv/bin or on PATH. Clay's own:\n"
     "  usd PATTERN -o STAGE.usda   a USD stage of baked frames (docs/pipeline.md)\n"
-    "  farm bake|map ...           frames in chunks on a Dask cluster (docs/farm.md)";
+    "  farm bake|map ...           frames in chunks on a Dask cluster (docs/farm.md)\n"
+    "  plot CSV -o PLOT.png        the plot of clay volume's CSV (matplotlib; clay volume\n"
+    "                              --plot runs it)";
 
 void report(const RunHooks& hooks, RunError error) {
   if (hooks.error) {
@@ -69,9 +71,10 @@ void reportStaleTemporary(const io::StaleTemporary& t) {
   const std::string text =
       t.removed ? fmt::format("clay: removed {}, left by process {} (killed while writing)",
                               printable(t.path), t.pid)
-                : fmt::format("clay: warning: left {}: process {} still runs; remove the file if "
-                              "it is no clay writing it",
-                              printable(t.path), t.pid);
+                : fmt::format(
+                      "clay: warning: left {}: process {} still runs; remove the file if "
+                      "it is no clay writing it",
+                      printable(t.path), t.pid);
   const RunHooks& hooks = currentRunHooks();
   if (hooks.lines) {
     hooks.lines(ProgressLine{text, 0, 0, false});

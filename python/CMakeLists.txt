@@ -58,8 +58,9 @@ install(TARGETS clay_image clay_viewer_plugin LIBRARY DESTINATION clay COMPONENT
         EXCLUDE_FROM_ALL)
 install(FILES ${clay_stub_dir}/_core.pyi ${clay_stub_dir}/py.typed ${clay_stub_dir}/commands.pyi
         DESTINATION clay COMPONENT python EXCLUDE_FROM_ALL)
-# The clay command too, in the environment's bin/ beside clay-usd and clay-farm (so it finds
-# them there), with its plugins in the environment's <libdir>/clay as an install has them.
+# The clay command too, in the environment's bin/ beside clay-usd, clay-farm and clay-plot
+# (so it finds them there), with its plugins in the environment's <libdir>/clay as an
+# install has them.
 # Only pip installs this component (EXCLUDE_FROM_ALL keeps it out of `cmake --install`).
 if(SKBUILD_SCRIPTS_DIR AND SKBUILD_DATA_DIR)
   install(TARGETS clay RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python EXCLUDE_FROM_ALL)

@@ -12,7 +12,6 @@ add_library(clay_render STATIC
   ray_influence.cpp
   render.cpp
   sample_pattern.cpp
-  volume_plot.cpp
 )
 target_link_libraries(clay_render
   PUBLIC clay_core clay_io TBB::tbb

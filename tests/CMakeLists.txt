@@ -63,6 +63,8 @@ if(TARGET clay_python)
       FIXTURES_REQUIRED clay_module
       ENVIRONMENT "CLAY=$<TARGET_FILE:clay>;CLAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
-  # The figure scripts' plots evaluate Clay through the module installed in .venv.
-  set_tests_properties(py.figures.figures_test PROPERTIES FIXTURES_REQUIRED clay_module)
+  # The figure scripts' plots evaluate Clay through the module installed in .venv, and
+  # `clay volume --plot` runs its clay-plot: not while the fixture reinstalls it.
+  set_tests_properties(py.figures.figures_test py.cli.mesh_render_test PROPERTIES
+                       FIXTURES_REQUIRED clay_module)
 endif()

@@ -99,7 +99,74 @@ class Volume(Case):
             self.assertAlmostEqual(float(r["tet_volume"]) / float(r["voxel_volume"]), 1.0,
                                    delta=0.03)
         self.assertEqual(float(rows[0]["tet_change"]), 0.0)
+        # The plot is matplotlib's (clay-plot, beside clay); tests/python/test_plot.py
+        # inspects its figure.
         self.assertEqual(png_size(self.path("vol.png")), (800, 450))
+        self.assertEqual(self.leftovers(), [])
+
+    def svg_texts(self, path):
+        # matplotlib's SVG has every text in a comment before its glyphs, and the gid of
+        # each line and band as an id.
+        with open(path) as f:
+            svg = f.read()
+        self.assertTrue(svg.startswith("<?xml"))
+        return svg
+
+    def test_the_plot_has_the_tolerance_band_of_preserve_volume(self):
+        r = self.ok("volume", STICKLEG, "--anim", SAMBA_EXTREMES, "--set", "preserve volume 0.02",
+                    "--frames", "0-1", "--voxel", "0.2", "-o", self.path("v.csv"), "--plot",
+                    self.path("v.svg"))
+        svg = self.svg_texts(self.path("v.svg"))
+        for text in ("Volume per frame: stickleg.model, stickleg-samba-extremes.anim", "frame",
+                     "volume (world units³)", "Stickleg", "tet mesh (TetGen)", "voxels",
+                     "±2% of the first frame's", 'id="Stickleg:tet_volume"',
+                     'id="Stickleg:voxel_volume"', 'id="Stickleg:tolerance"'):
+            self.assertIn(text, svg)
+        self.assertIn("clay plot: v.svg: Stickleg over 2 frames (tet and voxel, ±2% band)",
+                      r.stderr)
+        # Without preserve volume, no band; --tolerance draws one (a motion cache's).
+        self.ok("volume", TWO, "--voxel", "0.2", "-o", self.path("w.csv"), "--plot",
+                self.path("w.pdf"), "-q")
+        with open(self.path("w.pdf"), "rb") as f:
+            self.assertEqual(f.read(5), b"%PDF-")
+        self.ok("volume", TWO, "--voxel", "0.2", "-o", "-", "--plot", self.path("w.svg"), "-q")
+        self.assertNotIn("tolerance", self.svg_texts(self.path("w.svg")))
+        r = self.ok("volume", TWO, "--voxel", "0.2", "-o", "-", "--plot", self.path("w.svg"),
+                    "--tolerance", "0.05", "--relative", "-q")
+        self.assertTrue(r.stdout.startswith("frame,object,voxels,voxel_volume,tet_volume,"))
+        svg = self.svg_texts(self.path("w.svg"))
+        self.assertIn('id="tolerance"', svg)
+        self.assertIn("change from the first frame (%)", svg)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["v.csv", "v.svg", "w.csv", "w.pdf",
+                                                        "w.svg"])
+
+    def test_plot_errors_come_before_the_work(self):
+        csv_out = self.path("v.csv")
+        r = self.fails(2, "volume", TWO, "--voxel", "0.2", "-o", csv_out, "--plot",
+                       self.path("v.jpg"))
+        self.assertIn("--plot '", r.stderr)
+        self.assertIn("expected a .png, .svg or .pdf file", r.stderr)
+        r = self.fails(2, "volume", TWO, "--voxel", "0.2", "-o", csv_out, "--tolerance", "0.01")
+        self.assertIn("--tolerance goes with --plot", r.stderr)
+        r = self.fails(2, "volume", TWO, "--voxel", "0.2", "-o", csv_out, "--plot",
+                       self.path("v.png"), "--tolerance", "1.5")
+        self.assertIn("--tolerance 1.5: expected a fraction in (0, 1)", r.stderr)
+        self.write("file", "")
+        r = self.fails(3, "volume", TWO, "--voxel", "0.2", "-o", csv_out, "--plot",
+                       self.path("file/v.png"))
+        self.assertIn("cannot write", r.stderr)
+        # No matplotlib in clay-plot's Python: the message says how to install it.
+        fake = os.path.join(self.dir, "fake", "matplotlib")
+        os.makedirs(fake)
+        with open(os.path.join(fake, "__init__.py"), "w") as f:
+            f.write("raise ImportError('No module named matplotlib')\n")
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+            [os.path.dirname(fake), *filter(None, [os.environ.get("PYTHONPATH")])]))
+        r = self.fails(2, "volume", TWO, "--voxel", "0.2", "-o", csv_out, "--plot",
+                       self.path("v.png"), env=env)
+        self.assertIn("clay plot: matplotlib is not installed", r.stderr)
+        self.assertIn("pip install matplotlib", r.stderr)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["fake", "file"])
 
 
     def voxel_volumes(self, path):
