@@ -39,7 +39,7 @@ def test_the_worked_example_runs(tmp_path):
 def test_the_module_works_from_the_environment_alone(tmp_path):
     """From another directory, with no PYTHONPATH and nothing of the checkout on sys.path,
     the environment's interpreter imports the installed package, with its stubs, and its
-    bin directory has clay-usd."""
+    bin directory has its tools (clay-usd, clay-farm, clay-plot)."""
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "CLAY"))}
     code = ("import clay, os, sys; s = clay.load_model(sys.argv[1]); "
             "print(os.path.dirname(clay.__file__)); print(len(s.components))")
@@ -58,7 +58,8 @@ def test_the_module_works_from_the_environment_alone(tmp_path):
     with open(os.path.join(package, "_core.pyi")) as f:
         core = f.read()
     assert "class Scene" in core and "def field(self, points" in core
-    assert os.access(os.path.join(os.path.dirname(sys.executable), "clay-usd"), os.X_OK)
+    for tool in ("clay-usd", "clay-farm", "clay-plot"):
+        assert os.access(os.path.join(os.path.dirname(sys.executable), tool), os.X_OK), tool
 
 
 @pytest.mark.parametrize("name", ["Scene", "Animation", "MotionCache", "load_model", "bake",

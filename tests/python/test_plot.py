@@ -15,10 +15,11 @@ import matplotlib.figure
 import pytest
 from matplotlib.collections import PolyCollection
 
+import clay
 from clay.errors import InputError, IoError, UsageError
 from clay.plot import read_volume_csv, volume_figure, write_volume_plot
 from clay.plot.cli import main as plot_main
-from clay_support import SRC
+from clay_support import SRC, example
 
 FREE = os.path.join(SRC, "docs", "benchmarks", "volume-samba-free.csv")
 HEADER = "frame,object,voxels,voxel_volume,tet_volume,tets,voxel_change,tet_change\n"
@@ -193,3 +194,15 @@ def test_without_matplotlib_the_message_names_the_fix(tmp_path):
     assert "clay plot: matplotlib is not installed" in r.stderr
     assert "pip install matplotlib" in r.stderr
     assert not (tmp_path / "v.png").exists()
+
+
+def test_clay_volume_in_process_runs_the_environments_clay_plot(tmp_path):
+    # clay.volume runs the command's own code; its --plot finds clay-plot beside this
+    # interpreter (the package's console script), and the band comes from --tolerance.
+    out, png = tmp_path / "v.csv", tmp_path / "v.png"
+    clay.volume(example("collision-two.model"), voxel=0.2, output=str(out), plot=str(png),
+                tolerance=0.02, quiet=True, progress=None)
+    assert png_size(png) == (800, 450)
+    table = read_volume_csv(str(out))
+    assert [o.name for o in table.objects] == ["Left", "Right"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["v.csv", "v.png"]
