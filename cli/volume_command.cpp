@@ -115,9 +115,7 @@ int volume(const VolumeOptions& opt) {
   const FrameRange range = inputs.frames();
   if (!(opt.tolerance >= 0.0 && opt.tolerance < 1.0)) {
     throw UsageError(
-        fmt::format("--tolerance {}: expected a fraction in (0, 1), e.g. 0.01 for "
-                    "1%",
-                    opt.tolerance));
+        fmt::format("--tolerance {}: expected a fraction in (0, 1), e.g. 0.01", opt.tolerance));
   }
   std::optional<double> tolerance;
   if (!opt.plot.empty()) {

@@ -63,6 +63,16 @@ class ExternalSubcommands(Case):
         self.assertIn(os.path.dirname(copy), r.stderr)
         self.assertNotIn(".venv", r.stderr)
         self.assertEqual(r.stdout, "")
+        # clay volume --plot looks for clay-plot the same way, before measuring anything.
+        model = os.path.join(os.environ.get("CLAY_SOURCE_DIR", "."), "examples",
+                             "collision-two.model")
+        r = run(copy, "volume", model, "--voxel", "0.2", "-o", self.path("v.csv"), "--plot",
+                self.path("v.png"), env=dict(os.environ, PATH="/usr/bin:/bin"))
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("clay-plot, Clay's Python tool for plots (matplotlib), was not found in "
+                      + os.path.dirname(copy), r.stderr)
+        self.assertEqual(r.stdout, "")
+        self.assertEqual(sorted(os.listdir(self.dir)), ["bin"])
 
     def test_options_and_own_subcommands_are_not_external(self):
         env = self.tool("info", "echo wrong; exit 9\n")
