@@ -300,15 +300,17 @@ object B  times 3 4  plane arm (1,2)  translate A/body (0,1,0)  move body 1 (0,0
   }
 }
 
-// The code block of docs/animation-language.md whose first line starts with `firstLine`.
+// The `anim` code block of docs/animation-language.md whose first line starts with
+// `firstLine` (tests/python/test_docs_blocks.py animates every such block too).
 std::string docExample(const std::string& firstLine) {
   std::ifstream in(test::sourcePath("docs/animation-language.md"));
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string doc = buffer.str();
-  const size_t at = doc.find("```\n" + firstLine);
+  const std::string fence = "```anim\n";
+  const size_t at = doc.find(fence + firstLine);
   if (at == std::string::npos) return {};
-  const size_t begin = at + 4;
+  const size_t begin = at + fence.size();
   return doc.substr(begin, doc.find("```", begin) - begin);
 }
 
@@ -334,29 +336,20 @@ TEST(AnimParser, TheDocumentsJumpIsFig411WithParameters) {
   EXPECT_EQ(doc.parameters.knobs[static_cast<size_t>(Knob::FollowThrough)], 0.5);
 }
 
-// The Tripod of 3.5 with its motion table, as in docs/animation-language.md.
+// The Tripod of 3.5 with its motion table, as docs/animation-language.md shows it on
+// examples/tripod.model.
 TEST(AnimParser, TripodStyleMovesArePerFramePrimitiveTranslations) {
-  const Scene tripod = test::sceneFromText(R"(iso 0.5
-object Tripod
-  component l_leg   point (-3,0,0) POV 2 1  point (-2,0,2) POV 2 1
-  component m_leg   point (0,3,0) POV 2 1   point (0,2,2) POV 2 1
-  component r_leg   point (3,0,0) POV 2 1   point (2,0,2) POV 2 1
-  component trunkhead  point (0,0,4) POV 3 1
-  joint trunkhead attachedto l_leg (2,0,4)
-  joint trunkhead attachedto m_leg (0,-3,4)
-  joint trunkhead attachedto r_leg (-2,0,4)
-  anchor m_leg (0,3,0)
-end)");
-  const std::string text = docExample("firmness 0.9 0.8");
+  const Scene tripod = test::loadExample("tripod.model");
+  const std::string text = docExample("frames 0 75");
   ASSERT_FALSE(text.empty());
   const AnimScript s = parseAnimation(SourceText("tripod.anim", text), tripod);
   ASSERT_EQ(s.elements.size(), 7u);
   EXPECT_EQ(s.parameters.firmness, (Firmness{0.9, 0.8}));
-  EXPECT_EQ(s.elements[0].moves[0].component, tripod.findComponent("Tripod/r_leg"));
+  EXPECT_EQ(s.elements[0].moves[0].component, tripod.findComponent("Tripod/right_leg"));
   EXPECT_EQ(s.elements[0].moves[0].index, 0);
   EXPECT_EQ(s.elements[0].moves[0].perFrame, Vec3(0.1, 0, 0.05));
   EXPECT_EQ(s.elements[2].moves[0].component, tripod.findComponent("Tripod/trunkhead"));
-  EXPECT_EQ(s.elements[2].first, 10);
+  EXPECT_EQ(s.elements[2].first, 11);
   EXPECT_EQ(s.elements[5].moves[0].perFrame, Vec3(-0.05, -0.05, -0.15));
   EXPECT_EQ(s.lastElementFrame(), 75);
 }

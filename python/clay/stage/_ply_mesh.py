@@ -77,7 +77,8 @@ def read_ply(path: str) -> PlyMesh:
                    _columns(vertex, ("nx", "ny", "nz")), _columns(vertex, ("red", "green", "blue")),
                    _columns(vertex, ("vx", "vy", "vz")))
     if "component" in (vertex.dtype.names or ()):
-        mesh.components = np.asarray(vertex["component"], dtype=np.int32)
+        # A copy: pxr takes no strided view of the packed vertex records.
+        mesh.components = np.ascontiguousarray(vertex["component"], dtype=np.int32)
     if mesh.colours is not None:
         if vertex["red"].dtype == np.uint8:
             mesh.colours = mesh.colours / np.float32(255)
