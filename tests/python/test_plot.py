@@ -7,7 +7,6 @@ all), and its errors with the command line's exit statuses."""
 
 import csv
 import os
-import struct
 import subprocess
 import sys
 
@@ -19,7 +18,7 @@ import clay
 from clay.errors import InputError, IoError, UsageError
 from clay.plot import read_volume_csv, volume_figure, write_volume_plot
 from clay.plot.cli import main as plot_main
-from clay_support import SRC, example
+from clay_support import SRC, example, png_size
 
 FREE = os.path.join(SRC, "docs", "benchmarks", "volume-samba-free.csv")
 HEADER = "frame,object,voxels,voxel_volume,tet_volume,tets,voxel_change,tet_change\n"
@@ -46,13 +45,6 @@ def bands(ax):
 
 def legend_texts(fig):
     return [[t.get_text() for t in legend.get_texts()] for legend in fig.legends]
-
-
-def png_size(path):
-    with open(path, "rb") as f:
-        head = f.read(24)
-    assert head[:8] == b"\x89PNG\r\n\x1a\n"
-    return struct.unpack(">II", head[16:24])
 
 
 def test_axes_legends_and_lines_hold_the_csv(tmp_path):

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._durable import publish
 from ..errors import InputError, IoError, UsageError
 
 if TYPE_CHECKING:
@@ -274,14 +275,8 @@ def _save_atomically(fig: Figure, output: str, fmt: str) -> None:
                 fig.savefig(f, format=fmt, dpi=DPI, metadata=_METADATA[fmt])
             f.flush()
             os.fsync(f.fileno())
-        os.chmod(temp, 0o666 & ~_umask())
-        os.replace(temp, output)
+        publish(temp, output)
         temp = None
-        dir_fd = os.open(directory, os.O_RDONLY)
-        try:
-            os.fsync(dir_fd)
-        finally:
-            os.close(dir_fd)
     except OSError as e:
         raise IoError(f"cannot write {output}: {e.strerror or e}", program=PROGRAM) from None
     finally:
@@ -291,16 +286,3 @@ def _save_atomically(fig: Figure, output: str, fmt: str) -> None:
             except OSError:
                 pass
 
-
-def _umask() -> int:
-    """The process's umask, read without changing it where Linux says (/proc)."""
-    try:
-        with open("/proc/self/status") as f:
-            for line in f:
-                if line.startswith("Umask:"):
-                    return int(line.split()[1], 8)
-    except (OSError, ValueError, IndexError):
-        pass
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask

@@ -19,6 +19,7 @@ from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
 from .. import _core
+from .._durable import publish
 from ..errors import IoError, UsageError
 from ._vdb_grids import FrameGrids, read_frame
 from ._vdb_header import is_text, printable
@@ -270,14 +271,8 @@ def _write_atomically(layer: Sdf.Layer, output: str) -> None:
             raise IoError(f"cannot write {output}: {_reason(temp, None)}", program=PROGRAM)
         with open(temp, "rb+") as f:
             os.fsync(f.fileno())
-        os.chmod(temp, 0o666 & ~_umask())
-        os.replace(temp, output)
+        publish(temp, output)
         temp = None
-        dir_fd = os.open(directory, os.O_RDONLY)
-        try:
-            os.fsync(dir_fd)
-        finally:
-            os.close(dir_fd)
     except IoError:
         raise
     except OSError as e:
@@ -310,16 +305,3 @@ def _reason(temp: str, error: Exception | None) -> str:
     lines = [line.strip() for line in str(error).splitlines() if line.strip()]
     return lines[-1] if lines else "USD could not export the layer"
 
-
-def _umask() -> int:
-    """The process's umask, read without changing it where Linux says (/proc)."""
-    try:
-        with open("/proc/self/status") as f:
-            for line in f:
-                if line.startswith("Umask:"):
-                    return int(line.split()[1], 8)
-    except (OSError, ValueError, IndexError):
-        pass
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
