@@ -96,12 +96,15 @@ std::uint64_t accumulateRow(std::int64_t* data, RowValues& row, const RowDistanc
   return evaluated;
 }
 
-// accumulateAs for a box one voxel deep in z (a neighbour's face layer across z): voxel by
-// voxel rather than a row of eight each, with the row kernel's arithmetic, so the same bits.
+// The sums for a box one voxel deep in z (a neighbour's face layer across z), for every
+// potential: voxel by voxel rather than a row of eight each, with the row kernels'
+// arithmetic, so the same bits.
 template <PotentialKind K, bool Point>
-std::uint64_t accumulateLayer(std::int64_t* data, VelocityLeaf* velocity, const Vec3* motion,
-                              const Contribution& c, const PackedPrimitive& g, const CoordBBox& box,
-                              double voxelSize) {
+std::uint64_t accumulateLayer(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
+                              const PackedPrimitive& g, const CoordBBox& box, double voxelSize) {
+  const Vec3 offset = velocityOffset(c);
+  const Vec3* motion = velocity && !c.motion.isZero(0.0) ? &offset : nullptr;
+  std::int64_t* data = leaf.buffer().data();
   const int z = box.min().z();
   const double dz = z * voxelSize - g.a.z();
   std::uint64_t evaluated = 0;
@@ -125,19 +128,18 @@ std::uint64_t accumulateLayer(std::int64_t* data, VelocityLeaf* velocity, const 
 }
 
 // Adds (contribution, 1) of c.p to every voxel of `leaf` in `box` it influences (and, when
-// it moves, f w to the velocity sums); returns the number of voxels it influences.
+// it moves, f w to the velocity sums), a row at a time in scalar code: the Blinn
+// potential's rows (the others' are vdb/leaf_rows.h's); returns the number of voxels it
+// influences.
 template <PotentialKind K, bool Point>
-std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
-                           const PackedPrimitive& g, const CoordBBox& box, double voxelSize) {
+std::uint64_t accumulateScalarRows(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
+                                   const PackedPrimitive& g, const CoordBBox& box,
+                                   double voxelSize) {
   const bool moving = velocity && !c.motion.isZero(0.0);
   const Vec3 motion = velocityOffset(c);
   std::int64_t* data = leaf.buffer().data();
   const int z0 = leaf.origin().z();
   std::uint64_t evaluated = 0;
-  if (box.min().z() == box.max().z()) {
-    return accumulateLayer<K, Point>(data, velocity, moving ? &motion : nullptr, c, g, box,
-                                     voxelSize);
-  }
   for (int x = box.min().x(); x <= box.max().x(); ++x) {
     const double dx = x * voxelSize - g.a.x();
     for (int y = box.min().y(); y <= box.max().y(); ++y) {
@@ -164,7 +166,7 @@ std::uint64_t accumulateAs(SumLeaf& leaf, VelocityLeaf* velocity, const Contribu
   return evaluated;
 }
 
-// accumulateAs through the vector kernel (vdb/leaf_rows.h), for every kind but Blinn.
+// The rows through the vector kernel (vdb/leaf_rows.h), for every kind but Blinn.
 std::uint64_t accumulateVectorRows(SumLeaf& leaf, VelocityLeaf* velocity, const Contribution& c,
                                    const PackedPrimitive& g, const CoordBBox& box,
                                    double voxelSize) {
@@ -234,21 +236,27 @@ std::uint64_t accumulatePrimitive(SumLeaf& leaf, VelocityLeaf* velocity, const P
   if (box.empty()) return 0;
   const PackedPrimitive g(p, 0);
   const Contribution c{p, motion, fixed.scale, fixed.velocityScale};
-  if (hasVectorRows(p.potential.kind()) && box.min().z() != box.max().z()) {
+  if (box.min().z() == box.max().z()) {
+    switch (p.potential.kind()) {
+#define CLAY_LAYER(K)                                                                   \
+  case K:                                                                               \
+    return g.isPoint() ? accumulateLayer<K, true>(leaf, velocity, c, g, box, voxelSize) \
+                       : accumulateLayer<K, false>(leaf, velocity, c, g, box, voxelSize);
+      CLAY_LAYER(PotentialKind::Pov)
+      CLAY_LAYER(PotentialKind::Wyvill)
+      CLAY_LAYER(PotentialKind::Nishimura)
+      CLAY_LAYER(PotentialKind::Blinn)
+#undef CLAY_LAYER
+    }
+    return 0;
+  }
+  if (hasVectorRows(p.potential.kind())) {
     return accumulateVectorRows(leaf, velocity, c, g, box, voxelSize);
   }
-  switch (p.potential.kind()) {
-#define CLAY_ACCUMULATE(K)                                                           \
-  case K:                                                                            \
-    return g.isPoint() ? accumulateAs<K, true>(leaf, velocity, c, g, box, voxelSize) \
-                       : accumulateAs<K, false>(leaf, velocity, c, g, box, voxelSize);
-    CLAY_ACCUMULATE(PotentialKind::Pov)
-    CLAY_ACCUMULATE(PotentialKind::Wyvill)
-    CLAY_ACCUMULATE(PotentialKind::Nishimura)
-    CLAY_ACCUMULATE(PotentialKind::Blinn)
-#undef CLAY_ACCUMULATE
-  }
-  return 0;
+  return g.isPoint() ? accumulateScalarRows<PotentialKind::Blinn, true>(leaf, velocity, c, g, box,
+                                                                        voxelSize)
+                     : accumulateScalarRows<PotentialKind::Blinn, false>(leaf, velocity, c, g, box,
+                                                                         voxelSize);
 }
 
 int FixedPoint::fractionBitsFor(const std::vector<double>& strengthSums,
