@@ -80,6 +80,24 @@ void sortUnique(std::vector<Coord>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+// The leaves within two face steps of `dirty` (sorted): the pass evaluates the dirty ones,
+// the faces of their neighbours next to them, and for those faces' band the neighbours'
+// own neighbours (vdb/leaf_pass.h), so each is looked up in the influence.
+std::vector<Coord> withinTwoSteps(const std::vector<Coord>& dirty) {
+  constexpr int d = static_cast<int>(SumLeaf::DIM);
+  static const Coord kSteps[7] = {Coord(0, 0, 0),  Coord(d, 0, 0), Coord(-d, 0, 0), Coord(0, d, 0),
+                                  Coord(0, -d, 0), Coord(0, 0, d), Coord(0, 0, -d)};
+  std::vector<Coord> out;
+  out.reserve(dirty.size() * 25);
+  for (const Coord& o : dirty) {
+    for (const Coord& a : kSteps) {
+      for (const Coord& b : kSteps) out.push_back(o + a + b);
+    }
+  }
+  sortUnique(out);
+  return out;
+}
+
 }  // namespace
 
 // What the previous frame was made of.
@@ -182,15 +200,13 @@ void FrameSampler::resetGrids() {
 }
 
 SampleStats FrameSampler::resample(const Scene& scene, const SceneMotion& motion,
-                                   std::string reason, const LeafInfluence* known) {
+                                   std::string reason) {
   CLAY_CHECK(motion.offset.size() == scene.primitives.size() &&
              motion.linear.size() == scene.components.size());
   SampleStats stats;
-  std::optional<LeafInfluence> own;
   const auto t0 = Clock::now();
-  if (!known) own.emplace(scene, options_.voxelSize);
+  const LeafInfluence influence(scene, options_.voxelSize);
   stats.sumsSeconds = secondsSince(t0);  // the leaves' lists are the sums stage's start
-  const LeafInfluence& influence = known ? *known : *own;
   stats.fullEstimate = leafWork(influence, nullptr);
   std::vector<Coord> dirty;  // every leaf: LeafInfluence's origins are sorted and unique
   for (std::size_t k = 0; k < influence.leafCount(); ++k) dirty.push_back(influence.origin(k));
@@ -260,15 +276,16 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
   }
   sortUnique(dirty);
   const auto t0 = Clock::now();
-  const LeafInfluence influence(scene, options_.voxelSize);
+  // Only the leaves the pass looks at are listed, not every leaf of the frame.
+  const LeafInfluence influence(scene, options_.voxelSize, withinTwoSteps(dirty));
   stats.sumsSeconds = secondsSince(t0);
   stats.updateEstimate = leafWork(influence, &dirty);
-  stats.fullEstimate = leafWork(influence, nullptr);
+  stats.fullEstimate = 512 * influencePairs(scene, options_.voxelSize);
   // An update also recombines the faces next to its leaves and copies the grids a writer
   // still holds: it must save a tenth of the work to pay.
   if (options_.policy == UpdatePolicy::Auto &&
       10 * stats.updateEstimate >= 9 * stats.fullEstimate) {
-    SampleStats full = resample(scene, motion, "cheaper than an update", &influence);
+    SampleStats full = resample(scene, motion, "cheaper than an update");
     full.updateEstimate = stats.updateEstimate;
     full.sumsSeconds += stats.sumsSeconds;
     return full;
@@ -276,6 +293,7 @@ SampleStats FrameSampler::update(const Scene& scene, const SceneMotion* motionIn
   remember(scene, motion);
   detachShared();
   evaluate(scene, motion, influence, dirty, stats);
+  stats.updatedLeaves = std::move(dirty);
   return stats;
 }
 

@@ -87,6 +87,10 @@ struct SampleStats {
   /// re-evaluates, and of every leaf, times 512 (contributions at most). It resamples when
   /// the update would not save a tenth.
   std::uint64_t updateEstimate = 0, fullEstimate = 0;
+  /// After an update (full false): the origins (index space, sorted, unique) of the leaves
+  /// it re-evaluated; values changed only there and one voxel deep into their neighbours.
+  /// Empty after a full resample (everything may have changed) and when nothing changed.
+  std::vector<openvdb::Coord> updatedLeaves;
   double sumsSeconds = 0, combineSeconds = 0, bandSeconds = 0;  ///< Time per stage.
 };
 
@@ -138,9 +142,7 @@ class FrameSampler {
 
  private:
   struct Previous;
-  /// `known`: the scene's LeafInfluence when the caller has it (else it is made here).
-  SampleStats resample(const Scene& scene, const SceneMotion& motion, std::string reason,
-                       const LeafInfluence* known = nullptr);
+  SampleStats resample(const Scene& scene, const SceneMotion& motion, std::string reason);
   /// The primitives that differ from the previous frame.
   std::vector<PrimitiveChange> changesFrom(const Scene& scene, const SceneMotion& motion) const;
   /// Why `scene` cannot be updated incrementally from the previous frame, or nullopt.

@@ -87,6 +87,40 @@ LeafInfluence::LeafInfluence(const Scene& scene, double voxelSize) {
   starts_.push_back(entries.size());
 }
 
+LeafInfluence::LeafInfluence(const Scene& scene, double voxelSize, const std::vector<Coord>& only) {
+  const std::size_t n = scene.primitives.size();
+  std::vector<Coord> lows(n), highs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    leafRange(voxelBounds(scene.primitives[i], voxelSize), lows[i], highs[i]);
+  }
+  // Each leaf's primitives: those whose leaf range holds it, as forEachLeafOrigin lists.
+  std::vector<std::vector<std::uint32_t>> lists(only.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, only.size()), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const Coord& o = only[k];
+      for (std::size_t i = 0; i < n; ++i) {
+        if (lows[i].x() <= o.x() && o.x() <= highs[i].x() && lows[i].y() <= o.y() &&
+            o.y() <= highs[i].y() && lows[i].z() <= o.z() && o.z() <= highs[i].z()) {
+          lists[k].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+  });
+  for (std::size_t k = 0; k < only.size(); ++k) {
+    if (lists[k].empty()) continue;
+    origins_.push_back(only[k]);
+    starts_.push_back(prims_.size());
+    prims_.insert(prims_.end(), lists[k].begin(), lists[k].end());
+  }
+  starts_.push_back(prims_.size());
+}
+
+std::uint64_t influencePairs(const Scene& scene, double voxelSize) {
+  std::uint64_t pairs = 0;
+  for (const Primitive& p : scene.primitives) pairs += leafCountOf(voxelBounds(p, voxelSize));
+  return pairs;
+}
+
 std::size_t LeafInfluence::find(const Coord& origin) const {
   const auto it = std::lower_bound(origins_.begin(), origins_.end(), origin);
   return it != origins_.end() && *it == origin ? static_cast<std::size_t>(it - origins_.begin())

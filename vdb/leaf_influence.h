@@ -23,6 +23,10 @@ class LeafInfluence {
   /// order, with those primitives in increasing index order (hence by component). Parallel.
   /// Throws ModelError when a primitive reaches beyond OpenVDB's index space.
   LeafInfluence(const Scene& scene, double voxelSize);
+  /// The same, for the leaves at `only` alone (origins, multiples of 8, sorted, unique;
+  /// those no primitive reaches are left out): what an update looks at, without listing
+  /// every leaf of the frame. Parallel over `only`. Throws as the whole one does.
+  LeafInfluence(const Scene& scene, double voxelSize, const std::vector<openvdb::Coord>& only);
 
   std::size_t leafCount() const { return origins_.size(); }
   const openvdb::Coord& origin(std::size_t leaf) const { return origins_[leaf]; }
@@ -37,6 +41,10 @@ class LeafInfluence {
   std::vector<std::size_t> starts_;  // leafCount() + 1
   std::vector<std::uint32_t> prims_;
 };
+
+/// The (leaf, primitive) pairs of the whole frame's LeafInfluence, counted without making
+/// it: each primitive's leaves summed. Throws as LeafInfluence does.
+std::uint64_t influencePairs(const Scene& scene, double voxelSize);
 
 /// The origins of the leaves that hold a voxel of p's box (vdb::voxelBounds), appended.
 void appendLeafOrigins(const Primitive& p, double voxelSize, std::vector<openvdb::Coord>& out);
