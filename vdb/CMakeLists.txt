@@ -10,6 +10,7 @@ add_library(clay_vdb STATIC
   frame_sampler.cpp
   libraries.cpp
   mesh.cpp
+  mesh_pieces.cpp
   node_overhead.cpp
   slice_raster.cpp
   union_band.cpp

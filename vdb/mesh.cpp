@@ -34,8 +34,9 @@ void checkAdaptivity(double adaptivity) {
 // Meshes `grid` at `iso` as if its class were `gridClass`: OpenVDB's mesher orients the
 // surface from the class (values below the isovalue are inside a level set, above it in
 // any other grid), so the class is set explicitly on a shallow copy sharing the tree.
+// `keep`, if given, selects polygons by their centroid (index space of the grid).
 TriangleMesh meshAs(const openvdb::FloatGrid& grid, openvdb::GridClass gridClass, double iso,
-                    double adaptivity) {
+                    double adaptivity, const PolygonFilter* keep = nullptr) {
   checkMeshBudget(grid, defaultMemoryBudget());
   openvdb::MetaMap meta(grid);
   meta.removeMeta(openvdb::GridBase::META_GRID_CLASS);
@@ -48,6 +49,12 @@ TriangleMesh meshAs(const openvdb::FloatGrid& grid, openvdb::GridClass gridClass
   std::vector<openvdb::Vec4I> quads;
   openvdb::tools::volumeToMesh(*view, points, triangles, quads, iso, adaptivity);
 
+  auto kept = [&](const openvdb::Index32* v, int n) {
+    if (!keep) return true;
+    Vec3d c(0.0);
+    for (int i = 0; i < n; ++i) c += Vec3d(points[v[i]]);
+    return (*keep)(grid.transform().worldToIndex(c / double(n)));
+  };
   // OpenVDB's polygons are clockwise seen from outside (checked by the enclosed-volume
   // tests), so every polygon is reversed.
   TriangleMesh mesh;
@@ -56,8 +63,11 @@ TriangleMesh meshAs(const openvdb::FloatGrid& grid, openvdb::GridClass gridClass
     if (a == b || b == c || c == a) return;  // collapsed by adaptive merging
     mesh.triangles.push_back({a, c, b});
   };
-  for (const auto& t : triangles) add(t[0], t[1], t[2]);
+  for (const auto& t : triangles) {
+    if (kept(t.asPointer(), 3)) add(t[0], t[1], t[2]);
+  }
   for (const auto& q : quads) {
+    if (!kept(q.asPointer(), 4)) continue;
     add(q[0], q[1], q[2]);
     add(q[0], q[2], q[3]);
   }
@@ -190,6 +200,10 @@ TriangleMesh meshFromDensity(const openvdb::FloatGrid& density, double iso, doub
 TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivity) {
   checkAdaptivity(adaptivity);
   return meshAs(surface, openvdb::GRID_LEVEL_SET, 0.0, adaptivity);
+}
+
+TriangleMesh meshFromLevelSetWhere(const openvdb::FloatGrid& surface, const PolygonFilter& keep) {
+  return meshAs(surface, openvdb::GRID_LEVEL_SET, 0.0, 0.0, &keep);
 }
 
 void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene) {

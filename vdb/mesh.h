@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 #include "core/field.h"
 #include "core/scene.h"
@@ -41,14 +42,23 @@ void checkMeshBudget(const openvdb::FloatGrid& grid, std::uint64_t budget);
 /// adaptivity is outside [0, 1].
 TriangleMesh meshFromLevelSet(const openvdb::FloatGrid& surface, double adaptivity);
 
+/// Selects a polygon by its centroid, in the grid's index space.
+using PolygonFilter = std::function<bool(const openvdb::Vec3d& centroid)>;
+
+/// meshFromLevelSet at adaptivity 0, keeping only the polygons (before they are split into
+/// triangles) that `keep` selects. A polygon's vertices, and so its centroid, depend on the
+/// voxels within two of it only: meshing overlapping pieces of a grid with filters that
+/// partition space gives, together, exactly the polygons of the whole (vdb/mesh_pieces.h).
+TriangleMesh meshFromLevelSetWhere(const openvdb::FloatGrid& surface, const PolygonFilter& keep);
+
 /// Fills normals, colours and components of every vertex from the analytic field:
 /// normal = -grad F / |grad F| (the field decreases outwards), colour = the mean of the
 /// colours of the components influencing the point weighted by their undeformed fields
 /// F_C > 0 (blendColours, as the Cd grid), grey (0.5, 0.5, 0.5) where none does,
 /// component = the winner (-1 for none); colours weighted over the winner's members only
-/// (SceneField::winnerGroup), so they change crisply across a contact surface. Where the gradient vanishes the normal is the
-/// area-weighted mean of the adjacent triangles' normals. Preconditions: `field` was made
-/// from `scene`; points in world coordinates. Parallel over vertices.
+/// (SceneField::winnerGroup), so they change crisply across a contact surface. Where the gradient
+/// vanishes the normal is the area-weighted mean of the adjacent triangles' normals. Preconditions:
+/// `field` was made from `scene`; points in world coordinates. Parallel over vertices.
 void addFieldAttributes(TriangleMesh& mesh, const SceneField& field, const Scene& scene);
 
 /// Which of a frame's grids a mesh is extracted from: the level set `surface` at 0, the fog
