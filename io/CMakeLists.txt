@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
-# io/: files: sequences of frame files, meshes as OBJ/PLY, and the atomic writer every
-# output goes through. Depends on the model (core/) only.
+# io/: files: sequences of frame files, meshes as OBJ/PLY, the atomic writer every
+# output goes through, and files watched for changes. Depends on the model (core/) only.
 add_library(clay_io STATIC
   atomic_file.cpp
+  file_watch.cpp
   frame_pattern.cpp
   mesh_io.cpp
   parent_directories.cpp
