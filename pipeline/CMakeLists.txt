@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # pipeline/: how a frame is made — the inputs opened (a model with an animation script or a
 # motion cache, or existing .vdb frames), scenes kept for velocities, a frame's numbers and
-# metadata, the bake's frame loop, scenes as JSON. The command line (cli/) and the Python
+# metadata, the bake's frame loop, the live authoring loop's session, scenes as JSON. The command line (cli/) and the Python
 # module (python/) both call it; it knows neither.
 add_library(clay_pipeline STATIC
   anim_inputs.cpp
@@ -10,6 +10,7 @@ add_library(clay_pipeline STATIC
   frame_numbering.cpp
   frame_selection.cpp
   grid_selection.cpp
+  live_session.cpp
   progress_line.cpp
   scene_json.cpp
 )

@@ -5,15 +5,15 @@
 
 #include <cmath>
 
-#include "core/error.h"
-#include "core/memory_budget.h"
-#include "pipeline/anim_inputs.h"
-#include "pipeline/frame_numbering.h"
-#include "core/field.h"
 #include "anim/motion_cache.h"
+#include "core/error.h"
+#include "core/field.h"
+#include "core/memory_budget.h"
 #include "core/scene_builder.h"
 #include "core/surface_bounds.h"
 #include "frames/frame_reader.h"
+#include "pipeline/anim_inputs.h"
+#include "pipeline/frame_numbering.h"
 #include "vdb/mesh.h"
 #include "vdb/voxel_budget.h"
 
@@ -136,7 +136,8 @@ TriangleMesh frameMesh(const InputFrame& frame, double adaptivity,
 
 std::shared_ptr<const Scene> FrameInputs::sceneAt(int f) {
   auto it = scenes_.find(f);
-  if (it == scenes_.end()) it = scenes_.emplace(f, std::make_shared<Scene>(source_->sceneAt(f))).first;
+  if (it == scenes_.end())
+    it = scenes_.emplace(f, std::make_shared<Scene>(source_->sceneAt(f))).first;
   // Keep the neighbours of the frames asked next (frames go up): nothing before f - 1.
   scenes_.erase(scenes_.begin(), scenes_.lower_bound(f - 1));
   return it->second;
@@ -161,6 +162,12 @@ Aabb FrameInputs::subjectBounds(int f) {
 Aabb FrameInputs::surfaceBounds(int f) {
   if (pattern_) return subjectBounds(f);
   return clay::surfaceBounds(source_->sceneAt(f));
+}
+
+void FrameInputs::adoptSampler(FrameInputs& older) {
+  if (!sampler_ || !older.sampler_) return;
+  if (older.sampler_->options().voxelSize != sampler_->options().voxelSize) return;
+  sampler_ = std::move(older.sampler_);
 }
 
 int FrameInputs::fileNumberOf(int f) const {

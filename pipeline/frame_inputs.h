@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/anim_inputs.h"
 #include "anim/frame_source.h"
 #include "core/scene.h"
 #include "core/scene_motion.h"
 #include "core/triangle_mesh.h"
 #include "io/frame_pattern.h"
+#include "pipeline/anim_inputs.h"
 #include "pipeline/frame_selection.h"
 #include "vdb/frame_sampler.h"
 #include "vdb/mesh.h"
@@ -73,9 +73,10 @@ class FrameInputs {
   /// Warnings of setting up (an animation's), for the caller to print.
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// The frame's grids (none for a model when sampleGrids is false). `frame` is one of
-  /// frames(): an animation frame for a model, a pattern's number for .vdb. Frames asked in increasing order are sampled incrementally, their
-  /// velocities from the neighbouring frames of the whole input (so a chunk of frames gets
-  /// the same as the whole sequence). Throws RefusedError when a model frame would exceed
+  /// frames(): an animation frame for a model, a pattern's number for .vdb. Frames asked in
+  /// increasing order are sampled incrementally, their velocities from the neighbouring frames of
+  /// the whole input (so a chunk of frames gets the same as the whole sequence). Throws
+  /// RefusedError when a model frame would exceed
   /// --max-voxels.
   InputFrame frame(int frame);
   /// The file number of frame() `frame`: fileNumber(frame, frameOffset) for a model, the
@@ -93,6 +94,11 @@ class FrameInputs {
   Aabb surfaceBounds(int frame);
   /// What sampling the last model frame did (zero for .vdb inputs).
   const vdb::SampleStats& lastStats() const { return stats_; }
+  /// Takes the sampler of `older` (the inputs of an earlier version of the same scripts,
+  /// with the same options), so that the next frame() updates the grids of the last frame
+  /// `older` made instead of sampling anew: the live authoring loop's edit. No-op unless
+  /// both are models sampled at the same voxel size.
+  void adoptSampler(FrameInputs& older);
 
  private:
   FrameInputOptions options_;
