@@ -73,51 +73,66 @@ void addBounded(const std::vector<LeafBox>& boxes, const NodeCost& cost, std::ui
   nodes = saturatingAdd(nodes, internalNodeVoxelsBound(leaves, u.lo, u.hi, cost));
 }
 
-}  // namespace
-
-VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize) {
-  constexpr std::uint64_t kLeafVoxels = 512;
+// Each primitive's leaf box, by component.
+std::vector<std::vector<LeafBox>> componentBoxes(const Scene& scene, double voxelSize) {
   std::vector<std::vector<LeafBox>> perComponent(scene.components.size());
-  std::vector<LeafBox> all;
-  std::uint64_t pairs = 0;
   for (size_t c = 0; c < scene.components.size(); ++c) {
     const auto& comp = scene.components[c];
     for (std::uint32_t k = 0; k < comp.primitiveCount; ++k) {
       perComponent[c].push_back(leafBox(scene.primitives[comp.firstPrimitive + k], voxelSize));
-      pairs = saturatingAdd(pairs, perComponent[c].back().count());
-      all.push_back(perComponent[c].back());
     }
   }
+  return perComponent;
+}
+
+VoxelEstimate bounded(const std::vector<std::vector<LeafBox>>& perComponent) {
   VoxelEstimate out;
-  if (pairs <= kCountLimit) {
-    std::vector<LeafKey> everything, mine;
-    for (const auto& boxes : perComponent) {
-      mine.clear();
-      for (const auto& b : boxes) {
-        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-          for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
-            for (int z = b.lo[2]; z <= b.hi[2]; ++z) mine.push_back({x, y, z});
-          }
-        }
-      }
-      everything.insert(everything.end(), mine.begin(), mine.end());
-      // Each accumulator tree's own internal nodes too: most of the memory for many
-      // components (vdb/node_overhead.h).
-      const std::size_t n = uniqueCount(mine);
-      out.componentVoxels += n * kLeafVoxels;
-      out.nodeVoxels += internalNodeVoxels(mine.data(), n, accumulatorNodeCost());
-    }
-    const std::size_t n = uniqueCount(everything);
-    out.densityVoxels = n * kLeafVoxels;
-    out.nodeVoxels += internalNodeVoxels(everything.data(), n, frameNodeCost());
-    return out;
-  }
   out.exact = false;
+  std::vector<LeafBox> all;
   for (const auto& boxes : perComponent) {
     addBounded(boxes, accumulatorNodeCost(), out.componentVoxels, out.nodeVoxels);
+    all.insert(all.end(), boxes.begin(), boxes.end());
   }
   addBounded(all, frameNodeCost(), out.densityVoxels, out.nodeVoxels);
   return out;
+}
+
+}  // namespace
+
+VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize) {
+  constexpr std::uint64_t kLeafVoxels = 512;
+  const auto perComponent = componentBoxes(scene, voxelSize);
+  std::uint64_t pairs = 0;
+  for (const auto& boxes : perComponent) {
+    for (const auto& b : boxes) pairs = saturatingAdd(pairs, b.count());
+  }
+  if (pairs > kCountLimit) return bounded(perComponent);
+  VoxelEstimate out;
+  std::vector<LeafKey> everything, mine;
+  for (const auto& boxes : perComponent) {
+    mine.clear();
+    for (const auto& b : boxes) {
+      for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+        for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+          for (int z = b.lo[2]; z <= b.hi[2]; ++z) mine.push_back({x, y, z});
+        }
+      }
+    }
+    everything.insert(everything.end(), mine.begin(), mine.end());
+    // Each accumulator tree's own internal nodes too: most of the memory for many
+    // components (vdb/node_overhead.h).
+    const std::size_t n = uniqueCount(mine);
+    out.componentVoxels += n * kLeafVoxels;
+    out.nodeVoxels += internalNodeVoxels(mine.data(), n, accumulatorNodeCost());
+  }
+  const std::size_t n = uniqueCount(everything);
+  out.densityVoxels = n * kLeafVoxels;
+  out.nodeVoxels += internalNodeVoxels(everything.data(), n, frameNodeCost());
+  return out;
+}
+
+VoxelEstimate boundVoxels(const Scene& scene, double voxelSize) {
+  return bounded(componentBoxes(scene, voxelSize));
 }
 
 std::uint64_t VoxelEstimate::total() const {
@@ -159,6 +174,9 @@ double voxelSizeToFit(const Scene& scene, double voxelSize, std::uint64_t maxVox
 }
 
 void checkVoxelBudget(const Scene& scene, double voxelSize, std::uint64_t maxVoxels, int frame) {
+  // The bound from the boxes alone settles most frames without listing their leaves (a
+  // tenth of a second a frame for the Dancer at voxel 0.05).
+  if (boundVoxels(scene, voxelSize).total() <= maxVoxels) return;
   const VoxelEstimate estimate = estimateVoxels(scene, voxelSize);
   if (estimate.total() <= maxVoxels) return;
   const double fits = voxelSizeToFit(scene, voxelSize, maxVoxels);

@@ -28,6 +28,11 @@ struct VoxelEstimate {
 /// the union box. Throws ModelError if the scene does not fit OpenVDB's index space.
 VoxelEstimate estimateVoxels(const Scene& scene, double voxelSize);
 
+/// An upper bound of estimateVoxels from the primitives' boxes alone, without listing
+/// leaves (what estimateVoxels gives beyond a few million leaves): each tree's leaves at
+/// most its boxes' sum and its union box. Linear in the primitives.
+VoxelEstimate boundVoxels(const Scene& scene, double voxelSize);
+
 /// The smallest voxel size >= `voxelSize` (world units, two significant digits, found to
 /// within 5% by doubling from the 1/h³ guess, then bisecting) at which
 /// estimateVoxels(scene, ·) fits in `maxVoxels`. Voxel counts go roughly as 1/h³, less

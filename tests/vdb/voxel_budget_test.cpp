@@ -27,6 +27,24 @@ TEST(VoxelBudget, BoundsWhatTheSamplerAllocates) {
   }
 }
 
+// checkVoxelBudget accepts on the bound alone when it fits: it must bound the count.
+TEST(VoxelBudget, TheBoxesBoundIsAtLeastTheCount) {
+  for (const char* name : {"dancer.model", "collision-three.model", "segments.model"}) {
+    const Scene s = test::loadExample(name);
+    for (const double h : {0.4, 0.1, 0.05}) {
+      const auto count = vdb::estimateVoxels(s, h), bound = vdb::boundVoxels(s, h);
+      ASSERT_TRUE(count.exact);
+      EXPECT_FALSE(bound.exact);
+      EXPECT_GE(bound.densityVoxels, count.densityVoxels) << name << " " << h;
+      EXPECT_GE(bound.componentVoxels, count.componentVoxels) << name << " " << h;
+      EXPECT_GE(bound.nodeVoxels, count.nodeVoxels) << name << " " << h;
+      // A frame refused by the count is refused with the bound checked first.
+      EXPECT_THROW(vdb::checkVoxelBudget(s, h, count.total() - 1, 1), RefusedError);
+      EXPECT_NO_THROW(vdb::checkVoxelBudget(s, h, count.total(), 1));
+    }
+  }
+}
+
 TEST(VoxelBudget, SuggestedVoxelSizeFits) {
   const Scene s = test::loadExample("dancer.model");
   const double h = 0.05;
