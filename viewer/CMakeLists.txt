@@ -6,6 +6,7 @@ add_library(clay_viewer STATIC
   libraries.cpp
   interactive_view.cpp
   slice_view.cpp
+  surface_actors.cpp
   view_keys.cpp
   viewer_api.cpp
   vtu_writer.cpp

@@ -5,8 +5,6 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
-#include <vtkFloatArray.h>
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImplicitPlaneWidget2.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -15,9 +13,6 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPlane.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -29,10 +24,11 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <exception>
 
 #include "core/colour.h"
 #include "core/error.h"
@@ -40,54 +36,14 @@
 #include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
 #include "viewer/slice_props.h"
+#include "viewer/surface_actors.h"
 
 namespace clay::viewer {
 
 namespace {
 
-bool isFlesh(const std::string& name) {
-  return name.find("/flesh") != std::string::npos || name.find("/strand#") != std::string::npos;
-}
-
-// The mesh's triangles whose first vertex is (or is not) in a flesh component.
-vtkSmartPointer<vtkPolyData> meshPolyData(const TriangleMesh& m,
-                                          const std::vector<std::string>& names, bool flesh) {
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(vtkIdType(m.points.size()));
-  for (std::size_t i = 0; i < m.points.size(); ++i) {
-    points->SetPoint(vtkIdType(i), m.points[i].data());
-  }
-  vtkNew<vtkCellArray> cells;
-  for (const auto& t : m.triangles) {
-    const std::int32_t c = m.components.empty() ? -1 : m.components[t[0]];
-    const bool inFlesh = c >= 0 && std::size_t(c) < names.size() && isFlesh(names[std::size_t(c)]);
-    if (inFlesh != flesh) continue;
-    const vtkIdType ids[3] = {vtkIdType(t[0]), vtkIdType(t[1]), vtkIdType(t[2])};
-    cells->InsertNextCell(3, ids);
-  }
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(points);
-  poly->SetPolys(cells);
-  if (m.normals.size() == m.points.size()) {
-    vtkNew<vtkFloatArray> n;
-    n->SetNumberOfComponents(3);
-    n->SetNumberOfTuples(vtkIdType(m.normals.size()));
-    for (std::size_t i = 0; i < m.normals.size(); ++i) {
-      n->SetTuple3(vtkIdType(i), m.normals[i].x(), m.normals[i].y(), m.normals[i].z());
-    }
-    poly->GetPointData()->SetNormals(n);
-  }
-  if (m.colours.size() == m.points.size()) {
-    vtkNew<vtkUnsignedCharArray> c;
-    c->SetNumberOfComponents(3);
-    c->SetNumberOfTuples(vtkIdType(m.colours.size()));
-    for (std::size_t i = 0; i < m.colours.size(); ++i) {
-      c->SetTuple3(vtkIdType(i), 255 * linearToSrgb(m.colours[i].x()),
-                   255 * linearToSrgb(m.colours[i].y()), 255 * linearToSrgb(m.colours[i].z()));
-    }
-    poly->GetPointData()->SetScalars(c);
-  }
-  return poly;
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 class View;
@@ -120,6 +76,10 @@ class View {
  private:
   void loadFrame(int f);  // fetches frame f, then showFrame()
   void showFrame();       // puts frame_ on screen
+  void pollWatch();       // asks the watch, shows what it brings
+  void drawn();           // the window has drawn a frame
+  void setUpTexts();      // the status line, the keys' help, the error box
+  std::size_t triangleCount() const;
   void updatePrimitives();
   void screenshot();
   void status();
@@ -128,19 +88,23 @@ class View {
   ViewOptions o_;
   ViewFrame frame_;
   int current_ = 1, shots_ = 0;
-  std::string failed_;  // the last screenshot error, reported when the view closes
+  std::string failed_;   // the last screenshot error, reported when the view closes
+  std::string updated_;  // the last watch update's summary, until the window draws it
+  int watchResults_ = 0;
+  std::chrono::steady_clock::time_point renderStart_;  // of the last watch result's render
+  std::exception_ptr failure_;                         // what the watch threw
   bool showPrimitives_ = false, showFlesh_ = true, showSlice_ = true, cutaway_ = true;
   vtkNew<vtkPlane> clip_;  // the cutaway: the surface's half nearer the camera is removed
   vtkNew<vtkRenderer> renderer_;
   vtkNew<vtkRenderWindow> window_;
   vtkNew<vtkRenderWindowInteractor> interactor_;
-  vtkNew<vtkActor> body_, flesh_;
+  SurfaceActors surface_;
   std::vector<vtkSmartPointer<vtkProp3D>> sliceProps_, primitiveProps_;
   vtkNew<vtkImplicitPlaneRepresentation> planeRep_;
   vtkNew<vtkImplicitPlaneWidget2> plane_;
   vtkNew<vtkSliderRepresentation2D> sliderRep_;
   vtkNew<vtkSliderWidget> slider_;
-  vtkNew<vtkTextActor> status_, help_;
+  vtkNew<vtkTextActor> status_, help_, error_;
   Aabb bounds_;
 };
 
@@ -161,7 +125,7 @@ void View::status() {
       fmt::format(
           "frame {}{}  ·  {} triangles  ·  primitives {}  ·  flesh {}  ·  slice {}", current_,
           o_.lastFrame > o_.firstFrame ? fmt::format(" of {}-{}", o_.firstFrame, o_.lastFrame) : "",
-          frame_.mesh.triangles.size(), showPrimitives_ ? "on" : "off", showFlesh_ ? "on" : "off",
+          triangleCount(), showPrimitives_ ? "on" : "off", showFlesh_ ? "on" : "off",
           showSlice_ ? "on" : "off")
           .c_str());
 }
@@ -172,21 +136,63 @@ void View::loadFrame(int f) {
   showFrame();
 }
 
+std::size_t View::triangleCount() const {
+  std::size_t n = 0;
+  for (const auto& piece : frame_.pieces) n += piece->triangles.size();
+  return n;
+}
+
 void View::showFrame() {
-  for (const bool flesh : {false, true}) {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(meshPolyData(frame_.mesh, frame_.grids.meta.components, flesh));
-    mapper->AddClippingPlane(clip_);
-    (flesh ? flesh_ : body_)->SetMapper(mapper);
-  }
-  flesh_->SetVisibility(showFlesh_);
+  surface_.show(frame_.pieces, frame_.grids.meta.components, clip_, renderer_);
+  surface_.setFleshVisible(showFlesh_);
   updatePrimitives();
   updateSlice();
   slider_->GetSliderRepresentation()->SetValue(current_);
   status();
-  if (o_.message) {
-    o_.message(fmt::format("frame {}: {} triangles", current_, frame_.mesh.triangles.size()));
+  if (o_.message) o_.message(fmt::format("frame {}: {} triangles", current_, triangleCount()));
+}
+
+void View::pollWatch() {
+  WatchResult r;
+  try {
+    r = o_.watch(current_);
+  } catch (...) {
+    // Not through VTK's C callbacks: the error ends the view and run() rethrows it.
+    failure_ = std::current_exception();
+    interactor_->TerminateApp();
+    return;
   }
+  if (!r.frame && r.error.empty()) return;
+  ++watchResults_;
+  if (r.frame) {
+    const auto t0 = std::chrono::steady_clock::now();
+    error_->SetVisibility(false);
+    frame_ = std::move(*r.frame);
+    showFrame();
+    updated_ = fmt::format("{}, put on screen in {:.0f} ms",
+                           r.summary.empty() ? "updated" : r.summary, 1e3 * secondsSince(t0));
+  } else {
+    // The last good picture stays; the error shows over it, as the terminal shows it.
+    error_->SetInput(r.error.c_str());
+    error_->SetVisibility(true);
+    updated_ = "error shown";
+  }
+  renderStart_ = std::chrono::steady_clock::now();
+  window_->Render();
+  if (o_.screenshotUpdates) key("i");
+  if (o_.exitAfterUpdates > 0 && watchResults_ >= o_.exitAfterUpdates) {
+    interactor_->TerminateApp();
+  }
+}
+
+void View::drawn() {
+  if (updated_.empty() || !o_.message) return;
+  // Wall-clock time, so that a process that saved the script can measure the latency.
+  const double now =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  o_.message(fmt::format("{}, drawn in {:.0f} ms; drawn at {:.6f}", updated_,
+                         1e3 * secondsSince(renderStart_), now));
+  updated_.clear();
 }
 
 void View::updatePrimitives() {
@@ -195,7 +201,7 @@ void View::updatePrimitives() {
   if (!showPrimitives_ || !frame_.scene) return;
   const Scene& s = *frame_.scene;
   for (const SceneComponent& c : s.components) {
-    if (!showFlesh_ && isFlesh(c.name)) continue;
+    if (!showFlesh_ && isFleshComponent(c.name)) continue;
     for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
       const Primitive& p = s.primitives[k];
       // Spheres and capsules of the radius in isolation: the primitive's own surface.
@@ -308,7 +314,7 @@ bool View::key(const std::string& sym) {
     updateSlice();
   } else if (sym == "f") {
     showFlesh_ = !showFlesh_;
-    flesh_->SetVisibility(showFlesh_);
+    surface_.setFleshVisible(showFlesh_);
     updatePrimitives();
   } else if (sym == "k") {
     showSlice_ = !showSlice_;
@@ -338,17 +344,7 @@ bool View::key(const std::string& sym) {
   return true;
 }
 
-void View::run() {
-  renderer_->SetBackground(0.93, 0.93, 0.95);
-  renderer_->AddActor(body_);
-  renderer_->AddActor(flesh_);
-  window_->AddRenderer(renderer_);
-  window_->SetSize(o_.width, o_.height);
-  window_->SetWindowName("clay view");
-  interactor_->SetRenderWindow(window_);
-  vtkNew<ViewStyle> style;
-  style->view = this;
-  interactor_->SetInteractorStyle(style);
+void View::setUpTexts() {
   status_->GetTextProperty()->SetFontSize(16);
   status_->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   status_->SetDisplayPosition(10, o_.height - 28);
@@ -356,12 +352,39 @@ void View::run() {
   help_->GetTextProperty()->SetFontSize(12);
   help_->GetTextProperty()->SetColor(0.25, 0.25, 0.25);
   help_->SetDisplayPosition(10, 60);
+  // A script's error, monospaced so that the caret stands under its column.
+  error_->GetTextProperty()->SetFontFamilyToCourier();
+  error_->GetTextProperty()->SetFontSize(16);
+  error_->GetTextProperty()->SetColor(0.75, 0.05, 0.05);
+  error_->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+  error_->GetTextProperty()->SetBackgroundOpacity(0.85);
+  error_->GetTextProperty()->SetVerticalJustificationToTop();
+  error_->SetDisplayPosition(10, o_.height - 44);
+  error_->SetVisibility(false);
   renderer_->AddViewProp(status_);
   renderer_->AddViewProp(help_);
+  renderer_->AddViewProp(error_);
+}
+
+void View::run() {
+  renderer_->SetBackground(0.93, 0.93, 0.95);
+  window_->AddRenderer(renderer_);
+  window_->SetSize(o_.width, o_.height);
+  // Multisampling made each frame of a fine surface 3.5 times dearer on a software renderer
+  // (Mesa's llvmpipe under Xvfb: 1.4 s against 0.4 s for the Dancer at voxel 0.05).
+  window_->SetMultiSamples(0);
+  window_->SetWindowName("clay view");
+  interactor_->SetRenderWindow(window_);
+  vtkNew<ViewStyle> style;
+  style->view = this;
+  interactor_->SetInteractorStyle(style);
+  setUpTexts();
   // The first frame fixes the bounds the plane widget and slices use.
   current_ = o_.firstFrame;
   frame_ = frameAt_(current_);
-  for (const Vec3& p : frame_.mesh.points) bounds_.extend(p);
+  for (const auto& piece : frame_.pieces) {
+    for (const Vec3& p : piece->points) bounds_.extend(p);
+  }
   if (frame_.scene) bounds_.extend(frame_.scene->influenceBounds());
   if (bounds_.empty()) bounds_.extend(Vec3::Zero());
   double b[6] = {bounds_.min.x(), bounds_.max.x(), bounds_.min.y(),
@@ -375,6 +398,8 @@ void View::run() {
   planeRep_->SetDrawPlane(false);
   plane_->SetInteractor(interactor_);
   plane_->SetRepresentation(planeRep_);
+  // VTK's widgets turn themselves off on the i key by default: i is the screenshot key here.
+  plane_->KeyPressActivationOff();
   vtkNew<vtkCallbackCommand> onPlane;
   onPlane->SetClientData(this);
   onPlane->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
@@ -405,6 +430,7 @@ void View::run() {
   sliderRep_->SetLabelFormat("%.0f");
   slider_->SetInteractor(interactor_);
   slider_->SetRepresentation(sliderRep_);
+  slider_->KeyPressActivationOff();
   slider_->SetAnimationModeToJump();
   vtkNew<vtkCallbackCommand> onSlider;
   onSlider->SetClientData(this);
@@ -415,6 +441,7 @@ void View::run() {
     static_cast<View*>(self)->goTo(f);
   });
   slider_->AddObserver(vtkCommand::EndInteractionEvent, onSlider);
+  window_->AddObserver(vtkCommand::EndEvent, this, &View::drawn);
   interactor_->Initialize();
   plane_->On();
   if (o_.lastFrame > o_.firstFrame) slider_->On();
@@ -425,6 +452,8 @@ void View::run() {
   renderer_->GetActiveCamera()->Elevation(20);
   renderer_->ResetCameraClippingRange();
   updateSlice();  // the cutaway depends on where the camera is
+  if (o_.watch) updated_ = fmt::format("frame {} first shown", current_);
+  renderStart_ = std::chrono::steady_clock::now();
   window_->Render();
   for (const std::string& k : o_.keys) {
     interactor_->SetKeySym(k.c_str());
@@ -433,9 +462,15 @@ void View::run() {
     interactor_->InvokeEvent(vtkCommand::CharEvent);
     window_->Render();
   }
-  if (!o_.exitAfterKeys) interactor_->Start();
+  if (o_.watch) {
+    interactor_->AddObserver(vtkCommand::TimerEvent, this, &View::pollWatch);
+    interactor_->CreateRepeatingTimer(20);
+  }
+  // A watch keeps the window open for its updates, scripted keys or not.
+  if (!o_.exitAfterKeys || o_.watch) interactor_->Start();
   plane_->Off();
   slider_->Off();
+  if (failure_) std::rethrow_exception(failure_);
   if (!failed_.empty()) throw IoError(failed_);
 }
 

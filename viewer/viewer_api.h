@@ -23,7 +23,7 @@
 namespace clay::viewer {
 
 /// Bumped whenever ViewerApi or the meaning of its functions changes.
-inline constexpr int kViewerApiVersion = 2;
+inline constexpr int kViewerApiVersion = 3;
 /// The plugin's file name (beside clay; in the Python package beside clay._core).
 inline constexpr const char* kViewerPluginName = "libclay_viewer.so";
 
