@@ -20,6 +20,7 @@ add_library(clay_cli STATIC
   tet_command.cpp
   usd_stage.cpp
   view_command.cpp
+  watch_loop.cpp
   volume_command.cpp
 )
 target_link_libraries(clay_cli

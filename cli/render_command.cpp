@@ -11,15 +11,17 @@
 #include <optional>
 
 #include "cli/cli_support.h"
-#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "pipeline/frame_inputs.h"
+#include "cli/input_options.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
+#include "cli/watch_loop.h"
+#include "frames/frame_writer.h"
+#include "pipeline/frame_inputs.h"
+#include "pipeline/live_session.h"
 #include "render/camera.h"
 #include "render/exact_render.h"
-#include "frames/frame_writer.h"
 #include "render/image_plugin.h"
 #include "render/render.h"
 
@@ -40,6 +42,7 @@ struct RenderCommandOptions {
   double adaptivity = 0.0;
   int threads = 0;
   bool quiet = false;
+  WatchOptions watch;
 };
 
 // --light X,Y,Z[,I]: a directional light towards (X,Y,Z), white of intensity I (default 1).
@@ -177,8 +180,8 @@ int render(const RenderCommandOptions& opt) {
     if (!lights.empty()) ro.lights = lights;
     if (!opt.background.empty()) ro.background = vec(opt.background, "--background");
     render::RenderStats stats;
-    const render::RenderedImage image =
-        exact ? render::renderExact(*frame.scene, ro, &stats) : render::renderMesh(mesh, ro, &stats);
+    const render::RenderedImage image = exact ? render::renderExact(*frame.scene, ro, &stats)
+                                              : render::renderMesh(mesh, ro, &stats);
     total.primaryRays += stats.primaryRays;
     total.shadowRays += stats.shadowRays;
     total.traceSeconds += stats.traceSeconds;
@@ -280,7 +283,14 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
       ->check(CLI::Range(0.0, 1.0));
   addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
-  cmd->callback([opt, &run] { run = [opt] { return render(*opt); }; });
+  addWatchOptions(cmd, opt->watch, "the rendered images");
+  cmd->callback([opt, &run] {
+    run = [opt] {
+      if (!opt->watch.enabled) return render(*opt);
+      return rerunOnSave(opt->watch, pipeline::scriptPaths(opt->input), "render",
+                         [opt] { return render(*opt); });
+    };
+  });
 }
 
 }  // namespace clay::cli

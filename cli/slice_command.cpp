@@ -9,13 +9,15 @@
 #include <optional>
 
 #include "cli/cli_support.h"
-#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "pipeline/frame_inputs.h"
+#include "cli/input_options.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
+#include "cli/watch_loop.h"
 #include "core/plane_section.h"
+#include "pipeline/frame_inputs.h"
+#include "pipeline/live_session.h"
 #include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
 #include "viewer/viewer_api.h"
@@ -38,6 +40,7 @@ struct SliceCommandOptions {
   std::string blending = "conditional";
   int threads = 0;
   bool quiet = false;
+  WatchOptions watch;
 };
 
 // The plot's window in the plane: --region if given, else the first frame's box (its areas
@@ -45,8 +48,8 @@ struct SliceCommandOptions {
 // subject (pipeline::FrameInputs::subjectBounds), so that a sequence keeps one framing that shows
 // every frame whole. Frames then line up for a flip-book.
 vdb::SliceWindow sliceWindow(const SliceCommandOptions& opt, const pipeline::InputFrame& first,
-                             pipeline::FrameInputs& inputs, const FrameRange& range, const SlicePlane& plane,
-                             const std::array<int, 2>& plot) {
+                             pipeline::FrameInputs& inputs, const FrameRange& range,
+                             const SlicePlane& plane, const std::array<int, 2>& plot) {
   if (!opt.region.empty()) {
     vdb::SliceWindow w;
     w.width = plot[0];
@@ -153,11 +156,11 @@ int slice(const SliceCommandOptions& opt) {
     for (std::size_t q = 0; q < raster.contactPairs.size(); ++q) {
       contacts += viewer::viewerApi().contactSegments(raster, q).empty() ? 0 : 1;
     }
-    progress.step(
-        f - range.first + 1,
-        fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
-                    frame.fileNumber, path, contacts, contacts == 1 ? "" : "s", raster.sections.size(),
-                    raster.sections.size() == 1 ? "" : "s", progress.elapsed() - t0));
+    progress.step(f - range.first + 1,
+                  fmt::format("frame {}: {}: {} contact line{}, {} primitive section{} ({:.2f} s)",
+                              frame.fileNumber, path, contacts, contacts == 1 ? "" : "s",
+                              raster.sections.size(), raster.sections.size() == 1 ? "" : "s",
+                              progress.elapsed() - t0));
   }
   return kExitOk;
 }
@@ -209,7 +212,14 @@ void addSliceCommand(CLI::App& app, CommandRun& run) {
       ->check(CLI::IsMember({"conditional", "naive"}));
   addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No per-frame progress lines");
-  cmd->callback([opt, &run] { run = [opt] { return slice(*opt); }; });
+  addWatchOptions(cmd, opt->watch, "the slice pictures");
+  cmd->callback([opt, &run] {
+    run = [opt] {
+      if (!opt->watch.enabled) return slice(*opt);
+      return rerunOnSave(opt->watch, pipeline::scriptPaths(opt->input), "slice",
+                         [opt] { return slice(*opt); });
+    };
+  });
 }
 
 }  // namespace clay::cli

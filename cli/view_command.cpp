@@ -2,18 +2,23 @@
 // `clay view`: the interactive VTK window (viewer/interactive_view.h) on a model, a model
 // with an animation or motion cache, or .vdb frames.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cstdio>
 #include <memory>
 
 #include "cli/cli_support.h"
-#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "pipeline/frame_inputs.h"
+#include "cli/input_options.h"
 #include "cli/progress.h"
+#include "cli/run.h"
+#include "cli/watch_loop.h"
 #include "core/scene_builder.h"
+#include "io/file_watch.h"
 #include "io/frame_pattern.h"
+#include "pipeline/frame_inputs.h"
+#include "pipeline/live_session.h"
 #include "viewer/view_keys.h"
 #include "viewer/viewer_api.h"
 
@@ -27,7 +32,57 @@ struct ViewCommandOptions {
   std::vector<std::string> keys;
   bool exitAfterKeys = false;
   std::string blending = "conditional";
+  WatchOptions watch;
+  bool screenshotUpdates = false;
 };
+
+viewer::ViewFrame viewFrame(const pipeline::LiveFrame& live) {
+  viewer::ViewFrame out;
+  for (const auto& [block, piece] : live.pieces) out.pieces.push_back(piece);
+  out.scene = live.scene;
+  out.grids.meta = live.meta;
+  return out;
+}
+
+std::string updateSummary(const std::vector<std::string>& saved, const pipeline::LiveFrame& f) {
+  const std::string what = f.stats.full
+                               ? "resampled (" + f.stats.fullReason + ")"
+                               : fmt::format(
+                                     "{} primitives changed, {} leaves "
+                                     "re-evaluated",
+                                     f.stats.changedPrimitives, f.stats.updatedLeaves.size());
+  return fmt::format(
+      "{} saved: frame {} {}, {} of {} pieces meshed again; read in {:.0f} ms, sampled in "
+      "{:.0f} ms, meshed in {:.0f} ms",
+      fmt::join(saved, ", "), f.frame, what, f.meshedPieces, f.pieces.size(), 1e3 * f.readSeconds,
+      1e3 * f.sampleSeconds, 1e3 * f.meshSeconds);
+}
+
+// The live loop: the window polls the watch; a save reloads the scripts into the session,
+// an error is shown in the window and on the terminal, as a run would print it.
+void viewWatching(const pipeline::FrameInputOptions& inputOptions, viewer::ViewOptions vo) {
+  pipeline::LiveSession session(inputOptions);
+  io::FileWatch files(session.scripts());
+  const FrameRange range = session.frames();
+  vo.firstFrame = range.first;
+  vo.lastFrame = range.last;
+  vo.watch = [&](int current) {
+    viewer::WatchResult r;
+    const std::vector<std::string> saved = files.poll();
+    if (saved.empty()) return r;
+    try {
+      const pipeline::LiveFrame f = session.reload(current);
+      r.frame = viewFrame(f);
+      r.summary = updateSummary(saved, f);
+    } catch (const Error&) {
+      r.error = describeError(std::current_exception(), "view").text;
+      diagnostic(r.error);
+    }
+    return r;
+  };
+  diagnostic(fmt::format("clay view: watching {}", fmt::join(session.scripts(), ", ")));
+  viewer::viewerApi().runView([&](int f) { return viewFrame(session.frame(f)); }, vo);
+}
 
 int view(const ViewCommandOptions& opt) {
   const auto [w, h] = parseImageSize(opt.size, "--size", 200);
@@ -43,26 +98,33 @@ int view(const ViewCommandOptions& opt) {
     const Aabb box = loadScene(inputOptions.input).influenceBounds();
     inputOptions.voxel = std::max(1e-3, (box.max - box.min).maxCoeff() / 128);
   }
+  viewer::ViewOptions vo;
+  vo.width = w;
+  vo.height = h;
+  vo.screenshot = opt.screenshot;
+  vo.keys = opt.keys;
+  vo.exitAfterKeys = opt.exitAfterKeys;
+  vo.exitAfterUpdates = opt.watch.exitAfterUpdates;
+  vo.screenshotUpdates = opt.screenshotUpdates;
+  vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
+  vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
+  if (opt.watch.enabled) {
+    viewWatching(inputOptions, vo);
+    return kExitOk;
+  }
   pipeline::FrameInputs inputs(inputOptions);
   const FrameRange range = inputs.frames();
   for (const std::string& warning : inputs.warnings()) {
     diagnostic("clay view: warning: " + warning);
   }
-  viewer::ViewOptions vo;
-  vo.width = w;
-  vo.height = h;
   vo.firstFrame = range.first;
   vo.lastFrame = range.last;
-  vo.screenshot = opt.screenshot;
-  vo.keys = opt.keys;
-  vo.exitAfterKeys = opt.exitAfterKeys;
-  vo.field.rule = opt.blending == "naive" ? BlendingRule::Naive : BlendingRule::Conditional;
-  vo.message = [](const std::string& m) { diagnostic("clay view: " + m); };
   viewer::viewerApi().runView(
       [&](int f) {
         const pipeline::InputFrame frame = inputs.frame(f);
         viewer::ViewFrame out;
-        out.mesh = pipeline::frameMesh(frame, 0.0, std::nullopt, true);
+        out.pieces = {std::make_shared<const TriangleMesh>(
+            pipeline::frameMesh(frame, 0.0, std::nullopt, true))};
         out.scene = frame.scene;
         out.grids = frame.grids;
         return out;
@@ -95,6 +157,11 @@ void addViewCommand(CLI::App& app, CommandRun& run) {
       ->delimiter(',');
   cmd->add_flag("--exit-after-keys", opt->exitAfterKeys,
                 "Close once the --keys are sent instead of waiting for the user");
+  addWatchOptions(cmd, opt->watch,
+                  "the window's picture (only what the edit changed; errors show in the window)");
+  cmd->add_flag("--screenshot-updates", opt->screenshotUpdates,
+                "With --watch: save a screenshot (to --screenshot's pattern) after each save is "
+                "drawn: a record of an authoring session");
   cmd->add_option("--blending", opt->blending, "Blending term for slices: conditional or naive")
       ->capture_default_str()
       ->check(CLI::IsMember({"conditional", "naive"}));

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""The live authoring loop's latency (issue 27): `clay view --watch` on a copy of the Dancer,
+its script edited as a person would, each save timed to the window that shows it.
+
+For each kind of edit, REPEAT saves: the wall-clock time just before the save is written,
+and the time the viewer's render window reports the updated frame drawn (a VTK EndEvent
+callback after the update: "...; drawn at T"). Kinds:
+  radius     one primitive's radius (the left hand's first point, 2 <-> 2.4)
+  component  a whole component moved (every point of the left upper arm, x +-0.5)
+  structural a new object added and removed (the component list changes: a resample)
+and the fresh load: process start to the first frame drawn, the same window and voxel.
+
+Run under a display:  xvfb-run -a python3 bench/live_latency.py [--voxel 0.05] [--repeat 5]
+(CLAY: the binary, default build/cli/clay). Prints one line per save and a summary.
+"""
+import argparse
+import os
+import queue
+import re
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CLAY = os.environ.get("CLAY", os.path.join(ROOT, "build", "cli", "clay"))
+
+BALL = """object Ball colour Red
+component ball r (0,0,0)
+  point (0,0,0) POV 3 1.2
+  blend SUM
+anchor ball (16,0,0)
+end
+"""
+
+
+def radius_edit(text, k):
+    old, new = ("POV 2 1.2", "POV 2.4 1.2") if k % 2 == 0 else ("POV 2.4 1.2", "POV 2 1.2")
+    head, hand = text.split("component l_hand", 1)
+    return head + "component l_hand" + hand.replace(old, new, 1)
+
+
+def component_edit(text, k):
+    head, arm = text.split("component l_upper_arm", 1)
+    arm, tail = arm.split("component", 1)
+    dx = 0.5 if k % 2 == 0 else -0.5
+
+    def shift(m):
+        return f"point ({float(m[1]) + dx:g},{m[2]},{m[3]})"
+
+    arm = re.sub(r"point \(([-\d.]+),([-\d.]+),([-\d.]+)\)", shift, arm)
+    return head + "component l_upper_arm" + arm + "component" + tail
+
+
+def structural_edit(text, k):
+    return text + BALL if k % 2 == 0 else text.replace(BALL, "")
+
+
+class Viewer:
+    def __init__(self, model, voxel, saves):
+        self.lines = queue.Queue()
+        self.started = time.time()
+        self.proc = subprocess.Popen(
+            [CLAY, "view", model, "--watch", "--voxel", str(voxel), "--size", "1280x800",
+             "--exit-after-updates", str(saves)],
+            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        for line in self.proc.stderr:
+            self.lines.put(line.rstrip("\n"))
+        self.lines.put(None)
+
+    def drawn(self, timeout=600):
+        """The next "drawn at T" line: (T, the line)."""
+        while True:
+            line = self.lines.get(timeout=timeout)
+            if line is None:
+                sys.exit("clay view ended early")
+            if "error" in line and "drawn" not in line:
+                print(line, file=sys.stderr)
+            m = re.search(r"drawn at ([\d.]+)", line)
+            if m:
+                return float(m[1]), line
+
+
+def summary(name, values):
+    ms = sorted(1e3 * v for v in values)
+    return f"{name:<11} {len(ms)} saves: {ms[0]:.0f}-{ms[-1]:.0f} ms (median {ms[len(ms) // 2]:.0f})"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--voxel", type=float, default=0.05)
+    ap.add_argument("--repeat", type=int, default=5)
+    args = ap.parse_args()
+    edits = [("radius", radius_edit), ("component", component_edit),
+             ("structural", structural_edit)]
+    with tempfile.TemporaryDirectory() as tmp:
+        model = os.path.join(tmp, "dancer.model")
+        with open(os.path.join(ROOT, "examples", "dancer.model")) as f:
+            text = f.read()
+        with open(model, "w") as f:
+            f.write(text)
+        viewer = Viewer(model, args.voxel, len(edits) * args.repeat)
+        first, _ = viewer.drawn()
+        fresh = first - viewer.started
+        print(f"fresh load: {1e3 * fresh:.0f} ms (process start to the first frame drawn)")
+        times = {}
+        for name, edit in edits:
+            for k in range(args.repeat):
+                time.sleep(0.5)  # the window idle, as between a person's saves
+                text = edit(text, k)
+                saved = time.time()
+                with open(model, "w") as f:
+                    f.write(text)
+                drawn, line = viewer.drawn()
+                times.setdefault(name, []).append(drawn - saved)
+                print(f"{name:<11} {1e3 * (drawn - saved):6.0f} ms  {line.split(': ', 1)[-1]}")
+        viewer.proc.wait(timeout=120)
+    print(f"voxel {args.voxel}, load {os.getloadavg()[0]:.2f}")
+    print(f"fresh load  {1e3 * fresh:.0f} ms")
+    for name, values in times.items():
+        print(summary(name, values))
+
+
+if __name__ == "__main__":
+    main()
