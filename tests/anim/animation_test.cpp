@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include "anim/anim_parser.h"
 #include "core/error.h"
@@ -224,19 +225,22 @@ TEST(Animation, SticklegHasACoatOfAboutTwoHundredPrimitives) {
 // `alone`, of the head, the neck and what is round them only (the torso and the neck's
 // joints): the other limbs' primitives lose their influence, so that an arm crossing the
 // axis (in frames 6-7 of the jump) does not count.
-double lowestAlongTheNeck(Scene s, bool alone = false) {
-  if (alone) {
-    for (SceneComponent& c : s.components) {
-      if (c.name == "Dancer/head" || c.name == "Dancer/neck" || c.name == "Dancer/top_spine" ||
-          c.name == "Dancer/torso" || c.name == "Dancer/low_neck#1") {
-        continue;
-      }
-      for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
-        Potential& p = s.primitives[k].potential;
-        p = Potential(p.kind(), 1e-6, p.strength());
-      }
+Scene withTheNeckAlone(Scene s) {
+  for (SceneComponent& c : s.components) {
+    if (c.name == "Dancer/head" || c.name == "Dancer/neck" || c.name == "Dancer/top_spine" ||
+        c.name == "Dancer/torso" || c.name == "Dancer/low_neck#1") {
+      continue;
+    }
+    for (std::uint32_t k = c.firstPrimitive; k < c.firstPrimitive + c.primitiveCount; ++k) {
+      Potential& p = s.primitives[k].potential;
+      p = Potential(p.kind(), 1e-6, p.strength());
     }
   }
+  return s;
+}
+
+double lowestAlongTheNeck(Scene s, bool alone = false) {
+  if (alone) s = withTheNeckAlone(std::move(s));
   const auto centre = [&](const char* name, std::uint32_t k) {
     const int c = s.findComponent(name);
     EXPECT_GE(c, 0) << name;
@@ -266,6 +270,71 @@ TEST(Animation, DancerHeadStaysOnItsNeckThroughTheJump) {
   }
   const Scene literal = loadExample("dancer-literal.model");
   EXPECT_LT(lowestAlongTheNeck(literal), literal.iso);
+}
+
+// The narrowest cross-section of the Dancer's neck (world units): from the low_neck joint,
+// inside the torso, through the neck's primitive and the top_spine joint to the head's
+// lowest primitive, a section every 0.05 units (a quarter of a pixel of the figures'
+// 320x240 strips, where the Dancer is about 0.2 units a pixel) perpendicular to the axis;
+// in each, the shortest of 24 rays from the axis to the isosurface (to 0.01 units). A
+// point of the axis outside the surface is a section of radius 0.
+double narrowestNeckSection(const Scene& s) {
+  const auto centre = [&](const char* name, std::uint32_t k) {
+    const int c = s.findComponent(name);
+    EXPECT_GE(c, 0) << name;
+    return s.primitives[s.components[static_cast<size_t>(c)].firstPrimitive + k].center;
+  };
+  const std::vector<Vec3> axis = {centre("Dancer/low_neck#1", 0), centre("Dancer/neck", 0),
+                                  centre("Dancer/top_spine", 0), centre("Dancer/head", 2)};
+  const SceneField field(s);
+  const auto inside = [&](const Vec3& p) { return field.value(p) >= s.iso; };
+  double narrowest = 1e300;
+  for (size_t k = 0; k + 1 < axis.size(); ++k) {
+    const Vec3 along = (axis[k + 1] - axis[k]).normalized();
+    const Vec3 u = along.cross(std::abs(along.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0))
+                       .normalized();
+    const Vec3 v = along.cross(u);
+    const int sections = static_cast<int>((axis[k + 1] - axis[k]).norm() / 0.05);
+    for (int i = 0; i <= sections; ++i) {
+      const Vec3 o = axis[k] + (i * 0.05) * along;
+      for (int d = 0; d < 24; ++d) {
+        const double a = 2 * M_PI * d / 24;
+        const Vec3 dir = std::cos(a) * u + std::sin(a) * v;
+        // Out in steps of 0.1 to the first point outside (3 units is wider than any neck),
+        // then bisected.
+        double lo = 0, hi = 0;
+        while (hi < 3 && inside(o + hi * dir)) lo = hi, hi += 0.1;
+        if (hi == 0) return 0;
+        while (hi - lo > 0.01) {
+          const double mid = 0.5 * (lo + hi);
+          (inside(o + mid * dir) ? lo : hi) = mid;
+        }
+        narrowest = std::min(narrowest, lo);
+      }
+    }
+  }
+  return narrowest;
+}
+
+// Issue 26: the neck reads as a neck (decision 90). At rest its narrowest section is no
+// thinner than the neck's primitive alone (POV 3 1.2 at iso 0.8: r_iso = 1.285); measured
+// 1.46, under the chin. Without the `blendable` lines the joins were pinched to the
+// isosurface: a section of radius 0 where the neck met the torso (the axis at F = 0.79);
+// the OCR's script also has one under its floating head.
+TEST(Animation, DancerNeckIsAsThickAsTheNeckPrimitiveAlone) {
+  const Scene model = loadExample("dancer.model");
+  const int neck = model.findComponent("Dancer/neck");
+  const Primitive& p = model.primitives[model.components[static_cast<size_t>(neck)].firstPrimitive];
+  const double alone = *p.potential.isoRadius(model.iso);
+  EXPECT_NEAR(alone, 3 * std::sqrt(1 - std::sqrt(0.8 / 1.2)), 1e-12);
+  EXPECT_GE(narrowestNeckSection(model), alone);
+  EXPECT_LT(narrowestNeckSection(loadExample("dancer-literal.model")), 0.5);
+  // Through the jump too, with the other limbs left out as above (an arm crosses the
+  // torso's top in frames 6-7).
+  AnimationSource source(model, script(model, "dancer-jump.anim"));
+  for (int f = source.frames().first; f <= source.frames().last; ++f) {
+    EXPECT_GE(narrowestNeckSection(withTheNeckAlone(source.sceneAt(f))), alone) << "frame " << f;
+  }
 }
 
 TEST(Animation, DancerHairIsEightStrands) {

@@ -219,15 +219,16 @@ TEST(MotionCache, DerivedFleshComponentsBlendWithTheirParentAndItsNeighbours) {
   const BlendingGraph& g = s.blending;
   EXPECT_TRUE(g.blendable(flesh, head));
   EXPECT_TRUE(g.blendable(flesh, s.findComponent("Dancer/top_spine")));  // head blends with it
-  EXPECT_TRUE(g.blendable(flesh, strand));                               // same parent
-  EXPECT_FALSE(g.blendable(flesh, s.findComponent("Dancer/neck")));
+  EXPECT_TRUE(g.blendable(flesh, s.findComponent("Dancer/neck")));  // `blendable neck head`
+  EXPECT_FALSE(g.blendable(flesh, s.findComponent("Dancer/torso")));  // the head does not
+  EXPECT_TRUE(g.blendable(flesh, strand));                            // same parent
   EXPECT_FALSE(g.blendable(flesh, torsoFlesh));
   EXPECT_TRUE(g.blendable(torsoFlesh, s.findComponent("Dancer/torso")));
   EXPECT_TRUE(g.blendable(torsoFlesh, s.findComponent("Dancer/waist")));
   EXPECT_FALSE(g.blendable(torsoFlesh, head));
   // The model's own pairs are unchanged.
   for (const auto& [a, b] : dancer().blending.pairs()) EXPECT_TRUE(g.blendable(a, b));
-  EXPECT_FALSE(g.blendable(head, s.findComponent("Dancer/neck")));
+  EXPECT_FALSE(g.blendable(head, s.findComponent("Dancer/torso")));
 }
 
 TEST(MotionCache, FramesInAnyOrderGiveTheSameScenes) {

@@ -70,13 +70,19 @@ class InfoJson(Case):
             self.assertTrue(comps[n]["joint"], n)
         self.assertFalse(comps["Dancer/torso"]["joint"])
 
-    def test_blendable_pairs_are_joint_link_pairs(self):
+    def test_blendable_pairs_are_joint_link_pairs_and_the_neck(self):
         pairs = self.doc["blendable"]
-        self.assertEqual(len(pairs), 30)
+        self.assertEqual(len(pairs), 32)  # two links per `between` line, and two lines
         self.assertIn(["Dancer/l_upper_arm", "Dancer/low_neck#2"], pairs)
         comps = {c["name"]: c for c in self.doc["objects"][0]["components"]}
+        # The script's `blendable` lines: the neck blends with the head and the torso
+        # (docs/decisions.md 90); every other pair is a joint and one of its links.
+        necks = [p for p in pairs if "Dancer/neck" in p and not any(comps[n]["joint"] for n in p)]
+        self.assertEqual(sorted(map(sorted, necks)),
+                         [["Dancer/head", "Dancer/neck"], ["Dancer/neck", "Dancer/torso"]])
         for a, b in pairs:
-            self.assertNotEqual(comps[a]["joint"], comps[b]["joint"])
+            if [a, b] not in necks:
+                self.assertNotEqual(comps[a]["joint"], comps[b]["joint"])
 
     def test_segments_have_an_end(self):
         r = self.ok("info", SEGMENTS, "--json")
@@ -92,7 +98,7 @@ class InfoJson(Case):
     def test_text_summary(self):
         r = self.ok("info", DANCER)
         for s in ("31 components", "71 primitives", "Dancer/low_neck#2", "anchor Dancer/waist",
-                  "blendable pairs (30", "bounds"):
+                  "blendable pairs (32", "bounds"):
             self.assertIn(s, r.stdout)
         self.assertEqual(r.stderr, "")
 

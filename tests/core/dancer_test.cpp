@@ -64,7 +64,7 @@ TEST_F(Dancer, WorldPositionsCheckedByHand) {
   EXPECT_EQ(primitive("l_foot", 2).center, Vec3(-3, -23.5, -4));
 }
 
-TEST_F(Dancer, JointInstancesBlendWithTheirLinksOnly) {
+TEST_F(Dancer, JointInstancesBlendWithTheirLinksAndTheNeckWithItsNeighbours) {
   const auto& b = scene_->blending;
   auto idx = [&](const char* n) { return scene_->findComponent(std::string("Dancer/") + n); };
   EXPECT_TRUE(b.blendable(idx("low_neck#2"), idx("l_upper_arm")));
@@ -72,7 +72,12 @@ TEST_F(Dancer, JointInstancesBlendWithTheirLinksOnly) {
   EXPECT_FALSE(b.blendable(idx("low_neck#2"), idx("neck")));  // that is low_neck#1's link
   EXPECT_FALSE(b.blendable(idx("l_upper_arm"), idx("torso")));
   EXPECT_FALSE(b.blendable(idx("l_thigh"), idx("r_thigh")));
-  EXPECT_EQ(b.pairs().size(), 30u);  // two links per `between` line
+  // The script's two `blendable` lines (decision 90): the neck is one piece with the head
+  // and the torso; the arms and legs are not.
+  EXPECT_TRUE(b.blendable(idx("neck"), idx("head")));
+  EXPECT_TRUE(b.blendable(idx("neck"), idx("torso")));
+  EXPECT_FALSE(b.blendable(idx("head"), idx("torso")));
+  EXPECT_EQ(b.pairs().size(), 32u);  // two links per `between` line, and those two
 }
 
 TEST_F(Dancer, NeutralPoseIsMirrorSymmetricInX) {
