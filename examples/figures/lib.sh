@@ -46,6 +46,8 @@ still() {
 # with the exact method, side by side in one row, as OUT/NAME.png. ANIM is an animation
 # script, or a motion cache (.jsonl) that a figure's Python wrote. FIRST_PANEL=PNG puts a
 # picture of one frame's size (W/2 x H/2, e.g. a network diagram) before the frames.
+# STRAND_COLOUR=R,G,B draws the strands of flesh in that colour (strand_colour.py: the
+# renders' id AOV, the model unchanged); the render options' --set are passed on to it.
 strip() {
   local name="$1" model="$2" anim="$3" frames="$4"
   shift 4
@@ -54,9 +56,19 @@ strip() {
   last="$(echo "$frames" | tr ' ' '\n' | sort -n | tail -1)"
   local input=(--anim "$anim")
   [[ "$anim" == *.jsonl ]] && input=(--motion "$anim")
+  local ext=jpg
+  [[ -n "${STRAND_COLOUR:-}" ]] && ext=exr
   "$CLAY" render --fit surface "$model" "${input[@]}" --frames "$first-$last" --method exact \
     --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
-    --spp "$SPP" -o "$tmp/$name.####.jpg" -q "$@"
+    --spp "$SPP" -o "$tmp/$name.####.$ext" -q "$@"
+  if [[ -n "${STRAND_COLOUR:-}" ]]; then
+    local sets=() opts=("$@")
+    for ((i = 0; i + 1 < ${#opts[@]}; i++)); do
+      [[ "${opts[i]}" == --set ]] && sets+=(--set "${opts[i + 1]}")
+    done
+    "$PYTHON" "$here/strand_colour.py" "$model" "$anim" "${sets[@]+"${sets[@]}"}" \
+      --colour "$STRAND_COLOUR" --background 1,1,1 "$tmp/$name".*.exr
+  fi
   local panels=()
   [[ -n "${FIRST_PANEL:-}" ]] && panels+=("$FIRST_PANEL")
   for f in $frames; do panels+=("$(printf '%s/%s.%04d.jpg' "$tmp" "$name" "$f")"); done
