@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -291,8 +293,8 @@ double narrowestNeckSection(const Scene& s) {
   double narrowest = 1e300;
   for (size_t k = 0; k + 1 < axis.size(); ++k) {
     const Vec3 along = (axis[k + 1] - axis[k]).normalized();
-    const Vec3 u = along.cross(std::abs(along.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0))
-                       .normalized();
+    const Vec3 u =
+        along.cross(std::abs(along.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)).normalized();
     const Vec3 v = along.cross(u);
     const int sections = static_cast<int>((axis[k + 1] - axis[k]).norm() / 0.05);
     for (int i = 0; i <= sections; ++i) {

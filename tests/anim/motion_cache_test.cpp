@@ -219,9 +219,9 @@ TEST(MotionCache, DerivedFleshComponentsBlendWithTheirParentAndItsNeighbours) {
   const BlendingGraph& g = s.blending;
   EXPECT_TRUE(g.blendable(flesh, head));
   EXPECT_TRUE(g.blendable(flesh, s.findComponent("Dancer/top_spine")));  // head blends with it
-  EXPECT_TRUE(g.blendable(flesh, s.findComponent("Dancer/neck")));  // `blendable neck head`
-  EXPECT_FALSE(g.blendable(flesh, s.findComponent("Dancer/torso")));  // the head does not
-  EXPECT_TRUE(g.blendable(flesh, strand));                            // same parent
+  EXPECT_TRUE(g.blendable(flesh, s.findComponent("Dancer/neck")));       // `blendable neck head`
+  EXPECT_FALSE(g.blendable(flesh, s.findComponent("Dancer/torso")));     // the head does not
+  EXPECT_TRUE(g.blendable(flesh, strand));                               // same parent
   EXPECT_FALSE(g.blendable(flesh, torsoFlesh));
   EXPECT_TRUE(g.blendable(torsoFlesh, s.findComponent("Dancer/torso")));
   EXPECT_TRUE(g.blendable(torsoFlesh, s.findComponent("Dancer/waist")));
