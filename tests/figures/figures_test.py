@@ -39,6 +39,18 @@ FIGURES = {
     "fig-2.4": (FULL, ("Nishimura's curve", "Nishimura's isosurfaces")),
     "fig-2.5": (FULL, ("Wyvill's curve", "Wyvill's isosurfaces")),
     "fig-2.6": (FULL, ("the potentials",)),
+    "fig-2.7": (FULL, ("Bezier curve", "Bezier isosurfaces")),
+    "fig-2.8": (FULL, ("arctangent curve", "arctangent isosurfaces")),
+    "fig-2.9": (FULL, ("Blanc and Schlick's curve", "Blanc and Schlick's isosurfaces")),
+    "fig-2.11": (FULL, ("Euclidean distance", "clover distance")),
+    "fig-2.12": (FULL, ("superellipses",)),
+    "fig-2.13": (FULL, ("Wyvill and Wyvill's superellipse",)),
+    "fig-2.14": (FULL, ("octahedron and plane", "sections")),
+    "fig-2.15": (FULL, ("square and circle blended",)),
+    **{f"fig-2.{n}": (FULL, tuple(f"{d} apart" for d in ("1.8", "1.4", "1.1", "0.8")))
+       for n in range(16, 21)},  # two primitives approaching, one blend a figure
+    "fig-2.21": (FULL, ("construction", "120 degrees", "60 degrees")),
+    "fig-2.22": (FULL, ("the potentials", "before smoothing", "after smoothing")),
     "fig-3.01": (FULL, ("undesired", "corrected")),
     "fig-3.02": (FULL, ("undesired", "corrected")),
     "fig-3.03": (FULL, ("a) spheres", "a) model", "b) unwanted blending", "c) coherence loss")),
@@ -144,7 +156,14 @@ FLOORED = {"fig-3.34", "fig-4.18a", "fig-4.18b"}
 # in every panel but a strip's first frame, the rest pose the runs may share (Fig 3.31's
 # last rendered row and its network: the same frames as pictures and as diagrams).
 VARIANTS = [
-    ("fig-2.3", "fig-2.4", "fig-2.5", "fig-2.10"),  # a curve beside a field map
+    ("fig-2.3", "fig-2.4", "fig-2.5", "fig-2.10", "fig-2.7", "fig-2.8", "fig-2.9"),  # a curve
+    # beside a field map
+    # Two primitives approaching under each blend: every panel but the first (1.8 apart,
+    # where no blend reaches the other primitive's surface) differs. Middleditch and Sears'
+    # u = 1/2 is Hoffman and Hopcroft's v = 1/2 (chapter2_blends.py), so 2.17 and 2.19 are
+    # not a pair here.
+    ("fig-2.16", "fig-2.18", "fig-2.19", "fig-2.20"),
+    ("fig-2.16", "fig-2.17", "fig-2.18", "fig-2.20"),
     ("fig-3.01", "fig-3.02"),  # the Dancer, undesired beside corrected
     ("fig-3.23", "fig-3.24"),  # one pair of primitives at d_max
     ("fig-3.08-top", "fig-3.08-bottom"),
@@ -171,7 +190,9 @@ VARIANTS = [
 # Fig 4.11's two landings share the transcription's crouch, jump and fall (frames 0-4):
 # only the landing (5-7) must differ.
 SHARED_FRAMES = {("fig-4.10-1", "fig-4.10-2", "fig-4.10-3"): set(frames(0, 1)),
-                 ("fig-4.11", "fig-4.11-second"): set(frames(1, 2, 3, 4))}
+                 ("fig-4.11", "fig-4.11-second"): set(frames(1, 2, 3, 4)),
+                 ("fig-2.16", "fig-2.18", "fig-2.19", "fig-2.20"): {"1.8 apart"},
+                 ("fig-2.16", "fig-2.17", "fig-2.18", "fig-2.20"): {"1.8 apart"}}
 
 # A panel shows something: more than this fraction of it is not its dominant (background)
 # colour, in more than this many colours. The emptiest panels at 240x180 cover about 9 %
