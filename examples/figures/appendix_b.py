@@ -11,14 +11,15 @@ bench/appendix_b_bench.cpp prints: the recorded full run of docs/benchmarks/appe
 
 Each panel is SIZE=WxH. Blob mode (the thesis's plain blob sum) is drawn solid, abc mode
 (the full ABC field) dashed, and the thesis's own table (copied into appendix-b.md) in
-grey on a second axis. Prints the panels written, one a line, in order.
+grey, all on one log axis of time relative to the same source's naive time at the first
+column (the thesis's times are 1995 units: only ratios compare). Prints the panels
+written, one a line, in order.
 """
 import re
 import sys
 
 from matplotlib.lines import Line2D
-from matplotlib.ticker import MaxNLocator, NullFormatter
-
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 from plotting import figure, save
 
 # The thesis's own Tables 1-8, as appendix-b.md copies them ahead of Clay's run.
@@ -87,38 +88,58 @@ def read_run(path):
     return tables
 
 
-def panel(series, thesis, title, xlabel, ylabel, out):
-    """One plot of SERIES [(mode, method, x, y)]: blob solid, abc dashed; the thesis's
-    table THESIS (or None) in grey on its own axis, since its times are in 1995 units."""
-    fig, ax = figure()
+def relative(series, thesis):
+    """SERIES and THESIS on one scale: each time divided by the same source's naive time
+    at the first column (Clay's naive dense of that mode; the thesis's naive), since the
+    thesis's times are in the units of 1995 hardware and only ratios compare (appendix-b.md).
+    """
+    first = {mode: y[0] for mode, method, _, y in series if method == "naive dense"}
+    scaled = [(mode, method, x, [v / first[mode] for v in y]) for mode, method, x, y in series]
     if thesis:
-        twin = ax.twinx()
+        thesis = dict(thesis, **{m: [v / thesis["naive"][0] for v in thesis[m]]
+                                 for m in ("naive", "update")})
+    return scaled, thesis
+
+
+def panel(series, thesis, title, xlabel, reference, out):
+    """One plot of SERIES [(mode, method, x, y)] and the thesis's table THESIS (or None)
+    on one log axis, as times relative to each source's first naive time (REFERENCE, a
+    format of the first column's x, names it): Clay's blob solid, abc dashed, the thesis's
+    grey with markers."""
+    series, thesis = relative(series, thesis)
+    fig, ax = figure()
+    thesis_handles = []
+    if thesis:
         for method, marker in (("naive", "x"), ("update", "+")):
-            twin.plot(thesis["x"], thesis[method], color="0.6", lw=0.8, marker=marker,
-                      label=f"thesis {method}")
-        twin.set_yscale("log")
-        twin.yaxis.set_minor_formatter(NullFormatter())  # the decades are enough here
-        twin.set_ylabel("thesis [its time units]", color="0.45")
-        twin.tick_params(axis="y", colors="0.45")
-        twin.legend(fontsize="x-small", loc="lower right")
+            ax.plot(thesis["x"], thesis[method], color="0.55", lw=1.2, marker=marker,
+                    markersize=7, zorder=1)
+            thesis_handles.append(Line2D([], [], color="0.55", marker=marker, markersize=7,
+                                         label=f"thesis {method}"))
     for mode, method, x, y in series:
         label, colour = METHODS[method]
         ax.plot(x, y, color=colour, ls="-" if mode == "blob" else "--", marker="o",
                 markersize=3)
     ax.set_yscale("log")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xticks(series[0][2])  # the tables' columns
+    # 1, 2 and 5 times the decades, labelled: the ranges are often under a decade.
+    ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi * (hi / lo) ** 0.7)  # the top 40 % for the legend, above the curves
     ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
+    ax.set_ylabel("time / its naive time at " + reference.format(series[0][2][0]))
     ax.set_title(title)
     ax.grid(True, which="both", color="0.92")
     # One entry per method (colour) and per mode (line style), not per curve.
     shown = dict.fromkeys(method for _, method, _, _ in series)
     handles = [Line2D([], [], color=METHODS[m][1], marker="o", markersize=3, label=METHODS[m][0])
                for m in shown]
-    handles += [Line2D([], [], color="0.3", ls=ls, label=mode)
+    handles += [Line2D([], [], color="0.3", ls=ls, label=f"Clay, {mode}")
                 for mode, ls in (("blob", "-"), ("abc", "--"))
                 if any(s[0] == mode for s in series)]
-    ax.legend(handles=handles, fontsize="x-small", loc="upper left", framealpha=0.8)
+    ax.legend(handles=handles + thesis_handles, fontsize="small", loc="upper left",
+              framealpha=0.8, ncols=2)
     fig.tight_layout()
     save(fig, out)
     print(out)
@@ -145,7 +166,7 @@ def main(argv):
         for count in counts:
             panel(series_of(tables, "static", count, None), thesis.get(("static", count, None)),
                   f"Static image, {count} primitives", "radius of the primitives",
-                  "time [ms]", f"{argv[2]}-{count}.png")
+                  "radius {:g}", f"{argv[2]}-{count}.png")
     elif len(argv) == 4 and argv[0] == "animation":
         tables, thesis, count = read_run(argv[1]), read_thesis(argv[1]), int(argv[2])
         radii = sorted({k[3] for k in tables if k[0] == "animation" and k[2] == count})
@@ -155,7 +176,7 @@ def main(argv):
             panel(series_of(tables, "animation", count, radius),
                   thesis.get(("animation", count, radius)),
                   f"Animation, {count} primitives, radius {radius}",
-                  "primitives moved a frame", "time per frame [ms]", f"{argv[3]}-{radius}.png")
+                  "primitives moved a frame", "{:g} moved", f"{argv[3]}-{radius}.png")
     else:
         sys.exit(__doc__)
 
