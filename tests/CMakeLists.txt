@@ -65,6 +65,7 @@ if(TARGET clay_python)
   endforeach()
   # The figure scripts' plots evaluate Clay through the module installed in .venv, and
   # `clay volume --plot` runs its clay-plot: not while the fixture reinstalls it.
-  set_tests_properties(py.figures.figures_test py.cli.mesh_render_test PROPERTIES
+  set_tests_properties(py.figures.figures_test py.figures.figure_fonts_test
+                       py.cli.mesh_render_test PROPERTIES
                        FIXTURES_REQUIRED clay_module)
 endif()

@@ -24,9 +24,9 @@ import tempfile
 
 import numpy as np
 from matplotlib.patches import Circle, Patch
+from plotting import figure, panel_size, save
 
 import clay
-from plotting import figure, panel_size, save
 
 
 def component_fields(scene, points):
@@ -89,7 +89,7 @@ def main(argv):
               interpolation="nearest")
     ax.contour(X, Y, value.reshape(shape), levels=[iso], colors="k", linewidths=1.5)
     prims = scene.primitives
-    for (px, py, pz), r in zip(prims.center, prims.radius):
+    for (px, py, pz), r in zip(prims.center, prims.radius, strict=True):
         if abs(pz - z) < r:
             ax.add_patch(Circle((px, py), np.sqrt(r * r - (pz - z) ** 2), fill=False,
                                 color="0.55", lw=0.7))
@@ -103,7 +103,8 @@ def main(argv):
     over = (fields[unblendable] >= iso).sum(axis=0) if unblendable else np.zeros(len(points))
     # How many blendable components influence each point, and whether an unblendable does.
     nb = (fields[sorted(blendable)] > 0).sum(axis=0) if blendable else np.zeros(len(points))
-    touched_u = (fields[unblendable] > 0).any(axis=0) if unblendable else np.zeros(len(points), bool)
+    touched_u = ((fields[unblendable] > 0).any(axis=0) if unblendable
+                 else np.zeros(len(points), bool))
     marks = [(colliding & (over == 1), "xxx", "collision: F_C and one F_U ≥ iso"),
              (colliding & (over >= 2), "...", "collision: F_C and two F_U ≥ iso"),
              (in_m & (nb == 1) & ~touched_u, "|||", "blending: one blendable influences"),
@@ -118,7 +119,7 @@ def main(argv):
     for c in range(n):
         legend.append(Patch(color=0.55 + 0.45 * np.asarray(scene.components[c].colour),
                             label=scene.components[c].name + (" (C)" if c == focus else "")))
-    ax.legend(handles=legend, fontsize="x-small", loc="upper left", framealpha=0.85)
+    ax.legend(handles=legend, fontsize="small", loc="upper left", framealpha=0.85)
     ax.set_xlim(xs[0], xs[-1])
     ax.set_ylim(ys[0], ys[-1])
     ax.set_aspect("equal")

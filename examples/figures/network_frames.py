@@ -2,8 +2,8 @@
 """A planar component's connection network frame by frame (Figs 3.26-3.28, "a network of
 connections shown in the first frame", and Fig 3.31's bottom row, where "connections
 between them have been breached"): the primitives at each frame's positions as circles of
-a quarter of their radius in isolation, numbered in model order, and each coherence connection a line,
-solid black where the two primitives are within its [R_min, R_max] range, dashed red where
+a quarter of their radius in isolation, numbered in model order, and each coherence connection a
+line, solid black where the two primitives are within its [R_min, R_max] range, dashed red where
 it is breached.
 
 The positions and connections are Clay's: the motion cache that `clay animate` writes
@@ -18,7 +18,6 @@ import math
 import sys
 
 from matplotlib.patches import Circle
-
 from plotting import animate, figure, panel_size, save
 
 # A connection is breached when its primitives are further apart than R_max, or closer
@@ -57,7 +56,7 @@ def main(argv):
     half_w, half_h = (x1 - x0) / 2, (y1 - y0) / 2
     half_w, half_h = max(half_w, half_h * 4 / 3), max(half_h, half_w * 3 / 4)
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    for ax, f in zip(axes, wanted):
+    for ax, f in zip(axes, wanted, strict=True):
         prims = frames[f]
         at = {(c, i): centre for c, i, centre, _ in prims}
         breached = 0
@@ -72,7 +71,7 @@ def main(argv):
             # A disc a quarter of the radius in isolation, so the lines stay readable.
             ax.add_patch(Circle(centre[:2], 0.25 * radius * math.sqrt(1 - iso),
                                 facecolor="wheat", edgecolor="k", zorder=2))
-            ax.text(centre[0] + 0.12, centre[1] + 0.12, f"p{n}", fontsize="x-small",
+            ax.text(centre[0] + 0.12, centre[1] + 0.12, f"p{n}", fontsize="small",
                     zorder=3)
         ax.set_xlim(cx - half_w, cx + half_w)
         ax.set_ylim(cy - half_h, cy + half_h)
@@ -82,7 +81,7 @@ def main(argv):
         for side in ax.spines.values():
             side.set_visible(False)
         ax.set_title(f"frame {f}: {len(header['connections']) - breached} kept, "
-                     f"{breached} breached", fontsize="x-small", y=0.92)
+                     f"{breached} breached", fontsize="small", y=0.92)
     fig.subplots_adjust(left=0, right=1, bottom=0, top=1, wspace=0)
     save(fig, out)
 

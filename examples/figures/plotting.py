@@ -15,6 +15,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import clay  # noqa: E402
 
 DPI = 100
+# Every text of a figure at the default SIZE, 640x480, is at least MIN_TEXT_PX pixels high
+# (its font size in pixels, points x DPI / 72; issue 26). The scripts write no size smaller
+# than SMALLEST ("small", 0.833 of font.size), or numbers below min_points().
+MIN_TEXT_PX = 11
+DEFAULT_PANEL = (640, 480)
+SMALLEST = "small"
+SMALLEST_SCALE = 0.833  # matplotlib's "small" against font.size
 
 
 def panel_size():
@@ -23,13 +30,31 @@ def panel_size():
     return int(w), int(h)
 
 
+def min_points():
+    """The least font size in points a figure at this SIZE may use: MIN_TEXT_PX at the
+    default panel, in proportion at other sizes (the test's 240x180 panels)."""
+    pw, ph = panel_size()
+    scale = min(pw / DEFAULT_PANEL[0], ph / DEFAULT_PANEL[1])
+    return MIN_TEXT_PX * scale * 72 / DPI
+
+
+def base_points(width, height, columns=False):
+    """font.size in points of a figure WIDTH x HEIGHT pixels (COLUMNS: panels side by
+    side, scaled by the height only): 10 points at a 640x480 panel, in proportion to the
+    figure's size, but never so small that SMALLEST text is under min_points() (a strip's
+    half-size panels keep full-size labels)."""
+    scale = height / 480 if columns else min(width / 640, height / 480)
+    return max(10 * scale, min_points() / SMALLEST_SCALE)
+
+
 def figure(width=None, height=None, **subplots):
-    """A figure of WIDTH x HEIGHT pixels (one panel by default) and its axes. Fonts scale
-    with the panel, so a 240x180 test panel still has readable (if crowded) labels."""
+    """A figure of WIDTH x HEIGHT pixels (one panel by default) and its axes, with the
+    font size of base_points."""
     pw, ph = panel_size()
     width, height = width or pw, height or ph
     scale = min(width / 640, height / 480) if "ncols" not in subplots else height / 480
-    plt.rcParams.update({"font.size": max(4.0, 10 * scale), "lines.linewidth": max(0.8, 1.8 * scale)})
+    plt.rcParams.update({"font.size": base_points(width, height, "ncols" in subplots),
+                         "lines.linewidth": max(0.8, 1.8 * scale)})
     fig, axes = plt.subplots(figsize=(width / DPI, height / DPI), dpi=DPI, **subplots)
     return fig, axes
 
