@@ -125,6 +125,7 @@ FIGURES = {
     "fig-4.21": (FULL, ("script",)),
     "fig-4.22": (FULL, ("a) components", "b) with flesh", "c) cross-section",
                         "d) cross-section with flesh")),
+    "fig-4.23": (HALF, frames(0, 2, 6, 8, 10, 12)),  # the storyboard's key poses
     "fig-4.24": (FULL, ("script",)),
     "fig-4.25": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
     "fig-4.26": (HALF, frames(0, 2, 4, 6, 8, 10, 12, 14)),
