@@ -94,6 +94,7 @@ POTENTIALS = {  # figure: (potential, its name and parameters, the caption's iso
 
 
 def curve_panel(ax, potential, name):
+    """The POTENTIAL (of r / R) against r beside Clay's Wyvill et al. potential."""
     r = np.linspace(0, 1.25, 801)
     ax.plot(r, potential(r), color="tab:purple", label=name.split(",")[0])
     ax.plot(r, clay_wyvill(r), "--", color="0.45", label=CLAY_LABEL)
@@ -110,6 +111,7 @@ def two_points(potential, levels, ax, title):
 
 
 def potential_figure(number, out):
+    """Figs 2.7-2.9: the curve (left) and two generators' isosurfaces (right)."""
     potential, name, levels = POTENTIALS[number]
     fig, (left, right) = panels(2)
     curve_panel(left, potential, name)

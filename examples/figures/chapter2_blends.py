@@ -98,10 +98,12 @@ def clay_field(primitives, x, y):
 
 
 def outline(ax, x, y, inside, **style):
+    """The boundary of the boolean grid INSIDE, drawn with matplotlib's contour STYLE."""
     ax.contour(x, y, inside.astype(float), levels=[0.5], **style)
 
 
 def blend_panel(ax, inside_test, d):
+    """Two primitives D apart: the blend INSIDE_TEST's union, Clay's sum and each alone."""
     x, y = grid(XLIM, YLIM)
     f1, f2 = clay_wyvill(np.hypot(x + d / 2, y)), clay_wyvill(np.hypot(x - d / 2, y))
     inside = inside_test(f1, f2)
@@ -118,6 +120,7 @@ def blend_panel(ax, inside_test, d):
 
 
 def blend_figure(number, out):
+    """Figs 2.16-2.20: the blend of BLENDS[NUMBER] for each distance of APART."""
     inside_test, title = BLENDS[number]
     fig, axes = panels(len(APART))
     for ax, d in zip(axes, APART, strict=True):

@@ -42,6 +42,7 @@ def procedural_distance(x, y, angle):
 
 
 def branching_panel(ax, angle):
+    """The procedural field's surface at a branching of ANGLE degrees, and Clay's sum."""
     x, y = grid((-1.6, 1.6), (-0.6, 1.8))
     field = clay_wyvill(procedural_distance(x, y, angle) / REACH)
     ax.contourf(x, y, field, levels=[ISO, 2], colors=["0.8"])
@@ -81,6 +82,7 @@ def construction_panel(ax, angle=70, p=(0.25, 0.8)):
 
 
 def branching_figure(out):
+    """Fig 2.21: the construction, then branchings at 120 and 60 degrees."""
     fig, (left, middle, right) = panels(3)
     construction_panel(left)
     branching_panel(middle, 120)
@@ -102,6 +104,7 @@ def smooth(v):
 
 
 def summed_panel(ax, potential, title, apart=1.3):
+    """Two generators APART units apart, their POTENTIALs summed, the surface at ISO."""
     x, y = grid((-1.6, 1.6), (-1.2, 1.2))
     field = potential(np.hypot(x + apart / 2, y)) + potential(np.hypot(x - apart / 2, y))
     ax.contourf(x, y, field, levels=[ISO, 10], colors=["0.8"])
@@ -116,6 +119,7 @@ def summed_panel(ax, potential, title, apart=1.3):
 
 
 def smoothing_figure(out):
+    """Fig 2.22: the potentials, then the summed spheres before and after f_smooth."""
     fig, (curves, before, after) = panels(3)
     r = np.linspace(0, 1.25, 501)
     curves.plot(r, algebraic_sphere(r), color="tab:blue", label="f = 1 - r² (r < 1)")

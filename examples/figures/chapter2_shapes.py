@@ -22,6 +22,7 @@ def superellipse(w, a=1.0, b=1.0, n=2001):
 
 
 def hein_figure(out):
+    """Fig 2.12: the superellipses of HEIN's exponents."""
     fig, (ax,) = panels(1)
     for i, w in enumerate(HEIN):
         x, y = superellipse(w)
