@@ -46,6 +46,10 @@ namespace clay::viewer {
 namespace {
 
 constexpr int kLeft = 80, kBottom = 60, kTop = 40, kRightPlain = 30, kLegend = 230;
+// Font sizes in pixels of the axes' numbers and names (the legend's is 14): at least 11,
+// as every text of the figures (decision 88), and fixed like the margins they sit in, not
+// scaled with the window as vtkAxisActor2D would (about 7 pixels at 640x480).
+constexpr int kAxisLabelPx = 14, kAxisTitlePx = 16;
 
 // The legend takes at most a quarter of a small picture.
 int rightMargin(const SliceStyle& s) {
@@ -381,7 +385,9 @@ void addAxis(vtkRenderer* renderer, const PlotBox& b, bool horizontal, double lo
   a->SetNumberOfLabels(std::max(2, labels));
   a->AdjustLabelsOff();
   a->SetLabelFormat("%g");
-  a->SetFontFactor(0.9);
+  a->UseFontSizeFromPropertyOn();
+  a->GetLabelTextProperty()->SetFontSize(kAxisLabelPx);
+  a->GetTitleTextProperty()->SetFontSize(kAxisTitlePx);
   a->GetProperty()->SetColor(0, 0, 0);
   a->GetLabelTextProperty()->SetColor(0, 0, 0);
   a->GetTitleTextProperty()->SetColor(0, 0, 0);

@@ -10,6 +10,7 @@ figures_test.py's plots do); runs no figure script.
 import ast
 import glob
 import os
+import re
 import sys
 import unittest
 
@@ -101,6 +102,19 @@ class FontSizes(unittest.TestCase):
                 self.assertEqual(wrapped.split(), text.split())  # every word printed
                 lines = wrapped.count("\n") + 1  # and within the panel's height
                 self.assertLessEqual(lines * spacing * pixels(size), 0.97 * 480)
+
+    def test_clay_slice_writes_no_text_under_eleven_pixels(self):
+        # The cross-sections' own labels (VTK, viewer/slice_view.cpp): font sizes in pixels.
+        with open(os.path.join(SRC, "viewer", "slice_view.cpp")) as f:
+            source = f.read()
+        sizes = [int(n) for n in re.findall(r"\btext\([^;]*?,\s*(\d+),", source)]
+        axis = re.search(r"kAxisLabelPx = (\d+), kAxisTitlePx = (\d+);", source)
+        self.assertIsNotNone(axis)
+        sizes += [int(n) for n in axis.groups()]
+        self.assertIn("UseFontSizeFromPropertyOn", source)  # the axes use those sizes
+        self.assertGreaterEqual(len(sizes), 5)
+        for size in sizes:
+            self.assertGreaterEqual(size, 11)
 
     def test_the_shell_scripts_draw_no_text_of_their_own(self):
         # Their labels come from the plots above (or from clay's own pictures): no
