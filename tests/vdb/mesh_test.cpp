@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "core/error.h"
 #include "core/field.h"
@@ -232,6 +234,61 @@ TEST(Mesh, CollisionOfTwoObjectsIsClosedAndOriented) {
     }
     const Colour& own = mesh.components[i] == 0 ? left : right;
     ASSERT_EQ(mesh.colours[i], Vec3(own.r, own.g, own.b)) << p.transpose();
+  }
+}
+
+// Edges used by one triangle (boundary) and by more than two (non-manifold), counted
+// independently of meshStats.
+struct EdgeCounts {
+  size_t boundary = 0, nonManifold = 0;
+};
+
+EdgeCounts countEdges(const TriangleMesh& mesh) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = t[static_cast<size_t>(e)], b = t[static_cast<size_t>((e + 1) % 3)];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  EdgeCounts out;
+  for (const auto& [edge, n] : uses) {
+    out.boundary += n == 1;
+    out.nonManifold += n > 2;
+  }
+  return out;
+}
+
+// Fig 3.21 (top): two objects whose components all blend, in collision. The X-shaped slits
+// of its 3D view are cliffs of the ABC field itself: the thesis's blending term counts a
+// blendable component only where it is greater than every component unblendable with it
+// (3.3.2), so where one of Q's components overtakes a component blending with P's winner,
+// P's field drops by that component's field (by about 0.6 between the points below,
+// where the naive rule, which counts every blendable component, is continuous). The meshes of every grid still close
+// over the cliff's face: no tear in the sampling or the mesh.
+TEST(Mesh, TwoObjectsThatBlendAllAreClosedAndManifoldAcrossTheFieldsCliffs) {
+  const Scene scene = test::loadExample("two-objects-blend-all.model");
+  const SceneField conditional(scene);
+  FieldOptions naiveOptions;
+  naiveOptions.rule = BlendingRule::Naive;
+  const SceneField naive(scene, naiveOptions);
+  const Vec3 before(-0.34, 0.2, 0.9), after(-0.28, 0.2, 0.9);  // on the slit of P's front
+  EXPECT_GT(conditional.evaluate(before).value, scene.iso);
+  EXPECT_LT(conditional.evaluate(after).value, scene.iso);
+  EXPECT_GT(conditional.evaluate(before).value - conditional.evaluate(after).value, 0.5);
+  EXPECT_LT(std::abs(naive.evaluate(before).value - naive.evaluate(after).value), 0.15);
+
+  const frames::Frame grids = sample(scene, 0.05);
+  for (const vdb::MeshSource from :
+       {vdb::MeshSource::Surface, vdb::MeshSource::Density, vdb::MeshSource::Field}) {
+    const TriangleMesh mesh = vdb::meshFromFrame(grids, from, 0.0);
+    const EdgeCounts edges = countEdges(mesh);
+    EXPECT_GT(mesh.triangles.size(), 10000u) << int(from);
+    EXPECT_EQ(edges.boundary, 0u) << int(from);
+    EXPECT_EQ(edges.nonManifold, 0u) << int(from);
+    const vdb::MeshStats s = vdb::meshStats(mesh);
+    EXPECT_TRUE(closedAndOriented(s)) << int(from);
+    EXPECT_GT(s.enclosedVolume, 0.0) << int(from);
   }
 }
 
