@@ -87,7 +87,7 @@ void buildTerms(const Context& c, const BandContribution* first, const BandContr
 // A point's partial volume (in cells) and its split between the winner's object and that of
 // the strongest unblendable component of another object.
 struct PointVolume {
-  double inside = 0.0;  // in [0, 1]
+  double inside = 0.0;  // about [0, 1] (insideFraction)
   int winner = -1, rival = -1;  // indices into the terms
   double winnerShare = 1.0;     // of `inside`, the winner's object's part
   bool band = false;
@@ -95,6 +95,19 @@ struct PointVolume {
   double farCells = std::numeric_limits<double>::infinity();
   double contactCells = std::numeric_limits<double>::infinity();
 };
+
+// A point's part of its cell from its first-order distance to the surface, d cells. The
+// plane's partial volume over a ramp of width w cells, clamp(d / w + 1/2, 0, 1), sums to
+// the volume plus c w² h² (c the integral over the surface of the curvature terms: the
+// mean curvature's, and the first-order distance's own error, both second order), which
+// underestimated Stickleg's volume by 0.9-1.9% at its automatic spacing as its flesh
+// stretched and bulged (docs/benchmarks/volume.md). The same points over ramps of widths
+// 1 and 2 extrapolate that term away (Richardson): (4 ramp_1 - ramp_2) / 3. It may leave
+// [0, 1] by up to 1/12 within a cell of the surface, and is 0 or 1 beyond.
+double insideFraction(double d) {
+  const double narrow = std::clamp(d + 0.5, 0.0, 1.0), wide = std::clamp(0.5 * d + 0.5, 0.0, 1.0);
+  return (4.0 * narrow - wide) / 3.0;
+}
 
 PointVolume pointVolume(const Context& c, const std::vector<ComponentTerm>& terms) {
   PointVolume out;
@@ -106,7 +119,7 @@ PointVolume pointVolume(const Context& c, const std::vector<ComponentTerm>& term
   }
   const double slope = s.gradient.norm() * c.h;
   const double excess = s.value - c.iso;
-  out.inside = slope > 0 ? std::clamp(excess / slope + 0.5, 0.0, 1.0) : excess >= 0 ? 1.0 : 0.0;
+  out.inside = slope > 0 ? insideFraction(excess / slope) : excess >= 0 ? 1.0 : 0.0;
   out.farCells = slope > 0 ? std::abs(excess) / slope : 0.0;
   out.band = out.farCells < kBandCells;
   const ComponentTerm& w = terms[static_cast<size_t>(out.winner)];
@@ -200,7 +213,7 @@ void accumulate(const Context& c, const PointScratch& s, const PointVolume& v, d
                 bool keepBand, const std::vector<std::uint32_t>& candidates,
                 std::vector<double>* local, BlockResult& out) {
   const double cell = c.h * c.h * c.h * cells;
-  if (v.inside > 0) {
+  if (v.inside != 0) {
     const size_t w = static_cast<size_t>(v.winner);
     const double mine = v.inside * v.winnerShare * cell;
     out.objects[static_cast<size_t>(c.objectOf[s.terms[w].component])] += mine;
@@ -270,7 +283,7 @@ BlockResult evaluateBlock(const Context& c, const Key& key,
         }
         double added = -before;
         for (const double o : out.objects) added += o;
-        if (added > 0 && v.winner >= 0) {
+        if (added != 0 && v.winner >= 0) {
           sharePrimitives(c, s.contribs, s.terms, static_cast<size_t>(v.winner), added, local,
                           candidates);
         }
@@ -316,7 +329,7 @@ std::vector<std::pair<Key, std::vector<std::uint32_t>>> blocksOf(const Scene& sc
 // of its winner and, for a point split between two, its rival.
 void addBandPoint(const Context& c, const std::vector<ComponentTerm>& terms, const PointVolume& v,
                   double cell, std::vector<double>& sums) {
-  if (!(v.inside > 0)) return;
+  if (v.inside == 0) return;
   sums[size_t(c.objectOf[terms[size_t(v.winner)].component])] += v.inside * v.winnerShare * cell;
   if (v.rival >= 0) {
     sums[size_t(c.objectOf[terms[size_t(v.rival)].component])] +=

@@ -4,11 +4,14 @@
 // way `clay volume` measures it (tet/object_volumes.h): the inside of the scene field,
 // each point to the object of the component that wins there, contact faces included.
 //
-// Lattice points are at (i + 1/2) h. A point counts by its partial volume
-// clamp((F - iso) / (|grad F| h) + 1/2, 0, 1), the fraction of a cell of side h on the
-// inside of the surface's tangent plane: on average over positions this is exact for a
-// plane, so the estimate converges as (h / curvature radius)² and barely aliases as an
-// object moves through the lattice (voxel counting changes by whole voxels). Across a
+// Lattice points are at (i + 1/2) h. A point counts by its partial volume from its
+// first-order distance to the surface in cells, d = (F - iso) / (|grad F| h): the fraction
+// clamp(d + 1/2, 0, 1) of a cell on the inside of the surface's tangent plane is exact for
+// a plane on average over positions and barely aliases as an object moves through the
+// lattice (voxel counting changes by whole voxels), but it is off by a term in
+// (h / curvature radius)² (-0.9% to -1.9% for Stickleg's flesh at its automatic spacing);
+// the same fraction over a ramp twice as wide is off by four times that term, so each point
+// counts (4 clamp(d + 1/2) - clamp(d / 2 + 1/2)) / 3, which cancels it. Across a
 // contact between objects the point is split the same way by F_W - F_Z (W the winner, Z
 // the strongest unblendable component of another object).
 //

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "anim/volume_estimate.h"
 #include "core/check.h"
@@ -14,6 +15,10 @@ namespace {
 constexpr double kSolved = 1e-4;
 constexpr int kSecantSteps = 8;
 constexpr int kSweeps = 3;  // over objects that need a correction, for those in contact
+// Passes of the linearised solve, each from a fresh estimate of the frame it corrected,
+// until every object's estimate is within kRecheck dead bands of its target.
+constexpr int kPasses = 3;
+constexpr double kRecheck = 0.2;
 // lambda's range (with weights in [-1, 1]), and the smallest strength scaling.
 constexpr double kLambdaMin = 0.0, kLambdaMax = 3.0, kMinScale = 0.2;
 
@@ -55,6 +60,125 @@ void scaleStrengths(std::vector<Primitive>& prims, const std::vector<double>& sc
   }
 }
 
+// One linearised solve from estimate e of `frame`: lambdas d (per object) that bring each
+// needy object's volume, recomputed from e's band with frame's strengths scaled by
+// 1 + d w_i, to its target; the secant method on each object in turn, the others' fixed.
+struct BandSolve {
+  BandSolve(const Scene& f, const VolumeEstimate& est, const std::vector<double>& r,
+            const std::vector<double>& t, const std::vector<int>& of, std::vector<double> weights,
+            double deadBand, int* count)
+      : frame(f),
+        e(est),
+        rest(r),
+        target(t),
+        objectOf(of),
+        w(std::move(weights)),
+        band(deadBand),
+        estimates(count),
+        linear(linearBand(f, est, w)),
+        volumes(est.objects) {}
+
+  const Scene& frame;
+  const VolumeEstimate& e;
+  const std::vector<double>& rest;
+  const std::vector<double>& target;
+  const std::vector<int>& objectOf;
+  std::vector<double> w;               // per primitive, relative to frame's strengths
+  std::pair<double, double> d0{0, 0};  // d's range for the object being solved
+  double band;                         // the dead band (relative)
+  int* estimates;
+  LinearBand linear;
+  std::vector<double> volumes;
+
+  std::vector<double> volumesAt(const std::vector<double>& d) {
+    ++*estimates;
+    return linearBandVolumes(frame, e, linear, d);
+  }
+
+  // False if the target cannot be reached within d0.
+  bool solve(size_t o, std::vector<double>& d) {
+    double ga = volumes[o] - target[o];
+    if (std::abs(ga) <= kSolved * rest[o]) return true;
+    // A first step from the weighted volume: volume grows about 1.5 times as fast as
+    // strength for these potentials near their iso radius.
+    double weighted = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (objectOf[i] == static_cast<int>(o)) weighted += w[i] * std::max(0.0, e.primitives[i]);
+    }
+    if (!(std::abs(weighted) > 1e-6 * rest[o])) return false;
+    double la = d[o];
+    double lb = std::clamp(la - ga / (1.5 * weighted), d0.first, d0.second);
+    for (int step = 0; step < kSecantSteps; ++step) {
+      d[o] = lb;
+      volumes = volumesAt(d);
+      const double gb = volumes[o] - target[o];
+      if (std::abs(gb) <= kSolved * rest[o]) return true;
+      if (gb == ga) break;
+      const double next = std::clamp(lb - gb * (lb - la) / (gb - ga), d0.first, d0.second);
+      la = lb;
+      ga = gb;
+      lb = next;
+    }
+    return std::abs(volumes[o] - target[o]) <= 0.1 * band * rest[o];
+  }
+};
+
+// The total lambda's upper bound for object o: no strength scaled below kMinScale of the
+// animator's.
+double lambdaMax(const std::vector<double>& w, const std::vector<int>& objectOf, size_t o) {
+  double most = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (objectOf[i] == static_cast<int>(o)) most = std::max(most, -w[i]);
+  }
+  return most > 0 ? std::min(kLambdaMax, (1 - kMinScale) / most) : kLambdaMax;
+}
+
+// What one pass needs besides the frame and its estimate.
+struct PassInput {
+  const std::vector<double>& rest;
+  const std::vector<double>& restShares;
+  const std::vector<double>& target;
+  const std::vector<size_t>& needy;
+  const std::vector<int>& objectOf;
+  double band;
+};
+
+// One pass on `frame`, whose strengths are the animator's scaled by 1 + lambda w_i: adds
+// to out.lambda what brings the band's volumes to the targets. 1 + (lambda + d) w_i of the
+// animator's is 1 + d w_i / (1 + lambda w_i) of frame's. The first pass may give up the
+// weights of an object for uniform ones (`w` changes).
+void solvePass(const Scene& frame, const VolumeEstimate& e, const PassInput& in, bool first,
+               std::vector<double>& w, VolumeCorrection& out) {
+  auto relativeWeights = [&] {
+    std::vector<double> r(w.size(), 0.0);
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (in.objectOf[i] >= 0) r[i] = w[i] / (1 + out.lambda[size_t(in.objectOf[i])] * w[i]);
+    }
+    return r;
+  };
+  BandSolve b(frame, e, in.rest, in.target, in.objectOf, relativeWeights(), in.band,
+              &out.estimates);
+  std::vector<double> d(in.rest.size(), 0.0);
+  auto rangeOf = [&](size_t o) {
+    return std::make_pair(kLambdaMin - out.lambda[o], lambdaMax(w, in.objectOf, o) - out.lambda[o]);
+  };
+  for (int sweep = 0; sweep < (in.needy.size() > 1 ? kSweeps : 1); ++sweep) {
+    for (const size_t o : in.needy) {
+      b.d0 = rangeOf(o);
+      if (b.solve(o, d) || !first) continue;
+      // The primitives whose shares moved cannot carry it: every primitive helps.
+      weigh(frame, e, in.restShares, in.objectOf, static_cast<int>(o), true, out.before[o] < 0, w);
+      b.w = w;  // the first pass: frame's strengths are the animator's
+      b.linear = linearBand(frame, e, b.w);
+      b.d0 = rangeOf(o);
+      d[o] = 0;
+      b.volumes = b.volumesAt(d);
+      b.solve(o, d);
+    }
+  }
+  for (size_t o = 0; o < d.size(); ++o) out.lambda[o] += d[o];
+}
+
 }  // namespace
 
 VolumeKeeper::VolumeKeeper(const Scene& rest, double tolerance, double spacing)
@@ -68,7 +192,7 @@ VolumeKeeper::VolumeKeeper(const Scene& rest, double tolerance, double spacing)
 VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
   CLAY_CHECK(frame.primitives.size() == restPrimitives_.size() &&
              frame.objects.size() == rest_.size());
-  const VolumeEstimate e = estimateVolumes(frame, spacing_, true);
+  VolumeEstimate e = estimateVolumes(frame, spacing_, true);
   const size_t objects = rest_.size();
   VolumeCorrection out;
   out.lambda.assign(objects, 0.0);
@@ -94,67 +218,33 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
   for (const size_t o : needy) {
     weigh(frame, e, restPrimitives_, objectOf, static_cast<int>(o), false, out.before[o] < 0, w);
   }
-  // The band split by the weights: each volume evaluation is then linear in lambda.
-  LinearBand linear = linearBand(frame, e, w);
-  auto volumesAt = [&](const std::vector<double>& lambda) {
+  const PassInput in{rest_, restPrimitives_, target, needy, objectOf, band};
+  const std::vector<Primitive> world = frame.primitives, local = frame.localPrimitives;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    solvePass(frame, e, in, pass == 0, w, out);
+    std::vector<double> scale(w.size(), 1.0);
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (objectOf[i] >= 0) scale[i] = 1 + out.lambda[static_cast<size_t>(objectOf[i])] * w[i];
+    }
+    frame.primitives = world;
+    frame.localPrimitives = local;
+    scaleStrengths(frame.primitives, scale);
+    scaleStrengths(frame.localPrimitives, scale);
+    // The band holds the points within two cells of the surface estimated: a correction of
+    // several percent, concentrated on the primitives that lost volume, moves parts of the
+    // surface farther (in Stickleg's stretched samba frames the band said +0.25% where the
+    // corrected frame's estimate said +1.4%). That estimate is the check, and the next
+    // pass's start.
+    const bool last = pass + 1 == kPasses;
+    e = estimateVolumes(frame, spacing_, !last);
     ++out.estimates;
-    return linearBandVolumes(frame, e, linear, lambda);
-  };
-  // lambda's upper bound for object o: no strength scaled below kMinScale.
-  auto lambdaMax = [&](size_t o) {
-    double most = 0;
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (objectOf[i] == static_cast<int>(o)) most = std::max(most, -w[i]);
-    }
-    return most > 0 ? std::min(kLambdaMax, (1 - kMinScale) / most) : kLambdaMax;
-  };
-  std::vector<double> volumes = e.objects;
-  // The secant method on lambda_o, the other objects' lambdas fixed; false if it cannot
-  // reach the target within lambda's range.
-  auto solve = [&](size_t o) {
-    double ga = volumes[o] - target[o];
-    if (std::abs(ga) <= kSolved * rest_[o]) return true;
-    // A first step from the weighted volume: volume grows about 1.5 times as fast as
-    // strength for these potentials near their iso radius.
-    double weighted = 0;
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (objectOf[i] == static_cast<int>(o)) weighted += w[i] * std::max(0.0, e.primitives[i]);
-    }
-    if (!(std::abs(weighted) > 1e-6 * rest_[o])) return false;
-    const double top = lambdaMax(o);
-    double la = out.lambda[o];
-    double lb = std::clamp(la - ga / (1.5 * weighted), kLambdaMin, top);
-    for (int step = 0; step < kSecantSteps; ++step) {
-      out.lambda[o] = lb;
-      volumes = volumesAt(out.lambda);
-      const double gb = volumes[o] - target[o];
-      if (std::abs(gb) <= kSolved * rest_[o]) return true;
-      if (gb == ga) break;
-      const double next = std::clamp(lb - gb * (lb - la) / (gb - ga), kLambdaMin, top);
-      la = lb;
-      ga = gb;
-      lb = next;
-    }
-    return std::abs(volumes[o] - target[o]) <= 0.1 * band * rest_[o];
-  };
-  for (int sweep = 0; sweep < (needy.size() > 1 ? kSweeps : 1); ++sweep) {
+    out.after = relative(e.objects);
+    bool solved = true;
     for (const size_t o : needy) {
-      if (solve(o)) continue;
-      // The primitives whose shares moved cannot carry it: every primitive helps.
-      weigh(frame, e, restPrimitives_, objectOf, static_cast<int>(o), true, out.before[o] < 0, w);
-      linear = linearBand(frame, e, w);
-      out.lambda[o] = 0;
-      volumes = volumesAt(out.lambda);
-      solve(o);
+      solved = solved && std::abs(e.objects[o] - target[o]) <= kRecheck * band * rest_[o];
     }
+    if (solved || last) break;
   }
-  std::vector<double> scale(w.size(), 1.0);
-  for (size_t i = 0; i < w.size(); ++i) {
-    if (objectOf[i] >= 0) scale[i] = 1 + out.lambda[static_cast<size_t>(objectOf[i])] * w[i];
-  }
-  scaleStrengths(frame.primitives, scale);
-  scaleStrengths(frame.localPrimitives, scale);
-  out.after = relative(volumes);
   return out;
 }
 

@@ -18,7 +18,10 @@
 //     fills out where it thinned;
 //  4. lambda is found by the secant method on the estimate recomputed from the points near
 //     the surface (the field is linear in the strengths); objects in contact are solved in
-//     turn, three sweeps.
+//     turn, three sweeps;
+//  5. the corrected frame is estimated afresh: where the correction moved the surface
+//     beyond those points (a large, local correction), the solve is repeated from that
+//     estimate, up to three passes, until it agrees with the target.
 // The correction is a function of the frame's uncorrected scene and the rest pose only:
 // deterministic, the same whatever order frames are asked in, and not fed back into the
 // simulation (coherence and flesh see the animator's strengths).
@@ -33,9 +36,9 @@ namespace clay::anim {
 /// What the correction of one frame did, per object.
 struct VolumeCorrection {
   std::vector<double> before;  ///< Estimated volume / rest volume - 1, uncorrected.
-  std::vector<double> after;   ///< The same after the correction.
+  std::vector<double> after;   ///< The same after the correction (its fresh estimate).
   std::vector<double> lambda;  ///< The strength scaling's amplitude (0: left alone).
-  int estimates = 0;           ///< Volume evaluations from the band.
+  int estimates = 0;           ///< Volume evaluations: from the band, and fresh ones.
 };
 
 class VolumeKeeper {

@@ -4,15 +4,20 @@
 // win), frame by frame, and its cost against the animation's (docs/benchmarks/volume.md).
 //
 //   build/bench/clay_volume_bench [--quick] [--reference-voxel H] [--spacings a,b,...]
-//                                 [--set 'STATEMENT']... MODEL ANIM
+//                                 [--max-change F] [--set 'STATEMENT']... MODEL ANIM
 //
 // Prints, per frame and object, the reference volume, each estimate and its relative
 // error, and the relative change from the first frame of both (what `preserve volume`
 // must keep within its tolerance); then the time per frame of the animation and of each
-// estimate. Without arguments it runs the samba of Stickleg (Fig 4.17).
+// estimate. Without arguments it runs the samba of Stickleg (Fig 4.17). With
+// --max-change, exits 1 when a reference volume changes by more than F (a fraction) from
+// the first frame: the full form of the keeper's test (tests/anim/volume_keeper_test.cpp),
+// e.g. --set 'preserve volume' --reference-voxel 0.05 --max-change 0.01.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -68,7 +73,7 @@ std::vector<double> referenceVolumes(const clay::Scene& scene, double voxel) {
 
 int main(int argc, char** argv) try {
   bool quick = false;
-  double refVoxel = 0.1;
+  double refVoxel = 0.1, maxChange = -1;
   std::vector<double> spacings;
   std::vector<std::string> sets, files;
   for (int i = 1; i < argc; ++i) {
@@ -77,6 +82,8 @@ int main(int argc, char** argv) try {
       quick = true;
     } else if (a == "--reference-voxel" && i + 1 < argc) {
       refVoxel = std::stod(argv[++i]);
+    } else if (a == "--max-change" && i + 1 < argc) {
+      maxChange = std::stod(argv[++i]);
     } else if (a == "--spacings" && i + 1 < argc) {
       spacings = parseList(argv[++i]);
     } else if (a == "--set" && i + 1 < argc) {
@@ -106,6 +113,7 @@ int main(int argc, char** argv) try {
   std::vector<double> estimateTime(spacings.size(), 0.0);
   std::vector<std::vector<double>> firstEstimate(spacings.size());
   std::vector<double> firstReference;
+  double largest = 0;  // the largest reference change from the first frame
   std::printf("frame object reference");
   for (double h : spacings) std::printf(" est(h=%g) error change(ref,est)", h);
   std::printf("\n");
@@ -120,6 +128,7 @@ int main(int argc, char** argv) try {
       if (k == 0) firstEstimate[s] = est.back();
     }
     for (size_t o = 0; o < ref.size(); ++o) {
+      largest = std::max(largest, std::abs(ref[o] / firstReference[o] - 1));
       std::printf("%d %s %.5g", range.first + int(k), frames[k].objects[o].name.c_str(), ref[o]);
       for (size_t s = 0; s < spacings.size(); ++s) {
         std::printf(" %.5g %+.3f%% %+.3f%%,%+.3f%%", est[s][o], 100 * (est[s][o] / ref[o] - 1),
@@ -133,6 +142,12 @@ int main(int argc, char** argv) try {
   for (size_t s = 0; s < spacings.size(); ++s) {
     std::printf("estimate at h = %g: %.4f s a frame\n", spacings[s],
                 estimateTime[s] / double(frames.size()));
+  }
+  std::printf("largest reference change from the first frame: %.3f%%\n", 100 * largest);
+  if (maxChange >= 0 && largest > maxChange) {
+    std::fprintf(stderr, "clay_volume_bench: a volume changed by %.3f%% > %.3f%%\n", 100 * largest,
+                 100 * maxChange);
+    return 1;
   }
   return 0;
 } catch (const std::exception& e) {

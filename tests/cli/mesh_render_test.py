@@ -176,8 +176,9 @@ class Volume(Case):
     def test_preserve_volume_keeps_the_samba_within_one_percent(self):
         # The earlier samba's first frames drift from -9% to +15% of the rest volume (frame
         # 0); under `preserve volume` (1%) the motion cache's frames keep it, measured
-        # independently by clay volume's voxels inside the isosurface (a fast form: frames
-        # 0-4 at voxel 0.1; the full samba is in docs/benchmarks/volume.md).
+        # independently by clay volume's voxels inside the isosurface (through the command:
+        # frames 0-4 at voxel 0.1; every frame of the retimed samba is
+        # tests/anim/volume_keeper_test.cpp's, the full form docs/benchmarks/volume.md's).
         cache = self.path("samba.jsonl")
         r = self.ok("animate", STICKLEG, SAMBA_EXTREMES, "--set", "preserve volume",
                     "--frames", "0-4", "-o", cache)

@@ -264,8 +264,8 @@ EdgeCounts countEdges(const TriangleMesh& mesh) {
 // blendable component only where it is greater than every component unblendable with it
 // (3.3.2), so where one of Q's components overtakes a component blending with P's winner,
 // P's field drops by that component's field (by about 0.6 between the points below,
-// where the naive rule, which counts every blendable component, is continuous). The meshes of every grid still close
-// over the cliff's face: no tear in the sampling or the mesh.
+// where the naive rule, which counts every blendable component, is continuous). The meshes of every
+// grid still close over the cliff's face: no tear in the sampling or the mesh.
 TEST(Mesh, TwoObjectsThatBlendAllAreClosedAndManifoldAcrossTheFieldsCliffs) {
   const Scene scene = test::loadExample("two-objects-blend-all.model");
   const SceneField conditional(scene);
@@ -273,10 +273,10 @@ TEST(Mesh, TwoObjectsThatBlendAllAreClosedAndManifoldAcrossTheFieldsCliffs) {
   naiveOptions.rule = BlendingRule::Naive;
   const SceneField naive(scene, naiveOptions);
   const Vec3 before(-0.34, 0.2, 0.9), after(-0.28, 0.2, 0.9);  // on the slit of P's front
-  EXPECT_GT(conditional.evaluate(before).value, scene.iso);
-  EXPECT_LT(conditional.evaluate(after).value, scene.iso);
-  EXPECT_GT(conditional.evaluate(before).value - conditional.evaluate(after).value, 0.5);
-  EXPECT_LT(std::abs(naive.evaluate(before).value - naive.evaluate(after).value), 0.15);
+  EXPECT_GT(conditional.value(before), scene.iso);
+  EXPECT_LT(conditional.value(after), scene.iso);
+  EXPECT_GT(conditional.value(before) - conditional.value(after), 0.5);
+  EXPECT_LT(std::abs(naive.value(before) - naive.value(after)), 0.15);
 
   const frames::Frame grids = sample(scene, 0.05);
   for (const vdb::MeshSource from :
