@@ -444,6 +444,45 @@ std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& 
   return withInterior(e, sums);
 }
 
+double bandReach(const Scene& scene, const VolumeEstimate& e, const LinearBand& band,
+                 const std::vector<double>& lambda) {
+  const Context c = makeContext(scene, e.spacing, false);
+  const size_t points = band.start.size() - 1;
+  constexpr size_t kChunk = 1024;
+  const size_t chunks = (points + kChunk - 1) / kChunk;
+  std::vector<double> largest(chunks, 0.0);
+  // A point's first-order distance to the surface in cells, and whether it has one.
+  auto cells = [&](const std::vector<ComponentTerm>& terms, double& d) {
+    const FieldSample s = combineTerms<true>(terms.data(), terms.size(), c.scene.blending, c.iso,
+                                             BlendingRule::Conditional, c.scene.contact);
+    const double slope = s.gradient.norm() * c.h;
+    d = slope > 0 ? (s.value - c.iso) / slope : 0.0;
+    return s.component >= 0 && slope > 0;
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks), [&](const auto& r) {
+    std::vector<ComponentTerm> before, after;
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      for (size_t p = k * kChunk; p < std::min(points, (k + 1) * kChunk); ++p) {
+        before.clear();
+        after.clear();
+        for (std::uint32_t i = band.start[p]; i < band.start[p + 1]; ++i) {
+          const LinearTerm& t = band.terms[i];
+          const double l = lambda[static_cast<size_t>(c.objectOf[t.component])];
+          before.push_back({t.component, t.f, t.g, t.rim});
+          after.push_back({t.component, t.f + l * t.df, t.g + l * t.dg, t.rim + l * t.drim});
+        }
+        double d0 = 0, d1 = 0;
+        if (cells(after, d1) && std::abs(d1) < 1.0 && cells(before, d0)) {
+          largest[k] = std::max(largest[k], std::abs(d0));
+        }
+      }
+    }
+  });
+  double out = 0;
+  for (const double m : largest) out = std::max(out, m);
+  return out;
+}
+
 double volumeSpacing(const Scene& scene, double maxPoints) {
   double finest = std::numeric_limits<double>::infinity(), influence = 0;
   for (const Primitive& p : scene.primitives) {

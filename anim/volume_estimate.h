@@ -79,6 +79,14 @@ LinearBand linearBand(const Scene& scene, const VolumeEstimate& e, const std::ve
 std::vector<double> linearBandVolumes(const Scene& scene, const VolumeEstimate& e,
                                       const LinearBand& band, const std::vector<double>& lambda);
 
+/// How far from the surface (first-order, in cells, at the band's strengths) the band
+/// points lie that the strengths scaled by lambda (per object, as linearBandVolumes) bring
+/// within the partial volumes' ramp (one cell): the largest such distance, 0 if none.
+/// Well under the band's half-width (two cells), the ramp stays inside the band and
+/// linearBandVolumes' volumes are the estimate's. Precondition: as linearBandVolumes.
+double bandReach(const Scene& scene, const VolumeEstimate& e, const LinearBand& band,
+                 const std::vector<double>& lambda);
+
 /// The lattice spacing `preserve volume` uses for `scene`: a third of the smallest radius
 /// in isolation of its primitives (the finest feature a partial volume must resolve),
 /// enlarged if needed so that the lattice has at most maxPoints points in the primitives'

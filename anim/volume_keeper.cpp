@@ -19,6 +19,10 @@ constexpr int kSweeps = 3;  // over objects that need a correction, for those in
 // until every object's estimate is within kRecheck dead bands of its target.
 constexpr int kPasses = 3;
 constexpr double kRecheck = 0.2;
+// The band's volumes are trusted, with no fresh estimate, when the points the correction
+// brings within the partial volumes' ramp lay at most this many cells from the surface
+// before it: half a cell inside the band (two cells each side).
+constexpr double kTrustedReach = 1.5;
 // lambda's range (with weights in [-1, 1]), and the smallest strength scaling.
 constexpr double kLambdaMin = 0.0, kLambdaMax = 3.0, kMinScale = 0.2;
 
@@ -143,12 +147,19 @@ struct PassInput {
   double band;
 };
 
+// What a pass found: the band's volumes at the new lambdas, and the band's reach
+// (bandReach, cells).
+struct PassResult {
+  std::vector<double> volumes;
+  double reach = 0;
+};
+
 // One pass on `frame`, whose strengths are the animator's scaled by 1 + lambda w_i: adds
 // to out.lambda what brings the band's volumes to the targets. 1 + (lambda + d) w_i of the
 // animator's is 1 + d w_i / (1 + lambda w_i) of frame's. The first pass may give up the
 // weights of an object for uniform ones (`w` changes).
-void solvePass(const Scene& frame, const VolumeEstimate& e, const PassInput& in, bool first,
-               std::vector<double>& w, VolumeCorrection& out) {
+PassResult solvePass(const Scene& frame, const VolumeEstimate& e, const PassInput& in, bool first,
+                     std::vector<double>& w, VolumeCorrection& out) {
   auto relativeWeights = [&] {
     std::vector<double> r(w.size(), 0.0);
     for (size_t i = 0; i < w.size(); ++i) {
@@ -177,6 +188,7 @@ void solvePass(const Scene& frame, const VolumeEstimate& e, const PassInput& in,
     }
   }
   for (size_t o = 0; o < d.size(); ++o) out.lambda[o] += d[o];
+  return {b.volumes, bandReach(frame, e, b.linear, d)};
 }
 
 }  // namespace
@@ -221,7 +233,7 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
   const PassInput in{rest_, restPrimitives_, target, needy, objectOf, band};
   const std::vector<Primitive> world = frame.primitives, local = frame.localPrimitives;
   for (int pass = 0; pass < kPasses; ++pass) {
-    solvePass(frame, e, in, pass == 0, w, out);
+    const PassResult r = solvePass(frame, e, in, pass == 0, w, out);
     std::vector<double> scale(w.size(), 1.0);
     for (size_t i = 0; i < w.size(); ++i) {
       if (objectOf[i] >= 0) scale[i] = 1 + out.lambda[static_cast<size_t>(objectOf[i])] * w[i];
@@ -231,10 +243,14 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
     scaleStrengths(frame.primitives, scale);
     scaleStrengths(frame.localPrimitives, scale);
     // The band holds the points within two cells of the surface estimated: a correction of
-    // several percent, concentrated on the primitives that lost volume, moves parts of the
-    // surface farther (in Stickleg's stretched samba frames the band said +0.25% where the
-    // corrected frame's estimate said +1.4%). That estimate is the check, and the next
-    // pass's start.
+    // several percent, concentrated on the primitives that lost volume, can move parts of
+    // the surface farther (in Stickleg's stretched samba frames the band said +0.25% where
+    // the corrected frame's estimate said +1.4%). Where it did, the corrected frame's own
+    // estimate is the check, and the next pass's start.
+    if (r.reach <= kTrustedReach) {
+      out.after = relative(r.volumes);
+      break;
+    }
     const bool last = pass + 1 == kPasses;
     e = estimateVolumes(frame, spacing_, !last);
     ++out.estimates;
