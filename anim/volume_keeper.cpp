@@ -127,14 +127,21 @@ struct BandSolve {
   }
 };
 
-// The total lambda's upper bound for object o: no strength scaled below kMinScale of the
-// animator's.
-double lambdaMax(const std::vector<double>& w, const std::vector<int>& objectOf, size_t o) {
-  double most = 0;
+// The range of pass amplitudes d for object o that keep every strength of it, the
+// animator's times scale_i (1 + d w_i), between kMinScale and 1 + kLambdaMax of the
+// animator's; d >= kLambdaMin on the first pass (the direction the weights give).
+std::pair<double, double> amplitudeRange(const std::vector<double>& w,
+                                         const std::vector<double>& scale,
+                                         const std::vector<int>& objectOf, size_t o, bool first) {
+  double low = first ? kLambdaMin : -kLambdaMax, high = kLambdaMax;
   for (size_t i = 0; i < w.size(); ++i) {
-    if (objectOf[i] == static_cast<int>(o)) most = std::max(most, -w[i]);
+    if (objectOf[i] != static_cast<int>(o) || w[i] == 0) continue;
+    const double a = (kMinScale / scale[i] - 1) / w[i],
+                 b = ((1 + kLambdaMax) / scale[i] - 1) / w[i];
+    low = std::max(low, std::min(a, b));
+    high = std::min(high, std::max(a, b));
   }
-  return most > 0 ? std::min(kLambdaMax, (1 - kMinScale) / most) : kLambdaMax;
+  return {low, std::max(low, high)};
 }
 
 // What one pass needs besides the frame and its estimate.
@@ -154,40 +161,32 @@ struct PassResult {
   double reach = 0;
 };
 
-// One pass on `frame`, whose strengths are the animator's scaled by 1 + lambda w_i: adds
-// to out.lambda what brings the band's volumes to the targets. 1 + (lambda + d) w_i of the
-// animator's is 1 + d w_i / (1 + lambda w_i) of frame's. The first pass may give up the
-// weights of an object for uniform ones (`w` changes).
+// One pass on `frame`, whose strengths are the animator's times `scale`: the amplitudes d
+// (per object) of the scaling 1 + d w_i of frame's strengths that bring the band's volumes
+// to the targets, added to out.lambda and multiplied into `scale`. An object whose
+// weights cannot get there is given uniform ones (`w` changes).
 PassResult solvePass(const Scene& frame, const VolumeEstimate& e, const PassInput& in, bool first,
-                     std::vector<double>& w, VolumeCorrection& out) {
-  auto relativeWeights = [&] {
-    std::vector<double> r(w.size(), 0.0);
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (in.objectOf[i] >= 0) r[i] = w[i] / (1 + out.lambda[size_t(in.objectOf[i])] * w[i]);
-    }
-    return r;
-  };
-  BandSolve b(frame, e, in.rest, in.target, in.objectOf, relativeWeights(), in.band,
-              &out.estimates);
+                     std::vector<double>& w, std::vector<double>& scale, VolumeCorrection& out) {
+  BandSolve b(frame, e, in.rest, in.target, in.objectOf, w, in.band, &out.estimates);
   std::vector<double> d(in.rest.size(), 0.0);
-  auto rangeOf = [&](size_t o) {
-    return std::make_pair(kLambdaMin - out.lambda[o], lambdaMax(w, in.objectOf, o) - out.lambda[o]);
-  };
   for (int sweep = 0; sweep < (in.needy.size() > 1 ? kSweeps : 1); ++sweep) {
     for (const size_t o : in.needy) {
-      b.d0 = rangeOf(o);
-      if (b.solve(o, d) || !first) continue;
+      b.d0 = amplitudeRange(w, scale, in.objectOf, o, first);
+      if (b.solve(o, d)) continue;
       // The primitives whose shares moved cannot carry it: every primitive helps.
       weigh(frame, e, in.restShares, in.objectOf, static_cast<int>(o), true, out.before[o] < 0, w);
-      b.w = w;  // the first pass: frame's strengths are the animator's
+      b.w = w;
       b.linear = linearBand(frame, e, b.w);
-      b.d0 = rangeOf(o);
+      b.d0 = amplitudeRange(w, scale, in.objectOf, o, first);
       d[o] = 0;
       b.volumes = b.volumesAt(d);
       b.solve(o, d);
     }
   }
   for (size_t o = 0; o < d.size(); ++o) out.lambda[o] += d[o];
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (in.objectOf[i] >= 0) scale[i] *= 1 + d[static_cast<size_t>(in.objectOf[i])] * w[i];
+  }
   return {b.volumes, bandReach(frame, e, b.linear, d)};
 }
 
@@ -232,12 +231,9 @@ VolumeCorrection VolumeKeeper::correct(Scene& frame) const {
   }
   const PassInput in{rest_, restPrimitives_, target, needy, objectOf, band};
   const std::vector<Primitive> world = frame.primitives, local = frame.localPrimitives;
+  std::vector<double> scale(w.size(), 1.0);
   for (int pass = 0; pass < kPasses; ++pass) {
-    const PassResult r = solvePass(frame, e, in, pass == 0, w, out);
-    std::vector<double> scale(w.size(), 1.0);
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (objectOf[i] >= 0) scale[i] = 1 + out.lambda[static_cast<size_t>(objectOf[i])] * w[i];
-    }
+    const PassResult r = solvePass(frame, e, in, pass == 0, w, scale, out);
     frame.primitives = world;
     frame.localPrimitives = local;
     scaleStrengths(frame.primitives, scale);

@@ -37,7 +37,7 @@ namespace clay::anim {
 struct VolumeCorrection {
   std::vector<double> before;  ///< Estimated volume / rest volume - 1, uncorrected.
   std::vector<double> after;   ///< The same after the correction (its fresh estimate).
-  std::vector<double> lambda;  ///< The strength scaling's amplitude (0: left alone).
+  std::vector<double> lambda;  ///< The scalings' amplitudes, summed over passes (0: none).
   int estimates = 0;           ///< Volume evaluations: from the band, and fresh ones.
 };
 
