@@ -23,7 +23,8 @@ constexpr double kRecheck = 0.2;
 // brings within the partial volumes' ramp lay at most this many cells from the surface
 // before it: half a cell inside the band (two cells each side).
 constexpr double kTrustedReach = 1.5;
-// lambda's range (with weights in [-1, 1]), and the smallest strength scaling.
+// A pass amplitude's range (weights in [-1, 1]; at least kLambdaMin on the first pass),
+// and every strength's, kMinScale to 1 + kLambdaMax times the animator's.
 constexpr double kLambdaMin = 0.0, kLambdaMax = 3.0, kMinScale = 0.2;
 
 std::vector<int> objectOfPrimitives(const Scene& s) {
