@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <sys/stat.h>
+#include <time.h>
+
 #include <cstdio>
 #include <memory>
 
@@ -44,18 +47,35 @@ viewer::ViewFrame viewFrame(const pipeline::LiveFrame& live) {
   return out;
 }
 
-std::string updateSummary(const std::vector<std::string>& saved, const pipeline::LiveFrame& f) {
-  const std::string what = f.stats.full
-                               ? "resampled (" + f.stats.fullReason + ")"
-                               : fmt::format(
-                                     "{} primitives changed, {} leaves "
-                                     "re-evaluated",
-                                     f.stats.changedPrimitives, f.stats.updatedLeaves.size());
+// Seconds since the latest of `paths` was written (0 for those gone): how long the watch
+// took to notice a save, debounce included.
+double sinceLastWrite(const std::vector<std::string>& paths) {
+  struct timespec latest {};
+  for (const std::string& p : paths) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0 &&
+        (st.st_mtim.tv_sec > latest.tv_sec ||
+         (st.st_mtim.tv_sec == latest.tv_sec && st.st_mtim.tv_nsec > latest.tv_nsec))) {
+      latest = st.st_mtim;
+    }
+  }
+  if (latest.tv_sec == 0) return 0.0;
+  struct timespec now {};
+  ::clock_gettime(CLOCK_REALTIME, &now);
+  return double(now.tv_sec - latest.tv_sec) + 1e-9 * double(now.tv_nsec - latest.tv_nsec);
+}
+
+std::string updateSummary(const std::vector<std::string>& saved, const pipeline::LiveFrame& f,
+                          double noticed) {
+  const std::string what =
+      f.stats.full ? "resampled (" + f.stats.fullReason + ")"
+                   : fmt::format("{} primitives changed, {} leaves re-evaluated",
+                                 f.stats.changedPrimitives, f.stats.updatedLeaves.size());
   return fmt::format(
-      "{} saved: frame {} {}, {} of {} pieces meshed again; read in {:.0f} ms, sampled in "
-      "{:.0f} ms, meshed in {:.0f} ms",
-      fmt::join(saved, ", "), f.frame, what, f.meshedPieces, f.pieces.size(), 1e3 * f.readSeconds,
-      1e3 * f.sampleSeconds, 1e3 * f.meshSeconds);
+      "{} saved: frame {} {}, {} of {} pieces meshed again; noticed in {:.0f} ms, read in "
+      "{:.0f} ms, sampled in {:.0f} ms, meshed in {:.0f} ms",
+      fmt::join(saved, ", "), f.frame, what, f.meshedPieces, f.pieces.size(), 1e3 * noticed,
+      1e3 * f.readSeconds, 1e3 * f.sampleSeconds, 1e3 * f.meshSeconds);
 }
 
 // The live loop: the window polls the watch; a save reloads the scripts into the session,
@@ -70,10 +90,11 @@ void viewWatching(const pipeline::FrameInputOptions& inputOptions, viewer::ViewO
     viewer::WatchResult r;
     const std::vector<std::string> saved = files.poll();
     if (saved.empty()) return r;
+    const double noticed = sinceLastWrite(saved);
     try {
       const pipeline::LiveFrame f = session.reload(current);
       r.frame = viewFrame(f);
-      r.summary = updateSummary(saved, f);
+      r.summary = updateSummary(saved, f, noticed);
     } catch (const Error&) {
       r.error = describeError(std::current_exception(), "view").text;
       diagnostic(r.error);

@@ -42,6 +42,9 @@ namespace clay::viewer {
 
 namespace {
 
+// How often the watch is polled.
+constexpr unsigned long kWatchMilliseconds = 20;
+
 double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -76,9 +79,10 @@ class View {
  private:
   void loadFrame(int f);  // fetches frame f, then showFrame()
   void showFrame();       // puts frame_ on screen
-  void pollWatch();       // asks the watch, shows what it brings
-  void drawn();           // the window has drawn a frame
-  void setUpTexts();      // the status line, the keys' help, the error box
+  void onTimer(vtkObject*, unsigned long, void* timerId);
+  void pollWatch();   // asks the watch, shows what it brings
+  void drawn();       // the window has drawn a frame
+  void setUpTexts();  // the status line, the keys' help, the error box
   std::size_t triangleCount() const;
   void updatePrimitives();
   void screenshot();
@@ -91,6 +95,7 @@ class View {
   std::string failed_;   // the last screenshot error, reported when the view closes
   std::string updated_;  // the last watch update's summary, until the window draws it
   int watchResults_ = 0;
+  int watchTimer_ = 0;
   std::chrono::steady_clock::time_point renderStart_;  // of the last watch result's render
   std::exception_ptr failure_;                         // what the watch threw
   bool showPrimitives_ = false, showFlesh_ = true, showSlice_ = true, cutaway_ = true;
@@ -150,6 +155,14 @@ void View::showFrame() {
   slider_->GetSliderRepresentation()->SetValue(current_);
   status();
   if (o_.message) o_.message(fmt::format("frame {}: {} triangles", current_, triangleCount()));
+}
+
+void View::onTimer(vtkObject*, unsigned long, void* timerId) {
+  if (!timerId || *static_cast<int*>(timerId) != watchTimer_) return;
+  pollWatch();
+  // A one-shot timer armed anew after each poll: VTK's X repeating timer, once a callback
+  // has outlasted its period by a second, fell behind and fired once a second.
+  watchTimer_ = interactor_->CreateOneShotTimer(kWatchMilliseconds);
 }
 
 void View::pollWatch() {
@@ -463,8 +476,8 @@ void View::run() {
     window_->Render();
   }
   if (o_.watch) {
-    interactor_->AddObserver(vtkCommand::TimerEvent, this, &View::pollWatch);
-    interactor_->CreateRepeatingTimer(20);
+    interactor_->AddObserver(vtkCommand::TimerEvent, this, &View::onTimer);
+    watchTimer_ = interactor_->CreateOneShotTimer(kWatchMilliseconds);
   }
   // A watch keeps the window open for its updates, scripted keys or not.
   if (!o_.exitAfterKeys || o_.watch) interactor_->Start();

@@ -69,9 +69,10 @@ def same_picture(a, b):
 
 
 def red_text_pixels(path):
-    """Pixels of the error's red text (the balls are blue and green)."""
+    """Pixels of the error's red text, in its box under the status line (the balls are blue
+    and green; the slice plane's red outline is further down)."""
     _, _, rows = png_pixels(path)
-    return sum(1 for row in rows for (r, g, b) in row if r > 140 and g < 70 and b < 70)
+    return sum(1 for row in rows[20:100] for (r, g, b) in row if r > 140 and g < 70 and b < 70)
 
 
 @unittest.skipUnless(HAS_DISPLAY, "no X display: run under xvfb-run -a")
