@@ -88,7 +88,8 @@ class Viewer:
 
 def summary(name, values):
     ms = sorted(1e3 * v for v in values)
-    return f"{name:<11} {len(ms)} saves: {ms[0]:.0f}-{ms[-1]:.0f} ms (median {ms[len(ms) // 2]:.0f})"
+    median = ms[len(ms) // 2]
+    return f"{name:<11} {len(ms)} saves: {ms[0]:.0f}-{ms[-1]:.0f} ms (median {median:.0f})"
 
 
 def main():

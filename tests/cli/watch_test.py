@@ -64,8 +64,8 @@ def same_picture(a, b):
     plane's outline) are drawn again with last-bit differences; the surface is the same."""
     (wa, ha, ra), (wb, hb, rb) = png_pixels(a), png_pixels(b)
     return (wa, ha) == (wb, hb) and all(
-        abs(x - y) <= 1 for row_a, row_b in zip(ra, rb)
-        for pa, pb in zip(row_a, row_b) for x, y in zip(pa, pb))
+        abs(x - y) <= 1 for row_a, row_b in zip(ra, rb, strict=True)
+        for pa, pb in zip(row_a, row_b, strict=True) for x, y in zip(pa, pb, strict=True))
 
 
 def red_text_pixels(path):
