@@ -24,6 +24,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
+#include <vtkWidgetEventTranslator.h>
 
 #include <algorithm>
 #include <chrono>
@@ -411,8 +412,11 @@ void View::run() {
   planeRep_->SetDrawPlane(false);
   plane_->SetInteractor(interactor_);
   plane_->SetRepresentation(planeRep_);
-  // VTK's widgets turn themselves off on the i key by default: i is the screenshot key here.
+  // VTK's widgets turn themselves off on the i key by default, and the plane's moves it on
+  // the arrow keys: here i is the screenshot key and the arrows step frames.
   plane_->KeyPressActivationOff();
+  plane_->GetEventTranslator()->RemoveTranslation(vtkCommand::KeyPressEvent);
+  plane_->GetEventTranslator()->RemoveTranslation(vtkCommand::KeyReleaseEvent);
   vtkNew<vtkCallbackCommand> onPlane;
   onPlane->SetClientData(this);
   onPlane->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
