@@ -19,7 +19,6 @@
 #include "cli/watch_loop.h"
 #include "frames/frame_writer.h"
 #include "pipeline/frame_inputs.h"
-#include "pipeline/live_session.h"
 #include "render/camera.h"
 #include "render/exact_render.h"
 #include "render/image_plugin.h"
@@ -285,11 +284,7 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
   addWatchOptions(cmd, opt->watch, "the rendered images");
   cmd->callback([opt, &run] {
-    run = [opt] {
-      if (!opt->watch.enabled) return render(*opt);
-      return rerunOnSave(opt->watch, pipeline::scriptPaths(opt->input), "render",
-                         [opt] { return render(*opt); });
-    };
+    run = watchable(opt->watch, opt->input, "render", [opt] { return render(*opt); });
   });
 }
 

@@ -17,7 +17,6 @@
 #include "cli/watch_loop.h"
 #include "core/plane_section.h"
 #include "pipeline/frame_inputs.h"
-#include "pipeline/live_session.h"
 #include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
 #include "viewer/viewer_api.h"
@@ -214,11 +213,7 @@ void addSliceCommand(CLI::App& app, CommandRun& run) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No per-frame progress lines");
   addWatchOptions(cmd, opt->watch, "the slice pictures");
   cmd->callback([opt, &run] {
-    run = [opt] {
-      if (!opt->watch.enabled) return slice(*opt);
-      return rerunOnSave(opt->watch, pipeline::scriptPaths(opt->input), "slice",
-                         [opt] { return slice(*opt); });
-    };
+    run = watchable(opt->watch, opt->input, "slice", [opt] { return slice(*opt); });
   });
 }
 

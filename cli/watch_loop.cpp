@@ -11,6 +11,7 @@
 #include "cli/run.h"
 #include "core/error.h"
 #include "io/file_watch.h"
+#include "pipeline/live_session.h"
 
 namespace clay::cli {
 
@@ -45,6 +46,15 @@ int rerunOnSave(const WatchOptions& options, const std::vector<std::string>& scr
     }
   }
   return status;
+}
+
+std::function<int()> watchable(const WatchOptions& options,
+                               const pipeline::FrameInputOptions& input,
+                               const std::string& subcommand, std::function<int()> body) {
+  return [&options, &input, subcommand, body = std::move(body)] {
+    if (!options.enabled) return body();
+    return rerunOnSave(options, pipeline::scriptPaths(input), subcommand, body);
+  };
 }
 
 }  // namespace clay::cli

@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "pipeline/frame_inputs.h"
+
 namespace clay::cli {
 
 struct WatchOptions {
@@ -27,5 +29,11 @@ void addWatchOptions(CLI::App* cmd, WatchOptions& options, const std::string& wh
 /// errors) and the watch goes on. Returns the last run's exit status (0 after an error printed).
 int rerunOnSave(const WatchOptions& options, const std::vector<std::string>& scripts,
                 const std::string& subcommand, const std::function<int()>& body);
+
+/// A command's run: `body`, or with --watch `body` rerun on each save of `input`'s scripts
+/// (a UsageError for .vdb inputs). `options` and `input` are read when the run starts.
+std::function<int()> watchable(const WatchOptions& options,
+                               const pipeline::FrameInputOptions& input,
+                               const std::string& subcommand, std::function<int()> body);
 
 }  // namespace clay::cli
