@@ -141,6 +141,15 @@ def distances_figure(out):
     finish(fig, out)
 
 
+def dispatch(figures, argv, usage):
+    """Makes figure argv[0] (a key of `figures`: a function of the output path) into argv[1];
+    exits with `usage` otherwise. The chapter-2 scripts' command line."""
+    if len(argv) == 2 and argv[0] in figures:
+        figures[argv[0]](argv[1])
+    else:
+        sys.exit(usage)
+
+
 def main(argv):
     if len(argv) == 2 and argv[0] in POTENTIALS:
         potential_figure(argv[0], argv[1])

@@ -9,7 +9,7 @@ import math
 import sys
 
 import numpy as np
-from chapter2 import clay_wyvill, finish, grid, panels
+from chapter2 import clay_wyvill, dispatch, finish, grid, panels
 from chapter2_blends import clay_field
 from matplotlib.patches import Circle
 
@@ -139,12 +139,5 @@ def smoothing_figure(out):
 FIGURES = {"2.21": branching_figure, "2.22": smoothing_figure}
 
 
-def main(argv):
-    if len(argv) == 2 and argv[0] in FIGURES:
-        FIGURES[argv[0]](argv[1])
-    else:
-        sys.exit(__doc__)
-
-
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    dispatch(FIGURES, sys.argv[1:], __doc__)

@@ -9,7 +9,7 @@ import math
 import sys
 
 import numpy as np
-from chapter2 import ISOVALUES, clay_wyvill, field_map, finish, grid, panels
+from chapter2 import ISOVALUES, clay_wyvill, dispatch, field_map, finish, grid, panels
 
 HEIN = (0.3, 0.7, 1, 2, math.pi, 100)  # Fig 2.12's exponents, from the centre out
 
@@ -141,12 +141,5 @@ FIGURES = {"2.12": hein_figure, "2.13": wyvill_superellipse, "2.14": hyperquadri
            "2.15": frep_figure}
 
 
-def main(argv):
-    if len(argv) == 2 and argv[0] in FIGURES:
-        FIGURES[argv[0]](argv[1])
-    else:
-        sys.exit(__doc__)
-
-
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    dispatch(FIGURES, sys.argv[1:], __doc__)
