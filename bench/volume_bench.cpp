@@ -28,7 +28,7 @@
 #include "anim/volume_estimate.h"
 #include "core/scene_builder.h"
 #include "core/source.h"
-#include "vdb/frame_sampler.h"
+#include "vdb/voxel_volumes.h"
 
 namespace {
 
@@ -48,25 +48,6 @@ std::vector<double> parseList(const std::string& s) {
     at = comma + 1;
   }
   return out;
-}
-
-// `clay volume`'s voxel volume of each object, from the baked density and winner grids.
-std::vector<double> referenceVolumes(const clay::Scene& scene, double voxel) {
-  clay::vdb::SamplerOptions options(voxel);
-  options.grids = {false, false, false, false, true, true};  // component and field, as clay volume
-  clay::vdb::FrameSampler sampler(options);
-  sampler.sampleFull(scene);
-  const auto& f = sampler.frame();
-  // Voxel counts only (no tetrahedralisation): count field > iso per winning object.
-  std::vector<double> volume(scene.objects.size(), 0.0);
-  auto winners = f.component->getConstAccessor();
-  for (auto it = f.field->cbeginValueOn(); it; ++it) {
-    if (!(double(*it) > scene.iso)) continue;
-    const int w = winners.getValue(it.getCoord());
-    if (w >= 0) volume[static_cast<size_t>(scene.components[size_t(w)].object)] += 1;
-  }
-  for (double& v : volume) v *= voxel * voxel * voxel;
-  return volume;
 }
 
 }  // namespace
@@ -118,7 +99,7 @@ int main(int argc, char** argv) try {
   for (double h : spacings) std::printf(" est(h=%g) error change(ref,est)", h);
   std::printf("\n");
   for (size_t k = 0; k < frames.size(); ++k) {
-    const std::vector<double> ref = referenceVolumes(frames[k], refVoxel);
+    const std::vector<double> ref = clay::vdb::objectVoxelVolumes(frames[k], refVoxel);
     if (k == 0) firstReference = ref;
     std::vector<std::vector<double>> est;
     for (size_t s = 0; s < spacings.size(); ++s) {

@@ -16,6 +16,7 @@ add_library(clay_vdb STATIC
   union_band.cpp
   voxel_budget.cpp
   voxel_combine.cpp
+  voxel_volumes.cpp
 )
 target_link_libraries(clay_vdb
   PUBLIC clay_frames clay_core OpenVDB::openvdb TBB::tbb

@@ -11,31 +11,12 @@
 #include "anim/animation.h"
 #include "anim/volume_estimate.h"
 #include "tests/core/test_support.h"
-#include "vdb/frame_sampler.h"
+#include "vdb/voxel_volumes.h"
 
 namespace clay::anim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Each object's volume as `clay volume` counts it (tet/object_volumes.cpp): the voxels
-// whose field is above iso, to the object of the component that wins there.
-std::vector<double> voxelVolumes(const Scene& scene, double voxel) {
-  vdb::SamplerOptions options(voxel);
-  options.grids = {false, false, false, false, true, true};  // component and field
-  vdb::FrameSampler sampler(options);
-  sampler.sampleFull(scene);
-  const frames::Frame& f = sampler.frame();
-  std::vector<double> volume(scene.objects.size(), 0.0);
-  auto winners = f.component->getConstAccessor();
-  for (auto it = f.field->cbeginValueOn(); it; ++it) {
-    if (!(double(*it) > scene.iso)) continue;
-    const int w = winners.getValue(it.getCoord());
-    if (w >= 0) volume[static_cast<size_t>(scene.components[size_t(w)].object)] += 1;
-  }
-  for (double& v : volume) v *= voxel * voxel * voxel;
-  return volume;
-}
 
 AnimationSource samba(const Scene& model, const std::vector<std::string>& sets) {
   std::vector<SourceText> overrides;
@@ -74,13 +55,13 @@ TEST(VolumeKeeper, SambaKeepsEveryFrameWithinTheToleranceByClayVolumesVoxels) {
   ASSERT_EQ(range.last - range.first + 1, 20);
   double rest = 0;
   for (int f = range.first; f <= range.last; ++f) {
-    const double v = voxelVolumes(kept.sceneAt(f), kVoxel)[0];
+    const double v = vdb::objectVoxelVolumes(kept.sceneAt(f), kVoxel)[0];
     if (f == range.first) rest = v;
     EXPECT_LE(std::abs(v / rest - 1), tolerance) << "frame " << f;
   }
   // Without it the stretch at frame 9 loses 13% (the check can fail).
   AnimationSource free = samba(model, {"frames 0 9"});
-  EXPECT_LT(voxelVolumes(free.sceneAt(9), kVoxel)[0] / rest - 1, -0.1);
+  EXPECT_LT(vdb::objectVoxelVolumes(free.sceneAt(9), kVoxel)[0] / rest - 1, -0.1);
 }
 
 }  // namespace
