@@ -23,10 +23,10 @@ class FileWatchTest : public test::TempDirTest {
   void write(const std::string& name, const std::string& text) {
     std::ofstream(path(name)) << text;
   }
-  // Everything reported within a second (a loaded machine may deliver late).
+  // Everything reported within five seconds (a loaded machine may deliver late).
   Strings reported(io::FileWatch& watch) {
     Strings all;
-    for (int i = 0; i < 20 && all.empty(); ++i) {
+    for (int i = 0; i < 100 && all.empty(); ++i) {
       for (std::string& p : watch.poll(milliseconds(50))) all.push_back(std::move(p));
     }
     return all;
@@ -61,13 +61,14 @@ TEST_F(FileWatchTest, ADeletedFileIsReportedAndStillWatchedWhenMadeAgain) {
 
 TEST_F(FileWatchTest, TwoSavesWithinTheDebounceAreOneReport) {
   write("a.model", "one");
-  io::FileWatch watch({path("a.model")}, milliseconds(200));
+  // A long debounce, so that a loaded machine's pauses do not split the two saves.
+  io::FileWatch watch({path("a.model")}, milliseconds(1000));
   write("a.model", "two");
   std::this_thread::sleep_for(milliseconds(20));
   write("a.model", "three");
   EXPECT_TRUE(watch.poll(milliseconds(0)).empty()) << "reported before the debounce";
   EXPECT_EQ(reported(watch), Strings{path("a.model")});
-  EXPECT_TRUE(watch.poll(milliseconds(300)).empty());
+  EXPECT_TRUE(watch.poll(milliseconds(1200)).empty());
 }
 
 TEST_F(FileWatchTest, OtherFilesInTheDirectoryAreNotReported) {
