@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -91,10 +92,41 @@ std::vector<float> exrPixels(const ClayImageView& view) {
 
 }  // namespace
 
+namespace {
+
+// The curve's code, as linearToSrgb8 defines it; monotone in `linear`.
+std::uint8_t curveCode(float linear) {
+  if (!(linear > 0)) return 0;  // also NaN
+  return unitToByte(linearToSrgb(std::min(double(linear), 1.0)));
+}
+
+// first[b - 1] is the smallest float whose code is at least b (b = 1..255), found by
+// bisection on the bit patterns of (0, 1]: one pow per pixel channel made the sRGB
+// conversion a tenth of a frame's encoding.
+const std::array<float, 255>& firstOfCode() {
+  static const std::array<float, 255> table = [] {
+    std::array<float, 255> first{};
+    for (int b = 1; b <= 255; ++b) {
+      std::uint32_t lo = 0, hi = 0x3f800000u;  // 0 has code 0, 1.0f code 255
+      while (hi - lo > 1) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        float f;
+        std::memcpy(&f, &mid, sizeof f);
+        (curveCode(f) >= b ? hi : lo) = mid;
+      }
+      std::memcpy(&first[std::size_t(b - 1)], &hi, sizeof hi);
+    }
+    return first;
+  }();
+  return table;
+}
+
+}  // namespace
+
 std::uint8_t linearToSrgb8(float linear) {
   if (!(linear > 0)) return 0;  // also NaN
-  const double c = std::min(double(linear), 1.0);
-  return unitToByte(linearToSrgb(c));
+  const auto& first = firstOfCode();
+  return std::uint8_t(std::upper_bound(first.begin(), first.end(), linear) - first.begin());
 }
 
 std::string encodeImageOiio(const std::string& path, const RenderedImage& image,
@@ -157,8 +189,8 @@ std::string encodeImageOiio(const std::string& path, const ClayImageView& view) 
 }  // namespace clay::render
 
 extern "C" CLAY_IMAGE_EXPORT int clay_encode_image(const ClayImageView* image, const char* path,
-                                                   ClayImageSink sink, void* context,
-                                                   char* error, std::size_t errorSize) {
+                                                   ClayImageSink sink, void* context, char* error,
+                                                   std::size_t errorSize) {
   std::string message;
   try {
     if (!image || !path || !sink) throw clay::IoError("clay_encode_image: null argument");

@@ -8,13 +8,17 @@
 #include <unistd.h>
 
 #include <Imath/half.h>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "core/colour.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "render/image_plugin.h"
@@ -93,6 +97,33 @@ TEST(ImageOutput, LinearToSrgbClosedForm) {
   EXPECT_EQ(linearToSrgb8(0.5f), 188);   // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
   EXPECT_EQ(linearToSrgb8(0.18f), 118);  // middle grey: 0.4614
   EXPECT_EQ(linearToSrgb8(0.001f), 3);   // linear toe: 12.92 * 0.001 * 255 = 3.29
+}
+
+// The table lookup against the curve itself, on every 97th float of (0, 1] and around
+// every code's first float.
+TEST(ImageOutput, LinearToSrgbEqualsTheCurve) {
+  const auto byCurve = [](float f) {
+    return std::lround(std::clamp(linearToSrgb(std::min(double(f), 1.0)), 0.0, 1.0) * 255);
+  };
+  int mismatches = 0;
+  for (std::uint32_t bits = 1; bits <= 0x3f800000u; bits += 97) {
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    mismatches += linearToSrgb8(f) != byCurve(f);
+  }
+  EXPECT_EQ(mismatches, 0);
+  for (int code = 1; code <= 255; ++code) {
+    // The smallest float of the code: the curve gives it there and not just below.
+    float lo = 0, hi = 1;
+    for (int i = 0; i < 60; ++i) {
+      const float mid = lo + (hi - lo) / 2;
+      if (!(mid > lo && mid < hi)) break;
+      (byCurve(mid) >= code ? hi : lo) = mid;
+    }
+    for (const float f : {lo, hi, std::nextafter(hi, 2.0f)}) {
+      EXPECT_EQ(linearToSrgb8(f), byCurve(f)) << "code " << code << " at " << f;
+    }
+  }
 }
 
 TEST_F(ImageOutputTest, PngHoldsSrgbOfStraightColourAndAlpha) {
