@@ -6,6 +6,7 @@ add_library(clay_render STATIC
   embree_mesh.cpp
   exact_render.cpp
   exact_surface.cpp
+  ray_cone.cpp
   image_plugin.cpp
   libraries.cpp
   polynomial.cpp

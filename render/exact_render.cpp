@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -79,22 +80,36 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
   const auto start = std::chrono::steady_clock::now();
   tbb::enumerable_thread_specific<ExactWork> work;
   const Shader shader(surface, options);
-  RenderedImage image = renderPixels(
+  const Camera& camera = options.camera;
+  const CameraBasis frame = camera.basis();
+  auto coneOf = [&](const PixelTile& t) { return tileCone(camera, frame, t.x0, t.y0, t.x1, t.y1); };
+  // Primary rays share the eye: what a block's and then a tile's cone may meet is gathered
+  // once, and each ray sweeps its tile's list instead of walking the BVH.
+  RenderedImage image = renderTiles(
       options,
-      [&](const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
-        ExactWork& counts = work.local();
-        const SurfaceHit hit =
-            surface.intersect(ray, std::numeric_limits<double>::infinity(), &counts);
-        auto occluded = [&](const Ray& r) {
-          return surface.occluded(r, std::numeric_limits<double>::infinity(), &counts);
+      [&](const PixelTile& block) {
+        std::vector<std::uint32_t> blockIds;
+        surface.candidates(coneOf(block), nullptr, blockIds);
+        return [&, blockIds = std::move(blockIds)](const PixelTile& tile) {
+          std::vector<std::uint32_t> ids;
+          surface.candidates(coneOf(tile), &blockIds, ids);
+          ExactWork& counts = work.local();
+          return [&, ids = std::move(ids), &counts = counts](
+                     const Ray& ray, std::uint64_t& shadowRays) -> std::optional<PixelSample> {
+            const SurfaceHit hit =
+                surface.intersect(ray, ids, std::numeric_limits<double>::infinity(), &counts);
+            auto occluded = [&](const Ray& r) {
+              return surface.occluded(r, std::numeric_limits<double>::infinity(), &counts);
+            };
+            if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t,
+                                         shader.shadowOffset(), occluded, shadowRays)) {
+              return floor;
+            }
+            if (!hit.hit) return std::nullopt;
+            const Shaded shaded = shader.shade(ray, hit, shadowRays, counts);
+            return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
+          };
         };
-        if (auto floor = floorSample(options, shader.lightDirs(), ray, hit.t, shader.shadowOffset(),
-                                     occluded, shadowRays)) {
-          return floor;
-        }
-        if (!hit.hit) return std::nullopt;
-        const Shaded shaded = shader.shade(ray, hit, shadowRays, counts);
-        return PixelSample{hit.t, shaded.colour, shaded.normal, shaded.component};
       },
       stats, start);
   if (stats) {

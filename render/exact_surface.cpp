@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "render/polynomial.h"
+#include "render/ray_cone.h"
 #include "render/ray_influence.h"
 
 namespace clay::render {
@@ -108,7 +109,12 @@ struct ExactSurface::Impl {
     if (device) rtcReleaseDevice(device);
   }
 
-  double crossing(const Ray& ray, double tMax, ExactWork& work) const;
+  /// The first crossing: candidates from the BVH, then sweep.
+  double gatherAndSweep(const Ray& ray, double tMax, ExactWork& work) const;
+  /// The first crossing among the influences of `ids` (ascending, without repeats), which
+  /// hold every primitive whose area of influence the ray meets.
+  double sweep(const Ray& ray, double tMax, const std::vector<std::uint32_t>& ids,
+               ExactWork& work) const;
   double polynomialPiece(const Ray& ray, Scratch& scratch, double ta, double tb, bool inside) const;
   double sampledPiece(const Ray& ray, const std::vector<RayInfluence>& active, double ta, double tb,
                       bool inside, ExactWork& work) const;
@@ -124,16 +130,17 @@ struct ExactSurface::Impl {
     }
     return false;
   }
+  /// The hit at t (+inf: none) with its shading; adds `local` and shading's work to `work`.
+  SurfaceHit hitAt(const Ray& ray, double t, ExactWork& local, ExactWork* work) const;
   bool insideAt(const Ray& ray, double t) const {
     return field.value(ray.origin + t * ray.direction) >= field.iso();
   }
 };
 
-double ExactSurface::Impl::crossing(const Ray& ray, double tMax, ExactWork& work) const {
+double ExactSurface::Impl::gatherAndSweep(const Ray& ray, double tMax, ExactWork& work) const {
   ++work.rays;
   if (prims.empty() || !(tMax > ray.tMin)) return kInf;
-  Scratch& scratch = threadScratch();
-  std::vector<std::uint32_t>& ids = scratch.ids;
+  std::vector<std::uint32_t>& ids = threadScratch().ids;
   ids.clear();
   GatherContext context;
   rtcInitIntersectContext(&context.base);
@@ -160,19 +167,25 @@ double ExactSurface::Impl::crossing(const Ray& ray, double tMax, ExactWork& work
   // Primitive order is component order, which combineTerms and determinism rely on.
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return sweep(ray, tMax, ids, work);
+}
 
+double ExactSurface::Impl::sweep(const Ray& ray, double tMax, const std::vector<std::uint32_t>& ids,
+                                 ExactWork& work) const {
+  Scratch& scratch = threadScratch();
   std::vector<RayInfluence>& influences = scratch.influences;
   std::vector<double>& cuts = scratch.cuts;
   influences.clear();
   cuts.clear();
   for (const std::uint32_t id : ids) {
     const RayPrimitive& p = prims[id];
-    double t0, t1;
-    if (!influenceInterval(p, ray, t0, t1)) continue;
-    t0 = std::max(t0, ray.tMin);
-    t1 = std::min(t1, tMax);
+    RayInfluence in;
+    if (!rayInfluence(p, ray, id, in)) continue;
+    const double t0 = std::max(in.t0, ray.tMin), t1 = std::min(in.t1, tMax);
     if (!(t0 < t1)) continue;
-    influences.push_back(boundedInfluence(p, ray, id, t0, t1));
+    in.t0 = t0;
+    in.t1 = t1;
+    influences.push_back(in);
     cuts.push_back(t0);
     cuts.push_back(t1);
     const double ds = ray.direction.dot(p.d);
@@ -319,9 +332,8 @@ double ExactSurface::Impl::polynomialPiece(const Ray& ray, Scratch& scratch, dou
         terms[c].g = Vec3(coefficient(polys[c], 3 * chunk), coefficient(polys[c], 3 * chunk + 1),
                           coefficient(polys[c], 3 * chunk + 2));
       }
-      const FieldSample s =
-          combineTerms<true>(terms.data(), n, field.blending(), iso, field.options().rule,
-                             field.contact());
+      const FieldSample s = combineTerms<true>(terms.data(), n, field.blending(), iso,
+                                               field.options().rule, field.contact());
       for (int j = 0; j < 3 && 3 * chunk + j <= kMaxPolynomialDegree; ++j) {
         g.c[static_cast<size_t>(3 * chunk + j)] = s.gradient[j];
       }
@@ -409,9 +421,23 @@ const Aabb& ExactSurface::bounds() const {
 
 double ExactSurface::firstCrossing(const Ray& ray, double tMax, ExactWork* work) const {
   ExactWork local;
-  const double t = impl_->crossing(ray, tMax, local);
+  const double t = impl_->gatherAndSweep(ray, tMax, local);
   if (work) *work += local;
   return t;
+}
+
+void ExactSurface::candidates(const RayCone& cone, const std::vector<std::uint32_t>* within,
+                              std::vector<std::uint32_t>& out) const {
+  out.clear();
+  const auto& prims = impl_->prims;
+  auto test = [&](std::uint32_t id) {
+    if (coneMeetsBall(cone, prims[id].centre, prims[id].boundRadius)) out.push_back(id);
+  };
+  if (within) {
+    for (const std::uint32_t id : *within) test(id);
+  } else {
+    for (std::uint32_t id = 0; id < prims.size(); ++id) test(id);
+  }
 }
 
 bool ExactSurface::occluded(const Ray& ray, double tMax, ExactWork* work) const {
@@ -419,9 +445,23 @@ bool ExactSurface::occluded(const Ray& ray, double tMax, ExactWork* work) const 
 }
 
 SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax, ExactWork* work) const {
-  SurfaceHit hit;
   ExactWork local;
-  const double t = impl_->crossing(ray, tMax, local);
+  return impl_->hitAt(ray, impl_->gatherAndSweep(ray, tMax, local), local, work);
+}
+
+SurfaceHit ExactSurface::intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates,
+                                   double tMax, ExactWork* work) const {
+  ExactWork local;
+  ++local.rays;
+  const double t = impl_->prims.empty() || !(tMax > ray.tMin)
+                       ? kInf
+                       : impl_->sweep(ray, tMax, candidates, local);
+  return impl_->hitAt(ray, t, local, work);
+}
+
+SurfaceHit ExactSurface::Impl::hitAt(const Ray& ray, double t, ExactWork& local,
+                                     ExactWork* work) const {
+  SurfaceHit hit;
   // Shading's: the sample (normal, component) and the winner's group (colour).
   if (t < kInf) local.fieldEvaluations += 2;
   if (work) *work += local;
@@ -429,14 +469,14 @@ SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax, ExactWork* work)
   hit.hit = true;
   hit.t = t;
   hit.point = ray.origin + t * ray.direction;
-  const FieldSample s = impl_->field.sample(hit.point);
+  const FieldSample s = field.sample(hit.point);
   const double len = s.gradient.norm();
   if (len > 0) hit.normal = -s.gradient / len;
   hit.component = s.component;
   // Over the winner's blending group only, as the Cd grid and meshes: the colour changes
   // crisply across a contact surface.
-  const auto group = impl_->field.winnerGroup(hit.point);
-  if (auto c = blendColours(group.data(), group.size(), impl_->colours.data())) hit.colour = *c;
+  const auto group = field.winnerGroup(hit.point);
+  if (auto c = blendColours(group.data(), group.size(), colours.data())) hit.colour = *c;
   return hit;
 }
 

@@ -29,12 +29,14 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "core/field.h"
 #include "core/math.h"
 #include "core/scene.h"
 #include "render/camera.h"
 #include "render/exact_work.h"
+#include "render/ray_cone.h"
 
 namespace clay::render {
 
@@ -71,6 +73,16 @@ class ExactSurface {
   /// given (one per thread: it is not synchronised).
   SurfaceHit intersect(const Ray& ray, double tMax = std::numeric_limits<double>::infinity(),
                        ExactWork* work = nullptr) const;
+  /// intersect for a ray from the apex of a cone and inside it, whose `candidates` (from
+  /// the cone, see candidates()) replace the BVH's gathering: the same hit, bit for bit,
+  /// at a fraction of the cost for a bundle of primary rays. Thread-safe.
+  SurfaceHit intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates, double tMax,
+                       ExactWork* work = nullptr) const;
+  /// Into `out`, in primitive order: the primitives whose bounding balls a ray of `cone` may
+  /// meet, tested among `within` (such a list of a cone holding this one) or among all
+  /// primitives when it is null. Thread-safe.
+  void candidates(const RayCone& cone, const std::vector<std::uint32_t>* within,
+                  std::vector<std::uint32_t>& out) const;
   /// Only the t of that crossing (+inf for none): cheaper than intersect. Thread-safe.
   double firstCrossing(const Ray& ray, double tMax = std::numeric_limits<double>::infinity(),
                        ExactWork* work = nullptr) const;

@@ -107,13 +107,27 @@ std::optional<PixelSample> floorSample(const RenderOptions& options,
   return PixelSample{t, colour, n, -1};
 }
 
-/// Renders options.camera's image: `trace(ray, shadowRays)` returns the sample of one
-/// primary ray (nullopt for a miss) and adds the shadow rays it cast to `shadowRays`. Fills
-/// `stats` (primary and shadow rays, trace time since `start`) when given. Preconditions:
-/// the camera and options are valid (the caller checked them).
-template <class Trace>
-RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderStats* stats,
-                           std::chrono::steady_clock::time_point start) {
+/// A rectangle of pixels, [x0, x1) x [y0, y1); its samples' rays pass through the
+/// continuous image rectangle with those corners.
+struct PixelTile {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+/// Pixels a side of the blocks renderTiles hands out as tasks, and of the tiles in them.
+inline constexpr int kPixelBlock = 64;
+inline constexpr int kPixelTile = 8;
+
+/// Renders options.camera's image by blocks of kPixelBlock pixels a side (in parallel),
+/// each cut into tiles of kPixelTile: `blockTracer(block)` is called once per block and
+/// returns a callable `tileTracer(tile)`, called once per tile of the block, which returns
+/// the tile's `trace(ray, shadowRays)`: the sample of one primary ray (nullopt for a
+/// miss), adding the shadow rays it cast to `shadowRays`. The levels let a tracer prepare
+/// what the rays of a block or a tile share. Fills `stats` (primary and shadow rays, trace
+/// time since `start`) when given. Preconditions: the camera and options are valid (the
+/// caller checked them).
+template <class BlockTracer>
+RenderedImage renderTiles(const RenderOptions& options, BlockTracer&& blockTracer,
+                          RenderStats* stats, std::chrono::steady_clock::time_point start) {
   const Camera& camera = options.camera;
   const int width = camera.width, height = camera.height;
   const auto pixels = std::size_t(width) * std::size_t(height);
@@ -128,33 +142,51 @@ RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderSt
   const auto spp = std::uint32_t(options.spp);
   std::atomic<std::uint64_t> shadowRays{0};
   const CameraBasis frame = camera.basis();
-  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+  const int blocksX = (width + kPixelBlock - 1) / kPixelBlock;
+  const int blocks = blocksX * ((height + kPixelBlock - 1) / kPixelBlock);
+  auto renderPixel = [&](int x, int y, auto& trace, std::uint64_t& localShadowRays) {
+    const std::uint32_t pattern = pixelPattern(x, y);
+    Vec3 sum = Vec3::Zero();
+    std::uint32_t hits = 0;
+    PixelSample nearest;
+    nearest.t = std::numeric_limits<double>::infinity();
+    for (std::uint32_t s = 0; s < spp; ++s) {
+      const Eigen::Vector2d o = subPixel(s, spp, pattern);
+      const Ray ray = camera.primaryRay(frame, double(x) + o.x(), double(y) + o.y());
+      const std::optional<PixelSample> sample = trace(ray, localShadowRays);
+      if (!sample) continue;
+      sum += sample->colour;
+      ++hits;
+      if (sample->t < nearest.t) nearest = *sample;
+    }
+    if (hits == 0) return;
+    const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+    for (int a = 0; a < 3; ++a) {
+      image.rgba[4 * i + std::size_t(a)] = float(sum[a] / double(spp));
+      image.normal[3 * i + std::size_t(a)] = float(nearest.normal[a]);
+    }
+    image.rgba[4 * i + 3] = float(double(hits) / double(spp));
+    image.depth[i] = float(nearest.t);
+    image.component[i] = nearest.component;
+  };
+  tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const tbb::blocked_range<int>& r) {
     std::uint64_t localShadowRays = 0;
-    for (int y = rows.begin(); y != rows.end(); ++y) {
-      for (int x = 0; x < width; ++x) {
-        const std::uint32_t pattern = pixelPattern(x, y);
-        Vec3 sum = Vec3::Zero();
-        std::uint32_t hits = 0;
-        PixelSample nearest;
-        nearest.t = std::numeric_limits<double>::infinity();
-        for (std::uint32_t s = 0; s < spp; ++s) {
-          const Eigen::Vector2d o = subPixel(s, spp, pattern);
-          const Ray ray = camera.primaryRay(frame, double(x) + o.x(), double(y) + o.y());
-          const std::optional<PixelSample> sample = trace(ray, localShadowRays);
-          if (!sample) continue;
-          sum += sample->colour;
-          ++hits;
-          if (sample->t < nearest.t) nearest = *sample;
+    for (int b = r.begin(); b != r.end(); ++b) {
+      PixelTile block;
+      block.x0 = (b % blocksX) * kPixelBlock;
+      block.y0 = (b / blocksX) * kPixelBlock;
+      block.x1 = std::min(width, block.x0 + kPixelBlock);
+      block.y1 = std::min(height, block.y0 + kPixelBlock);
+      auto tileTracer = blockTracer(block);
+      for (int ty = block.y0; ty < block.y1; ty += kPixelTile) {
+        for (int tx = block.x0; tx < block.x1; tx += kPixelTile) {
+          const PixelTile tile{tx, ty, std::min(block.x1, tx + kPixelTile),
+                               std::min(block.y1, ty + kPixelTile)};
+          auto trace = tileTracer(tile);
+          for (int y = tile.y0; y < tile.y1; ++y) {
+            for (int x = tile.x0; x < tile.x1; ++x) renderPixel(x, y, trace, localShadowRays);
+          }
         }
-        if (hits == 0) continue;
-        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
-        for (int a = 0; a < 3; ++a) {
-          image.rgba[4 * i + std::size_t(a)] = float(sum[a] / double(spp));
-          image.normal[3 * i + std::size_t(a)] = float(nearest.normal[a]);
-        }
-        image.rgba[4 * i + 3] = float(double(hits) / double(spp));
-        image.depth[i] = float(nearest.t);
-        image.component[i] = nearest.component;
       }
     }
     shadowRays += localShadowRays;
@@ -167,6 +199,20 @@ RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderSt
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return image;
+}
+
+/// renderTiles with one `trace(ray, shadowRays)` for every tile.
+template <class Trace>
+RenderedImage renderPixels(const RenderOptions& options, Trace&& trace, RenderStats* stats,
+                           std::chrono::steady_clock::time_point start) {
+  return renderTiles(
+      options,
+      [&](const PixelTile&) {
+        return [&](const PixelTile&) {
+          return [&](const Ray& ray, std::uint64_t& shadowRays) { return trace(ray, shadowRays); };
+        };
+      },
+      stats, start);
 }
 
 }  // namespace clay::render

@@ -41,14 +41,21 @@ Polynomial Polynomial::times(const Polynomial& q) const {
 
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 // A point of (lo, hi] where the state (p < 0) differs from `negativeAtLo`, given that it
-// differs at hi and p is monotone in between: safeguarded Newton (a Newton step that
+// differs at hi and p changes state once in between: safeguarded Newton (a Newton step that
 // leaves the bracket is replaced by bisection), which converges in a few steps where pure
-// bisection needs ~60; it stops when the bracket is narrower than `tolerance` or Newton no
-// longer moves, or when lo and hi are adjacent doubles.
+// bisection needs ~60; it stops when the bracket is narrower than `tolerance`, when lo and
+// hi are adjacent doubles, or when Newton no longer moves: then x is within a few units in
+// the last place of the crossing, on either side of it.
 double refine(const Polynomial& p, const Polynomial& dp, double lo, double hi, bool negativeAtLo,
               double tolerance) {
-  double x = lo + 0.5 * (hi - lo);
+  // Started where the chord crosses zero, which for a root of a smooth piece is already
+  // close: Newton then needs about half the steps it needs from the middle.
+  const double vlo = p(lo), vhi = p(hi);
+  double x = vhi != vlo ? lo - vlo * (hi - lo) / (vhi - vlo) : lo + 0.5 * (hi - lo);
+  if (!(x > lo && x < hi)) x = lo + 0.5 * (hi - lo);
   for (int i = 0; i < 200; ++i) {
     if (!(x > lo && x < hi)) return hi;
     const double v = p(x);
@@ -67,11 +74,29 @@ double refine(const Polynomial& p, const Polynomial& dp, double lo, double hi, b
   return hi;
 }
 
-// Proves that p keeps one strict sign on [a, b] from its Bernstein coefficients there
-// (the convex hull property: p lies between the smallest and the largest). A coefficient
-// within rounding of zero proves nothing, so the answer is "no" whenever the computed
-// coefficients could be wrong about a sign: callers then take the exact path.
-bool provablySignConstant(const Polynomial& p, double a, double b) {
+// kBernstein[n][k][i] = C(k, i) / C(n, i): the power-to-Bernstein conversion of degree n,
+// b_k = sum_{i <= k} kBernstein[n][k][i] q_i. A table, because its divisions were most of
+// the sign test's time.
+struct BernsteinTable {
+  double w[kMaxPolynomialDegree + 1][kMaxPolynomialDegree + 1][kMaxPolynomialDegree + 1]{};
+  constexpr BernsteinTable() {
+    for (int n = 0; n <= kMaxPolynomialDegree; ++n) {
+      for (int k = 0; k <= n; ++k) {
+        for (int i = 0; i <= k; ++i) w[n][k][i] = binomial(k, i) / binomial(n, i);
+      }
+    }
+  }
+  static constexpr double binomial(int n, int k) {
+    double b = 1;
+    for (int j = 1; j <= k; ++j) b = b * double(n - k + j) / double(j);
+    return b;
+  }
+};
+constexpr BernsteinTable kBernstein;
+
+// The Bernstein coefficients of p on [a, b] into bern[0..p.degree], returning the margin
+// below which one is within rounding of zero (1e-13 of p's scale there).
+double bernsteinOn(const Polynomial& p, double a, double b, double* bern) {
   const int n = p.degree;
   // q(s) = p(a + h s) by a Taylor shift (repeated synthetic division), then scaled.
   double q[kMaxPolynomialDegree + 1];
@@ -87,20 +112,26 @@ bool provablySignConstant(const Polynomial& p, double a, double b) {
   const double h = b - a;
   double hp = h;
   for (int i = 1; i <= n; ++i, hp *= h) q[i] *= hp;
-  // b_k = sum_{i <= k} C(k, i) / C(n, i) q_i.
-  const double tolerance = 1e-13 * scale;
-  bool allPositive = true, allNegative = true;
-  double binomN[kMaxPolynomialDegree + 1];
-  binomN[0] = 1;
-  for (int i = 1; i <= n; ++i) binomN[i] = binomN[i - 1] * double(n - i + 1) / double(i);
   for (int k = 0; k <= n; ++k) {
-    double bk = 0, binomK = 1;  // C(k, i)
-    for (int i = 0; i <= k; ++i) {
-      bk += binomK / binomN[i] * q[i];
-      binomK = binomK * double(k - i) / double(i + 1);
-    }
-    allPositive = allPositive && bk > tolerance;
-    allNegative = allNegative && bk < -tolerance;
+    const double* w = kBernstein.w[n][k];
+    double bk = 0;
+    for (int i = 0; i <= k; ++i) bk += w[i] * q[i];
+    bern[k] = bk;
+  }
+  return 1e-13 * scale;
+}
+
+// Proves that p keeps one strict sign on [a, b] from its Bernstein coefficients there
+// (the convex hull property: p lies between the smallest and the largest). A coefficient
+// within rounding of zero proves nothing, so the answer is "no" whenever the computed
+// coefficients could be wrong about a sign: callers then take the exact path.
+bool provablySignConstant(const Polynomial& p, double a, double b) {
+  double bern[kMaxPolynomialDegree + 1];
+  const double tolerance = bernsteinOn(p, a, b, bern);
+  bool allPositive = true, allNegative = true;
+  for (int k = 0; k <= p.degree; ++k) {
+    allPositive = allPositive && bern[k] > tolerance;
+    allNegative = allNegative && bern[k] < -tolerance;
     if (!allPositive && !allNegative) return false;
   }
   return true;
@@ -144,6 +175,60 @@ int signChangesWithin(const Polynomial& p, double a, double b, double* out, doub
   return found;
 }
 
+// How deep firstChange halves an interval before it leaves the rest to signChangesWithin.
+constexpr int kMaxSubdivisions = 16;
+
+// The first of signChangesWithin's points on [a, b] (+inf for none), given bern, p's
+// Bernstein coefficients there, and their rounding margin. Halved by de Casteljau, left
+// half first: a half whose coefficients all share one sign beyond the margin holds no
+// change, and one whose coefficients change sign exactly once (each beyond the margin)
+// holds exactly one simple root (Descartes' rule of signs in the Bernstein basis), which
+// the safeguarded Newton refines. Whatever rounding leaves undecided at
+// the depth limit is solved exactly by signChangesWithin.
+double firstChange(const Polynomial& p, const Polynomial& dp, const double* bern, double a,
+                   double b, double tolerance, int depth) {
+  const int n = p.degree;
+  int positive = 0, negative = 0, variations = 0;
+  for (int k = 0; k <= n; ++k) {
+    positive += bern[k] > tolerance;
+    negative += bern[k] < -tolerance;
+    if (k > 0 && (bern[k] < 0) != (bern[k - 1] < 0)) ++variations;
+  }
+  if (positive == n + 1 || negative == n + 1) return kInfinity;
+  if (positive + negative == n + 1 && variations == 1) {
+    return refine(p, dp, a, b, bern[0] < 0, 0.0);
+  }
+  // Only an end coefficient within rounding of zero (the piece starts or ends on a root,
+  // as pieces cut at F_C = iso do): halving keeps that end undecided down to the depth
+  // limit, so solve it now.
+  bool interiorClear = true;
+  for (int k = 1; k < n; ++k) interiorClear = interiorClear && std::abs(bern[k]) > tolerance;
+  const bool endUndecided = std::abs(bern[0]) <= tolerance || std::abs(bern[n]) <= tolerance;
+  if (depth == kMaxSubdivisions || (interiorClear && endUndecided)) {
+    double roots[kMaxPolynomialDegree + 1];
+    return signChangesWithin(p, a, b, roots, 0.0) > 0 ? roots[0] : kInfinity;
+  }
+  // de Casteljau at the middle: the left half's coefficients are the first of each row,
+  // the right half's the last.
+  double row[kMaxPolynomialDegree + 1], left[kMaxPolynomialDegree + 1],
+      right[kMaxPolynomialDegree + 1];
+  std::copy(bern, bern + n + 1, row);
+  left[0] = row[0];
+  right[n] = row[n];
+  for (int r = 1; r <= n; ++r) {
+    for (int k = 0; k <= n - r; ++k) row[k] = 0.5 * (row[k] + row[k + 1]);
+    left[r] = row[0];
+    right[n - r] = row[n - r];
+  }
+  const double m = a + 0.5 * (b - a);
+  if (!(m > a && m < b)) {
+    double roots[kMaxPolynomialDegree + 1];
+    return signChangesWithin(p, a, b, roots, 0.0) > 0 ? roots[0] : kInfinity;
+  }
+  const double x = firstChange(p, dp, left, a, m, tolerance, depth + 1);
+  return x < kInfinity ? x : firstChange(p, dp, right, m, b, tolerance, depth + 1);
+}
+
 }  // namespace
 
 void signChanges(const Polynomial& p, double a, double b, std::vector<double>& out) {
@@ -153,9 +238,13 @@ void signChanges(const Polynomial& p, double a, double b, std::vector<double>& o
 }
 
 double firstSignChange(const Polynomial& p, double a, double b) {
-  double roots[kMaxPolynomialDegree + 1];
-  return signChangesWithin(p, a, b, roots, 0.0) > 0 ? roots[0]
-                                                    : std::numeric_limits<double>::infinity();
+  if (p.degree <= 1 || !(a < b)) {
+    double roots[kMaxPolynomialDegree + 1];
+    return signChangesWithin(p, a, b, roots, 0.0) > 0 ? roots[0] : kInfinity;
+  }
+  double bern[kMaxPolynomialDegree + 1];
+  const double tolerance = bernsteinOn(p, a, b, bern);
+  return firstChange(p, p.derivative(), bern, a, b, tolerance, 0);
 }
 
 }  // namespace clay::render

@@ -151,9 +151,27 @@ RayInfluence boundedInfluence(const RayPrimitive& p, const Ray& ray, std::uint32
   const double n2 = n.squaredNorm();
   // Lines nearly parallel: the distance of the origin from the segment's line.
   const double dist2 = n2 > 1e-12 * d.squaredNorm() * p.length2 ? e.dot(n) * e.dot(n) / n2
-                                                             : perpendicular(e, p).squaredNorm();
+                                                                : perpendicular(e, p).squaredNorm();
   in.peak = p.potential.valueSquared(dist2);
   return in;
+}
+
+bool rayInfluence(const RayPrimitive& p, const Ray& ray, std::uint32_t id, RayInfluence& out) {
+  if (p.length2 > 0) {
+    double t0, t1;
+    if (!influenceInterval(p, ray, t0, t1)) return false;
+    out = boundedInfluence(p, ray, id, t0, t1);
+    return true;
+  }
+  // The same expressions as influenceInterval's ball and boundedInfluence's point.
+  const Vec3& d = ray.direction;
+  const Vec3 e = ray.origin - p.a;
+  const double A = d.dot(d), B = 2 * e.dot(d), C = e.dot(e);
+  double t0, t1;
+  if (!quadraticBelow(A, B, C - p.radius2, t0, t1)) return false;
+  const double s = p.potential.strength();
+  out = RayInfluence{id, t0, t1, A, B, C, s > 0 ? s : 0.0, true};
+  return true;
 }
 
 // The bound of the influence's field on [ta, tb] (within its interval).

@@ -21,9 +21,9 @@ namespace clay::render {
 struct RayPrimitive : PackedPrimitive {
   RayPrimitive() = default;
   RayPrimitive(const Primitive& p, int owner);
-  bool polynomial = false;   ///< POV or Wyvill: a polynomial in r².
+  bool polynomial = false;     ///< POV or Wyvill: a polynomial in r².
   Vec3 centre = Vec3::Zero();  ///< Bounding sphere of the area of influence (for the BVH).
-  double boundRadius = 0.0;  ///< Its radius.
+  double boundRadius = 0.0;    ///< Its radius.
 };
 
 /// A primitive's stretch of a ray, [t0, t1], with what bounds its field there. The bound
@@ -51,6 +51,11 @@ Polynomial primitivePolynomial(const RayPrimitive& p, const Ray& ray, double tm)
 /// The influence of primitive `id` (= p) on [t0, t1] with the data of its field bound.
 RayInfluence boundedInfluence(const RayPrimitive& p, const Ray& ray, std::uint32_t id, double t0,
                               double t1);
+
+/// influenceInterval and boundedInfluence in one: the influence of primitive `id` (= p)
+/// over the whole interval where the ray is in its area, false when there is none. The
+/// tracer's per-candidate step, with a point's quadratic computed once.
+bool rayInfluence(const RayPrimitive& p, const Ray& ray, std::uint32_t id, RayInfluence& out);
 
 /// An upper bound of the influence's field on [ta, tb] (within its interval).
 double fieldBound(const RayInfluence& in, const RayPrimitive& p, double ta, double tb);

@@ -11,8 +11,10 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/field.h"
+#include "render/ray_cone.h"
 #include "tests/core/test_support.h"
 #include "tests/vdb/vdb_test_support.h"
 
@@ -141,12 +143,46 @@ TEST(ExactSurface, FirstCrossingMatchesMarchingUnderMaxAndTheRimBlend) {
 // Under `contact overlap` the pieces are also cut where a component's own blended field
 // crosses iso, where the painter's winner changes hands.
 TEST(ExactSurface, FirstCrossingMatchesMarchingUnderOverlap) {
-  for (const char* name : {"collision-three.model", "self-collision.model",
-                           "two-objects-self-collision.model"}) {
+  for (const char* name :
+       {"collision-three.model", "self-collision.model", "two-objects-self-collision.model"}) {
     SCOPED_TRACE(name);
     Scene scene = test::loadExample(name);
     scene.contact = {ContactRule::Overlap, 0.0};
     expectAgreementWithMarching(scene, 120, 23);
+  }
+}
+
+// The candidate form (a tile's cone gathered once) against the BVH form, ray for ray: the
+// same hit, bit for bit, and every candidate list holds what the BVH finds.
+TEST(ExactSurface, TileCandidatesGiveTheBvhHitsBitForBit) {
+  for (const char* name : {"dancer.model", "collision-three.model"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = test::loadExample(name);
+    const ExactSurface surface(scene);
+    const Camera camera = framing(scene.influenceBounds(), 96, 72, 40.0);
+    const CameraBasis b = camera.basis();
+    int hits = 0;
+    std::vector<std::uint32_t> block, tile;
+    for (int y0 = 0; y0 < camera.height; y0 += 8) {
+      for (int x0 = 0; x0 < camera.width; x0 += 8) {
+        surface.candidates(tileCone(camera, b, 0, 0, camera.width, camera.height), nullptr, block);
+        surface.candidates(tileCone(camera, b, x0, y0, x0 + 8, y0 + 8), &block, tile);
+        EXPECT_LE(tile.size(), block.size());
+        for (int k = 0; k < 16; ++k) {
+          const Ray ray = camera.primaryRay(b, x0 + 0.5 * (k % 4) + 0.25 + (k / 4) % 2 * 4,
+                                            y0 + 0.5 * (k / 4) + 0.25 + k % 2 * 4);
+          const SurfaceHit viaBvh = surface.intersect(ray);
+          const SurfaceHit viaTile = surface.intersect(ray, tile, kInf);
+          ASSERT_EQ(viaBvh.hit, viaTile.hit);
+          if (!viaBvh.hit) continue;
+          ++hits;
+          EXPECT_EQ(viaBvh.t, viaTile.t);
+          EXPECT_EQ(viaBvh.normal, viaTile.normal);
+          EXPECT_EQ(viaBvh.component, viaTile.component);
+        }
+      }
+    }
+    EXPECT_GT(hits, 100);
   }
 }
 

@@ -99,7 +99,11 @@ TEST(Polynomial, AgreesWithDenseSamplingOnRandomPolynomials) {
     for (size_t k = 0; k < found.size(); ++k) {
       EXPECT_NEAR(found[k], sampled[k], (b - a) / samples) << "trial " << trial << " root " << k;
     }
-    EXPECT_DOUBLE_EQ(firstSignChange(p, a, b), found.front());
+    // firstSignChange isolates by Bernstein subdivision, signChanges through critical
+    // points; both refine until Newton stops, within a few units in the last place of the
+    // crossing. Near clustered roots of degree 6 the computed sign itself is noise over
+    // ~1e-13, so the two may stop apart by that much.
+    EXPECT_NEAR(firstSignChange(p, a, b), found.front(), 1e-11) << "trial " << trial;
   }
   EXPECT_GT(checked, 200);
 }
