@@ -224,6 +224,21 @@ def test_fps_meters_and_name_options_and_binary_stages(baked, tmp_path):
     assert validation_errors(stage) == []
 
 
+def test_the_meshes_keep_their_time_codes_at_another_fps(baked):
+    """pxr scales a referenced layer's time codes by the ratio of its timeCodesPerSecond to
+    the stage's: each mesh layer has the stage's, so frame t's points stay at time code t."""
+    out = baked / "fps30.usda"
+    cli("usd", baked / "frames" / "dancer.####.vdb", "-o", out, "--fps", "30",
+        "--meshes", baked / "frames" / "dancer.####.ply")
+    stage = Usd.Stage.Open(str(out))
+    meshes = frame_meshes(stage)
+    for t in FRAMES:
+        showing = [f for f, m in meshes.items() if len(m.GetPointsAttr().Get(t) or [])]
+        assert showing == [t], (t, showing)
+        vertices, _, _ = ply_counts(baked / "frames" / f"dancer.{t:04d}.ply")
+        assert len(meshes[t].GetPointsAttr().Get(t)) == vertices
+
+
 def test_a_moved_directory_still_resolves(baked, tmp_path):
     moved = tmp_path / "moved"
     shutil.copytree(baked, moved)

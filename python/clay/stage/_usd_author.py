@@ -72,7 +72,7 @@ def author(output: str, frames: list[FrameGrids], mesh_files: list[tuple[int | N
         mesh_path = f"/World/{prim_name}_mesh"
         summary.mesh = mesh_path
         references = _author_mesh(stage, mesh_path, mesh_files, times, stage_dir,
-                                  mesh_layer_dir(output), write_layer)
+                                  mesh_layer_dir(output), write_layer, fps)
         summary.mesh_frames = [t for t, _, _ in references]
         times += summary.mesh_frames
     stage.SetStartTimeCode(min(times))
@@ -184,7 +184,8 @@ def mesh_layer_dir(output: str) -> str:
 
 def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]],
                  volume_times: list[int], stage_dir: str, layer_dir: str,
-                 write_layer: Callable[[Sdf.Layer, str], None]) -> list[tuple[int, str, str]]:
+                 write_layer: Callable[[Sdf.Layer, str], None],
+                 fps: float) -> list[tuple[int, str, str]]:
     """The mesh sequence: under the Xform `path`, one Mesh prim a frame (frame_0007),
     referencing that frame's binary layer (LAYER_DIR/NAME.0007.usdc). Each frame's mesh holds
     its points, topology, normals, displayColor, velocities and the `component` primvar at its
@@ -192,9 +193,11 @@ def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]
     empty arrays at the first frame's (if later) and the next frame's: arrays of different
     lengths are never interpolated, so no reader blends two frames' points, whatever their
     vertex counts; a renderer blurs from `velocities` instead. Its extent is the frame's
-    box at every time (an empty mesh is within it). Writes the layers; returns (time code,
-    the frame's prim path, its layer's path relative to the stage) for each, for the caller
-    to reference."""
+    box at every time (an empty mesh is within it). Each layer has the stage's rate `fps`
+    (timeCodesPerSecond): pxr scales a referenced layer's time codes by the ratio of the
+    two rates, which would move a frame's samples off its time code. Writes the layers;
+    returns (time code, the frame's prim path, its layer's path relative to the stage) for
+    each, for the caller to reference."""
     UsdGeom.Xform.Define(stage, path)
     base = os.path.basename(path)
     times = [number if number is not None else (volume_times[0] if volume_times else 1)
@@ -207,6 +210,8 @@ def _author_mesh(stage: Usd.Stage, path: str, files: list[tuple[int | None, str]
         frame_stage = Usd.Stage.Open(layer)
         mesh = UsdGeom.Mesh.Define(frame_stage, "/Mesh")
         frame_stage.SetDefaultPrim(mesh.GetPrim())
+        frame_stage.SetTimeCodesPerSecond(fps)  # the stage's, so no time scale between them
+        frame_stage.SetFramesPerSecond(fps)
         mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)  # triangles, not a cage
         pts = Vt.Vec3fArray.FromNumpy(m.points)
         mesh.CreateExtentAttr(UsdGeom.PointBased.ComputeExtent(pts))
