@@ -21,11 +21,12 @@ Progress = Literal["log"] | Callable[[ProgressLine], None] | None
 def run(*args: str | os.PathLike[str] | float | int, progress: Progress = "log") -> str:
     """`clay ARGS...` in-process; returns its stdout. See clay.commands.run."""
 
-def usd(pattern: str | os.PathLike[str], /, *, output: str | os.PathLike[str],
+def usd(pattern: str | os.PathLike[str] | None = None, /, *, output: str | os.PathLike[str],
         fps: float | None = None, name: str | None = None,
         meters_per_unit: float | None = None,
         meshes: str | os.PathLike[str] | None = None, progress: Progress = "log") -> str:
-    """`clay usd` in-process: a USD stage of baked frames. See clay.stage.write_stage."""
+    """`clay usd` in-process: a USD stage of baked frames, their meshes, or the meshes
+    alone. See clay.stage.write_stage."""
 
 '''
 

@@ -76,13 +76,14 @@ for _name, _command in _COMMANDS.items():
     globals()[_name] = _make(_command)
 
 
-def usd(pattern: str | os.PathLike[str], /, *, output: str | os.PathLike[str],
+def usd(pattern: str | os.PathLike[str] | None = None, /, *, output: str | os.PathLike[str],
         fps: float | None = None, name: str | None = None,
         meters_per_unit: float | None = None, meshes: str | os.PathLike[str] | None = None,
         progress: Progress = "log") -> str:
     """``clay usd PATTERN -o STAGE`` in-process: writes a USD stage of the baked frames of
-    ``pattern`` (see clay.stage.write_stage for what it holds). Returns "" (the command
-    writes nothing on stdout); its summary line goes to ``progress``."""
+    ``pattern`` and the PLY meshes of ``meshes``, or with no ``pattern`` of the meshes
+    alone (see clay.stage.write_stage for what it holds). Returns "" (the command writes
+    nothing on stdout); its summary line goes to ``progress``."""
     from . import stage
 
     sink = _sink(progress)

@@ -48,9 +48,12 @@ def author(output: str, frames: list[FrameGrids], mesh_files: list[tuple[int | N
            fps: float, name: str, meters_per_unit: float,
            write: Callable[[Sdf.Layer], None],
            write_layer: Callable[[Sdf.Layer, str], None] | None = None) -> StageSummary:
-    """The stage of `output`: the Volume of `frames` and, with `mesh_files`, the mesh
-    sequence, one binary layer per frame (mesh_layer_dir) that write_layer(layer, path)
-    writes before write(root layer) writes the stage."""
+    """The stage of `output`: the Volume of `frames` (none when `frames` is empty: a stage
+    of the mesh sequence alone) and, with `mesh_files`, the mesh sequence, one binary layer
+    per frame (mesh_layer_dir) that write_layer(layer, path) writes before write(root
+    layer) writes the stage. Precondition: `frames` or `mesh_files` is not empty."""
+    if not frames and not mesh_files:
+        raise ValueError("a stage needs frames or meshes")
     root = Sdf.Layer.CreateAnonymous(os.path.basename(output))  # held here (see below)
     stage = Usd.Stage.Open(root)
     stage_dir = os.path.dirname(os.path.abspath(output))
@@ -62,9 +65,10 @@ def author(output: str, frames: list[FrameGrids], mesh_files: list[tuple[int | N
     stage.SetFramesPerSecond(fps)
 
     prim_name = Tf.MakeValidIdentifier(name)
-    volume_path = f"/World/{prim_name}"
+    volume_path = f"/World/{prim_name}" if frames else ""
     summary = StageSummary(output, volume_path, [f.number for f in frames], [], fps)
-    _author_volume(stage, volume_path, frames, stage_dir, summary)
+    if frames:
+        _author_volume(stage, volume_path, frames, stage_dir, summary)
     times = [f.number for f in frames]
     if mesh_files:
         if write_layer is None:

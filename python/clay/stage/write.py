@@ -33,6 +33,8 @@ PROGRAM = "clay usd"
 
 DEFAULT_FPS = 24.0
 STAGE_EXTENSIONS = (".usda", ".usdc", ".usd")
+#: What `clay mesh` writes; the patterns --meshes takes (PLY) and PATTERN does not.
+MESH_EXTENSIONS = (".ply", ".obj")
 #: Seconds to wait for another writer's lock on the stage before giving up (exit 3);
 #: CLAY_STAGE_LOCK_TIMEOUT overrides it.
 LOCK_TIMEOUT = 60.0
@@ -59,18 +61,20 @@ def frames_of(pattern: str, what: str = "frame",
     return found
 
 
-def write_stage(pattern: str | os.PathLike[str], output: str | os.PathLike[str], *,
+def write_stage(pattern: str | os.PathLike[str] | None, output: str | os.PathLike[str], *,
                 fps: float | None = None, name: str | None = None,
                 meters_per_unit: float | None = None,
                 meshes: str | os.PathLike[str] | None = None) -> StageSummary:
     """Writes (or rewrites) the stage `output` (.usda text, .usdc binary or .usd) for every
-    .vdb frame of `pattern` present, and the PLY meshes of `meshes` if given. Raises
-    clay.UsageError for bad arguments or no frames, clay.IoError for unreadable frames or
-    an unwritable stage."""
-    pattern, output = os.fspath(pattern), os.fspath(output)
-    _check_arguments(output, fps, meters_per_unit)
-    _check_text({"PATTERN": pattern, "-o": output, "--name": name,
-                 "--meshes": None if meshes is None else os.fspath(meshes)})
+    .vdb frame of `pattern` present, and the PLY meshes of `meshes` if given. `pattern`
+    None is a stage of the mesh sequence alone (`meshes` is then required): the same prims
+    and layers, no Volume. Raises clay.UsageError for bad arguments or no frames,
+    clay.IoError for unreadable frames or an unwritable stage."""
+    pattern = None if pattern is None else os.fspath(pattern)
+    output = os.fspath(output)
+    meshes = None if meshes is None else os.fspath(meshes)
+    _check_arguments(pattern, output, fps, meters_per_unit, meshes)
+    _check_text({"PATTERN": pattern, "-o": output, "--name": name, "--meshes": meshes})
     from . import _usd_author  # imports pxr, which takes a moment: only when writing
 
     directory = os.path.dirname(os.path.abspath(output))
@@ -80,15 +84,12 @@ def write_stage(pattern: str | os.PathLike[str], output: str | os.PathLike[str],
         raise IoError(f"cannot write {output}: {directory}: {e.strerror or e}",
                       program=PROGRAM) from None
     with _locked(output):
-        frames = [read_frame(path, number) for number, path in frames_of(pattern)]
-        mesh_files = (frames_of(os.fspath(meshes), "mesh", (".ply", ".obj"))
-                      if meshes is not None else [])
-        if any(not p.lower().endswith(".ply") for _, p in mesh_files):
-            raise UsageError(f"--meshes {meshes}: expected PLY files (clay mesh -o "
-                             "NAME.####.ply)", program=PROGRAM)
+        frames = ([read_frame(path, number) for number, path in frames_of(pattern)]
+                  if pattern is not None else [])
+        mesh_files = _mesh_files(meshes) if meshes is not None else []
         warnings: list[str] = []
         chosen_fps = fps if fps is not None else _metadata_fps(frames, warnings)
-        stem = name or pattern_stem(pattern)
+        stem = name or pattern_stem(pattern if pattern is not None else meshes or "")
         summary = _usd_author.author(
             output, frames, mesh_files, fps=chosen_fps, name=stem,
             meters_per_unit=1.0 if meters_per_unit is None else meters_per_unit,
@@ -96,6 +97,16 @@ def write_stage(pattern: str | os.PathLike[str], output: str | os.PathLike[str],
             write_layer=_write_layer)
     summary.warnings[:0] = warnings
     return summary
+
+
+def _mesh_files(meshes: str) -> list[tuple[int | None, str]]:
+    """The PLY files of the --meshes pattern present (OBJ has no velocities or components,
+    so it is refused)."""
+    files = frames_of(meshes, "mesh", (".ply", ".obj"))
+    if any(not p.lower().endswith(".ply") for _, p in files):
+        raise UsageError(f"--meshes {meshes}: expected PLY files (clay mesh -o "
+                         "NAME.####.ply)", program=PROGRAM)
+    return files
 
 
 def _check_text(paths: dict[str, str | None]) -> None:
@@ -110,7 +121,14 @@ def _check_text(paths: dict[str, str | None]) -> None:
                              "(rename it)", program=PROGRAM)
 
 
-def _check_arguments(output: str, fps: float | None, meters_per_unit: float | None) -> None:
+def _check_arguments(pattern: str | None, output: str, fps: float | None,
+                     meters_per_unit: float | None, meshes: str | None) -> None:
+    if pattern is None and meshes is None:
+        raise UsageError("nothing to write: give PATTERN (.vdb frames), --meshes "
+                         "MESH_PATTERN (PLY meshes), or both", program=PROGRAM)
+    if pattern is not None and pattern.lower().endswith(MESH_EXTENSIONS):
+        raise UsageError(f"PATTERN {pattern}: expected .vdb frames; a stage of meshes alone "
+                         f"is `clay usd --meshes '{pattern}' -o {output}`", program=PROGRAM)
     if not output.endswith(STAGE_EXTENSIONS):
         raise UsageError(f"-o {output}: expected a .usda, .usdc or .usd file",
                          program=PROGRAM)
@@ -136,13 +154,17 @@ def _metadata_fps(frames: list[FrameGrids], warnings: list[str]) -> float:
 
 
 def pattern_stem(pattern: str) -> str:
-    """A frame pattern's name without frame token and extension: out/dancer.####.vdb ->
-    dancer ("Clay" when nothing is left)."""
+    """A frame pattern's name without frame token and extension: out/dancer.####.vdb (or
+    .ply, .obj) -> dancer ("Clay" when nothing is left)."""
     base = os.path.basename(pattern)
     for token in ("#", "%"):
         if token in base:
             base = base[:base.index(token)]
-    base = base.rsplit(".vdb", 1)[0].rstrip("._-")
+    base = base.rsplit(".vdb", 1)[0]
+    for ext in MESH_EXTENSIONS:
+        if base.lower().endswith(ext):
+            base = base[:-len(ext)]
+    base = base.rstrip("._-")
     return base or "Clay"
 
 
