@@ -3,18 +3,21 @@
 // volumeToMesh), as OBJ or binary PLY with normals, colours and component indices.
 #include <fmt/format.h>
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
 #include "cli/cli_support.h"
-#include "cli/input_options.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
-#include "pipeline/frame_inputs.h"
+#include "cli/input_options.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
-#include "vdb/mesh.h"
+#include "cli/usd_stage.h"
 #include "io/mesh_io.h"
+#include "pipeline/frame_inputs.h"
+#include "vdb/mesh.h"
 
 namespace clay::cli {
 namespace {
@@ -22,20 +25,42 @@ namespace {
 struct MeshOptions {
   pipeline::FrameInputOptions input;
   std::string output;
+  std::string usd;  ///< --usd STAGE: a stage of the PLY meshes, after them ("" for none).
   double adaptivity = 0.0;
   std::string from = "auto";
   int threads = 0;
   bool quiet = false;
 };
 
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// --usd before any work: a stage of PLY meshes (OBJ has no velocities or components, and
+// clay usd reads PLY only), and clay usd found.
+void checkMeshUsd(const MeshOptions& opt) {
+  if (opt.usd.empty()) return;
+  checkUsdStage(opt.usd);
+  std::string lower = opt.output;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!endsWith(lower, ".ply")) {
+    throw UsageError(fmt::format(
+        "--usd {}: a stage is made of PLY meshes (-o NAME.####.ply), not {}: OBJ has no "
+        "velocities or components",
+        opt.usd, opt.output));
+  }
+}
+
 int mesh(const MeshOptions& opt) {
+  checkMeshUsd(opt);
   const ThreadLimit threads(opt.threads);
   const std::optional<vdb::MeshSource> from = pipeline::parseMeshSource(opt.from);
   pipeline::FrameInputOptions in = opt.input;
   // A model's frames: the grid meshed and the velocities; normals, colours and components
   // come from the analytic field.
-  in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface, true, false, false,
-                      from == vdb::MeshSource::Field};
+  in.sampler.grids = {false, !from || *from == vdb::MeshSource::Surface,
+                      true,  false,
+                      false, from == vdb::MeshSource::Field};
   in.sampler.grids.density = from == vdb::MeshSource::Density;
   pipeline::FrameInputs inputs(in);
   const FrameRange range = inputs.frames();
@@ -46,9 +71,12 @@ int mesh(const MeshOptions& opt) {
   Progress progress("frames", range.count(), opt.quiet);
   for (const std::string& w : inputs.warnings()) progress.message("clay mesh: warning: " + w);
   installInterruptHandlers();
+  std::optional<double> fps;  // the frames' rate, the unit of the meshes' velocities
   for (int f = range.first; f <= range.last; ++f) {
     const auto t0 = progress.elapsed();
     const pipeline::InputFrame frame = inputs.frame(f);
+    const double rate = frame.grids.meta.fps;
+    if (!fps && std::isfinite(rate) && rate > 0) fps = rate;
     const TriangleMesh m = pipeline::frameMesh(frame, opt.adaptivity, from, /*attributes=*/true);
     const std::string path = pattern.path(frame.fileNumber);
     createParentDirectories(path);
@@ -59,12 +87,14 @@ int mesh(const MeshOptions& opt) {
         fmt::format(
             "frame {}: {}: {} vertices, {} triangles, {} piece{}, {}, Euler "
             "characteristic {}, area {:.6g}, volume {:.6g} ({:.2f} s)",
-            frame.fileNumber, path, s.vertices, s.triangles, s.components, s.components == 1 ? "" : "s",
+            frame.fileNumber, path, s.vertices, s.triangles, s.components,
+            s.components == 1 ? "" : "s",
             s.closed && s.consistentlyOriented ? "closed and oriented" : "NOT closed/oriented",
             s.eulerCharacteristic, s.area, s.enclosedVolume, progress.elapsed() - t0));
   }
   progress.message(fmt::format("meshed {} frame{} in {:.2f} s", range.count(),
                                range.count() == 1 ? "" : "s", progress.elapsed()));
+  if (!opt.usd.empty()) writeUsdMeshStage(opt.usd, opt.output, fps);
   return kExitOk;
 }
 
@@ -96,6 +126,7 @@ void addMeshCommand(CLI::App& app, CommandRun& run) {
                   "has)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "surface", "density", "field"}));
+  addMeshUsdOption(cmd, opt->usd);
   addThreadsOption(cmd, opt->threads);
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress or per-frame lines");
   cmd->callback([opt, &run] { run = [opt] { return mesh(*opt); }; });

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
 #include "cli/cli_support.h"
 #include "cli/external_command.h"
 #include "core/error.h"
@@ -47,15 +49,47 @@ void checkUsdStage(const std::string& stage) {
   }
 }
 
-void writeUsdStage(const std::string& stage, const std::string& pattern) {
+void addMeshUsdOption(CLI::App* cmd, std::string& stage) {
+  cmd->add_option("--usd", stage,
+                  "Also write a USD stage (.usda text, .usdc binary, .usd) of every mesh of "
+                  "the output pattern on disk (PLY only), best beside them: a UsdGeom.Mesh a "
+                  "frame, each in its own binary layer in STAGE.meshes/, empty on the other "
+                  "frames, with velocities, colours and components; time codes the file "
+                  "numbers. Runs clay usd --meshes (docs/pipeline.md)")
+      ->type_name("STAGE");
+}
+
+namespace {
+
+// Runs clay-usd with `args` (ending in -o STAGE); `again` is the command to give the user.
+void runClayUsd(const std::string& stage, const std::vector<std::string>& args,
+                const std::string& again) {
   createParentDirectories(stage);
-  const int status = runExternalCommand("usd", {pattern, "-o", stage}, {}, false);
+  const int status = runExternalCommand("usd", args, {}, false);
   if (status != 0) {
-    throw IoError(
-        fmt::format("--usd {}: clay usd failed (exit status {}); the frames are written, run "
-                    "`clay usd '{}' -o {}` again once fixed",
-                    stage, status, pattern, stage));
+    throw IoError(fmt::format(
+        "--usd {}: clay usd failed (exit status {}); the frames are written, run `{}` again "
+        "once fixed",
+        stage, status, again));
   }
+}
+
+}  // namespace
+
+void writeUsdStage(const std::string& stage, const std::string& pattern) {
+  runClayUsd(stage, {pattern, "-o", stage}, fmt::format("clay usd '{}' -o {}", pattern, stage));
+}
+
+void writeUsdMeshStage(const std::string& stage, const std::string& meshPattern,
+                       std::optional<double> fps) {
+  std::vector<std::string> args{"--meshes", meshPattern, "-o", stage};
+  std::string again = fmt::format("clay usd --meshes '{}' -o {}", meshPattern, stage);
+  if (fps) {
+    const std::string f = fmt::format("{}", *fps);  // shortest round trip
+    args.insert(args.end(), {"--fps", f});
+    again += " --fps " + f;
+  }
+  runClayUsd(stage, args, again);
 }
 
 }  // namespace clay::cli
