@@ -97,7 +97,7 @@ def scene_frames(offset):
 @pytest.fixture(scope="module")
 def bakes(tmp_path_factory):
     """The same three frames baked under each numbering, a stage each (clay bake --usd),
-    and for the 1001 bake its meshes and a stage with them."""
+    and for the 1001 bake its meshes, a stage with them and a stage of the meshes alone."""
     d = tmp_path_factory.mktemp("blender")
     cli("animate", MODEL, ANIM, "-o", d / "m.jsonl", "-q")
     for offset in OFFSETS:
@@ -109,6 +109,7 @@ def bakes(tmp_path_factory):
     cli("mesh", seq / "b1001.####.vdb", "-o", seq / "b1001.####.ply", "-q")
     cli("usd", seq / "b1001.####.vdb", "-o", seq / "mesh.usda", "--meshes",
         seq / "b1001.####.ply", "-q")
+    cli("usd", "--meshes", seq / "b1001.####.ply", "-o", seq / "alone.usda", "-q")
     zip_path = d / "clay_blender.zip"
     done = run(sys.executable, "-m", "clay.blender", "zip", zip_path, env=source_env())
     assert done.returncode == 0, done.stderr
@@ -135,6 +136,8 @@ def results(bakes):
         ]
     jobs.append({"kind": "usd", "path": str(bakes / "b1001" / "mesh.usda"),
                  "frames": frame_files(1001), "offset": 1001, "mesh": True})
+    jobs.append({"kind": "usd", "path": str(bakes / "b1001" / "alone.usda"),
+                 "frames": frame_files(1001), "offset": 1001, "mesh": "alone"})
     jobs.append({"kind": "addon", "zip": str(bakes / "clay_blender.zip"),
                  "path": str(bakes / "b1001" / name_of(1001, 1001)),
                  "frames": scene_frames(1001), "offset": 1001})
@@ -342,12 +345,14 @@ def ply_vertices(path):
     return int(re.search(r"element vertex (\d+)", header).group(1))
 
 
-def test_blenders_usd_importer_reads_the_mesh_sequence_with_its_colours(results, bakes):
+@pytest.mark.parametrize("stage", [True, "alone"])
+def test_blenders_usd_importer_reads_the_mesh_sequence_with_its_colours(results, bakes, stage):
     """The stage's mesh sequence is a Mesh a frame, empty but on its own frame: Blender makes
     one object of each (a Mesh Sequence Cache reads it per scene frame), and on scene frame
     F only frame F's has vertices, as many as its PLY file, with displayColor as a colour
-    attribute."""
-    r = results["usd", 1001, True]
+    attribute. The same for a stage of the meshes alone (`clay usd --meshes`, no Volume)."""
+    r = results["usd", 1001, stage]
+    assert len(r["volumes"]) == (0 if stage == "alone" else 1), r["objects"]
     meshes = {m["name"]: m for m in r["meshes"]}
     assert sorted(meshes) == [f"frame_{n:04d}" for n in frame_files(1001)], r["objects"]
     for n in frame_files(1001):
