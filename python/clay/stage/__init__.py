@@ -17,11 +17,15 @@ The stage holds, under its default prim ``/World``:
   (``frame_0007``), each referencing its own binary layer ``STAGE.meshes/<name>_mesh.0007.usdc``
   with the frame's points, topology, normals, ``displayColor`` (the PLY's colours, linear)
   and ``velocities`` (a PLY's vx vy vz) at its time code and empty arrays at the first and
-  the next frame's, so no reader interpolates two frames' points.
+  the next frame's, so no reader interpolates two frames' points. Each layer has the
+  stage's timeCodesPerSecond (pxr retimes a layer whose rate differs by the ratio).
+- with ``meshes`` and no frames (``pattern`` None), the mesh sequence alone: the same
+  ``/World/<name>_mesh`` and layers, ``<name>`` the mesh pattern's stem, and no Volume.
 
-Time codes are the frame numbers of the files; ``startTimeCode``/``endTimeCode`` span the
-frames present; ``timeCodesPerSecond`` = ``framesPerSecond`` = ``fps`` (given, else the
-frames' ``fps`` metadata, else 24); ``upAxis`` is Y and ``metersPerUnit`` as given (1 by
+Time codes are the frame numbers of the files (a lone PLY without one is time code 1);
+``startTimeCode``/``endTimeCode`` span the frames present; ``timeCodesPerSecond`` =
+``framesPerSecond`` = ``fps`` (given, else the frames' ``fps`` metadata, else 24; a PLY
+records none); ``upAxis`` is Y and ``metersPerUnit`` as given (1 by
 default: one Clay world unit is a metre, as Houdini and Blender assume).
 
 The stage is written whole or not at all (a temporary beside it renamed over it, mode 0666
