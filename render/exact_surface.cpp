@@ -179,13 +179,18 @@ double ExactSurface::Impl::sweep(const Ray& ray, double tMax, const std::vector<
   cuts.clear();
   for (const std::uint32_t id : ids) {
     const RayPrimitive& p = prims[id];
-    RayInfluence in;
-    if (!rayInfluence(p, ray, id, in)) continue;
-    const double t0 = std::max(in.t0, ray.tMin), t1 = std::min(in.t1, tMax);
-    if (!(t0 < t1)) continue;
-    in.t0 = t0;
-    in.t1 = t1;
-    influences.push_back(in);
+    // Written in place: a copy of the whole struct after its fields were stored one by one
+    // stalled on store forwarding.
+    RayInfluence& in = influences.emplace_back();
+    if (rayInfluence(p, ray, id, in)) {
+      in.t0 = std::max(in.t0, ray.tMin);
+      in.t1 = std::min(in.t1, tMax);
+    }
+    const double t0 = in.t0, t1 = in.t1;
+    if (!(t0 < t1)) {  // also when the ray misses: in stays zero
+      influences.pop_back();
+      continue;
+    }
     cuts.push_back(t0);
     cuts.push_back(t1);
     const double ds = ray.direction.dot(p.d);
