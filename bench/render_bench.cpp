@@ -25,14 +25,14 @@
 #include <string>
 
 #include "core/scene_builder.h"
+#include "frames/frame_writer.h"
+#include "io/mesh_io.h"
 #include "render/camera.h"
 #include "render/embree_mesh.h"
 #include "render/exact_render.h"
-#include "vdb/frame_sampler.h"
-#include "frames/frame_writer.h"
-#include "vdb/mesh.h"
-#include "io/mesh_io.h"
 #include "render/render.h"
+#include "vdb/frame_sampler.h"
+#include "vdb/mesh.h"
 
 namespace {
 
@@ -186,6 +186,14 @@ int main(int argc, char** argv) {
                  r.exactSeconds);
     }
     if (quick) return 0;
+    // The exact method's rates as docs/benchmarks/render.md records them (2026-12-24, after
+    // the tile candidates; the low end of each range): a run far below says it slowed down.
+    const double recorded[] = {4.67, 4.37};
+    fmt::print(
+        "exact Mrays/s against the recorded {:.2f} (Dancer) and {:.2f} (blob): {:.2f}x, "
+        "{:.2f}x\n",
+        recorded[0], recorded[1], rows[0].exactRaysPerSecond / 1e6 / recorded[0],
+        rows[1].exactRaysPerSecond / 1e6 / recorded[1]);
     // OpenVDB's own mesher on the same level set, through its command-line tool.
     const auto dir = std::filesystem::temp_directory_path();
     {

@@ -177,6 +177,7 @@ double ExactSurface::Impl::sweep(const Ray& ray, double tMax, const std::vector<
   std::vector<double>& cuts = scratch.cuts;
   influences.clear();
   cuts.clear();
+  work.candidates += ids.size();
   for (const std::uint32_t id : ids) {
     const RayPrimitive& p = prims[id];
     // Written in place: a copy of the whole struct after its fields were stored one by one

@@ -11,6 +11,7 @@ namespace clay::render {
 /// a change that makes rays dearer fails CI (tests/render/exact_work_test.cpp).
 struct ExactWork {
   std::uint64_t rays = 0;              ///< Calls of firstCrossing, intersect or occluded.
+  std::uint64_t candidates = 0;        ///< Primitives tested against a ray (BVH's or tile's).
   std::uint64_t influences = 0;        ///< Primitives whose influence interval a ray entered.
   std::uint64_t pieces = 0;            ///< Intervals of constant influence swept.
   std::uint64_t solvedPieces = 0;      ///< Pieces whose bound reached iso: polynomial or sampled.
@@ -18,6 +19,7 @@ struct ExactWork {
 
   ExactWork& operator+=(const ExactWork& o) {
     rays += o.rays;
+    candidates += o.candidates;
     influences += o.influences;
     pieces += o.pieces;
     solvedPieces += o.solvedPieces;

@@ -36,6 +36,7 @@ Scene blob40() {
 // The work per primary ray of an exact render of `scene` at 96x72, framed on its influence.
 struct PerRay {
   double influences = 0, pieces = 0, solvedPieces = 0, fieldEvaluations = 0, rays = 0;
+  double candidates = 0;
 };
 
 PerRay perRay(const Scene& scene, bool shadows) {
@@ -47,15 +48,15 @@ PerRay perRay(const Scene& scene, bool shadows) {
   const double n = double(stats.primaryRays);
   const ExactWork& w = stats.exact;
   EXPECT_EQ(w.rays, stats.primaryRays + stats.shadowRays);
-  return {double(w.influences) / n, double(w.pieces) / n, double(w.solvedPieces) / n,
-          double(w.fieldEvaluations) / n, double(w.rays) / n};
+  return {double(w.influences) / n,       double(w.pieces) / n, double(w.solvedPieces) / n,
+          double(w.fieldEvaluations) / n, double(w.rays) / n,   double(w.candidates) / n};
 }
 
 std::string describe(const PerRay& p) {
   return "per primary ray: influences " + std::to_string(p.influences) + ", pieces " +
          std::to_string(p.pieces) + ", solved pieces " + std::to_string(p.solvedPieces) +
          ", field evaluations " + std::to_string(p.fieldEvaluations) + ", rays " +
-         std::to_string(p.rays);
+         std::to_string(p.rays) + ", candidates " + std::to_string(p.candidates);
 }
 
 void expectAtMost(const PerRay& got, const PerRay& bound) {
@@ -64,6 +65,7 @@ void expectAtMost(const PerRay& got, const PerRay& bound) {
   EXPECT_LE(got.solvedPieces, bound.solvedPieces) << describe(got);
   EXPECT_LE(got.fieldEvaluations, bound.fieldEvaluations) << describe(got);
   EXPECT_LE(got.rays, bound.rays) << describe(got);
+  EXPECT_LE(got.candidates, bound.candidates) << describe(got);
 }
 
 TEST(ExactWork, CountsAreTheSameOnOneThread) {
@@ -80,14 +82,16 @@ TEST(ExactWork, CountsAreTheSameOnOneThread) {
 }
 
 TEST(ExactWork, UndeformedBlobWithoutShadows) {
-  // Measured 2026-12-23: 0.847 influences, 0.495 pieces, 0.120 solved, 0.223 evaluations.
-  expectAtMost(perRay(blob40(), false), {0.94, 0.55, 0.135, 0.25, 1.0});
+  // Measured 2026-12-23: 0.847 influences, 0.495 pieces, 0.120 solved, 0.223 evaluations;
+  // 2026-12-24, primary rays from tile lists: 2.88 candidates.
+  expectAtMost(perRay(blob40(), false), {0.94, 0.55, 0.135, 0.25, 1.0, 3.17});
 }
 
 TEST(ExactWork, CollidingObjectsWithShadows) {
-  // Measured: 0.587 influences, 0.607 pieces, 0.196 solved, 0.277 evaluations, 1.125 rays.
+  // Measured: 0.587 influences, 0.607 pieces, 0.196 solved, 0.277 evaluations, 1.125 rays,
+  // 0.924 candidates (shadow rays' from the BVH).
   expectAtMost(perRay(test::loadExample("collision-three.model"), true),
-               {0.65, 0.67, 0.22, 0.31, 1.24});
+               {0.65, 0.67, 0.22, 0.31, 1.24, 1.02});
 }
 
 TEST(ExactWork, RimBlendIsSampled) {
@@ -98,8 +102,9 @@ TEST(ExactWork, RimBlendIsSampled) {
   const std::string text = "iso 0.5\ncontact max smooth 1\nobject Left\n" + ball +
                            "  anchor ball (-1.5,0,0)\nend\nobject Right\n" + ball +
                            "  anchor ball (1.5,0,0)\nend\n";
-  // Measured: 0.251 influences, 0.263 pieces, 0.086 solved, 3.82 evaluations.
-  expectAtMost(perRay(test::sceneFromText(text), false), {0.28, 0.29, 0.095, 4.2, 1.0});
+  // Measured: 0.251 influences, 0.263 pieces, 0.086 solved, 3.82 evaluations, 0.444
+  // candidates.
+  expectAtMost(perRay(test::sceneFromText(text), false), {0.28, 0.29, 0.095, 4.2, 1.0, 0.49});
 }
 
 }  // namespace
