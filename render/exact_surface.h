@@ -8,7 +8,10 @@
 //     around its capsule). Its intersect callback records every sphere the ray's
 //     traversal reaches into a per-ray context and reports no hit, so Embree's BVH visits
 //     them all; each candidate's exact influence interval along the ray (sphere or capsule,
-//     in double precision) is then computed here.
+//     in double precision) is then computed here. Primary rays, which share the eye, skip
+//     the BVH: renderExact tests the bounding balls once against the cone of each 64x64
+//     block and then of each 8x8 tile of pixels (render/ray_cone.h), and a ray sweeps its
+//     tile's list, with the same influences and so the same hit, bit for bit.
 //  2. Intersections in each interval (A.3.2): between consecutive interval ends (and, for
 //     segments, the points where the closest generator point switches between an end and
 //     the interior) every primitive's r² is a quadratic in t, so POV (degree 4) and Wyvill
