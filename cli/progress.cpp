@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "cli/run.h"
+#include "core/stopwatch.h"
 
 namespace clay::cli {
 
@@ -33,7 +34,7 @@ Progress::~Progress() {
 }
 
 double Progress::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return secondsSince(start_);
 }
 
 void Progress::clearBar() {

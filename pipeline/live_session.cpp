@@ -6,16 +6,13 @@
 
 #include "core/error.h"
 #include "core/field.h"
+#include "core/stopwatch.h"
 #include "vdb/mesh.h"
 
 namespace clay::pipeline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 }  // namespace
 

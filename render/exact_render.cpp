@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "render/exact_render.h"
-#include "render/pixel_loop.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -15,6 +14,8 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
+#include "render/pixel_loop.h"
 
 namespace clay::render {
 
@@ -57,10 +58,6 @@ class Shader {
   std::vector<Vec3> lightDirs_;
   double shadowOffset_ = 0;
 };
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/stopwatch.h"
 #include "render/render.h"
 #include "render/sample_pattern.h"
 
@@ -195,8 +196,7 @@ RenderedImage renderTiles(const RenderOptions& options, BlockTracer&& blockTrace
     *stats = RenderStats{};
     stats->primaryRays = std::uint64_t(pixels) * spp;
     stats->shadowRays = shadowRays.load();
-    stats->traceSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->traceSeconds = secondsSince(start);
   }
   return image;
 }

@@ -13,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "render/embree_mesh.h"
 #include "render/pixel_loop.h"
 
@@ -110,10 +111,6 @@ void validate(const TriangleMesh& mesh, const RenderOptions& options) {
   checkCount(mesh.components.size(), "components");
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 std::vector<Light> defaultLights() {
@@ -125,8 +122,8 @@ void validateRenderOptions(const RenderOptions& options) {
   const long long pixels = static_cast<long long>(options.camera.width) * options.camera.height;
   if (pixels > kMaxRenderPixels) {
     throw RefusedError("render: " + std::to_string(options.camera.width) + "x" +
-                     std::to_string(options.camera.height) + " exceeds the limit of " +
-                     std::to_string(kMaxRenderPixels) + " pixels; render a smaller image");
+                       std::to_string(options.camera.height) + " exceeds the limit of " +
+                       std::to_string(kMaxRenderPixels) + " pixels; render a smaller image");
   }
   if (options.spp < 1) throw ModelError("render: samples per pixel must be at least 1");
   if (!(options.specular >= 0) || !(options.shininess > 0)) {
@@ -170,8 +167,8 @@ RenderedImage renderMesh(const EmbreeMesh& scene, const TriangleMesh& mesh,
         auto occluded = [&](const Ray& r) {
           return scene.occluded(r, std::numeric_limits<double>::infinity());
         };
-        if (auto floor = floorSample(options, shader.lightDirs(), ray, tHit,
-                                     shader.shadowOffset(), occluded, shadowRays)) {
+        if (auto floor = floorSample(options, shader.lightDirs(), ray, tHit, shader.shadowOffset(),
+                                     occluded, shadowRays)) {
           return floor;
         }
         if (!hit.hit()) return std::nullopt;

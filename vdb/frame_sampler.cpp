@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "core/check.h"
+#include "core/stopwatch.h"
 #include "vdb/leaf_bounds.h"
 #include "vdb/leaf_influence.h"
 #include "vdb/leaf_pass.h"
@@ -22,10 +23,6 @@ namespace {
 
 using openvdb::Coord;
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 bool samePrimitive(const Primitive& a, const Primitive& b) {
   return a.generator == b.generator && a.center == b.center && a.end == b.end &&

@@ -33,6 +33,7 @@
 
 #include "core/colour.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "io/frame_pattern.h"
 #include "render/image_plugin.h"
 #include "vdb/slice_raster.h"
@@ -45,10 +46,6 @@ namespace {
 
 // How often the watch is polled.
 constexpr unsigned long kWatchMilliseconds = 20;
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 class View;
 
