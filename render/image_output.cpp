@@ -121,12 +121,29 @@ const std::array<float, 255>& firstOfCode() {
   return table;
 }
 
+// Buckets of the unit interval, each starting at the code of its lower end: the curve
+// climbs at most 3.3 codes a 1024th, so under one code a bucket at 4096.
+constexpr int kBuckets = 4096;
+
+const std::array<std::uint8_t, kBuckets>& bucketStart() {
+  static const std::array<std::uint8_t, kBuckets> table = [] {
+    std::array<std::uint8_t, kBuckets> start{};
+    for (int i = 0; i < kBuckets; ++i) start[std::size_t(i)] = curveCode(float(i) / kBuckets);
+    return start;
+  }();
+  return table;
+}
+
 }  // namespace
 
 std::uint8_t linearToSrgb8(float linear) {
   if (!(linear > 0)) return 0;  // also NaN
+  if (!(linear < 1)) return 255;
   const auto& first = firstOfCode();
-  return std::uint8_t(std::upper_bound(first.begin(), first.end(), linear) - first.begin());
+  // The bucket's first code, then up past every code whose first float is at most linear.
+  int code = bucketStart()[std::size_t(linear * kBuckets)];
+  while (code < 255 && linear >= first[std::size_t(code)]) ++code;
+  return std::uint8_t(code);
 }
 
 std::string encodeImageOiio(const std::string& path, const RenderedImage& image,
