@@ -17,6 +17,8 @@ add_library(clay_anim STATIC
   knobs.cpp
   motion_cache.cpp
   motion_cache_writer.cpp
+  script_edit.cpp
+  state_checkpoints.cpp
   volume_estimate.cpp
   volume_keeper.cpp
 )

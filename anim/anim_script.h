@@ -137,6 +137,7 @@ struct VolumePreservation {
 };
 
 /// Every parameter an animation script (or `--set`) can give. The last setting wins.
+/// anim/script_edit.cpp compares every field (a new one must be compared there too).
 struct AnimParameters {
   Firmness firmness{0.9, 0.8};  ///< Components' firmness unless set per component.
   std::vector<std::pair<int, Firmness>> componentFirmness;  ///< (component, firmness).

@@ -11,26 +11,28 @@
 #include "anim/coherence.h"
 #include "anim/dance.h"
 #include "anim/derived_components.h"
-#include "core/error.h"
 #include "anim/flesh.h"
 #include "anim/flesh_budget.h"
 #include "anim/flesh_motion.h"
 #include "anim/knobs.h"
+#include "core/check.h"
+#include "core/error.h"
 
 namespace clay::anim {
 
 struct AnimationSource::State {
-  Scene scene;  // the model with its current local shapes and world primitives
+  SimulationState sim;  // the frame simulated last (-1 before the first step)
   std::optional<CoherenceNetwork> network;
-  std::optional<FleshLayer> restFlesh;  // the flesh as generated, for restarts
-  std::optional<FleshSimulator> flesh;
-  int current = -1;  // the frame `scene` and `flesh` hold; -1 before the first step
+  std::optional<FleshLayer> restFlesh;    // the flesh as generated
   std::vector<Primitive> previousOutput;  // the last frame's primitives, for `changed`
   std::optional<VolumeKeeper> volume;     // under `preserve volume`
   // The last frame sceneAt returned and its primitives, so that stepping on to the next
   // frame does not correct its volume again.
   int outputFrame = -2;
   std::vector<Primitive> outputPrimitives;
+  StateCheckpoints checkpoints;
+  long framesSimulated = 0;
+  AnimationTakeover takeover;
 };
 
 namespace {
@@ -78,8 +80,8 @@ void checkFleshBudget(const Scene& rest, const std::vector<CoatDef>& coats,
                       const std::vector<StrandDef>& strands) {
   std::int64_t most = 0;
   for (const CoatDef& c : coats) {
-    most += std::int64_t{coatSampleCount(c.dPhi, c.dPsi)} *
-            rest.components[c.component].primitiveCount;
+    most +=
+        std::int64_t{coatSampleCount(c.dPhi, c.dPsi)} * rest.components[c.component].primitiveCount;
   }
   for (const StrandDef& s : strands) most += s.count;
   if (most > kMaxFleshPrimitives) {
@@ -95,6 +97,14 @@ void checkFleshBudget(const Scene& rest, const std::vector<CoatDef>& coats,
 
 AnimationSource::AnimationSource(const Scene& model, AnimScript script,
                                  std::optional<FrameRange> range)
+    : AnimationSource(model, std::move(script), range, nullptr) {}
+
+AnimationSource::AnimationSource(const Scene& model, AnimScript script,
+                                 std::optional<FrameRange> range, const AnimationSource& previous)
+    : AnimationSource(model, std::move(script), range, &previous) {}
+
+AnimationSource::AnimationSource(const Scene& model, AnimScript script,
+                                 std::optional<FrameRange> range, const AnimationSource* previous)
     : rest_(model), script_(std::move(script)), state_(std::make_unique<State>()) {
   script_.parameters = applyKnobs(script_.parameters);
   const AnimParameters& p = script_.parameters;
@@ -105,15 +115,60 @@ AnimationSource::AnimationSource(const Scene& model, AnimScript script,
                                  range_.first, range_.last));
   }
   State& s = *state_;
+  if (previous) {
+    s.takeover.edit = previous->range_.first != range_.first
+                          ? ScriptEdit{ScriptEdit::kSetUp, "the frame range's start changed"}
+                          : compareScripts(previous->script_, script_);
+  }
+  const int edited = s.takeover.edit.firstFrame;
+  const bool sameSetUp = previous && edited != ScriptEdit::kSetUp;
+  setUp(previous, sameSetUp);
+  if (sameSetUp) {
+    s.checkpoints.adopt(previous->state_->checkpoints, edited);
+    s.takeover.framesKept = std::max(0, s.checkpoints.lastFrame() + 1);
+    restore(*s.checkpoints.latestBefore(0));
+  } else {
+    setUpRest();
+  }
+  if (!p.preserveVolume) return;
+  // Frame 0's volumes, as the animation makes them.
+  if (sameSetUp && edited > 0 && previous->state_->volume) {
+    s.volume = previous->state_->volume;
+    return;
+  }
+  // The rest volumes are frame 0's as the animation makes it, uncorrected: the rest pose
+  // (unless an element covers frame 0) with the flesh after its first time steps, which
+  // move it off the isosurface it is built on (the samba's Stickleg loses 16% there).
+  simulateFrame(0);
+  s.volume.emplace(frameScene(s.sim), p.preserveVolume->tolerance, p.preserveVolume->spacing);
+  restore(*s.checkpoints.latestBefore(0));
+}
+
+AnimationSource::~AnimationSource() = default;
+
+void AnimationSource::setUp(const AnimationSource* previous, bool sameSetUp) {
+  State& s = *state_;
+  const AnimParameters& p = script_.parameters;
   if (hasMoves(script_) || !script_.connections.empty()) {
-    s.network.emplace(rest_, p, script_.connections);
+    // The network depends on the set-up only (model, parameters, connections).
+    if (sameSetUp && previous->state_->network) {
+      s.network = previous->state_->network;
+    } else {
+      s.network.emplace(rest_, p, script_.connections);
+    }
     for (const std::string& w : s.network->warnings()) warnings_.push_back(w);
   }
-  const std::vector<CoatDef> coats = coatsOf(rest_, script_);
-  checkFleshBudget(rest_, coats, script_.strands);
-  if (!coats.empty() || !script_.strands.empty()) {
-    s.restFlesh =
-        generateFlesh(rest_, coats, script_.strands, p.fleshFirmness, p.physics.massScale);
+  if (sameSetUp) {
+    s.restFlesh = previous->state_->restFlesh;
+  } else {
+    const std::vector<CoatDef> coats = coatsOf(rest_, script_);
+    checkFleshBudget(rest_, coats, script_.strands);
+    if (!coats.empty() || !script_.strands.empty()) {
+      s.restFlesh =
+          generateFlesh(rest_, coats, script_.strands, p.fleshFirmness, p.physics.massScale);
+    }
+  }
+  if (s.restFlesh) {
     for (const std::string& w : s.restFlesh->warnings) warnings_.push_back(w);
   }
   // The flesh components, in the layer's group order (the order they first appear in
@@ -128,37 +183,34 @@ AnimationSource::AnimationSource(const Scene& model, AnimScript script,
     }
   }
   blendDerivedComponents(base_, rest_.blending, modelCount, parents);
-  reset();
-  // The rest volumes are frame 0's as the animation makes it, uncorrected: the rest pose
-  // (unless an element covers frame 0) with the flesh after its first time steps, which
-  // move it off the isosurface it is built on (the samba's Stickleg loses 16% there).
-  if (p.preserveVolume) {
-    simulateFrame(0);
-    s.volume.emplace(frameScene(), p.preserveVolume->tolerance, p.preserveVolume->spacing);
-    reset();
-  }
 }
 
-AnimationSource::~AnimationSource() = default;
-
-void AnimationSource::reset() {
+void AnimationSource::setUpRest() {
   State& s = *state_;
-  s.scene = rest_;
-  s.current = -1;
-  s.previousOutput.clear();
-  s.outputFrame = -2;
+  s.sim.frame = -1;
+  s.sim.scene = rest_;
   if (s.restFlesh) {
     const AnimParameters& p = script_.parameters;
-    s.flesh.emplace(*s.restFlesh, p.physics, p.fleshMotion, p.floor);
-    checkFleshWork(*s.flesh, p.physics.substeps, p.settleFrames);
+    s.sim.flesh.emplace(*s.restFlesh, p.physics, p.fleshMotion, p.floor);
+    checkFleshWork(*s.sim.flesh, p.physics.substeps, p.settleFrames);
     // `settle N`: the flesh finds its rest under gravity before the animation starts.
-    for (int k = 0; k < p.settleFrames; ++k) s.flesh->step(rest_.primitives, rest_.primitives);
+    for (int k = 0; k < p.settleFrames; ++k) {
+      s.sim.flesh->step(rest_.primitives, rest_.primitives);
+    }
   }
+  s.checkpoints.offer(s.sim);
+}
+
+void AnimationSource::restore(const SimulationState& state) {
+  State& s = *state_;
+  s.sim = state;
+  // The output of the frame restored, if sceneAt made it, stays valid (outputFrame).
+  s.previousOutput.clear();
 }
 
 void AnimationSource::simulateFrame(int frame) {
   State& s = *state_;
-  Scene& scene = s.scene;
+  Scene& scene = s.sim.scene;
   const std::vector<Primitive> before = scene.primitives;
   report_ = AnimationFrameReport{};
   report_.frame = frame;
@@ -176,8 +228,8 @@ void AnimationSource::simulateFrame(int frame) {
         positions = referencePoints(scene.primitives);
         moved = true;
       }
-      const auto g = scene.components[m.component].firstPrimitive +
-                     static_cast<std::uint32_t>(m.index);
+      const auto g =
+          scene.components[m.component].firstPrimitive + static_cast<std::uint32_t>(m.index);
       const PropagationReport r = s.network->propagate(positions, g, m.perFrame);
       report_.coherenceMoved += r.moved;
     }
@@ -203,27 +255,50 @@ void AnimationSource::simulateFrame(int frame) {
   }
 
   // 3. The flesh follows the components.
-  if (s.flesh) {
-    s.flesh->step(before, scene.primitives);
-    report_.kineticEnergy = s.flesh->kineticEnergy();
+  if (s.sim.flesh) {
+    s.sim.flesh->step(before, scene.primitives);
+    report_.kineticEnergy = s.sim.flesh->kineticEnergy();
   }
-  s.current = frame;
+  s.sim.frame = frame;
+  s.sim.report = report_;
+  ++s.framesSimulated;
+  s.checkpoints.offer(s.sim);
 }
 
 void AnimationSource::stepTo(int frame) {
   State& s = *state_;
-  if (frame < s.current) reset();
-  while (s.current < frame) {
-    // The frame before the one asked for, as it is output, for `changed`.
-    if (s.current + 1 == frame) {
-      s.previousOutput = s.outputFrame == s.current ? s.outputPrimitives : outputScene().primitives;
+  if (frame == s.sim.frame) return;
+  // The state to go on from: the frame's own if the previous frame's output (for `changed`)
+  // is at hand, else the latest kept before it; used when going back or when it saves steps.
+  std::shared_ptr<const SimulationState> previous;
+  std::shared_ptr<const SimulationState> start = s.checkpoints.at(frame);
+  if (start && s.outputFrame != frame - 1) {
+    previous = s.checkpoints.at(frame - 1);
+    if (!previous) start = nullptr;
+  }
+  if (!start) start = s.checkpoints.latestBefore(frame);
+  if (frame < s.sim.frame || (start && start->frame > s.sim.frame)) {
+    CLAY_CHECK(start);  // the state before frame 0 is always kept
+    restore(*start);
+    if (start->frame == frame) {
+      report_ = start->report;
+      s.previousOutput = previous ? outputScene(*previous).primitives : s.outputPrimitives;
+      return;
     }
-    simulateFrame(s.current + 1);
+  }
+  while (s.sim.frame < frame) {
+    // The frame before the one asked for, as it is output, for `changed`.
+    if (s.sim.frame + 1 == frame) {
+      s.previousOutput =
+          s.outputFrame == s.sim.frame ? s.outputPrimitives : outputScene(s.sim).primitives;
+    }
+    simulateFrame(s.sim.frame + 1);
   }
 }
 
-Scene AnimationSource::outputScene(std::optional<VolumeCorrection>* correction) const {
-  Scene scene = frameScene();
+Scene AnimationSource::outputScene(const SimulationState& state,
+                                   std::optional<VolumeCorrection>* correction) const {
+  Scene scene = frameScene(state);
   if (state_->volume) {
     VolumeCorrection c = state_->volume->correct(scene);
     if (correction) *correction = std::move(c);
@@ -235,22 +310,21 @@ const VolumeKeeper* AnimationSource::volumeKeeper() const {
   return state_->volume ? &*state_->volume : nullptr;
 }
 
-Scene AnimationSource::frameScene() const {
-  const State& s = *state_;
+Scene AnimationSource::frameScene(const SimulationState& state) const {
   Scene scene = base_;
   const auto modelCount = rest_.components.size();
-  scene.primitives.reserve(s.scene.primitives.size() + static_cast<size_t>(fleshCount()));
+  const Scene& now = state.scene;
+  scene.primitives.reserve(now.primitives.size() + static_cast<size_t>(fleshCount()));
   for (size_t c = 0; c < modelCount; ++c) {
-    const SceneComponent& from = s.scene.components[c];
+    const SceneComponent& from = now.components[c];
     SceneComponent& to = scene.components[c];
     to.firstPrimitive = static_cast<std::uint32_t>(scene.primitives.size());
     to.primitiveCount = from.primitiveCount;
-    scene.primitives.insert(scene.primitives.end(),
-                            s.scene.primitives.begin() + from.firstPrimitive,
-                            s.scene.primitives.begin() + from.firstPrimitive + from.primitiveCount);
+    scene.primitives.insert(scene.primitives.end(), now.primitives.begin() + from.firstPrimitive,
+                            now.primitives.begin() + from.firstPrimitive + from.primitiveCount);
   }
-  if (s.flesh) {
-    const FleshLayer& layer = s.flesh->layer();
+  if (state.flesh) {
+    const FleshLayer& layer = state.flesh->layer();
     size_t k = 0;
     for (size_t g = 0; g < layer.groups.size(); ++g) {
       SceneComponent& to = scene.components[modelCount + g];
@@ -270,7 +344,7 @@ Scene AnimationSource::sceneAt(int frame) {
                                  range_.first, range_.last));
   }
   stepTo(frame);
-  Scene scene = outputScene(&report_.volume);
+  Scene scene = outputScene(state_->sim, &report_.volume);
   state_->outputFrame = frame;
   state_->outputPrimitives = scene.primitives;
   report_.changed.clear();
@@ -339,6 +413,22 @@ std::vector<FleshSample> AnimationSource::fleshSamples() const {
   const AnimParameters& p = script_.parameters;
   generateFlesh(rest_, coats, script_.strands, p.fleshFirmness, p.physics.massScale, &samples);
   return samples;
+}
+
+long AnimationSource::framesSimulated() const {
+  return state_->framesSimulated;
+}
+
+const AnimationTakeover& AnimationSource::takeover() const {
+  return state_->takeover;
+}
+
+const StateCheckpoints& AnimationSource::checkpoints() const {
+  return state_->checkpoints;
+}
+
+void AnimationSource::setCheckpointBudget(std::size_t bytes) {
+  state_->checkpoints.setBudget(bytes);
 }
 
 int AnimationSource::fleshCount() const {

@@ -10,36 +10,41 @@
 //   4. under `preserve volume`, the frame's strengths are corrected (anim/volume_keeper.h),
 //      on the output only: the simulation goes on from the uncorrected state.
 // Frame 0 is the rest pose unless an element covers it. State carries from frame to frame,
-// so asking for frame t simulates every frame up to t (once: frames asked in increasing
-// order cost one step each; an earlier frame restarts from the rest pose). The same model,
-// script and parameters give the same frames bit for bit.
+// so asking for frame t simulates every frame up to t: frames asked in increasing order cost
+// one step each; an earlier frame, or a later one past a checkpoint, is simulated from the
+// latest checkpoint before it (anim/state_checkpoints.h: every frame's state, thinned to
+// every K-th under a budget of 128 MiB). The same model, script and parameters give the same
+// frames bit for bit, whatever order they are asked in. An animation of an edited script can
+// take over the checkpoints of the previous version's before the first frame the edit can
+// change (anim/script_edit.h), so the live authoring loop simulates only from there.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "anim/anim_script.h"
 #include "anim/flesh.h"
+#include "anim/frame_report.h"
 #include "anim/frame_source.h"
 #include "anim/motion_cache.h"
+#include "anim/script_edit.h"
+#include "anim/state_checkpoints.h"
 #include "anim/volume_keeper.h"
 #include "core/scene.h"
 
 namespace clay::anim {
 
-/// What happened in the last simulated frame (for progress lines and tests).
-struct AnimationFrameReport {
-  int frame = 0;
-  int coherenceMoved = 0;      ///< Component primitives moved by moves and propagation.
-  int breached = 0;            ///< Connections outside their range after the frame's moves.
-  int floorLifted = 0;         ///< Generators the floor lifted.
-  double kineticEnergy = 0.0;  ///< Of the flesh, after the frame.
-  /// (component, rank) of every primitive that differs from the previous frame.
-  std::vector<std::pair<int, int>> changed;
-  /// Under `preserve volume`: the frame's estimated volumes and their correction.
-  std::optional<VolumeCorrection> volume;
+/// What an animation took over from the animation of the previous version of its script.
+struct AnimationTakeover {
+  /// How the script changed (firstFrame ScriptEdit::kSetUp for an animation made afresh).
+  ScriptEdit edit{ScriptEdit::kSetUp, ""};
+  /// Frames 0 to framesKept - 1 are never simulated again: the latest state taken over is
+  /// frame framesKept - 1's (0: none but, unless the set-up changed, the rest state's).
+  int framesKept = 0;
 };
 
 class AnimationSource : public FrameSource {
@@ -48,6 +53,15 @@ class AnimationSource : public FrameSource {
   /// are applied to the parameters here. `range` overrides the script's `frames` (default
   /// 0 to the last element's last frame). Throws ModelError for a range before frame 0.
   AnimationSource(const Scene& model, AnimScript script, std::optional<FrameRange> range = {});
+  /// The same animation, taking over from `previous` — the animation of an earlier version
+  /// of the script for the same model (the caller checks the model: same modelling script),
+  /// with the same overrides — what the edit cannot change (compareScripts of the two, and
+  /// a different start of the range changes the set-up): unless the set-up changed, the
+  /// flesh as generated, the coherence network, the state before frame 0 and the
+  /// checkpoints of the frames before the first the edit can change, and the volume
+  /// keeper if that frame is after 0. `previous` is left as it was (the states are shared).
+  AnimationSource(const Scene& model, AnimScript script, std::optional<FrameRange> range,
+                  const AnimationSource& previous);
   ~AnimationSource() override;
 
   FrameRange frames() const override { return range_; }
@@ -74,14 +88,33 @@ class AnimationSource : public FrameSource {
   /// Under `preserve volume`, what keeps the volumes (its rest volumes and spacing).
   const VolumeKeeper* volumeKeeper() const;
 
+  /// Frames simulated since construction, the frame 0 the volume keeper measures included
+  /// (settling is not counted): a deterministic measure of the work done.
+  long framesSimulated() const;
+  /// What this animation took over from a previous one (nothing for the first constructor).
+  const AnimationTakeover& takeover() const;
+  /// The simulation's checkpoints (their count, spacing and bytes).
+  const StateCheckpoints& checkpoints() const;
+  /// Sets the checkpoints' budget in bytes (default StateCheckpoints::kDefaultBudget),
+  /// thinning those kept if they are over it. The frames made do not depend on it.
+  void setCheckpointBudget(std::size_t bytes);
+
  private:
   struct State;
-  void reset();
+  AnimationSource(const Scene& model, AnimScript script, std::optional<FrameRange> range,
+                  const AnimationSource* previous);
+  // The set-up (network, flesh) made afresh, or taken from `previous` when `sameSetUp`.
+  void setUp(const AnimationSource* previous, bool sameSetUp);
+  // The state before frame 0: the rest pose, the flesh made and settled; kept as a checkpoint.
+  void setUpRest();
+  void restore(const SimulationState& state);
   void stepTo(int frame);
   void simulateFrame(int frame);
-  Scene frameScene() const;
-  /// frameScene() with the volume correction, if any (reported in `correction`).
-  Scene outputScene(std::optional<VolumeCorrection>* correction = nullptr) const;
+  // The frame scene of `state` (the model's then the flesh components' primitives).
+  Scene frameScene(const SimulationState& state) const;
+  // frameScene() with the volume correction, if any (reported in `correction`).
+  Scene outputScene(const SimulationState& state,
+                    std::optional<VolumeCorrection>* correction = nullptr) const;
 
   Scene rest_;  // the model at rest
   Scene base_;  // frameBaseScene(rest_) plus the flesh components

@@ -290,6 +290,11 @@ void FleshSimulator::step(const std::vector<Primitive>& componentsBefore,
   }
 }
 
+std::size_t FleshSimulator::stateBytes() const {
+  return sizeof(*this) + flesh_.primitives.size() * sizeof(FleshPrimitive) +
+         potentialClass_.size() * sizeof(int) + dMax_.size() * sizeof(double);
+}
+
 double FleshSimulator::kineticEnergy() const {
   double e = 0.0;
   for (const FleshPrimitive& f : flesh_.primitives) e += 0.5 * f.mass * f.velocity.squaredNorm();

@@ -5,6 +5,7 @@
 // (4.9.2, READING-NOTES 9 and 10). World units; time in the script's time units.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -60,6 +61,9 @@ class FleshSimulator {
   double kineticEnergy() const;
   /// Time steps taken since construction (one per frame under geometric motion).
   long stepCount() const { return steps_; }
+  /// About how many bytes a copy of the simulator holds (its flesh primitives, potential
+  /// classes and d_max table), for a budget of copies (anim/state_checkpoints.h).
+  std::size_t stateBytes() const;
   /// The equilibrium distance r_ij of flesh primitives i and j (4.9.2): their rest
   /// distance if it is at most d_max(i, j), else d_max(i, j). 0 (no interaction) for
   /// near-duplicates closer at rest than 1/4 of their mean r_iso. Precondition: i, j <
