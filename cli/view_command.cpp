@@ -71,11 +71,17 @@ std::string updateSummary(const std::vector<std::string>& saved, const pipeline:
       f.stats.full ? "resampled (" + f.stats.fullReason + ")"
                    : fmt::format("{} primitives changed, {} leaves re-evaluated",
                                  f.stats.changedPrimitives, f.stats.updatedLeaves.size());
+  // With --anim: how much of the animation the edit made simulate again.
+  const std::string animation =
+      f.animation
+          ? fmt::format(", animation {} frames kept and {} simulated ({})", f.animation->framesKept,
+                        f.animation->framesSimulated, f.animation->edit)
+          : "";
   return fmt::format(
-      "{} saved: frame {} {}, {} of {} pieces meshed again; noticed in {:.0f} ms, read in "
+      "{} saved: frame {} {}, {} of {} pieces meshed again{}; noticed in {:.0f} ms, read in "
       "{:.0f} ms, sampled in {:.0f} ms, meshed in {:.0f} ms",
-      fmt::join(saved, ", "), f.frame, what, f.meshedPieces, f.pieces.size(), 1e3 * noticed,
-      1e3 * f.readSeconds, 1e3 * f.sampleSeconds, 1e3 * f.meshSeconds);
+      fmt::join(saved, ", "), f.frame, what, f.meshedPieces, f.pieces.size(), animation,
+      1e3 * noticed, 1e3 * f.readSeconds, 1e3 * f.sampleSeconds, 1e3 * f.meshSeconds);
 }
 
 // The live loop: the window polls the watch; a save reloads the scripts into the session,

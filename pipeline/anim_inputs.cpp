@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
-#include "core/error.h"
-#include "core/printable.h"
 #include "anim/anim_parser.h"
 #include "anim/flesh.h"
+#include "core/error.h"
+#include "core/printable.h"
 
 #include <cstdio>
 
@@ -34,7 +34,8 @@ std::vector<SourceText> overrideTexts(const AnimInputs& inputs) {
 std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
                                                      const std::string& animPath,
                                                      const AnimInputs& inputs,
-                                                     std::optional<anim::FrameRange> range) {
+                                                     std::optional<anim::FrameRange> range,
+                                                     const anim::AnimationSource* previous) {
   anim::AnimScript script = anim::loadAnimation(animPath, model, overrideTexts(inputs));
   // Generating a fine coat takes seconds before the first frame: say what is going on.
   std::int64_t samples = 0;
@@ -44,8 +45,13 @@ std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
                model.components[std::size_t(c.component)].primitiveCount;
   }
   if (samples >= kAnnouncedCoatSamples) {
-    std::fprintf(stderr, "clay: generating the flesh: %lld coat samples migrated onto the "
-                 "isosurface...\n", static_cast<long long>(samples));
+    std::fprintf(stderr,
+                 "clay: generating the flesh: %lld coat samples migrated onto the "
+                 "isosurface...\n",
+                 static_cast<long long>(samples));
+  }
+  if (previous) {
+    return std::make_unique<anim::AnimationSource>(model, std::move(script), range, *previous);
   }
   return std::make_unique<anim::AnimationSource>(model, std::move(script), range);
 }

@@ -26,10 +26,12 @@ struct AnimInputs {
 std::vector<SourceText> overrideTexts(const AnimInputs& inputs);
 
 /// Loads `animPath` for `model` with the overrides and sets up the engine over `range`
-/// (the script's frames when absent). Throws IoError, ScriptError, ModelError.
-std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model, const std::string& animPath,
-                                               const AnimInputs& inputs,
-                                               std::optional<anim::FrameRange> range);
+/// (the script's frames when absent), taking over from `previous` if given (the animation
+/// of an earlier version of the script for the same model, with the same overrides:
+/// anim::AnimationSource's second constructor). Throws IoError, ScriptError, ModelError.
+std::unique_ptr<anim::AnimationSource> openAnimation(
+    const Scene& model, const std::string& animPath, const AnimInputs& inputs,
+    std::optional<anim::FrameRange> range, const anim::AnimationSource* previous = nullptr);
 
 /// Opens the motion cache `path` for `model`, showing on stderr how far the check of a large
 /// cache has got. Throws what MotionCache throws.

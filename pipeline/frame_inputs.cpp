@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/field.h"
 #include "core/memory_budget.h"
+#include "core/model_parser.h"
 #include "core/scene_builder.h"
 #include "core/surface_bounds.h"
 #include "frames/frame_reader.h"
@@ -33,7 +34,7 @@ void checkVoxelSize(double voxel) {
   }
 }
 
-FrameInputs::FrameInputs(const FrameInputOptions& options)
+FrameInputs::FrameInputs(const FrameInputOptions& options, const FrameInputs* previous)
     : options_(options), selection_(options.frames) {
   const bool vdbInput = isVdbInput(options.input);
   const bool animated = !options.anim.empty() || !options.motion.empty();
@@ -58,9 +59,17 @@ FrameInputs::FrameInputs(const FrameInputOptions& options)
     return;
   }
   if (options.sampleGrids) checkVoxelSize(options.voxel);
-  const Scene model = loadScene(options.input);
+  const SourceText modelText = SourceText::fromFile(options.input);
+  const Scene model = buildScene(parseModel(modelText), &modelText);
+  modelText_ = modelText.text();
+  const anim::AnimationSource* before = previous ? previous->animation() : nullptr;
+  if (before && previous->modelText_ != modelText_) {
+    before = nullptr;
+    animationEdit_ = "the model changed";
+  }
   source_ = openFrameSource(model, options.motion, options.anim, options.animInputs, selection_,
-                            &warnings_);
+                            &warnings_, before);
+  if (before) animationEdit_ = animation()->takeover().edit.what;
   range_ = selection_.within(source_->frames());
   // Every file number must exist before any frame is made (no files before the overflow).
   fileNumber(range_.first, options.frameOffset);
@@ -77,12 +86,13 @@ std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std
                                                    const std::string& anim,
                                                    const AnimInputs& animInputs,
                                                    const FrameSelection& frames,
-                                                   std::vector<std::string>* warnings) {
+                                                   std::vector<std::string>* warnings,
+                                                   const anim::AnimationSource* previous) {
   if (!motion.empty()) return openMotionCache(model, motion);
   if (!anim.empty()) {
     // The script's own frames: --frames past them is an error (FrameSelection::within).
     if (frames.given()) frames.within(anim::kAnimationFrames);
-    auto animation = openAnimation(model, anim, animInputs, std::nullopt);
+    auto animation = openAnimation(model, anim, animInputs, std::nullopt, previous);
     if (warnings) *warnings = animation->warnings();
     return animation;
   }
@@ -168,6 +178,10 @@ void FrameInputs::adoptSampler(FrameInputs& older) {
   if (!sampler_ || !older.sampler_) return;
   if (older.sampler_->options().voxelSize != sampler_->options().voxelSize) return;
   sampler_ = std::move(older.sampler_);
+}
+
+const anim::AnimationSource* FrameInputs::animation() const {
+  return dynamic_cast<const anim::AnimationSource*>(source_.get());
 }
 
 int FrameInputs::fileNumberOf(int f) const {

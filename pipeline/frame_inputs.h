@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/animation.h"
 #include "anim/frame_source.h"
 #include "core/scene.h"
 #include "core/scene_motion.h"
@@ -64,8 +65,12 @@ struct InputFrame {
 class FrameInputs {
  public:
   /// Checks the options (UsageError for bad combinations: no positive finite --voxel for
-  /// a model, --anim with .vdb frames, no frames found) and opens the input.
-  explicit FrameInputs(const FrameInputOptions& options);
+  /// a model, --anim with .vdb frames, no frames found) and opens the input. With
+  /// `previous` (the inputs of an earlier version of the same scripts, with the same options:
+  /// the live authoring loop's reload), an animation script's engine takes over what the
+  /// edit cannot change from previous's (anim::AnimationSource's second constructor) if the
+  /// modelling script reads the same, byte for byte; `previous` is left as it was.
+  explicit FrameInputs(const FrameInputOptions& options, const FrameInputs* previous = nullptr);
   ~FrameInputs();
 
   FrameRange frames() const { return range_; }
@@ -99,6 +104,12 @@ class FrameInputs {
   /// `older` made instead of sampling anew: the live authoring loop's edit. No-op unless
   /// both are models sampled at the same voxel size.
   void adoptSampler(FrameInputs& older);
+  /// The animation script's engine (null for a static model, a motion cache or .vdb frames).
+  const anim::AnimationSource* animation() const;
+  /// For inputs made with a `previous` that had an animation: why frames of it had to be
+  /// simulated again ("the model changed", else the animation's takeover().edit.what).
+  /// Empty otherwise.
+  const std::string& animationEdit() const { return animationEdit_; }
 
  private:
   FrameInputOptions options_;
@@ -109,6 +120,8 @@ class FrameInputs {
   std::unique_ptr<vdb::FrameSampler> sampler_;
   std::unique_ptr<io::FramePattern> pattern_;  // .vdb inputs
   std::vector<std::string> warnings_;
+  std::string modelText_;  // the modelling script as read (model inputs)
+  std::string animationEdit_;
   std::map<int, std::shared_ptr<const Scene>> scenes_;  // frames t - 1 to t + 1 at most
   std::shared_ptr<const Scene> sceneAt(int frame);
   /// The motion at `frame` (still when the sampler makes no velocities).
@@ -118,12 +131,14 @@ class FrameInputs {
 /// The frames of `model`: those of the motion cache if `motion` is given, of the animation
 /// script `anim` (with its overrides; `frames` then sets its range, from 0 up), else the
 /// model alone at every frame of `frames` (frame 1 by default). Setting-up warnings go to
-/// `warnings`. Throws UsageError for a bad --frames, and what the readers throw.
+/// `warnings`. An animation takes over from `previous` if given (openAnimation). Throws
+/// UsageError for a bad --frames, and what the readers throw.
 std::unique_ptr<anim::FrameSource> openFrameSource(const Scene& model, const std::string& motion,
                                                    const std::string& anim,
                                                    const AnimInputs& animInputs,
                                                    const FrameSelection& frames,
-                                                   std::vector<std::string>* warnings);
+                                                   std::vector<std::string>* warnings,
+                                                   const anim::AnimationSource* previous = nullptr);
 
 /// `--from` of the commands that mesh frames: a grid, or "auto": the union's surface, else
 /// the fog, else the field (the first the frame has).

@@ -63,13 +63,18 @@ LiveFrame LiveSession::frame(int f) {
 
 LiveFrame LiveSession::reload(int f) {
   const auto t0 = Clock::now();
-  auto fresh = std::make_unique<FrameInputs>(options_);  // throws: *this unchanged
+  // Takes over the animation's states before the edit; throws: *this unchanged.
+  auto fresh = std::make_unique<FrameInputs>(options_, inputs_.get());
   const double read = secondsSince(t0);
   fresh->adoptSampler(*inputs_);
   std::swap(inputs_, fresh);
   try {
     LiveFrame out = frame(f);
     out.readSeconds = read;
+    if (const anim::AnimationSource* a = inputs_->animation()) {
+      out.animation = LiveFrame::AnimationUpdate{a->takeover().framesKept, a->framesSimulated(),
+                                                 inputs_->animationEdit()};
+    }
     return out;
   } catch (...) {
     // A frame refused before sampling (the voxel budget, a simulation's error): the old

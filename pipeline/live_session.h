@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct LiveFrame {
   /// Wall-clock seconds: reading the scripts (reload only), sampling the frame (simulation
   /// included), meshing the pieces with their attributes.
   double readSeconds = 0, sampleSeconds = 0, meshSeconds = 0;
+  /// With an animation script, on a reload: what was simulated again.
+  struct AnimationUpdate {
+    /// Frames whose states were taken over from the previous version (0 to framesKept - 1).
+    int framesKept = 0;
+    /// Frames the new version simulated, its set-up and this frame's included.
+    long framesSimulated = 0;
+    std::string edit;  ///< Why no more were kept (FrameInputs::animationEdit).
+  };
+  std::optional<AnimationUpdate> animation;
 };
 
 /// The files whose saves remake a model's frames: the model, and the animation script or
@@ -52,8 +62,10 @@ class LiveSession {
   /// Frame `frame` (clamped to frames()), updated from the last frame made.
   LiveFrame frame(int frame);
   /// Reads the scripts again and makes frame `frame` of the new version, updated from the
-  /// last frame made. Throws what the readers throw (ScriptError for a script that does not
-  /// read, IoError for one that is gone), the session then unchanged.
+  /// last frame made. An animation script's new version simulates only from the first frame
+  /// the edit can change (the states before it are taken over, FrameInputs). Throws what the
+  /// readers throw (ScriptError for a script that does not read, IoError for one that is
+  /// gone), the session then unchanged.
   LiveFrame reload(int frame);
 
  private:
