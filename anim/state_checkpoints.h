@@ -9,8 +9,10 @@
 // always kept. When keeping a state would take the store over its budget, K doubles and the
 // states it no longer names are dropped (every other one), until the new state fits or only
 // the state before frame 0 is left: nothing is refused, the checkpoints thin. The default
-// budget is 128 MiB: about 4,000 frames of the Dancer with hair (31 KB a state), 70 of
-// Stickleg with a coat of 2 MB, one state of a million flesh primitives.
+// budget is 128 MiB: about 3,400 frames of the Dancer with hair (40 KB a state: 71
+// primitives of 96 bytes, world and local, and 80 flesh primitives of 200 bytes), 2,600 of
+// Stickleg's samba (51 KB, 233 flesh primitives); a coat of a million flesh primitives
+// (200 MB a state) keeps only the state before frame 0.
 //
 // States are immutable once kept and shared (std::shared_ptr), so a store can take over
 // another's without copying them.

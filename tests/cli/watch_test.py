@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """`clay view --watch`, the live authoring loop, driven as a person editing a script would:
 an edit, a script that stops reading and its repair, a save by rename, the file deleted and
-made again, and two saves within the debounce. Each step waits for the viewer's report of
+made again, and two saves within the debounce; with --anim, an edit of the animation script
+simulated only from the first frame it changes. Each step waits for the viewer's report of
 the window drawn, and reads the screenshot it took then.
 
 Run by CTest with CLAY and CLAY_SOURCE_DIR in the environment, and DISPLAY from
@@ -27,6 +28,17 @@ end
 object Right colour Green
   component ball
     point (3,0,0) POV {radius} 1
+end
+"""
+
+
+# The right ball rises over frames 1-4 and moves right over frames 3-6.
+ANIM = """object Right
+frames 0 6
+times 1 4
+  translate ball (0,0.2,0)
+times 3 6
+  translate ball ({x},0,0)
 end
 """
 
@@ -128,6 +140,20 @@ class Watch(Case):
         self.assertEqual(viewer.proc.wait(timeout=120), 0, "\n".join(viewer.all))
         # Had the first save been an update of its own, this would be its 1.1 ball.
         self.assertTrue(same_picture(shot(6), shot(1)))
+
+    def test_an_animation_edit_simulates_from_the_first_frame_it_changes(self):
+        model = self.write("balls.model", MODEL.format(radius=1))
+        anim = self.write("balls.anim", ANIM.format(x=0.1))
+        viewer = Watching("view", model, "--anim", anim, "--watch", "--voxel", "0.1", "--size",
+                          "320x240", "--keys", "End", "--exit-after-updates", "1")
+        viewer.wait_for(r"first shown")
+        # At frame 6 (End), the element of frames 3-6 edited: frames 0-2 are kept.
+        self.write("balls.anim", ANIM.format(x=0.2))
+        line, _ = viewer.wait_for(r"drawn at")
+        self.assertRegex(line, r"saved: frame 6 ")
+        self.assertIn("animation 3 frames kept and 4 simulated (the elements from frame 3 on "
+                      "changed)", line)
+        self.assertEqual(viewer.proc.wait(timeout=120), 0, "\n".join(viewer.all))
 
     def test_slice_remakes_its_picture_on_each_save(self):
         model = self.write("balls.model", MODEL.format(radius=1))
