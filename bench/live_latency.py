@@ -11,8 +11,15 @@ callback after the update: "...; drawn at T"). Kinds:
   structural a new object added and removed (the component list changes: a resample)
 and the fresh load: process start to the first frame drawn, the same window and voxel.
 
+With --anim, the Dancer's jump with hair (examples/dancer-jump-hair.anim) shown at its last
+frame, 30, and the animation script edited instead:
+  late       the torso's turn of frame 22 (plane torso 20 <-> 25 degrees)
+  early      the knees' bend of frames 2-6 (translate waist -1 <-> -1.2)
+  parameter  the flesh's damping (a line `damping 0.55` added and removed)
+each save simulating the frames from the first one it can change up to 30.
+
 Run under a display:  xvfb-run -a python3 bench/live_latency.py [--voxel 0.05] [--repeat 5]
-(CLAY: the binary, default build/cli/clay). Prints one line per save and a summary.
+[--anim] (CLAY: the binary, default build/cli/clay). Prints one line per save and a summary.
 """
 import argparse
 import os
@@ -58,13 +65,23 @@ def structural_edit(text, k):
     return text + BALL if k % 2 == 0 else text.replace(BALL, "")
 
 
+def toggle(old, new):
+    """An edit that replaces `old` by `new` on even saves and back on odd ones."""
+    return lambda text, k: text.replace(old, new, 1) if k % 2 == 0 else text.replace(new, old, 1)
+
+
+ANIM_EDITS = [("late", toggle("plane torso (20,45)", "plane torso (25,45)")),
+              ("early", toggle("translate waist (0,-1,0)", "translate waist (0,-1.2,0)")),
+              ("parameter", toggle("substeps 100\n", "substeps 100\ndamping 0.55\n"))]
+
+
 class Viewer:
-    def __init__(self, model, voxel, saves):
+    def __init__(self, model, voxel, saves, extra):
         self.lines = queue.Queue()
         self.started = time.time()
         self.proc = subprocess.Popen(
             [CLAY, "view", model, "--watch", "--voxel", str(voxel), "--size", "1280x800",
-             "--exit-after-updates", str(saves)],
+             "--exit-after-updates", str(saves), *extra],
             stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
         threading.Thread(target=self._read, daemon=True).start()
 
@@ -96,18 +113,30 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--voxel", type=float, default=0.05)
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--anim", action="store_true",
+                    help="edit the jump with hair's animation script, at its frame 30")
     args = ap.parse_args()
     edits = [("radius", radius_edit), ("component", component_edit),
              ("structural", structural_edit)]
     with tempfile.TemporaryDirectory() as tmp:
-        model = os.path.join(tmp, "dancer.model")
-        with open(os.path.join(ROOT, "examples", "dancer.model")) as f:
-            text = f.read()
-        with open(model, "w") as f:
-            f.write(text)
-        viewer = Viewer(model, args.voxel, len(edits) * args.repeat)
+        def copy(name):
+            with open(os.path.join(ROOT, "examples", name)) as f:
+                text = f.read()
+            with open(os.path.join(tmp, name), "w") as f:
+                f.write(text)
+            return os.path.join(tmp, name), text
+
+        model, text = copy("dancer.model")
+        edited, args_extra = model, []
+        if args.anim:  # the animation script is the one edited, at its last frame
+            edits = ANIM_EDITS
+            edited, text = copy("dancer-jump-hair.anim")
+            args_extra = ["--anim", edited, "--keys", "End"]
+        viewer = Viewer(model, args.voxel, len(edits) * args.repeat, args_extra)
         first, _ = viewer.drawn()
         fresh = first - viewer.started
+        if args.anim:
+            time.sleep(5)  # the End key's frame 30 simulated and drawn before the first save
         print(f"fresh load: {1e3 * fresh:.0f} ms (process start to the first frame drawn)")
         times = {}
         for name, edit in edits:
@@ -115,7 +144,7 @@ def main():
                 time.sleep(0.5)  # the window idle, as between a person's saves
                 text = edit(text, k)
                 saved = time.time()
-                with open(model, "w") as f:
+                with open(edited, "w") as f:
                     f.write(text)
                 drawn, line = viewer.drawn()
                 times.setdefault(name, []).append(drawn - saved)
