@@ -11,9 +11,11 @@
 //      on the output only: the simulation goes on from the uncorrected state.
 // Frame 0 is the rest pose unless an element covers it. State carries from frame to frame,
 // so asking for frame t simulates every frame up to t: frames asked in increasing order cost
-// one step each; an earlier frame, or a later one past a checkpoint, is simulated from the
-// latest checkpoint before it (anim/state_checkpoints.h: every frame's state, thinned to
-// every K-th under a budget of 128 MiB). The same model, script and parameters give the same
+// one step each. The state after each frame is kept (anim/state_checkpoints.h: every
+// frame's, thinned to every K-th under a budget of 128 MiB): a frame asked again is restored
+// from its state when the previous frame's is kept too (or was the last output); any other
+// earlier frame, or a later one past a checkpoint, is simulated from the latest state kept
+// before it. The same model, script and parameters give the same
 // frames bit for bit, whatever order they are asked in. An animation of an edited script can
 // take over the checkpoints of the previous version's before the first frame the edit can
 // change (anim/script_edit.h), so the live authoring loop simulates only from there.
