@@ -423,6 +423,12 @@ const AnimationTakeover& AnimationSource::takeover() const {
   return state_->takeover;
 }
 
+ScriptEdit AnimationSource::editTo(const AnimScript& script) const {
+  AnimScript after = script;
+  after.parameters = applyKnobs(after.parameters);
+  return compareScripts(script_, after);
+}
+
 const StateCheckpoints& AnimationSource::checkpoints() const {
   return state_->checkpoints;
 }

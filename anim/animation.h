@@ -95,6 +95,9 @@ class AnimationSource : public FrameSource {
   long framesSimulated() const;
   /// What this animation took over from a previous one (nothing for the first constructor).
   const AnimationTakeover& takeover() const;
+  /// How `script` (parsed for this animation's model, its knobs not yet applied) differs
+  /// from this animation's: compareScripts after the knobs. The range is not compared.
+  ScriptEdit editTo(const AnimScript& script) const;
   /// The simulation's checkpoints (their count, spacing and bytes).
   const StateCheckpoints& checkpoints() const;
   /// Sets the checkpoints' budget in bytes (default StateCheckpoints::kDefaultBudget),

@@ -37,14 +37,17 @@ std::unique_ptr<anim::AnimationSource> openAnimation(const Scene& model,
                                                      std::optional<anim::FrameRange> range,
                                                      const anim::AnimationSource* previous) {
   anim::AnimScript script = anim::loadAnimation(animPath, model, overrideTexts(inputs));
-  // Generating a fine coat takes seconds before the first frame: say what is going on.
+  // Generating a fine coat takes seconds before the first frame: say what is going on (an
+  // animation that takes over the previous one's set-up generates nothing).
+  const bool generates =
+      !previous || previous->editTo(script).firstFrame == anim::ScriptEdit::kSetUp;
   std::int64_t samples = 0;
   for (const anim::CoatDef& c : script.coats) {
     if (c.component < 0 || std::size_t(c.component) >= model.components.size()) continue;
     samples += std::int64_t{anim::coatSampleCount(c.dPhi, c.dPsi)} *
                model.components[std::size_t(c.component)].primitiveCount;
   }
-  if (samples >= kAnnouncedCoatSamples) {
+  if (generates && samples >= kAnnouncedCoatSamples) {
     std::fprintf(stderr,
                  "clay: generating the flesh: %lld coat samples migrated onto the "
                  "isosurface...\n",

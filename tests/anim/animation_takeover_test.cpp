@@ -45,6 +45,7 @@ TEST(AnimationTakeover, AnEditedElementKeepsTheStatesOfTheFramesBeforeIt) {
   const std::string edit = replaced(replaced(text, "plane torso (20,45)", "plane torso (25,45)"),
                                     "times 22 22", "# turned further\ntimes 22 22");
   const AnimScript script = parsed(model, edit, kJumpSets);
+  EXPECT_EQ(before.editTo(script).firstFrame, 22);
   AnimationSource after(model, script, std::nullopt, before);
   EXPECT_EQ(after.takeover().edit.firstFrame, 22);
   EXPECT_EQ(after.takeover().framesKept, 22);
@@ -94,6 +95,7 @@ TEST(AnimationTakeover, AParameterEditKeepsNothing) {
   AnimationSource before(model, parsed(model, text, kJumpSets));
   before.sceneAt(30);
   const AnimScript script = parsed(model, "damping 0.6\n" + text, kJumpSets);
+  EXPECT_EQ(before.editTo(script).firstFrame, ScriptEdit::kSetUp);
   AnimationSource after(model, script, std::nullopt, before);
   EXPECT_EQ(after.takeover().edit.firstFrame, ScriptEdit::kSetUp);
   EXPECT_EQ(after.takeover().edit.what, "the parameters changed");
