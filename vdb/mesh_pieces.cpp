@@ -98,12 +98,11 @@ std::size_t MeshPieces::update(const openvdb::FloatGrid& surface,
   std::vector<Coord> blocks;
   for (const Coord& leaf : changedLeaves) appendBlocksNear(leaf, 2, blocks);
   sortUnique(blocks);
-  meshBlocks(surface, blocks, finish);
-  return blocks.size();
+  return meshBlocks(surface, blocks, finish);
 }
 
-void MeshPieces::meshBlocks(const openvdb::FloatGrid& surface, const std::vector<Coord>& blocks,
-                            const Finish& finish) {
+std::size_t MeshPieces::meshBlocks(const openvdb::FloatGrid& surface,
+                                   const std::vector<Coord>& blocks, const Finish& finish) {
   std::vector<std::shared_ptr<TriangleMesh>> meshed(blocks.size());
   tbb::parallel_for(std::size_t(0), blocks.size(), [&](std::size_t i) {
     const Coord block = blocks[i];
@@ -114,13 +113,16 @@ void MeshPieces::meshBlocks(const openvdb::FloatGrid& surface, const std::vector
     if (finish) finish(*mesh);
     meshed[i] = std::move(mesh);
   });
+  std::size_t count = 0;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     if (meshed[i]) {
       pieces_[blocks[i]] = std::move(meshed[i]);
+      ++count;
     } else {
       pieces_.erase(blocks[i]);
     }
   }
+  return count;
 }
 
 std::size_t MeshPieces::triangleCount() const {

@@ -33,7 +33,8 @@ class MeshPieces {
   /// Meshes again the blocks within two voxels of the leaves at `changedLeaves` (origins,
   /// index space): where FrameSampler::update changed values (SampleStats::updatedLeaves).
   /// Precondition: `surface` differs from the grid of the last rebuild or update only
-  /// there, and has the same transform. Returns how many blocks were meshed.
+  /// there, and has the same transform. Returns how many pieces were meshed again: blocks
+  /// meshed that hold surface (a block left with none only loses its piece).
   std::size_t update(const openvdb::FloatGrid& surface,
                      const std::vector<openvdb::Coord>& changedLeaves, const Finish& finish = {});
 
@@ -43,8 +44,10 @@ class MeshPieces {
   std::size_t triangleCount() const;
 
  private:
-  void meshBlocks(const openvdb::FloatGrid& surface, const std::vector<openvdb::Coord>& blocks,
-                  const Finish& finish);
+  /// Meshes `blocks` into pieces_ (a block with no surface loses its piece); returns how
+  /// many of them hold surface.
+  std::size_t meshBlocks(const openvdb::FloatGrid& surface,
+                         const std::vector<openvdb::Coord>& blocks, const Finish& finish);
   Pieces pieces_;
 };
 

@@ -94,7 +94,8 @@ TEST(MeshPieces, AnUpdateMeshesOnlyTheBlocksAnEditReachesAndEqualsAFreshBuild) {
   }
   // The blocks the edit did not reach keep their meshes, pointer and all.
   EXPECT_GT(kept, 0u);
-  EXPECT_GE(kept + meshed, before.size());
+  // Every piece is either kept or counted as meshed again.
+  EXPECT_EQ(kept + meshed, pieces.pieces().size());
 }
 
 }  // namespace
