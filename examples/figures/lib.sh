@@ -48,6 +48,8 @@ still() {
 # picture of one frame's size (W/2 x H/2, e.g. a network diagram) before the frames.
 # STRAND_COLOUR=R,G,B draws the strands of flesh in that colour (strand_colour.py: the
 # renders' id AOV, the model unchanged); the render options' --set are passed on to it.
+# PANEL=WxH sets a frame's size instead (e.g. "$((W / 2))x$H", a tall panel for a
+# standing figure).
 strip() {
   local name="$1" model="$2" anim="$3" frames="$4"
   shift 4
@@ -58,8 +60,9 @@ strip() {
   [[ "$anim" == *.jsonl ]] && input=(--motion "$anim")
   local ext=jpg
   [[ -n "${STRAND_COLOUR:-}" ]] && ext=exr
+  local panel="${PANEL:-$((W / 2))x$((H / 2))}"
   "$CLAY" render --fit surface "$model" "${input[@]}" --frames "$first-$last" --method exact \
-    --width "$((W / 2))" --height "$((H / 2))" --background 1,1,1 \
+    --width "${panel%x*}" --height "${panel#*x}" --background 1,1,1 \
     --spp "$SPP" -o "$tmp/$name.####.$ext" -q "$@"
   if [[ -n "${STRAND_COLOUR:-}" ]]; then
     local sets=() opts=("$@")

@@ -22,8 +22,10 @@ W, H = 240, 180  # SIZE, the size of a panel
 # What each script of examples/figures/ puts in its figure (see lib.sh there): a field map
 # of `clay slice` is one W x H panel; `still` puts the exact 3D render beside the 2D
 # cross-section, two W x H panels (oiiotool --mosaic 2x1); `strip` puts the frames of an
-# animation side by side, W/2 x H/2 each. Each figure: (panel size, what its panels show).
-FULL, HALF = (W, H), (W // 2, H // 2)
+# animation side by side, W/2 x H/2 each, or W/2 x H (PANEL, a standing figure's tall
+# panels). Each figure: (panel size, what its panels show).
+FULL, HALF, TALL = (W, H), (W // 2, H // 2), (W // 2, H)
+STRIPS = (HALF, TALL)
 STILL = ("3D", "cross-section")
 
 
@@ -104,9 +106,9 @@ FIGURES = {
     "fig-4.07": (HALF, frames(6, 8, 10, 12)),
     "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
     "fig-4.09": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
-    "fig-4.10-1": (HALF, frames(0, 1, 2, 3, 4, 5)),  # one row per variation
-    "fig-4.10-2": (HALF, frames(0, 1, 2, 3, 4, 5)),
-    "fig-4.10-3": (HALF, frames(0, 1, 2, 3, 4, 5)),
+    "fig-4.10-1": (TALL, frames(0, 1, 2, 3, 4, 5)),  # one row per variation
+    "fig-4.10-2": (TALL, frames(0, 1, 2, 3, 4, 5)),
+    "fig-4.10-3": (TALL, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.11": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),
     "fig-4.11-second": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7)),  # the text's landing
     "fig-4.02-top": (FULL, ("creating flesh primitives",)),
@@ -151,6 +153,11 @@ SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}, "fig-4.25": {("frame 12"
 # Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
 # the head turning, the Dancer's shoulders cut by the panel's edges.
 CLOSE_UPS = {"fig-4.06"}
+
+# Issue 26: subjects a reader can see. The least height of the subject (its pixels darker
+# than the white background's JPEG noise) in every panel of these strips, as a fraction of
+# SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels.
+SUBJECT_HEIGHTS = {"fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7}
 
 # Strips drawn with a floor (`clay render --floor`), which reaches the panels' borders: there
 # only coloured pixels count as the subject, the floor and its shadows being grey.
@@ -265,7 +272,7 @@ class Figures(Case):
                     self.assertGreater(len(counts), MIN_COLOURS)
 
     def test_the_frames_of_a_strip_differ(self):
-        for name in [name for name, (size, _) in FIGURES.items() if size == HALF]:
+        for name in [name for name, (size, _) in FIGURES.items() if size in STRIPS]:
             panels = list(self.panels(name).items())
             for (a, pa), (b, pb) in zip(panels, panels[1:]):
                 if (a, b) in SAME_FRAMES.get(name, ()):
@@ -282,7 +289,7 @@ class Figures(Case):
         # has its subject (anything darker than the white background's JPEG noise) on its
         # border.
         for name in [name for name, (size, _) in FIGURES.items()
-                     if size == HALF and name not in CLOSE_UPS]:
+                     if size in STRIPS and name not in CLOSE_UPS]:
             for label, rows in self.panels(name).items():
                 h, w = len(rows), len(rows[0])
                 border = [rows[y][x] for y in range(h) for x in range(w)
@@ -293,10 +300,19 @@ class Figures(Case):
                 with self.subTest(figure=name, panel=label):
                     self.assertEqual(cut, 0, f"{cut} subject pixels on the border")
 
+    def test_the_subjects_are_tall_enough_to_read(self):
+        for name, least in SUBJECT_HEIGHTS.items():
+            for label, rows in self.panels(name).items():
+                lines = [y for y, row in enumerate(rows) if any(min(p) < 200 for p in row)]
+                height = lines[-1] - lines[0] + 1 if lines else 0
+                with self.subTest(figure=name, panel=label):
+                    self.assertGreaterEqual(height, least * H, f"the subject is {height} "
+                                            f"pixels tall, of {H}")
+
     def test_the_panels_of_a_figure_show_different_things(self):
         # The 3D view beside its cross-section; naive beside conditional blending (3.19).
         for name, (size, labels) in FIGURES.items():
-            if size == HALF or len(labels) < 2:
+            if size in STRIPS or len(labels) < 2:
                 continue
             panels = self.panels(name)
             for a, b in itertools.combinations(labels, 2):
@@ -313,7 +329,7 @@ class Figures(Case):
                 # A strip's first frame (after a network drawn before it, Figs 3.26-3.28).
                 first = next((label for label, _ in px if label.startswith("frame ")), None)
                 for (label, a), (_, b) in zip(px, py):
-                    if (label == first and FIGURES[x][0] == HALF) or label in shared:
+                    if (label == first and FIGURES[x][0] in STRIPS) or label in shared:
                         continue
                     with self.subTest(figures=(x, y), panel=label):
                         self.assertGreater(differing(a, b), 0,
