@@ -159,6 +159,11 @@ CLOSE_UPS = {"fig-4.06"}
 # SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels.
 SUBJECT_HEIGHTS = {"fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7}
 
+# Issue 26: a dance a reader can see. The tallest panel's subject over the shortest, at least,
+# in these strips: the Dino's silhouette varied by 1.16 under the halved angles of the
+# dance's first reading (decision 99).
+DANCE_RANGES = {"fig-4.25": 1.3, "fig-4.26": 1.3}
+
 # Strips drawn with a floor (`clay render --floor`), which reaches the panels' borders: there
 # only coloured pixels count as the subject, the floor and its shadows being grey.
 FLOORED = {"fig-3.34", "fig-4.18a", "fig-4.18b"}
@@ -300,11 +305,23 @@ class Figures(Case):
                 with self.subTest(figure=name, panel=label):
                     self.assertEqual(cut, 0, f"{cut} subject pixels on the border")
 
+    @staticmethod
+    def subject_height(rows):
+        """Rows from the subject's top to its bottom (its pixels darker than the white
+        background's JPEG noise)."""
+        lines = [y for y, row in enumerate(rows) if any(min(p) < 200 for p in row)]
+        return lines[-1] - lines[0] + 1 if lines else 0
+
+    def test_the_dances_are_large_enough_to_see(self):
+        for name, least in DANCE_RANGES.items():
+            heights = [self.subject_height(rows) for rows in self.panels(name).values()]
+            with self.subTest(figure=name):
+                self.assertGreaterEqual(max(heights), least * min(heights), heights)
+
     def test_the_subjects_are_tall_enough_to_read(self):
         for name, least in SUBJECT_HEIGHTS.items():
             for label, rows in self.panels(name).items():
-                lines = [y for y, row in enumerate(rows) if any(min(p) < 200 for p in row)]
-                height = lines[-1] - lines[0] + 1 if lines else 0
+                height = self.subject_height(rows)
                 with self.subTest(figure=name, panel=label):
                     self.assertGreaterEqual(height, least * H, f"the subject is {height} "
                                             f"pixels tall, of {H}")
