@@ -119,7 +119,7 @@ FIGURES = {
     "fig-4.14b": (HALF, frames(0, 4, 8, 12, 16, 20)),
     "fig-4.15": (HALF, frames(0, 1, 2, 3, 4, 5, 8, 12)),
     "fig-4.16": (FULL, ("f_min", "f_max")),
-    "fig-4.17": (HALF, frames(0, 3, 6, 9, 12, 14, 16, 19)),
+    "fig-4.17": (TALL, frames(0, 3, 6, 9, 12, 14, 16, 19)),
     "fig-4.18a": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
     "fig-4.18b": (HALF, frames(0, 3, 5, 7, 9, 12, 16, 20)),
     "fig-4.19a": (HALF, frames(0, 1, 2, 4, 9, 12, 18, 22)),
@@ -156,8 +156,9 @@ CLOSE_UPS = {"fig-4.06"}
 
 # Issue 26: subjects a reader can see. The least height of the subject (its pixels darker
 # than the white background's JPEG noise) in every panel of these strips, as a fraction of
-# SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels.
-SUBJECT_HEIGHTS = {"fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7}
+# SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels, Fig 4.17's
+# Stickleg 0.36-0.43 H.
+SUBJECT_HEIGHTS = {"fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7, "fig-4.17": 0.5}
 
 # Issue 26: a dance a reader can see. The tallest panel's subject over the shortest, at least,
 # in these strips: the Dino's silhouette varied by 1.16 under the halved angles of the
