@@ -327,6 +327,19 @@ class Figures(Case):
                     self.assertGreaterEqual(height, least * H, f"the subject is {height} "
                                             f"pixels tall, of {H}")
 
+    def test_the_dinos_flesh_shows_in_its_cross_section(self):
+        # Issue 26: Fig 4.22d drew the flesh in the components' greys, unreadable; it is
+        # tan around them now (slice_flesh.py), and c) has none.
+        tan = (214, 178, 128)
+
+        def flesh(rows):
+            pixels = [p for row in rows for p in row]
+            return sum(max(abs(a - b) for a, b in zip(p, tan)) <= 6 for p in pixels) / len(pixels)
+
+        panels = self.panels("fig-4.22")
+        self.assertGreater(flesh(panels["d) cross-section with flesh"]), 0.02)  # 6.5 % at 640x480
+        self.assertEqual(flesh(panels["c) cross-section"]), 0)
+
     def test_the_panels_of_a_figure_show_different_things(self):
         # The 3D view beside its cross-section; naive beside conditional blending (3.19).
         for name, (size, labels) in FIGURES.items():
