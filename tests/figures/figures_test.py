@@ -151,8 +151,9 @@ FIGURES = {
 SAME_FRAMES = {"fig-4.14a": {("frame 16", "frame 20")}, "fig-4.25": {("frame 12", "frame 14")}}
 
 # Strips framed on purpose on part of the subject by a fixed camera: Fig 4.6's close-up of
-# the head turning, the Dancer's shoulders cut by the panel's edges.
-CLOSE_UPS = {"fig-4.06"}
+# the head turning and Fig 4.15's of the hair (issue 26), the Dancer's shoulders cut by the
+# panel's edges.
+CLOSE_UPS = {"fig-4.06", "fig-4.15"}
 
 # Issue 26: subjects a reader can see. The least height of the subject (its pixels darker
 # than the white background's JPEG noise) in every panel of these strips, as a fraction of
