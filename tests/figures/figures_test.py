@@ -105,7 +105,7 @@ FIGURES = {
     "fig-4.06": (HALF, frames(0, 2, 4, 6)),
     "fig-4.07": (HALF, frames(6, 8, 10, 12)),
     "fig-4.08": (HALF, frames(12, 14, 16, 18, 20)),
-    "fig-4.09": (HALF, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
+    "fig-4.09": (TALL, frames(0, 1, 2, 3, 4, 5, 6, 7, 8)),
     "fig-4.10-1": (TALL, frames(0, 1, 2, 3, 4, 5)),  # one row per variation
     "fig-4.10-2": (TALL, frames(0, 1, 2, 3, 4, 5)),
     "fig-4.10-3": (TALL, frames(0, 1, 2, 3, 4, 5)),
@@ -157,9 +157,10 @@ CLOSE_UPS = {"fig-4.06", "fig-4.15"}
 
 # Issue 26: subjects a reader can see. The least height of the subject (its pixels darker
 # than the white background's JPEG noise) in every panel of these strips, as a fraction of
-# SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels, Fig 4.17's
-# Stickleg 0.36-0.43 H.
-SUBJECT_HEIGHTS = {"fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7, "fig-4.17": 0.5}
+# SIZE's height H: Fig 4.10's Dancer stood 0.33 H tall in W/2 x H/2 panels, Fig 4.9's
+# 0.45 H, Fig 4.17's Stickleg 0.36-0.43 H.
+SUBJECT_HEIGHTS = {"fig-4.09": 0.7, "fig-4.10-1": 0.7, "fig-4.10-2": 0.7, "fig-4.10-3": 0.7,
+                   "fig-4.17": 0.5}
 
 # Issue 26: a dance a reader can see. The tallest panel's subject over the shortest, at least,
 # in these strips: the Dino's silhouette varied by 1.16 under the halved angles of the
