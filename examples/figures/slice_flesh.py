@@ -27,6 +27,12 @@ def inside(px):
     """What the picture's black lines enclose: not reached from its border without
     crossing one."""
     wall = dark(px)
+    thick = wall.copy()  # a pixel thicker, so that no antialiased gap lets the flood in
+    thick[1:, :] |= wall[:-1, :]
+    thick[:-1, :] |= wall[1:, :]
+    thick[:, 1:] |= wall[:, :-1]
+    thick[:, :-1] |= wall[:, 1:]
+    wall = thick
     out = np.zeros_like(wall)
     out[0, :] = out[-1, :] = True
     out[:, 0] = out[:, -1] = True
@@ -39,7 +45,7 @@ def inside(px):
         grown[:, :-1] |= out[:, 1:]
         grown &= ~wall
         if (grown == out).all():
-            return ~out & ~wall
+            return ~out
         out = grown
 
 

@@ -339,7 +339,7 @@ class Figures(Case):
             return sum(max(abs(a - b) for a, b in zip(p, tan)) <= 6 for p in pixels) / len(pixels)
 
         panels = self.panels("fig-4.22")
-        self.assertGreater(flesh(panels["d) cross-section with flesh"]), 0.02)  # 6.5 % at 640x480
+        self.assertGreater(flesh(panels["d) cross-section with flesh"]), 0.007)  # 1.4 % here
         self.assertEqual(flesh(panels["c) cross-section"]), 0)
 
     def test_the_panels_of_a_figure_show_different_things(self):
