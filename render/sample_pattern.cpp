@@ -37,7 +37,9 @@ std::uint32_t permute(std::uint32_t i, std::uint32_t l, std::uint32_t p) {
     i &= w;
     i ^= i >> 5;
   } while (i >= l);
-  return (i + p) % l;
+  // A power of two (the common sample counts 4, 16, 64 and their strata) by its mask: the
+  // same value, without an integer division.
+  return (l & w) == 0 ? (i + p) & w : (i + p) % l;
 }
 
 double randUnit(std::uint32_t i, std::uint32_t p) {
@@ -70,11 +72,12 @@ Eigen::Vector2d subPixel(std::uint32_t s, std::uint32_t n, std::uint32_t p) {
   const auto m = std::uint32_t(std::sqrt(double(n)));
   const std::uint32_t rows = (n + m - 1) / m;
   s = permute(s, n, p * 0x51633e2du);
-  const std::uint32_t sx = permute(s % m, m, p * 0x68bc21ebu);
-  const std::uint32_t sy = permute(s / m, rows, p * 0x02e5be93u);
+  const std::uint32_t column = s % m, row = s / m;
+  const std::uint32_t sx = permute(column, m, p * 0x68bc21ebu);
+  const std::uint32_t sy = permute(row, rows, p * 0x02e5be93u);
   const double jx = randUnit(s, p * 0x967a889bu), jy = randUnit(s, p * 0x368cc8b7u);
-  return {(double(s % m) + (double(sy) + jx) / double(rows)) / double(m),
-          (double(s / m) + (double(sx) + jy) / double(m)) / double(rows)};
+  return {(double(column) + (double(sy) + jx) / double(rows)) / double(m),
+          (double(row) + (double(sx) + jy) / double(m)) / double(rows)};
 }
 
 }  // namespace clay::render
