@@ -187,8 +187,9 @@ int main(int argc, char** argv) {
     }
     if (quick) return 0;
     // The exact method's rates as docs/benchmarks/render.md records them (2026-12-24, after
-    // the tile candidates; the low end of each range): a run far below says it slowed down.
-    const double recorded[] = {4.67, 4.37};
+    // the tile candidates, a quiet machine; the low end of each range): a run far below on
+    // a quiet machine says it slowed down.
+    const double recorded[] = {6.77, 5.95};
     fmt::print(
         "exact Mrays/s against the recorded {:.2f} (Dancer) and {:.2f} (blob): {:.2f}x, "
         "{:.2f}x\n",
