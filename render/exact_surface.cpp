@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "render/polynomial.h"
 #include "render/ray_cone.h"
@@ -457,6 +459,9 @@ SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax, ExactWork* work)
 
 SurfaceHit ExactSurface::intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates,
                                    double tMax, ExactWork* work) const {
+  CLAY_CHECK_MSG(std::adjacent_find(candidates.begin(), candidates.end(),
+                                    std::greater_equal<std::uint32_t>()) == candidates.end(),
+                 "candidates are ascending, without repeats (component order)");
   ExactWork local;
   ++local.rays;
   const double t = impl_->prims.empty() || !(tMax > ray.tMin)

@@ -78,7 +78,9 @@ class ExactSurface {
                        ExactWork* work = nullptr) const;
   /// intersect for a ray from the apex of a cone and inside it, whose `candidates` (from
   /// the cone, see candidates()) replace the BVH's gathering: the same hit, bit for bit,
-  /// at a fraction of the cost for a bundle of primary rays. Thread-safe.
+  /// at a fraction of the cost for a bundle of primary rays. Preconditions: the ray is in
+  /// the cone (t >= 0 from its apex); `candidates` ascend without repeats (an internal
+  /// error otherwise). Thread-safe.
   SurfaceHit intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates, double tMax,
                        ExactWork* work = nullptr) const;
   /// Into `out`, in primitive order: the primitives whose bounding balls a ray of `cone` may
