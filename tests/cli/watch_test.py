@@ -176,6 +176,30 @@ class Watch(Case):
             self.assertEqual(f.read(), edited, "the error's save changed the picture")
         self.assertEqual(self.leftovers(), [])
 
+    def test_render_remakes_its_picture_on_each_save(self):
+        # The same loop as slice's (cli/watch_loop.h): a save that reads renders again, one
+        # that does not prints its error and leaves the last picture whole.
+        model = self.write("balls.model", MODEL.format(radius=1))
+        out = self.path("render.png")
+        rendering = Watching("render", model, "--method", "exact", "--width", "96",
+                             "--height", "72", "--eye", "0,0,12", "--target", "0,0,0", "-o",
+                             out, "-q", "--watch", "--exit-after-updates", "2")
+        rendering.wait_for(r"clay render: watching")
+        first = png_pixels(out)
+        self.write("balls.model", MODEL.format(radius=1.4))
+        rendering.wait_for(r"updated after save 1")
+        edited = png_pixels(out)
+        self.assertNotEqual(edited, first, "the bigger ball did not show")
+        with open(out, "rb") as f:
+            edited_bytes = f.read()
+        self.write("balls.model", "iso 0.5\nobject\n")
+        _, seen = rendering.wait_for(r"error shown after save 2")
+        self.assertRegex("\n".join(seen), re.escape(model) + r":\d+:\d+: ")
+        self.assertEqual(rendering.proc.wait(timeout=120), 0, "\n".join(rendering.all))
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), edited_bytes, "the error's save changed the picture")
+        self.assertEqual(self.leftovers(), [])
+
     def test_watch_goes_with_a_model(self):
         r = self.fails(2, "view", "out.####.vdb", "--watch")
         self.assertIn("--watch goes with a model", r.stderr)
