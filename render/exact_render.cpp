@@ -85,10 +85,10 @@ RenderedImage renderExact(const ExactSurface& surface, const RenderOptions& opti
   RenderedImage image = renderTiles(
       options,
       [&](const PixelTile& block) {
-        std::vector<std::uint32_t> blockIds;
+        CandidateList blockIds;
         surface.candidates(coneOf(block), nullptr, blockIds);
         return [&, blockIds = std::move(blockIds)](const PixelTile& tile) {
-          std::vector<std::uint32_t> ids;
+          CandidateList ids;
           surface.candidates(coneOf(tile), &blockIds, ids);
           ExactWork& counts = work.local();
           return [&, ids = std::move(ids), &counts = counts](

@@ -5,11 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <string>
 #include <vector>
 
-#include "core/check.h"
 #include "core/error.h"
 #include "render/polynomial.h"
 #include "render/ray_cone.h"
@@ -434,15 +432,15 @@ double ExactSurface::firstCrossing(const Ray& ray, double tMax, ExactWork* work)
   return t;
 }
 
-void ExactSurface::candidates(const RayCone& cone, const std::vector<std::uint32_t>* within,
-                              std::vector<std::uint32_t>& out) const {
-  out.clear();
+void ExactSurface::candidates(const RayCone& cone, const CandidateList* within,
+                              CandidateList& out) const {
+  out.ids_.clear();
   const auto& prims = impl_->prims;
   auto test = [&](std::uint32_t id) {
-    if (coneMeetsBall(cone, prims[id].centre, prims[id].boundRadius)) out.push_back(id);
+    if (coneMeetsBall(cone, prims[id].centre, prims[id].boundRadius)) out.ids_.push_back(id);
   };
   if (within) {
-    for (const std::uint32_t id : *within) test(id);
+    for (const std::uint32_t id : within->ids_) test(id);
   } else {
     for (std::uint32_t id = 0; id < prims.size(); ++id) test(id);
   }
@@ -457,16 +455,13 @@ SurfaceHit ExactSurface::intersect(const Ray& ray, double tMax, ExactWork* work)
   return impl_->hitAt(ray, impl_->gatherAndSweep(ray, tMax, local), local, work);
 }
 
-SurfaceHit ExactSurface::intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates,
-                                   double tMax, ExactWork* work) const {
-  CLAY_CHECK_MSG(std::adjacent_find(candidates.begin(), candidates.end(),
-                                    std::greater_equal<std::uint32_t>()) == candidates.end(),
-                 "candidates are ascending, without repeats (component order)");
+SurfaceHit ExactSurface::intersect(const Ray& ray, const CandidateList& candidates, double tMax,
+                                   ExactWork* work) const {
   ExactWork local;
   ++local.rays;
   const double t = impl_->prims.empty() || !(tMax > ray.tMin)
                        ? kInf
-                       : impl_->sweep(ray, tMax, candidates, local);
+                       : impl_->sweep(ray, tMax, candidates.ids(), local);
   return impl_->hitAt(ray, t, local, work);
 }
 

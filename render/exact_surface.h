@@ -29,6 +29,7 @@
 // back faces).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -57,6 +58,19 @@ struct SurfaceHit {
   int component = -1;  ///< The winning component W at the point (-1 for none).
 };
 
+/// The primitives a cone of rays may meet, ascending (component order, which the sweep
+/// relies on): only ExactSurface::candidates fills one, so the order holds by construction
+/// and no ray has to check it.
+class CandidateList {
+ public:
+  std::size_t size() const { return ids_.size(); }
+  const std::vector<std::uint32_t>& ids() const { return ids_; }
+
+ private:
+  friend class ExactSurface;
+  std::vector<std::uint32_t> ids_;
+};
+
 class ExactSurface {
  public:
   /// Builds the influence BVH of `scene`'s world primitives and its SceneField. The scene
@@ -78,16 +92,14 @@ class ExactSurface {
                        ExactWork* work = nullptr) const;
   /// intersect for a ray from the apex of a cone and inside it, whose `candidates` (from
   /// the cone, see candidates()) replace the BVH's gathering: the same hit, bit for bit,
-  /// at a fraction of the cost for a bundle of primary rays. Preconditions: the ray is in
-  /// the cone (t >= 0 from its apex); `candidates` ascend without repeats (an internal
-  /// error otherwise). Thread-safe.
-  SurfaceHit intersect(const Ray& ray, const std::vector<std::uint32_t>& candidates, double tMax,
+  /// at a fraction of the cost for a bundle of primary rays. Precondition: the ray is in
+  /// the cone (t >= 0 from its apex). Thread-safe.
+  SurfaceHit intersect(const Ray& ray, const CandidateList& candidates, double tMax,
                        ExactWork* work = nullptr) const;
   /// Into `out`, in primitive order: the primitives whose bounding balls a ray of `cone` may
   /// meet, tested among `within` (such a list of a cone holding this one) or among all
   /// primitives when it is null. Thread-safe.
-  void candidates(const RayCone& cone, const std::vector<std::uint32_t>* within,
-                  std::vector<std::uint32_t>& out) const;
+  void candidates(const RayCone& cone, const CandidateList* within, CandidateList& out) const;
   /// Only the t of that crossing (+inf for none): cheaper than intersect. Thread-safe.
   double firstCrossing(const Ray& ray, double tMax = std::numeric_limits<double>::infinity(),
                        ExactWork* work = nullptr) const;

@@ -162,7 +162,7 @@ TEST(ExactSurface, TileCandidatesGiveTheBvhHitsBitForBit) {
     const Camera camera = framing(scene.influenceBounds(), 96, 72, 40.0);
     const CameraBasis b = camera.basis();
     int hits = 0;
-    std::vector<std::uint32_t> block, tile;
+    CandidateList block, tile;
     for (int y0 = 0; y0 < camera.height; y0 += 8) {
       for (int x0 = 0; x0 < camera.width; x0 += 8) {
         surface.candidates(tileCone(camera, b, 0, 0, camera.width, camera.height), nullptr, block);
