@@ -155,50 +155,36 @@ class Watch(Case):
                       "changed)", line)
         self.assertEqual(viewer.proc.wait(timeout=120), 0, "\n".join(viewer.all))
 
-    def test_slice_remakes_its_picture_on_each_save(self):
+    def remakes_its_picture_on_each_save(self, command, out, *args):
+        """`clay COMMAND MODEL ARGS -o OUT --watch` (cli/watch_loop.h): a save that reads
+        makes the picture again; one that does not prints its error, file:line:column, and
+        leaves the last picture whole."""
         model = self.write("balls.model", MODEL.format(radius=1))
-        out = self.path("slice.png")
-        slicing = Watching("slice", model, "--axis", "z", "--at", "0", "-o", out, "--size",
-                           "300x200", "-q", "--watch", "--exit-after-updates", "2")
-        slicing.wait_for(r"clay slice: watching")
-        with open(out, "rb") as f:
-            first = f.read()
+        watching = Watching(command, model, *args, "-o", out, "-q", "--watch",
+                            "--exit-after-updates", "2")
+        watching.wait_for(rf"clay {command}: watching")
+        first = png_pixels(out)
         self.write("balls.model", MODEL.format(radius=1.4))
-        slicing.wait_for(r"updated after save 1")
+        watching.wait_for(r"updated after save 1")
+        self.assertNotEqual(png_pixels(out), first, "the bigger ball did not show")
         with open(out, "rb") as f:
             edited = f.read()
-        self.assertNotEqual(edited, first)
         self.write("balls.model", "iso 0.5\nobject\n")
-        _, seen = slicing.wait_for(r"error shown after save 2")
+        _, seen = watching.wait_for(r"error shown after save 2")
         self.assertRegex("\n".join(seen), re.escape(model) + r":\d+:\d+: ")
-        self.assertEqual(slicing.proc.wait(timeout=120), 0, "\n".join(slicing.all))
+        self.assertEqual(watching.proc.wait(timeout=120), 0, "\n".join(watching.all))
         with open(out, "rb") as f:
             self.assertEqual(f.read(), edited, "the error's save changed the picture")
         self.assertEqual(self.leftovers(), [])
 
+    def test_slice_remakes_its_picture_on_each_save(self):
+        self.remakes_its_picture_on_each_save("slice", self.path("slice.png"), "--axis", "z",
+                                              "--at", "0", "--size", "300x200")
+
     def test_render_remakes_its_picture_on_each_save(self):
-        # The same loop as slice's (cli/watch_loop.h): a save that reads renders again, one
-        # that does not prints its error and leaves the last picture whole.
-        model = self.write("balls.model", MODEL.format(radius=1))
-        out = self.path("render.png")
-        rendering = Watching("render", model, "--method", "exact", "--width", "96",
-                             "--height", "72", "--eye", "0,0,12", "--target", "0,0,0", "-o",
-                             out, "-q", "--watch", "--exit-after-updates", "2")
-        rendering.wait_for(r"clay render: watching")
-        first = png_pixels(out)
-        self.write("balls.model", MODEL.format(radius=1.4))
-        rendering.wait_for(r"updated after save 1")
-        edited = png_pixels(out)
-        self.assertNotEqual(edited, first, "the bigger ball did not show")
-        with open(out, "rb") as f:
-            edited_bytes = f.read()
-        self.write("balls.model", "iso 0.5\nobject\n")
-        _, seen = rendering.wait_for(r"error shown after save 2")
-        self.assertRegex("\n".join(seen), re.escape(model) + r":\d+:\d+: ")
-        self.assertEqual(rendering.proc.wait(timeout=120), 0, "\n".join(rendering.all))
-        with open(out, "rb") as f:
-            self.assertEqual(f.read(), edited_bytes, "the error's save changed the picture")
-        self.assertEqual(self.leftovers(), [])
+        self.remakes_its_picture_on_each_save("render", self.path("render.png"), "--method",
+                                              "exact", "--width", "96", "--height", "72",
+                                              "--eye", "0,0,12", "--target", "0,0,0")
 
     def test_watch_goes_with_a_model(self):
         r = self.fails(2, "view", "out.####.vdb", "--watch")
